@@ -1,0 +1,231 @@
+//! The host side: opening a plugin library, checking it, and presenting its FFI objects
+//! as the safe traits.
+
+use std::path::{Path, PathBuf};
+
+use abi_stable::{
+    library::{lib_header_from_path, LibraryError},
+    std_types::{ROption, RResult, RStr, RString, RVec},
+};
+
+use super::{
+    objects::*,
+    types::{parameters_from_ffi, parameters_to_ffi, ROutcome, RProblem, RRecord},
+    PluginModRef, SDK_VERSION,
+};
+use crate::{
+    Algorithm, AlgorithmInfo, Diagnostics, Domain, DomainInfo, Error, Manifest, Outcome,
+    Parameters, Planner, Problem, ProblemSet, Record, Result, Split,
+};
+
+/// A loaded, checked plugin library.
+///
+/// Libraries are never unloaded: objects created from them may live as long as the
+/// process.
+#[derive(Clone)]
+pub struct PluginLibrary {
+    path: PathBuf,
+    manifest: Manifest,
+    module: PluginModRef,
+}
+
+impl std::fmt::Debug for PluginLibrary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("PluginLibrary")
+            .field("path", &self.path)
+            .field("manifest", &self.manifest)
+            .finish()
+    }
+}
+
+impl PluginLibrary {
+    /// Opens the library at `path`, checks that it is an opof plugin with this SDK's
+    /// ABI layout and a compatible SDK version, and reads its manifest. Nothing in the
+    /// library is called before those checks pass.
+    ///
+    /// Each library is opened through its own header, so any number of plugins load
+    /// side by side.
+    pub fn open(path: &Path) -> Result<Self> {
+        let shown = path.display();
+        let header = lib_header_from_path(path).map_err(|e| describe(path, e))?;
+        let module = header
+            .init_root_module::<PluginModRef>()
+            .map_err(|e| describe(path, e))?;
+        let manifest_json = from_ffi(module.manifest()())?;
+        let manifest: Manifest = serde_json::from_str(&manifest_json).map_err(|e| {
+            Error::new(format!(
+                "{shown} sent an unreadable manifest ({e}): rebuild it against opof-sdk {SDK_VERSION}"
+            ))
+        })?;
+        Ok(PluginLibrary {
+            path: path.to_path_buf(),
+            manifest,
+            module,
+        })
+    }
+
+    /// Where the library was loaded from.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// What the library provides.
+    pub fn manifest(&self) -> &Manifest {
+        &self.manifest
+    }
+
+    /// Creates the domain named by `spec` in this library.
+    pub fn create_domain(&self, spec: &str) -> Result<Box<dyn Domain>> {
+        let ffi = from_ffi(self.module.create_domain()(RStr::from_str(spec)))?;
+        let info_json = from_ffi(ffi.info_json())?;
+        let info = serde_json::from_str(&info_json)
+            .map_err(|e| Error::new(format!("domain {spec} sent an unreadable info: {e}")))?;
+        Ok(Box::new(RemoteDomain { ffi, info }))
+    }
+
+    /// Creates the algorithm named by `spec` in this library, for `domain`.
+    pub fn create_algorithm(
+        &self,
+        spec: &str,
+        domain: &DomainInfo,
+        seed: u64,
+    ) -> Result<Box<dyn Algorithm>> {
+        let info_json = serde_json::to_string(domain)
+            .map_err(|e| Error::new(format!("cannot encode the domain info: {e}")))?;
+        let ffi = from_ffi(self.module.create_algorithm()(
+            RStr::from_str(spec),
+            RStr::from_str(&info_json),
+            seed,
+        ))?;
+        let info_json = from_ffi(ffi.info_json())?;
+        let info = serde_json::from_str(&info_json)
+            .map_err(|e| Error::new(format!("algorithm {spec} sent an unreadable info: {e}")))?;
+        Ok(Box::new(RemoteAlgorithm { ffi, info }))
+    }
+}
+
+/// One line per failure to load, saying what to do.
+fn describe(path: &Path, error: LibraryError) -> Error {
+    let shown = path.display();
+    let flat = |s: String| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    Error::new(match error {
+        LibraryError::OpenError { err, .. } => {
+            format!("cannot load {shown} as a shared library ({}): give the path of a plugin built with cargo build", flat(err.to_string()))
+        }
+        LibraryError::GetSymbolError { .. } => format!(
+            "{shown} is not an opof plugin: it exports no opof-sdk root module (plugins call opof_sdk::export_plugin!)"
+        ),
+        LibraryError::IncompatibleVersionNumber {
+            actual_version, ..
+        } => format!(
+            "{shown} was built against opof-sdk {actual_version}, but this host uses opof-sdk {SDK_VERSION}: rebuild the plugin against opof-sdk {SDK_VERSION}"
+        ),
+        LibraryError::AbiInstability(_) | LibraryError::InvalidAbiHeader(_) | LibraryError::InvalidCAbi { .. } => format!(
+            "{shown} has an ABI layout incompatible with opof-sdk {SDK_VERSION}: rebuild the plugin against this SDK"
+        ),
+        other => format!("cannot load {shown}: {}", flat(other.to_string())),
+    })
+}
+
+fn from_ffi<T>(result: RResult<T, RString>) -> Result<T> {
+    result.into_result().map_err(|e| Error::new(e.into_string()))
+}
+
+fn problems_to(problems: &[Problem]) -> RVec<RProblem> {
+    problems.iter().map(RProblem::from).collect()
+}
+
+struct RemoteDomain {
+    ffi: FfiDomainBox,
+    info: DomainInfo,
+}
+
+impl Domain for RemoteDomain {
+    fn info(&self) -> DomainInfo {
+        self.info.clone()
+    }
+
+    fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>> {
+        let ffi = from_ffi(self.ffi.problem_set(RStr::from_str(split.as_str()), seed))?;
+        Ok(Box::new(RemoteProblemSet(ffi)))
+    }
+
+    fn planner(&self) -> Result<Box<dyn Planner>> {
+        Ok(Box::new(RemotePlanner(from_ffi(self.ffi.planner())?)))
+    }
+
+    fn render(
+        &self,
+        problem: &Problem,
+        parameters: Option<&Parameters>,
+        outcome: Option<&Outcome>,
+    ) -> Result<Option<String>> {
+        let svg = from_ffi(self.ffi.render(
+            &RProblem::from(problem),
+            parameters.map(parameters_to_ffi).into(),
+            outcome.map(ROutcome::from).into(),
+        ))?;
+        Ok(svg.into_option().map(RString::into_string))
+    }
+}
+
+struct RemoteProblemSet(FfiProblemSetBox);
+
+impl ProblemSet for RemoteProblemSet {
+    fn next(&mut self, previous: Option<&Record>) -> Result<Problem> {
+        let previous: ROption<RRecord> = previous.map(RRecord::from).into();
+        Ok(Problem::from(&from_ffi(self.0.next(previous))?))
+    }
+
+    fn len(&self) -> Option<usize> {
+        self.0.len().into_option().map(|n| n as usize)
+    }
+}
+
+struct RemotePlanner(FfiPlannerBox);
+
+impl Planner for RemotePlanner {
+    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+        let outcome = from_ffi(self.0.plan(
+            &RProblem::from(problem),
+            &parameters_to_ffi(parameters),
+            seed,
+        ))?;
+        Ok(Outcome::from(&outcome))
+    }
+}
+
+struct RemoteAlgorithm {
+    ffi: FfiAlgorithmBox,
+    info: AlgorithmInfo,
+}
+
+impl Algorithm for RemoteAlgorithm {
+    fn info(&self) -> AlgorithmInfo {
+        self.info.clone()
+    }
+
+    fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        let proposals = from_ffi(self.ffi.propose(problems_to(problems)))?;
+        Ok(proposals.iter().map(parameters_from_ffi).collect())
+    }
+
+    fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
+        let json = from_ffi(self.ffi.observe(records.iter().map(RRecord::from).collect()))?;
+        serde_json::from_str(&json)
+            .map_err(|e| Error::new(format!("algorithm sent unreadable diagnostics: {e}")))
+    }
+
+    fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
+        let generated = from_ffi(self.ffi.generate(problems_to(problems), seed))?;
+        Ok(generated.iter().map(parameters_from_ffi).collect())
+    }
+
+    fn save(&self) -> Result<Vec<u8>> {
+        Ok(from_ffi(self.ffi.save())?.into_vec())
+    }
+
+    fn load(&mut self, state: &[u8]) -> Result<()> {
+        from_ffi(self.ffi.load(RVec::from_slice(state)))
+    }
+}

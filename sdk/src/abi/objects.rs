@@ -1,0 +1,95 @@
+// abi_stable 0.11's `#[sabi_trait]` expands to impls the `non_local_definitions` lint flags.
+#![allow(non_local_definitions)]
+//! The FFI trait objects a plugin hands to the host.
+//!
+//! Each `#[sabi_trait]` marks its last method `last_prefix_field`, so later SDK
+//! versions can append methods and still load libraries built before them.
+
+use abi_stable::{
+    sabi_trait,
+    std_types::{RBox, ROption, RResult, RStr, RString, RVec},
+};
+
+use super::types::{ROutcome, RProblem, RRecord, RTensor};
+
+/// A [`crate::Domain`] at the boundary.
+#[sabi_trait]
+pub trait FfiDomain: Send + Sync {
+    /// [`crate::DomainInfo`] as JSON.
+    fn info_json(&self) -> RResult<RString, RString>;
+
+    /// See [`crate::Domain::problem_set`]; `split` is `"train"` or `"test"`.
+    fn problem_set(&self, split: RStr<'_>, seed: u64) -> RResult<FfiProblemSetBox, RString>;
+
+    /// See [`crate::Domain::planner`].
+    fn planner(&self) -> RResult<FfiPlannerBox, RString>;
+
+    /// See [`crate::Domain::render`].
+    #[sabi(last_prefix_field)]
+    fn render(
+        &self,
+        problem: &RProblem,
+        parameters: ROption<RVec<RTensor>>,
+        outcome: ROption<ROutcome>,
+    ) -> RResult<ROption<RString>, RString>;
+}
+
+/// A [`crate::ProblemSet`] at the boundary.
+#[sabi_trait]
+pub trait FfiProblemSet: Send {
+    /// See [`crate::ProblemSet::next`].
+    fn next(&mut self, previous: ROption<RRecord>) -> RResult<RProblem, RString>;
+
+    /// See [`crate::ProblemSet::len`].
+    #[sabi(last_prefix_field)]
+    fn len(&self) -> ROption<u64>;
+}
+
+/// A [`crate::Planner`] at the boundary.
+#[sabi_trait]
+pub trait FfiPlanner: Send {
+    /// See [`crate::Planner::plan`].
+    #[sabi(last_prefix_field)]
+    fn plan(
+        &mut self,
+        problem: &RProblem,
+        parameters: &RVec<RTensor>,
+        seed: u64,
+    ) -> RResult<ROutcome, RString>;
+}
+
+/// An [`crate::Algorithm`] at the boundary.
+#[sabi_trait]
+pub trait FfiAlgorithm: Send {
+    /// [`crate::AlgorithmInfo`] as JSON.
+    fn info_json(&self) -> RResult<RString, RString>;
+
+    /// See [`crate::Algorithm::propose`].
+    fn propose(&mut self, problems: RVec<RProblem>) -> RResult<RVec<RVec<RTensor>>, RString>;
+
+    /// See [`crate::Algorithm::observe`]; diagnostics as a JSON list of pairs.
+    fn observe(&mut self, records: RVec<RRecord>) -> RResult<RString, RString>;
+
+    /// See [`crate::Algorithm::generate`].
+    fn generate(
+        &self,
+        problems: RVec<RProblem>,
+        seed: u64,
+    ) -> RResult<RVec<RVec<RTensor>>, RString>;
+
+    /// See [`crate::Algorithm::save`].
+    fn save(&self) -> RResult<RVec<u8>, RString>;
+
+    /// See [`crate::Algorithm::load`].
+    #[sabi(last_prefix_field)]
+    fn load(&mut self, state: RVec<u8>) -> RResult<(), RString>;
+}
+
+/// An owned [`FfiDomain`] object.
+pub type FfiDomainBox = FfiDomain_TO<'static, RBox<()>>;
+/// An owned [`FfiProblemSet`] object.
+pub type FfiProblemSetBox = FfiProblemSet_TO<'static, RBox<()>>;
+/// An owned [`FfiPlanner`] object.
+pub type FfiPlannerBox = FfiPlanner_TO<'static, RBox<()>>;
+/// An owned [`FfiAlgorithm`] object.
+pub type FfiAlgorithmBox = FfiAlgorithm_TO<'static, RBox<()>>;

@@ -1,0 +1,45 @@
+//! The trait an optimizer implements: ask ([`Algorithm::propose`]) and tell
+//! ([`Algorithm::observe`]).
+
+use crate::{AlgorithmInfo, Args, DomainInfo, Parameters, Problem, Record, Result, Signature};
+
+/// Named numbers an algorithm reports after learning (losses, temperatures...).
+pub type Diagnostics = Vec<(String, f64)>;
+
+/// An ask/tell optimizer of planner parameters. It never runs a planner itself: the
+/// host asks it for parameters, runs the planners and tells it the results.
+pub trait Algorithm: Send {
+    /// What the algorithm is.
+    fn info(&self) -> AlgorithmInfo;
+
+    /// Parameters for training calls on `problems`, one per problem. Proposals are
+    /// numbered in the order they are returned, over the whole run; every [`Record`]
+    /// carries the number of the proposal it used.
+    fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>>;
+
+    /// Learns from finished calls (in any order, failed calls included) and returns
+    /// diagnostics.
+    fn observe(&mut self, records: &[Record]) -> Result<Diagnostics>;
+
+    /// The trained generator: parameters for each problem, for evaluation and
+    /// deployment. `seed` seeds any sampling, so an evaluation can be repeated.
+    fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>>;
+
+    /// The complete state, such that [`load`](Self::load) on a freshly created
+    /// instance continues exactly where this one is.
+    fn save(&self) -> Result<Vec<u8>>;
+
+    /// Restores a state written by [`save`](Self::save).
+    fn load(&mut self, state: &[u8]) -> Result<()>;
+}
+
+/// An algorithm type that can be created from a spec string: what
+/// [`crate::export_plugin!`] exports.
+pub trait AlgorithmFactory: Algorithm + Sized + 'static {
+    /// The name and parameters, with their defaults (`random[batch=50, ...]`).
+    fn signature() -> Signature;
+
+    /// Creates the algorithm for `domain` from arguments bound to
+    /// [`signature`](Self::signature), seeded by `seed`.
+    fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self>;
+}

@@ -1,0 +1,68 @@
+//! The traits a domain implements: [`Domain`], its [`ProblemSet`]s and its [`Planner`].
+
+use crate::{Args, DomainInfo, Outcome, Parameters, Problem, Record, Result, Signature, Split};
+
+/// A planner optimization domain: a distribution of problems, a parameter space and a
+/// black-box planner.
+///
+/// A domain is shared by every worker thread; each worker asks it for its own
+/// [`Planner`] and its own [`ProblemSet`].
+pub trait Domain: Send + Sync {
+    /// The domain's description, parameter space and feature layout.
+    fn info(&self) -> DomainInfo;
+
+    /// A problem set of the given split. `Split::Train` sets are shuffled and cycled
+    /// from `seed`; a `Split::Test` set yields the fixed evaluation problems in order,
+    /// the same for every seed, and reports their number through [`ProblemSet::len`].
+    fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>>;
+
+    /// A new planner. Each worker thread owns one and may keep scratch memory in it.
+    fn planner(&self) -> Result<Box<dyn Planner>>;
+
+    /// An SVG picture of a problem, optionally with parameters and the outcome of
+    /// planning with them. `Ok(None)` if the domain does not render.
+    fn render(
+        &self,
+        problem: &Problem,
+        parameters: Option<&Parameters>,
+        outcome: Option<&Outcome>,
+    ) -> Result<Option<String>> {
+        let _ = (problem, parameters, outcome);
+        Ok(None)
+    }
+}
+
+/// A source of problems.
+pub trait ProblemSet: Send {
+    /// The next problem. `previous` is the record of the last planner call made on a
+    /// problem from this set, so that a dynamic set can advance an episode with it;
+    /// a fixed list ignores it.
+    fn next(&mut self, previous: Option<&Record>) -> Result<Problem>;
+
+    /// The number of distinct problems, if the set is a finite list.
+    fn len(&self) -> Option<usize>;
+
+    /// Whether the set is a finite list with no problem in it.
+    fn is_empty(&self) -> bool {
+        self.len() == Some(0)
+    }
+}
+
+/// A black-box planner: plans one problem with given parameters.
+pub trait Planner: Send {
+    /// Plans `problem` with `parameters`, which the host has validated against the
+    /// domain's parameter space. `seed` seeds any randomness of this one call, so a
+    /// call can be replayed. A failure is an `Err` with a message, never a panic and
+    /// never a non-finite objective.
+    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome>;
+}
+
+/// A domain type that can be created from a spec string: what [`crate::export_plugin!`]
+/// exports.
+pub trait DomainFactory: Domain + Sized + 'static {
+    /// The name and parameters, with their defaults (`RandomWalk2D[size, ...]`).
+    fn signature() -> Signature;
+
+    /// Creates the domain from arguments bound to [`signature`](Self::signature).
+    fn create(args: &Args) -> Result<Self>;
+}

@@ -1,0 +1,47 @@
+//! What domains, algorithms and plugins say about themselves.
+
+use serde::{Deserialize, Serialize};
+
+use crate::{FeatureSpec, ParameterSpace, Signature};
+
+/// Everything the host and the algorithms need to know about a domain instance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DomainInfo {
+    /// The canonical spec of this instance (`RandomWalk2D[11]`).
+    pub spec: String,
+    /// One line on what the domain is.
+    pub description: String,
+    /// The composite parameter space, in order.
+    pub parameters: Vec<ParameterSpace>,
+    /// The feature tensors of every problem, in order.
+    pub features: Vec<FeatureSpec>,
+    /// The least and greatest objective a planner call can return.
+    pub objective_range: [f64; 2],
+}
+
+/// What an algorithm instance says about itself.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AlgorithmInfo {
+    /// The canonical spec of this instance (`random[batch=20]`).
+    pub spec: String,
+    /// One line on what the algorithm is.
+    pub description: String,
+    /// Whether `generate` depends on the problem (GC) or returns one fixed
+    /// parameter value for every problem (SMAC, evolution strategies, random search).
+    pub conditional: bool,
+}
+
+/// What a plugin library provides, read by the host before anything is created.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Manifest {
+    /// The plugin's name (its crate name by default).
+    pub plugin: String,
+    /// The plugin's version.
+    pub version: String,
+    /// The version of `opof-sdk` the plugin was built against.
+    pub sdk_version: String,
+    /// The domains it provides; the first is the library's default.
+    pub domains: Vec<Signature>,
+    /// The algorithms it provides; the first is the default when it has no domain.
+    pub algorithms: Vec<Signature>,
+}
