@@ -90,7 +90,10 @@ impl Outcome {
 
     /// The value of a metric, if present.
     pub fn metric(&self, name: &str) -> Option<f64> {
-        self.metrics.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+        self.metrics
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| *v)
     }
 }
 
@@ -146,7 +149,11 @@ mod bytes_as_base64 {
     pub fn serialize<S: Serializer>(bytes: &[u8], s: S) -> Result<S::Ok, S::Error> {
         let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
         for chunk in bytes.chunks(3) {
-            let b = [chunk[0], *chunk.get(1).unwrap_or(&0), *chunk.get(2).unwrap_or(&0)];
+            let b = [
+                chunk[0],
+                *chunk.get(1).unwrap_or(&0),
+                *chunk.get(2).unwrap_or(&0),
+            ];
             let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
             for i in 0..4 {
                 if i <= chunk.len() {
@@ -164,10 +171,9 @@ mod bytes_as_base64 {
         let mut out = Vec::with_capacity(text.len() / 4 * 3);
         let (mut acc, mut bits) = (0u32, 0);
         for c in text.bytes().filter(|&c| c != b'=') {
-            let v = ALPHABET
-                .iter()
-                .position(|&a| a == c)
-                .ok_or_else(|| D::Error::custom(format!("invalid base64 character {:?}", c as char)))?;
+            let v = ALPHABET.iter().position(|&a| a == c).ok_or_else(|| {
+                D::Error::custom(format!("invalid base64 character {:?}", c as char))
+            })?;
             acc = acc << 6 | v as u32;
             bits += 6;
             if bits >= 8 {

@@ -329,7 +329,9 @@ mod tests {
         assert_eq!((s.shape(), s.unit_inputs()), ([1, 4], 4));
         assert_eq!((p.shape(), p.unit_inputs()), ([3, 2], 6));
         assert_eq!(unit_inputs(&[i, s, p]), 35);
-        assert!(ParameterSpace::Simplex { count: 1, dim: 1 }.check().is_err());
+        assert!(ParameterSpace::Simplex { count: 1, dim: 1 }
+            .check()
+            .is_err());
         assert!(ParameterSpace::Interval { count: 0 }.check().is_err());
     }
 
@@ -355,11 +357,23 @@ mod tests {
     fn validation_names_the_problem() {
         let s = ParameterSpace::Simplex { count: 1, dim: 4 };
         let wrong = Tensor::new(vec![4, 1], vec![0.25; 4]).unwrap();
-        assert!(s.validate(&wrong).unwrap_err().message().contains("shape [1, 4]"));
+        assert!(s
+            .validate(&wrong)
+            .unwrap_err()
+            .message()
+            .contains("shape [1, 4]"));
         let neg = Tensor::new(vec![1, 4], vec![-0.5, 0.5, 0.5, 0.5]).unwrap();
-        assert!(s.validate(&neg).unwrap_err().message().contains("non-negative"));
+        assert!(s
+            .validate(&neg)
+            .unwrap_err()
+            .message()
+            .contains("non-negative"));
         let params = Parameters(vec![]);
-        assert!(params.validate(&[s]).unwrap_err().message().contains("1 tensor(s)"));
+        assert!(params
+            .validate(&[s])
+            .unwrap_err()
+            .message()
+            .contains("1 tensor(s)"));
     }
 
     #[test]

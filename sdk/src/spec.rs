@@ -502,11 +502,10 @@ impl Args {
 
     /// The value of a parameter, converted to `T`.
     pub fn get<T: FromValue>(&self, param: &str) -> Result<T> {
-        let arg = self
-            .args
-            .iter()
-            .find(|a| a.name == param)
-            .ok_or_else(|| Error::new(format!("{} declares no parameter '{param}'", self.name)))?;
+        let arg =
+            self.args.iter().find(|a| a.name == param).ok_or_else(|| {
+                Error::new(format!("{} declares no parameter '{param}'", self.name))
+            })?;
         T::from_value(&arg.value).ok_or_else(|| {
             Error::new(format!(
                 "parameter '{param}' of {} must be {}, got {} '{}'",
@@ -656,7 +655,10 @@ mod tests {
             "malformed spec 'RandomWalk2D[11': missing ']' at the end (write it as Name[arg, key=value])"
         );
         let e = Spec::parse("Maze2D[5 7]").unwrap_err();
-        assert_eq!((e.position, e.message.as_str()), (9, "expected ',' or ']', found '7'"));
+        assert_eq!(
+            (e.position, e.message.as_str()),
+            (9, "expected ',' or ']', found '7'")
+        );
         assert_eq!(Spec::parse("Maze2D[5]]").unwrap_err().position, 9);
         assert_eq!(Spec::parse("[5]").unwrap_err().position, 0);
         assert_eq!(Spec::parse("X[a=]").unwrap_err().position, 4);
@@ -666,9 +668,14 @@ mod tests {
     fn canonical_form_drops_defaults_and_spaces() {
         let s = sig();
         assert_eq!(s.parse("Demo[ 11 ]").unwrap().canonical(), "Demo[11]");
-        assert_eq!(s.parse("Demo[11, rate=0.5]").unwrap().canonical(), "Demo[11]");
         assert_eq!(
-            s.parse("Demo[data=x.jsonl, size=5, rate=2]").unwrap().canonical(),
+            s.parse("Demo[11, rate=0.5]").unwrap().canonical(),
+            "Demo[11]"
+        );
+        assert_eq!(
+            s.parse("Demo[data=x.jsonl, size=5, rate=2]")
+                .unwrap()
+                .canonical(),
             "Demo[5, rate=2, data=x.jsonl]"
         );
         assert_eq!(
@@ -683,7 +690,10 @@ mod tests {
     #[test]
     fn canonical_form_parses_back_to_itself() {
         let s = sig();
-        for input in ["Demo[3, rate=0.25, list=[1, \"x y\", true]]", "Demo[-4, data=\"1\"]"] {
+        for input in [
+            "Demo[3, rate=0.25, list=[1, \"x y\", true]]",
+            "Demo[-4, data=\"1\"]",
+        ] {
             let canonical = s.parse(input).unwrap().canonical();
             assert_eq!(s.parse(&canonical).unwrap().canonical(), canonical);
         }
@@ -703,6 +713,12 @@ mod tests {
             "parameter 'size' of Demo must be an integer (usize), got a string 'abc'"
         );
         assert!(s.parse("Demo[-1]").unwrap().get::<usize>("size").is_err());
-        assert_eq!(s.parse("Demo[1]").unwrap().get::<Option<String>>("data").unwrap(), None);
+        assert_eq!(
+            s.parse("Demo[1]")
+                .unwrap()
+                .get::<Option<String>>("data")
+                .unwrap(),
+            None
+        );
     }
 }

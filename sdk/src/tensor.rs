@@ -80,7 +80,10 @@ mod tests {
     fn new_checks_the_number_of_values() {
         assert!(Tensor::new(vec![2, 3], vec![0.0; 6]).is_ok());
         let err = Tensor::new(vec![2, 3], vec![0.0; 5]).unwrap_err();
-        assert_eq!(err.message(), "a tensor of shape [2, 3] needs 6 values, got 5");
+        assert_eq!(
+            err.message(),
+            "a tensor of shape [2, 3] needs 6 values, got 5"
+        );
     }
 
     #[test]

@@ -19,8 +19,8 @@ use super::{
     PluginMod, PluginModRef, SDK_VERSION,
 };
 use crate::{
-    Algorithm, AlgorithmFactory, Args, Domain, DomainFactory, DomainInfo, Error, Manifest,
-    Outcome, Planner, Problem, ProblemSet, Record, Result, Signature, Spec, Split,
+    Algorithm, AlgorithmFactory, Args, Domain, DomainFactory, DomainInfo, Error, Manifest, Outcome,
+    Planner, Problem, ProblemSet, Record, Result, Signature, Spec, Split,
 };
 
 type DomainConstructor = fn(&Args) -> Result<Box<dyn Domain>>;
@@ -109,7 +109,11 @@ fn find<'a, C>(
         let known: Vec<_> = entries.iter().map(|(s, _)| s.to_string()).collect();
         Error::new(format!(
             "plugin {plugin} has no {what} '{name}' (it provides: {})",
-            if known.is_empty() { "none".to_string() } else { known.join(", ") }
+            if known.is_empty() {
+                "none".to_string()
+            } else {
+                known.join(", ")
+            }
         ))
     })
 }
@@ -121,8 +125,8 @@ pub trait PluginExport: 'static {
 }
 
 /// The root-module constructor a plugin's library header points at.
-pub extern "C" fn root_module_constructor<P: PluginExport>(
-) -> abi_stable::library::RootModuleResult {
+pub extern "C" fn root_module_constructor<P: PluginExport>() -> abi_stable::library::RootModuleResult
+{
     abi_stable::library::__call_root_module_loader(root_module::<P>)
 }
 
@@ -137,9 +141,7 @@ fn root_module<P: PluginExport>() -> PluginModRef {
 }
 
 extern "C" fn manifest<P: PluginExport>() -> RResult<RString, RString> {
-    guard("reading the manifest", || {
-        json(&P::definition().manifest())
-    })
+    guard("reading the manifest", || json(&P::definition().manifest()))
 }
 
 extern "C" fn create_domain<P: PluginExport>(spec: RStr<'_>) -> RResult<FfiDomainBox, RString> {
@@ -158,7 +160,10 @@ extern "C" fn create_algorithm<P: PluginExport>(
         let info: DomainInfo = serde_json::from_str(domain_info.as_str())
             .map_err(|e| Error::new(format!("the host sent an unreadable domain info: {e}")))?;
         let algorithm = P::definition().create_algorithm(spec.as_str(), &info, seed)?;
-        Ok(FfiAlgorithm_TO::from_value(AlgorithmAdapter(algorithm), TD_Opaque))
+        Ok(FfiAlgorithm_TO::from_value(
+            AlgorithmAdapter(algorithm),
+            TD_Opaque,
+        ))
     })
 }
 
@@ -210,7 +215,9 @@ fn guard<T>(what: &str, f: impl FnOnce() -> Result<T>) -> RResult<T, RString> {
             let text = LAST_PANIC
                 .with(|p| p.borrow_mut().take())
                 .unwrap_or_else(|| payload_text(payload.as_ref()));
-            RResult::RErr(RString::from(one_line(&format!("panicked while {what}: {text}"))))
+            RResult::RErr(RString::from(one_line(&format!(
+                "panicked while {what}: {text}"
+            ))))
         }
     }
 }
@@ -234,14 +241,20 @@ impl FfiDomain for DomainAdapter {
     fn problem_set(&self, split: RStr<'_>, seed: u64) -> RResult<FfiProblemSetBox, RString> {
         guard("creating a problem set", || {
             let set = self.0.problem_set(split_from(split)?, seed)?;
-            Ok(FfiProblemSet_TO::from_value(ProblemSetAdapter(set), TD_Opaque))
+            Ok(FfiProblemSet_TO::from_value(
+                ProblemSetAdapter(set),
+                TD_Opaque,
+            ))
         })
     }
 
     fn planner(&self) -> RResult<FfiPlannerBox, RString> {
         guard("creating a planner", || {
             let planner = self.0.planner()?;
-            Ok(FfiPlanner_TO::from_value(PlannerAdapter(planner), TD_Opaque))
+            Ok(FfiPlanner_TO::from_value(
+                PlannerAdapter(planner),
+                TD_Opaque,
+            ))
         })
     }
 
@@ -254,9 +267,11 @@ impl FfiDomain for DomainAdapter {
         guard("rendering", || {
             let parameters = parameters.as_ref().map(parameters_from_ffi).into_option();
             let outcome = outcome.as_ref().map(Outcome::from).into_option();
-            let svg = self
-                .0
-                .render(&Problem::from(problem), parameters.as_ref(), outcome.as_ref())?;
+            let svg = self.0.render(
+                &Problem::from(problem),
+                parameters.as_ref(),
+                outcome.as_ref(),
+            )?;
             Ok(svg.map(RString::from).into())
         })
     }
@@ -334,7 +349,9 @@ impl FfiAlgorithm for AlgorithmAdapter {
         seed: u64,
     ) -> RResult<RVec<RVec<RTensor>>, RString> {
         guard("generating parameters", || {
-            Ok(proposals_to(self.0.generate(&problems_from(&problems), seed)?))
+            Ok(proposals_to(
+                self.0.generate(&problems_from(&problems), seed)?,
+            ))
         })
     }
 

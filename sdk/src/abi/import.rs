@@ -128,7 +128,9 @@ fn describe(path: &Path, error: LibraryError) -> Error {
 }
 
 fn from_ffi<T>(result: RResult<T, RString>) -> Result<T> {
-    result.into_result().map_err(|e| Error::new(e.into_string()))
+    result
+        .into_result()
+        .map_err(|e| Error::new(e.into_string()))
 }
 
 fn problems_to(problems: &[Problem]) -> RVec<RProblem> {
@@ -211,7 +213,10 @@ impl Algorithm for RemoteAlgorithm {
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
-        let json = from_ffi(self.ffi.observe(records.iter().map(RRecord::from).collect()))?;
+        let json = from_ffi(
+            self.ffi
+                .observe(records.iter().map(RRecord::from).collect()),
+        )?;
         serde_json::from_str(&json)
             .map_err(|e| Error::new(format!("algorithm sent unreadable diagnostics: {e}")))
     }

@@ -1,0 +1,148 @@
+//! Problem lists: generated deterministically from a seed, or read from a JSON Lines
+//! file of the user's own instances.
+
+use std::path::Path;
+
+use opof_sdk::{
+    bail,
+    rand::{rngs::SmallRng, SeedableRng},
+    seed, Error, Problem, Result, Split,
+};
+
+use crate::grid::{Grid, GridLine};
+
+/// The `train` and `test` problems of a domain instance.
+pub struct Lists {
+    /// Training problems.
+    pub train: Vec<Problem>,
+    /// Evaluation problems, in order.
+    pub test: Vec<Problem>,
+}
+
+impl Lists {
+    /// The list of a split.
+    pub fn get(&self, split: Split) -> &[Problem] {
+        match split {
+            Split::Train => &self.train,
+            Split::Test => &self.test,
+        }
+    }
+}
+
+/// `count` instances per split from `generate`, instance `i` of a split seeded by
+/// `(data_seed, split, i)`, so every list is reproducible and independent of the others.
+pub fn generated(
+    count: usize,
+    data_seed: u64,
+    stream: &str,
+    generate: impl Fn(&mut SmallRng) -> Grid,
+) -> Lists {
+    let list = |split: Split| -> Vec<Problem> {
+        (0..count as u64)
+            .map(|i| {
+                let label = format!("{stream}/{}", split.as_str());
+                let mut rng = SmallRng::seed_from_u64(seed::derive(data_seed, &label, i));
+                generate(&mut rng).to_problem(i)
+            })
+            .collect()
+    };
+    Lists {
+        train: list(Split::Train),
+        test: list(Split::Test),
+    }
+}
+
+/// Instances from a JSON Lines file, one per line (blank lines skipped). A line's
+/// optional `"split"` puts it in `train` or `test`; without it, it is in both. Every
+/// instance must have the domain's `size`.
+pub fn from_file(path: &Path, size: usize) -> Result<Lists> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::new(format!("cannot read instance file {}: {e}", path.display())))?;
+    parse_lines(&text, size).map_err(|e| e.context(path.display()))
+}
+
+/// [`from_file`] on text already read.
+pub fn parse_lines(text: &str, size: usize) -> Result<Lists> {
+    let mut lists = Lists {
+        train: Vec::new(),
+        test: Vec::new(),
+    };
+    for (number, line) in text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())) {
+        if line.is_empty() {
+            continue;
+        }
+        let at = |e: Error| e.context(format!("line {number}"));
+        let parsed: GridLine = serde_json::from_str(line)
+            .map_err(|e| at(Error::new(format!("not a grid instance ({e})"))))?;
+        if parsed.size != size {
+            return Err(at(Error::new(format!(
+                "an instance of size {} in a domain of size {size}",
+                parsed.size
+            ))));
+        }
+        let grid = Grid::from_line(&parsed).map_err(at)?;
+        let splits: &[Split] = match parsed.split.as_deref() {
+            None => &[Split::Train, Split::Test],
+            Some("train") => &[Split::Train],
+            Some("test") => &[Split::Test],
+            Some(other) => {
+                return Err(at(Error::new(format!(
+                    "unknown split '{other}': use train or test"
+                ))))
+            }
+        };
+        for &split in splits {
+            let list = match split {
+                Split::Train => &mut lists.train,
+                Split::Test => &mut lists.test,
+            };
+            list.push(grid.to_problem(list.len() as u64));
+        }
+    }
+    for split in [Split::Train, Split::Test] {
+        if lists.get(split).is_empty() {
+            bail!("no {} instance in the file", split.as_str());
+        }
+    }
+    Ok(lists)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LINE: &str =
+        r#"{"size": 2, "obstacles": [[0, 0], [0, 1]], "start": [0, 0], "goal": [1, 0]}"#;
+
+    #[test]
+    fn lines_without_split_go_to_both() {
+        let text = format!("{LINE}\n\n{}\n", LINE.replace('}', r#", "split": "test"}"#));
+        let lists = parse_lines(&text, 2).unwrap();
+        assert_eq!((lists.train.len(), lists.test.len()), (1, 2));
+        assert_eq!(lists.test[1].id, 1);
+    }
+
+    #[test]
+    fn bad_lines_are_reported_with_their_number() {
+        let msg = |text: &str| parse_lines(text, 2).err().unwrap().to_string();
+        assert!(msg(&format!("{LINE}\n{{\"size\": 2")).starts_with("line 2: not a grid instance"));
+        assert!(msg(&LINE.replace("[1, 0]", "[1, 1]"))
+            .starts_with("line 1: goal (1, 1) is on a blocked cell"));
+        assert!(msg(&LINE.replace("\"size\": 2", "\"size\": 3"))
+            .contains("size 3 in a domain of size 2"));
+        assert_eq!(
+            msg(&LINE.replace('}', r#", "split": "train"}"#)),
+            "no test instance in the file"
+        );
+    }
+
+    #[test]
+    fn generated_lists_are_reproducible() {
+        let gen = |rng: &mut SmallRng| crate::generate::random_obstacles(5, 2, rng);
+        let a = generated(20, 4, "rw", gen);
+        let b = generated(20, 4, "rw", gen);
+        assert_eq!(a.train, b.train);
+        assert_ne!(a.train, a.test);
+        assert_ne!(generated(20, 5, "rw", gen).test, a.test);
+    }
+}
