@@ -42,4 +42,9 @@ pub trait AlgorithmFactory: Algorithm + Sized + 'static {
     /// Creates the algorithm for `domain` from arguments bound to
     /// [`signature`](Self::signature), seeded by `seed`.
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self>;
+
+    /// The spec used when a user names only the library; the bare name by default.
+    fn default_spec() -> String {
+        Self::signature().name
+    }
 }

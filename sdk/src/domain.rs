@@ -65,4 +65,10 @@ pub trait DomainFactory: Domain + Sized + 'static {
 
     /// Creates the domain from arguments bound to [`signature`](Self::signature).
     fn create(args: &Args) -> Result<Self>;
+
+    /// The spec used when a user names only the library (`RandomWalk2D[11]`); the bare
+    /// name by default, which suits signatures whose parameters all have defaults.
+    fn default_spec() -> String {
+        Self::signature().name
+    }
 }

@@ -41,7 +41,16 @@ pub struct Manifest {
     /// The version of `opof-sdk` the plugin was built against.
     pub sdk_version: String,
     /// The domains it provides; the first is the library's default.
-    pub domains: Vec<Signature>,
-    /// The algorithms it provides; the first is the default when it has no domain.
-    pub algorithms: Vec<Signature>,
+    pub domains: Vec<ManifestEntry>,
+    /// The algorithms it provides; the first is the library's default.
+    pub algorithms: Vec<ManifestEntry>,
+}
+
+/// One domain or algorithm of a [`Manifest`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ManifestEntry {
+    /// Its name and parameters.
+    pub signature: Signature,
+    /// The spec used when only the library is named (`RandomWalk2D[11]`).
+    pub default_spec: String,
 }

@@ -93,7 +93,7 @@ mod tensor;
 pub use algorithm::{Algorithm, AlgorithmFactory, Diagnostics};
 pub use domain::{Domain, DomainFactory, Planner, ProblemSet};
 pub use error::{Error, Result};
-pub use info::{AlgorithmInfo, DomainInfo, Manifest};
+pub use info::{AlgorithmInfo, DomainInfo, Manifest, ManifestEntry};
 pub use problem::{FeatureKind, FeatureSpec, Outcome, Problem, Record, Split};
 pub use problem_list::ProblemList;
 pub use space::{ParameterSpace, Parameters};

@@ -137,7 +137,7 @@ impl ParameterSpace {
                         // original resolves with noise; we pick the first axis instead,
                         // so the map stays deterministic.
                         data.push(1.0);
-                        data.extend(std::iter::repeat(0.0).take(width - 1));
+                        data.extend(std::iter::repeat_n(0.0, width - 1));
                     } else {
                         data.extend(z.iter().map(|v| (v / norm) as f32));
                     }
@@ -272,7 +272,7 @@ pub fn inverse_normal_cdf(p: f64) -> f64 {
         -3.969683028665376e1,
         2.209460984245205e2,
         -2.759285104469687e2,
-        1.383577518672690e2,
+        1.38357751867269e2,
         -3.066479806614716e1,
         2.506628277459239,
     ];

@@ -16,7 +16,7 @@ use crate::{Error, Result};
 
 /// A value in a spec string.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
+#[serde(rename_all = "snake_case")]
 pub enum Value {
     /// `none`: no value.
     None,
@@ -697,6 +697,13 @@ mod tests {
             let canonical = s.parse(input).unwrap().canonical();
             assert_eq!(s.parse(&canonical).unwrap().canonical(), canonical);
         }
+    }
+
+    #[test]
+    fn signatures_survive_json() {
+        let s = sig();
+        let back: Signature = serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
+        assert_eq!(back, s);
     }
 
     #[test]

@@ -44,7 +44,7 @@ pub fn random_obstacles<R: Rng>(size: usize, obstacles: usize, rng: &mut R) -> G
 pub fn maze<R: Rng>(size: usize, rng: &mut R) -> Grid {
     assert!(size % 2 == 1 && size >= 5, "maze size must be odd and >= 5");
     loop {
-        let padded = wilson_maze((size + 1) / 2, rng);
+        let padded = wilson_maze(size.div_ceil(2), rng);
         let side = size + 2;
         let mut draw = || (rng.gen_range(1..=size), rng.gen_range(1..=size));
         let (start, goal) = (draw(), draw());
@@ -128,7 +128,7 @@ mod tests {
     #[test]
     fn random_obstacle_boards_follow_the_spec() {
         let mut rng = SmallRng::seed_from_u64(1);
-        for size in [5, 11, 21] {
+        for size in [5usize, 11, 21] {
             for _ in 0..50 {
                 let g = random_obstacles(size, size / 2, &mut rng);
                 assert!(g.check().is_ok());
@@ -140,8 +140,8 @@ mod tests {
     #[test]
     fn mazes_are_perfect_with_the_spec_structure() {
         let mut rng = SmallRng::seed_from_u64(2);
-        for size in [5, 11, 21] {
-            let k = (size + 1) / 2;
+        for size in [5usize, 11, 21] {
+            let k = size.div_ceil(2);
             for _ in 0..30 {
                 let g = maze(size, &mut rng);
                 g.check().unwrap();

@@ -49,7 +49,7 @@ pub fn thresholds(p: &[f32]) -> Result<[f64; 3]> {
             p.len()
         );
     }
-    if p.iter().any(|v| !(*v >= 0.0)) {
+    if p.iter().any(|v| v.is_nan() || *v < 0.0) {
         bail!("direction probabilities must be non-negative numbers, got {p:?}");
     }
     let total: f64 = p.iter().map(|&v| v as f64).sum();

@@ -19,20 +19,25 @@ use super::{
     PluginMod, PluginModRef, SDK_VERSION,
 };
 use crate::{
-    Algorithm, AlgorithmFactory, Args, Domain, DomainFactory, DomainInfo, Error, Manifest, Outcome,
-    Planner, Problem, ProblemSet, Record, Result, Signature, Spec, Split,
+    Algorithm, AlgorithmFactory, Args, Domain, DomainFactory, DomainInfo, Error, Manifest,
+    ManifestEntry, Outcome, Planner, Problem, ProblemSet, Record, Result, Spec, Split,
 };
 
 type DomainConstructor = fn(&Args) -> Result<Box<dyn Domain>>;
 type AlgorithmConstructor = fn(&Args, &DomainInfo, u64) -> Result<Box<dyn Algorithm>>;
+
+struct Entry<C> {
+    manifest: ManifestEntry,
+    construct: C,
+}
 
 /// What a plugin library provides: its name, version, and a constructor per domain
 /// and algorithm signature. Built by [`crate::export_plugin!`].
 pub struct PluginDefinition {
     name: &'static str,
     version: &'static str,
-    domains: Vec<(Signature, DomainConstructor)>,
-    algorithms: Vec<(Signature, AlgorithmConstructor)>,
+    domains: Vec<Entry<DomainConstructor>>,
+    algorithms: Vec<Entry<AlgorithmConstructor>>,
 }
 
 impl PluginDefinition {
@@ -51,7 +56,13 @@ impl PluginDefinition {
         fn construct<D: DomainFactory>(args: &Args) -> Result<Box<dyn Domain>> {
             Ok(Box::new(D::create(args)?))
         }
-        self.domains.push((D::signature(), construct::<D>));
+        self.domains.push(Entry {
+            manifest: ManifestEntry {
+                signature: D::signature(),
+                default_spec: D::default_spec(),
+            },
+            construct: construct::<D>,
+        });
         self
     }
 
@@ -64,7 +75,13 @@ impl PluginDefinition {
         ) -> Result<Box<dyn Algorithm>> {
             Ok(Box::new(A::create(args, domain, seed)?))
         }
-        self.algorithms.push((A::signature(), construct::<A>));
+        self.algorithms.push(Entry {
+            manifest: ManifestEntry {
+                signature: A::signature(),
+                default_spec: A::default_spec(),
+            },
+            construct: construct::<A>,
+        });
         self
     }
 
@@ -74,16 +91,16 @@ impl PluginDefinition {
             plugin: self.name.to_string(),
             version: self.version.to_string(),
             sdk_version: SDK_VERSION.to_string(),
-            domains: self.domains.iter().map(|(s, _)| s.clone()).collect(),
-            algorithms: self.algorithms.iter().map(|(s, _)| s.clone()).collect(),
+            domains: self.domains.iter().map(|e| e.manifest.clone()).collect(),
+            algorithms: self.algorithms.iter().map(|e| e.manifest.clone()).collect(),
         }
     }
 
     /// Creates a domain from a spec string, in process.
     pub fn create_domain(&self, spec: &str) -> Result<Box<dyn Domain>> {
         let spec = Spec::parse(spec)?;
-        let (signature, construct) = find(&self.domains, &spec.name, self.name, "domain")?;
-        construct(&signature.bind(&spec)?)
+        let entry = find(&self.domains, &spec.name, self.name, "domain")?;
+        (entry.construct)(&entry.manifest.signature.bind(&spec)?)
     }
 
     /// Creates an algorithm from a spec string, in process.
@@ -94,28 +111,34 @@ impl PluginDefinition {
         seed: u64,
     ) -> Result<Box<dyn Algorithm>> {
         let spec = Spec::parse(spec)?;
-        let (signature, construct) = find(&self.algorithms, &spec.name, self.name, "algorithm")?;
-        construct(&signature.bind(&spec)?, domain, seed)
+        let entry = find(&self.algorithms, &spec.name, self.name, "algorithm")?;
+        (entry.construct)(&entry.manifest.signature.bind(&spec)?, domain, seed)
     }
 }
 
 fn find<'a, C>(
-    entries: &'a [(Signature, C)],
+    entries: &'a [Entry<C>],
     name: &str,
     plugin: &str,
     what: &str,
-) -> Result<&'a (Signature, C)> {
-    entries.iter().find(|(s, _)| s.name == name).ok_or_else(|| {
-        let known: Vec<_> = entries.iter().map(|(s, _)| s.to_string()).collect();
-        Error::new(format!(
-            "plugin {plugin} has no {what} '{name}' (it provides: {})",
-            if known.is_empty() {
-                "none".to_string()
-            } else {
-                known.join(", ")
-            }
-        ))
-    })
+) -> Result<&'a Entry<C>> {
+    entries
+        .iter()
+        .find(|e| e.manifest.signature.name == name)
+        .ok_or_else(|| {
+            let known: Vec<_> = entries
+                .iter()
+                .map(|e| e.manifest.signature.to_string())
+                .collect();
+            Error::new(format!(
+                "plugin {plugin} has no {what} '{name}' (it provides: {})",
+                if known.is_empty() {
+                    "none".to_string()
+                } else {
+                    known.join(", ")
+                }
+            ))
+        })
 }
 
 /// Implemented by the type [`crate::export_plugin!`] generates.

@@ -1,0 +1,256 @@
+//! The command line: argument definitions and dispatch. Every failure ends here as one
+//! `error: ...` line on stderr and a non-zero exit status.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+use opof_sdk::{Error, Result, Split};
+
+use crate::{
+    commands::{self, default_workers},
+    discovery::{search_dirs, Plugins},
+};
+
+/// opof-rs: learn planner parameters from black-box planner calls.
+#[derive(Parser, Debug)]
+#[command(
+    name = "opof-host",
+    version,
+    args_conflicts_with_subcommands = true,
+    arg_required_else_help = true
+)]
+pub struct Cli {
+    /// Extra directory to search for plugin libraries (repeatable; searched before
+    /// OPOF_PLUGIN_PATH and the executable's directory).
+    #[arg(long = "plugin-dir", value_name = "DIR", global = true)]
+    plugin_dirs: Vec<PathBuf>,
+
+    /// No progress bars.
+    #[arg(long, short, global = true)]
+    quiet: bool,
+
+    #[command(subcommand)]
+    command: Option<Command>,
+
+    /// With no command: train (the flags of `opof-host train`).
+    #[command(flatten)]
+    train: TrainArgs,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// List every domain and algorithm found, with signatures and libraries.
+    List {
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Plan with uniform random parameters: throughput and objective statistics.
+    Probe {
+        /// The domain: Name[args], a library path, or path:Name[args].
+        #[arg(long)]
+        domain: String,
+        /// Planner calls.
+        #[arg(long, default_value_t = 10_000)]
+        calls: u64,
+        /// Worker threads [default: OPOF_CONCURRENCY or the number of CPUs].
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Train an algorithm on a domain.
+    Train(TrainArgs),
+    /// Continue a run from its newest checkpoint.
+    Resume {
+        /// The run directory.
+        dir: PathBuf,
+        /// Total planner calls to reach [default: the run's budget].
+        #[arg(long)]
+        calls: Option<u64>,
+    },
+    /// Evaluate a saved generator on the domain's test problems.
+    Eval {
+        /// A run directory (its newest checkpoint is evaluated).
+        dir: Option<PathBuf>,
+        /// A checkpoint file, instead of a run directory.
+        #[arg(long, conflicts_with = "dir")]
+        checkpoint: Option<PathBuf>,
+        /// The domain to evaluate on [default: the checkpoint's].
+        #[arg(long, requires = "checkpoint")]
+        domain: Option<String>,
+        /// Worker threads [default: OPOF_CONCURRENCY or the number of CPUs].
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Seed of the generator's sampling and the planner calls.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Draw one problem as SVG, planned with random parameters or a run's generator.
+    Render {
+        /// The domain [default: the run's, with --run].
+        #[arg(long)]
+        domain: Option<String>,
+        /// Use this run's trained generator.
+        #[arg(long)]
+        run: Option<PathBuf>,
+        /// The split to take the problem from: test or train.
+        #[arg(long, default_value = "test")]
+        split: String,
+        /// Which problem of the split.
+        #[arg(long, default_value_t = 0)]
+        index: usize,
+        /// Seed.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The SVG file to write.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Args, Debug, Default)]
+struct TrainArgs {
+    /// The domain: Name[args], a library path, or path:Name[args].
+    #[arg(long)]
+    domain: Option<String>,
+    /// The algorithm: name[args], a library path, or path:name[args].
+    #[arg(long)]
+    algo: Option<String>,
+    /// Planner-call budget.
+    #[arg(long, default_value_t = 10_000)]
+    calls: u64,
+    /// Worker threads [default: OPOF_CONCURRENCY or the number of CPUs].
+    #[arg(long)]
+    workers: Option<usize>,
+    /// Seed of the run (problem order, algorithm, planner calls).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Training calls between evaluations on the test problems.
+    #[arg(long, default_value_t = 1_000)]
+    eval_every: u64,
+    /// The run directory [default: runs/<domain>-<algo>-s<seed>-<time>].
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+/// Runs the command line `args`; returns what to print on stdout.
+pub fn run(args: Vec<String>) -> Result<String> {
+    let cli = match Cli::try_parse_from(&args) {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => return Ok(e.to_string()),
+        Err(e) => {
+            let first = e.to_string();
+            let line = first
+                .lines()
+                .next()
+                .unwrap_or("invalid arguments")
+                .trim_start_matches("error: ");
+            return Err(Error::new(format!("{line} (see opof-host --help)")));
+        }
+    };
+    let plugins = || Plugins::discover(&search_dirs(&cli.plugin_dirs));
+    let workers = |w: Option<usize>| w.unwrap_or_else(default_workers);
+    match cli.command {
+        Some(Command::List { json }) => Ok(commands::list::run(&plugins(), json)),
+        Some(Command::Probe {
+            domain,
+            calls,
+            workers: w,
+            seed,
+            json,
+        }) => commands::probe::run(
+            &plugins(),
+            &domain,
+            calls,
+            workers(w),
+            seed,
+            json,
+            cli.quiet,
+        ),
+        Some(Command::Train(train)) => train_command(&plugins(), train, args, cli.quiet),
+        None => train_command(&plugins(), cli.train, args, cli.quiet),
+        Some(Command::Resume { dir, calls }) => {
+            commands::train::resume(&plugins(), &dir, calls, cli.quiet)
+        }
+        Some(Command::Eval {
+            dir,
+            checkpoint,
+            domain,
+            workers: w,
+            seed,
+            json,
+        }) => {
+            let source = match (&dir, &checkpoint) {
+                (Some(dir), _) => commands::eval::Source::Run(dir),
+                (None, Some(file)) => commands::eval::Source::Checkpoint {
+                    file,
+                    domain: domain.as_deref(),
+                },
+                (None, None) => {
+                    return Err(Error::new(
+                        "eval needs a run directory or --checkpoint FILE",
+                    ))
+                }
+            };
+            commands::eval::run(&plugins(), source, workers(w), seed, json)
+        }
+        Some(Command::Render {
+            domain,
+            run,
+            split,
+            index,
+            seed,
+            out,
+        }) => {
+            let split = Split::parse(&split)
+                .ok_or_else(|| Error::new(format!("unknown split '{split}': use test or train")))?;
+            commands::render::run(
+                &plugins(),
+                commands::render::RenderArgs {
+                    domain: domain.as_deref(),
+                    split,
+                    index,
+                    run: run.as_deref(),
+                    seed,
+                    out: &out,
+                },
+            )
+        }
+    }
+}
+
+fn train_command(
+    plugins: &Plugins,
+    args: TrainArgs,
+    command: Vec<String>,
+    quiet: bool,
+) -> Result<String> {
+    let domain = args.domain.ok_or_else(|| {
+        Error::new("train needs --domain, e.g. --domain 'RandomWalk2D[5]' (see opof-host list)")
+    })?;
+    let algorithm = args
+        .algo
+        .ok_or_else(|| Error::new("train needs --algo, e.g. --algo random (see opof-host list)"))?;
+    commands::train::train(
+        plugins,
+        commands::train::NewRun {
+            domain: &domain,
+            algorithm: &algorithm,
+            calls: args.calls,
+            workers: args.workers.unwrap_or_else(default_workers),
+            seed: args.seed,
+            eval_every: args.eval_every,
+            out: args.out,
+            command,
+        },
+        quiet,
+    )
+}

@@ -1,0 +1,106 @@
+//! `opof-host eval`: a saved generator on its domain's test problems, again.
+
+use std::path::Path;
+
+use opof_sdk::{Error, Result};
+use serde::Serialize;
+
+use crate::{
+    checkpoint::Checkpoint,
+    discovery::Plugins,
+    engine::Evaluator,
+    run_dir::{RunDir, Score},
+};
+
+#[derive(Serialize)]
+struct Report {
+    domain: String,
+    algorithm: String,
+    checkpoint: String,
+    calls: u64,
+    problems: usize,
+    #[serde(flatten)]
+    score: Score,
+    baseline: Score,
+}
+
+/// Where the generator comes from.
+pub enum Source<'a> {
+    /// A run directory (its newest checkpoint).
+    Run(&'a Path),
+    /// A checkpoint file, with the domain to evaluate on (the checkpoint's if `None`).
+    Checkpoint {
+        file: &'a Path,
+        domain: Option<&'a str>,
+    },
+}
+
+/// Evaluates the generator and formats the report.
+pub fn run(
+    plugins: &Plugins,
+    source: Source<'_>,
+    workers: usize,
+    seed: u64,
+    json: bool,
+) -> Result<String> {
+    let (domain, algorithm, checkpoint_path, calls) = match source {
+        Source::Run(dir) => {
+            let run = RunDir::open(dir)?;
+            let config = run.read_config()?;
+            let r = super::train::restore(plugins, &run, &config)?;
+            (
+                r.domain,
+                r.algorithm,
+                r.path,
+                r.checkpoint.header.host.calls,
+            )
+        }
+        Source::Checkpoint { file, domain } => {
+            let checkpoint = Checkpoint::read(file)?;
+            let domain_arg = domain.unwrap_or(&checkpoint.header.domain);
+            let (domain, _, _) = super::open_domain(plugins, domain_arg)?;
+            let (mut algorithm, _, _) =
+                super::open_algorithm(plugins, &checkpoint.header.algorithm, domain.as_ref(), 0)?;
+            algorithm.load(&checkpoint.algorithm_state).map_err(|e| {
+                Error::new(format!(
+                    "cannot restore {} from {}: {e}",
+                    checkpoint.header.algorithm,
+                    file.display()
+                ))
+            })?;
+            (
+                domain,
+                algorithm,
+                file.to_path_buf(),
+                checkpoint.header.host.calls,
+            )
+        }
+    };
+    let mut evaluator = Evaluator::new(domain.as_ref(), workers)?;
+    let score = evaluator.generator(
+        algorithm.as_ref(),
+        opof_sdk::seed::derive(seed, "eval-command", 0),
+    )?;
+    let baseline = evaluator.baseline(opof_sdk::seed::derive(seed, "baseline", 0));
+    let report = Report {
+        domain: domain.info().spec,
+        algorithm: algorithm.info().spec,
+        checkpoint: checkpoint_path.display().to_string(),
+        calls,
+        problems: evaluator.problems().len(),
+        score: Score::from(&score),
+        baseline: Score::from(&baseline),
+    };
+    if json {
+        return Ok(serde_json::to_string(&report).expect("plain data") + "\n");
+    }
+    Ok(format!(
+        "{} with {} (after {} calls): objective {:.4} (uniform random {:.4}) on {} test problems\n",
+        report.domain,
+        report.algorithm,
+        report.calls,
+        report.score.objective,
+        report.baseline.objective,
+        report.problems
+    ))
+}

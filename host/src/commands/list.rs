@@ -1,0 +1,89 @@
+//! `opof-host list`: every domain and algorithm found.
+
+use serde::Serialize;
+
+use crate::discovery::{Kind, Plugins};
+
+#[derive(Serialize)]
+struct Entry {
+    signature: String,
+    name: String,
+    doc: String,
+    default: String,
+    plugin: String,
+    version: String,
+    library: String,
+}
+
+#[derive(Serialize)]
+struct Skipped {
+    library: String,
+    error: String,
+}
+
+#[derive(Serialize)]
+struct Listing {
+    domains: Vec<Entry>,
+    algorithms: Vec<Entry>,
+    skipped: Vec<Skipped>,
+}
+
+fn entries(plugins: &Plugins, kind: Kind) -> Vec<Entry> {
+    plugins
+        .libraries
+        .iter()
+        .flat_map(|lib| {
+            kind.entries(lib).iter().map(move |e| Entry {
+                signature: e.signature.to_string(),
+                name: e.signature.name.clone(),
+                doc: e.signature.doc.clone(),
+                default: e.default_spec.clone(),
+                plugin: lib.manifest().plugin.clone(),
+                version: lib.manifest().version.clone(),
+                library: lib.path().display().to_string(),
+            })
+        })
+        .collect()
+}
+
+/// The listing, as text or JSON.
+pub fn run(plugins: &Plugins, json: bool) -> String {
+    let listing = Listing {
+        domains: entries(plugins, Kind::Domain),
+        algorithms: entries(plugins, Kind::Algorithm),
+        skipped: plugins
+            .skipped
+            .iter()
+            .map(|(p, e)| Skipped {
+                library: p.display().to_string(),
+                error: e.to_string(),
+            })
+            .collect(),
+    };
+    if json {
+        return serde_json::to_string_pretty(&listing).expect("plain data") + "\n";
+    }
+    let mut out = String::new();
+    for (title, list) in [
+        ("Domains", &listing.domains),
+        ("Algorithms", &listing.algorithms),
+    ] {
+        out.push_str(&format!("{title}:\n"));
+        if list.is_empty() {
+            out.push_str("  (none found)\n");
+        }
+        for e in list {
+            out.push_str(&format!(
+                "  {}\n      {}\n      {} {}  {}\n",
+                e.signature, e.doc, e.plugin, e.version, e.library
+            ));
+        }
+    }
+    if !listing.skipped.is_empty() {
+        out.push_str("Skipped:\n");
+        for s in &listing.skipped {
+            out.push_str(&format!("  {}\n      {}\n", s.library, s.error));
+        }
+    }
+    out
+}

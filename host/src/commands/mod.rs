@@ -1,0 +1,65 @@
+//! One module per command: the glue between the command line, the plugins, the engine
+//! and the run directory.
+
+pub mod eval;
+pub mod list;
+pub mod probe;
+pub mod render;
+pub mod train;
+
+use opof_sdk::{seed, Algorithm, Domain, Result};
+
+use crate::discovery::{Kind, Plugins};
+
+/// The seed an algorithm is created with, derived from the run seed.
+pub fn algorithm_seed(run_seed: u64) -> u64 {
+    seed::derive(run_seed, "algorithm", 0)
+}
+
+/// The number of workers when `--workers` is not given: `OPOF_CONCURRENCY` (as in the
+/// original), else the number of CPUs.
+pub fn default_workers() -> usize {
+    std::env::var("OPOF_CONCURRENCY")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// A domain created from a `--domain` argument, with the library it came from.
+pub fn open_domain(
+    plugins: &Plugins,
+    argument: &str,
+) -> Result<(Box<dyn Domain>, std::path::PathBuf, String)> {
+    let resolved = plugins.resolve(Kind::Domain, argument)?;
+    let domain = resolved.library.create_domain(&resolved.spec)?;
+    let version = resolved.library.manifest().version.clone();
+    Ok((domain, resolved.library.path().to_path_buf(), version))
+}
+
+/// An algorithm created from an `--algo` argument for `domain`, with its library.
+pub fn open_algorithm(
+    plugins: &Plugins,
+    argument: &str,
+    domain: &dyn Domain,
+    run_seed: u64,
+) -> Result<(Box<dyn Algorithm>, std::path::PathBuf, String)> {
+    let resolved = plugins.resolve(Kind::Algorithm, argument)?;
+    let algorithm = resolved.library.create_algorithm(
+        &resolved.spec,
+        &domain.info(),
+        algorithm_seed(run_seed),
+    )?;
+    let version = resolved.library.manifest().version.clone();
+    Ok((algorithm, resolved.library.path().to_path_buf(), version))
+}
+
+/// The `--domain`/`--algo` argument that reopens what a run recorded: its library if it
+/// is still there, else the spec alone, looked up in the plugins found.
+pub fn reopen_argument(library: &std::path::Path, spec: &str) -> String {
+    if library.is_file() {
+        format!("{}:{spec}", library.display())
+    } else {
+        spec.to_string()
+    }
+}

@@ -1,0 +1,87 @@
+//! `opof-host render`: one problem as SVG, planned with random parameters or with a
+//! run's generator.
+
+use std::path::Path;
+
+use opof_sdk::{
+    rand::{rngs::SmallRng, SeedableRng},
+    seed, Error, Parameters, Result, Split,
+};
+
+use crate::{discovery::Plugins, engine::checked, run_dir::RunDir};
+
+/// What to render.
+pub struct RenderArgs<'a> {
+    /// `--domain`; the run's domain if `None` and `run` is given.
+    pub domain: Option<&'a str>,
+    /// `--split`.
+    pub split: Split,
+    /// `--index`: which problem of the split (in order for `test`).
+    pub index: usize,
+    /// `--run`: use this run's generator instead of random parameters.
+    pub run: Option<&'a Path>,
+    /// `--seed`.
+    pub seed: u64,
+    /// `--out`.
+    pub out: &'a Path,
+}
+
+/// Renders and writes the SVG; returns a one-line report.
+pub fn run(plugins: &Plugins, args: RenderArgs<'_>) -> Result<String> {
+    let (domain, algorithm) = match (args.run, args.domain) {
+        (Some(dir), _) => {
+            let run = RunDir::open(dir)?;
+            let config = run.read_config()?;
+            let restored = super::train::restore(plugins, &run, &config)?;
+            (restored.domain, Some(restored.algorithm))
+        }
+        (None, Some(d)) => (super::open_domain(plugins, d)?.0, None),
+        (None, None) => return Err(Error::new("render needs --domain or --run")),
+    };
+    let info = domain.info();
+    let mut set = domain.problem_set(args.split, args.seed)?;
+    if set.len().is_some_and(|n| args.index >= n) {
+        return Err(Error::new(format!(
+            "--index {} is past the {} problems of the {} split",
+            args.index,
+            set.len().unwrap_or(0),
+            args.split.as_str()
+        )));
+    }
+    let mut problem = set.next(None)?;
+    for _ in 0..args.index {
+        problem = set.next(None)?;
+    }
+    let parameters = match &algorithm {
+        Some(a) => a
+            .generate(
+                std::slice::from_ref(&problem),
+                seed::derive(args.seed, "render", 0),
+            )?
+            .remove(0),
+        None => Parameters::sample(
+            &info.parameters,
+            &mut SmallRng::seed_from_u64(seed::derive(args.seed, "render", 0)),
+        ),
+    };
+    parameters.validate(&info.parameters)?;
+    let outcome = checked(domain.planner()?.plan(
+        &problem,
+        &parameters,
+        seed::derive(args.seed, "render/call", 0),
+    ))
+    .map_err(|e| Error::new(format!("the planner failed on that problem: {e}")))?;
+    let svg = domain
+        .render(&problem, Some(&parameters), Some(&outcome))?
+        .ok_or_else(|| Error::new(format!("domain {} does not render", info.spec)))?;
+    std::fs::write(args.out, svg)
+        .map_err(|e| Error::new(format!("cannot write {}: {e}", args.out.display())))?;
+    Ok(format!(
+        "{} problem {} ({}): objective {:.4}; wrote {}\n",
+        info.spec,
+        args.index,
+        args.split.as_str(),
+        outcome.objective,
+        args.out.display()
+    ))
+}

@@ -1,0 +1,261 @@
+//! `opof-host train` and `opof-host resume`.
+
+use std::path::{Path, PathBuf};
+
+use opof_sdk::{abi::SDK_VERSION, Algorithm, Domain, Error, Result};
+
+use crate::{
+    checkpoint::{Checkpoint, Header},
+    discovery::Plugins,
+    engine::{Engine, RunSink, TrainSettings},
+    progress,
+    run_dir::{RunConfig, RunDir, Status, Versions},
+    state::HostState,
+};
+
+/// The arguments of a new training run.
+pub struct NewRun<'a> {
+    /// `--domain`.
+    pub domain: &'a str,
+    /// `--algo`.
+    pub algorithm: &'a str,
+    /// `--calls`.
+    pub calls: u64,
+    /// `--workers`.
+    pub workers: usize,
+    /// `--seed`.
+    pub seed: u64,
+    /// `--eval-every`.
+    pub eval_every: u64,
+    /// `--out`, or a fresh folder under `runs/`.
+    pub out: Option<PathBuf>,
+    /// The command line, for `config.json`.
+    pub command: Vec<String>,
+}
+
+/// Starts a run.
+pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String> {
+    let (domain, domain_library, domain_version) = super::open_domain(plugins, args.domain)?;
+    let (algorithm, algorithm_library, algorithm_version) =
+        super::open_algorithm(plugins, args.algorithm, domain.as_ref(), args.seed)?;
+    let config = RunConfig {
+        domain: domain.info().spec,
+        algorithm: algorithm.info().spec,
+        domain_library,
+        algorithm_library,
+        seed: args.seed,
+        workers: args.workers,
+        calls: args.calls,
+        eval_every: args.eval_every,
+        versions: Versions {
+            host: env!("CARGO_PKG_VERSION").into(),
+            sdk: SDK_VERSION.into(),
+            domain_plugin: domain_version,
+            algorithm_plugin: algorithm_version,
+        },
+        command: args.command,
+    };
+    let out = args.out.unwrap_or_else(|| default_out(&config));
+    let run = RunDir::create(&out)?;
+    run.write_config(&config)?;
+    execute(
+        &run,
+        &config,
+        domain.as_ref(),
+        algorithm,
+        HostState::default(),
+        quiet,
+    )
+}
+
+/// Continues the run in `dir` from its newest checkpoint, to `calls` total calls if given.
+pub fn resume(plugins: &Plugins, dir: &Path, calls: Option<u64>, quiet: bool) -> Result<String> {
+    let run = RunDir::open(dir)?;
+    let mut config = run.read_config()?;
+    let Restored {
+        domain,
+        algorithm,
+        checkpoint,
+        ..
+    } = restore(plugins, &run, &config)?;
+    if let Some(calls) = calls {
+        if calls < checkpoint.header.host.calls {
+            return Err(Error::new(format!(
+                "the run has already done {} calls: give --calls of at least that",
+                checkpoint.header.host.calls
+            )));
+        }
+        config.calls = calls;
+        run.write_config(&config)?;
+    }
+    execute(
+        &run,
+        &config,
+        domain.as_ref(),
+        algorithm,
+        checkpoint.header.host,
+        quiet,
+    )
+}
+
+/// A run brought back from its newest checkpoint.
+pub struct Restored {
+    /// The domain.
+    pub domain: Box<dyn Domain>,
+    /// The algorithm, with the checkpoint's state loaded.
+    pub algorithm: Box<dyn Algorithm>,
+    /// The checkpoint.
+    pub checkpoint: Checkpoint,
+    /// Its file.
+    pub path: PathBuf,
+}
+
+/// The domain, and the algorithm restored from the run's newest checkpoint.
+pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Restored> {
+    let newest = run.checkpoints().pop().ok_or_else(|| {
+        Error::new(format!(
+            "{} has no checkpoint yet (the run stopped before its first evaluation): start it again with opof-host train",
+            run.path().display()
+        ))
+    })?;
+    let checkpoint = Checkpoint::read(&newest)?;
+    if checkpoint.header.domain != config.domain || checkpoint.header.algorithm != config.algorithm
+    {
+        return Err(Error::new(format!(
+            "checkpoint {} is of {} with {}, but the run is {} with {}: it does not belong to this run",
+            newest.display(),
+            checkpoint.header.domain,
+            checkpoint.header.algorithm,
+            config.domain,
+            config.algorithm
+        )));
+    }
+    let (domain, _, _) = super::open_domain(
+        plugins,
+        &super::reopen_argument(&config.domain_library, &config.domain),
+    )?;
+    let (mut algorithm, _, _) = super::open_algorithm(
+        plugins,
+        &super::reopen_argument(&config.algorithm_library, &config.algorithm),
+        domain.as_ref(),
+        config.seed,
+    )?;
+    algorithm.load(&checkpoint.algorithm_state).map_err(|e| {
+        e.context(format!(
+            "cannot restore the algorithm from {}",
+            newest.display()
+        ))
+    })?;
+    Ok(Restored {
+        domain,
+        algorithm,
+        checkpoint,
+        path: newest,
+    })
+}
+
+fn default_out(config: &RunConfig) -> PathBuf {
+    let clean = |s: &str| -> String {
+        s.chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '-' || c == '.' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect::<String>()
+            .trim_matches('_')
+            .to_string()
+    };
+    let stamp = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    PathBuf::from("runs").join(format!(
+        "{}-{}-s{}-{stamp}",
+        clean(&config.domain),
+        clean(&config.algorithm),
+        config.seed
+    ))
+}
+
+/// Writes a checkpoint and the results after every evaluation.
+struct DirSink<'a> {
+    run: &'a RunDir,
+    config: &'a RunConfig,
+}
+
+impl RunSink for DirSink<'_> {
+    fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm) -> Result<()> {
+        let checkpoint = Checkpoint {
+            header: Header {
+                domain: self.config.domain.clone(),
+                algorithm: self.config.algorithm.clone(),
+                host: state.clone(),
+            },
+            algorithm_state: algorithm.save().map_err(|e| {
+                e.context(format!(
+                    "algorithm {} failed to save its state",
+                    self.config.algorithm
+                ))
+            })?,
+        };
+        checkpoint.write(&self.run.checkpoint_path(state.calls))?;
+        self.run.prune_checkpoints();
+        let done = state.calls >= self.config.calls;
+        self.run.write_results(
+            self.config,
+            state,
+            if done {
+                &Status::Finished
+            } else {
+                &Status::Running
+            },
+        )
+    }
+}
+
+fn execute(
+    run: &RunDir,
+    config: &RunConfig,
+    domain: &dyn Domain,
+    mut algorithm: Box<dyn Algorithm>,
+    mut state: HostState,
+    quiet: bool,
+) -> Result<String> {
+    let settings = TrainSettings {
+        calls: config.calls,
+        eval_every: config.eval_every,
+        seed: config.seed,
+    };
+    let bar = progress::calls_bar(quiet, "train");
+    let result = Engine::new(domain, config.workers).and_then(|mut engine| {
+        let mut sink = DirSink { run, config };
+        engine.train(algorithm.as_mut(), &mut state, &settings, &mut sink, &bar)
+    });
+    bar.finish_and_clear();
+    match result {
+        Ok(()) => {
+            run.write_results(config, &state, &Status::Finished)?;
+            let last = state.evals.last().map_or(f64::NAN, |e| e.objective);
+            let baseline = state.baseline.as_ref().map_or(f64::NAN, |e| e.objective);
+            Ok(format!(
+                "{} with {}: objective {last:.4} (uniform random {baseline:.4}) after {} calls in {:.1} s; results in {}\n",
+                config.domain,
+                config.algorithm,
+                state.calls,
+                state.wall_s,
+                run.path().display()
+            ))
+        }
+        Err(e) => {
+            // Keep what was recorded: the checkpoints stay, the summary says why it stopped.
+            let _ = run.write_results(config, &state, &Status::Failed(&e));
+            Err(e.context(format!(
+                "run {} stopped after {} calls",
+                run.path().display(),
+                state.calls
+            )))
+        }
+    }
+}

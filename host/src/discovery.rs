@@ -1,0 +1,229 @@
+//! Finding plugin libraries and resolving `--domain` / `--algo` arguments to them.
+//!
+//! Libraries are searched, in this order, in every `--plugin-dir`, in the directories
+//! of `OPOF_PLUGIN_PATH` (`:`-separated), and next to the `opof-host` executable, so a
+//! fresh `cargo build` works with no install step. Only files named like plugins
+//! (`libopof_*.so`, `libopof_*.dylib`, `opof_*.dll`) are opened while searching; a
+//! library given by path is opened whatever its name.
+
+use std::{
+    collections::HashSet,
+    path::{Path, PathBuf},
+};
+
+use opof_sdk::{abi::PluginLibrary, Error, ManifestEntry, Result, Spec};
+
+/// The environment variable listing extra plugin directories.
+pub const PLUGIN_PATH_VAR: &str = "OPOF_PLUGIN_PATH";
+
+/// Every plugin found, and the libraries that could not be loaded.
+pub struct Plugins {
+    /// Loaded libraries, in search order.
+    pub libraries: Vec<PluginLibrary>,
+    /// Files that looked like plugins but failed to load, with the reason.
+    pub skipped: Vec<(PathBuf, Error)>,
+}
+
+/// What a library provides of one interface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// A domain.
+    Domain,
+    /// An algorithm.
+    Algorithm,
+}
+
+impl Kind {
+    fn word(self) -> &'static str {
+        match self {
+            Kind::Domain => "domain",
+            Kind::Algorithm => "algorithm",
+        }
+    }
+
+    /// The entries of this kind in a library.
+    pub fn entries(self, library: &PluginLibrary) -> &[ManifestEntry] {
+        match self {
+            Kind::Domain => &library.manifest().domains,
+            Kind::Algorithm => &library.manifest().algorithms,
+        }
+    }
+}
+
+/// A resolved `--domain` or `--algo`: the library and the spec to create there.
+#[derive(Clone, Debug)]
+pub struct Resolved {
+    /// The library providing it.
+    pub library: PluginLibrary,
+    /// The spec string, as the user wrote it or the library's default.
+    pub spec: String,
+}
+
+/// The directories searched, in order.
+pub fn search_dirs(extra: &[PathBuf]) -> Vec<PathBuf> {
+    let mut dirs: Vec<PathBuf> = extra.to_vec();
+    if let Some(path) = std::env::var_os(PLUGIN_PATH_VAR) {
+        dirs.extend(std::env::split_paths(&path).filter(|p| !p.as_os_str().is_empty()));
+    }
+    if let Some(dir) = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.parent().map(Path::to_path_buf))
+    {
+        dirs.push(dir);
+    }
+    dirs
+}
+
+/// Whether a file name looks like a plugin library of this platform.
+pub fn is_plugin_file_name(name: &str) -> bool {
+    let (prefix, suffix) = (std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
+    name.starts_with(&format!("{prefix}opof_")) && name.ends_with(suffix)
+}
+
+impl Plugins {
+    /// Searches `dirs` and loads every plugin library there.
+    pub fn discover(dirs: &[PathBuf]) -> Plugins {
+        let mut seen = HashSet::new();
+        let mut plugins = Plugins {
+            libraries: Vec::new(),
+            skipped: Vec::new(),
+        };
+        for dir in dirs {
+            let Ok(entries) = std::fs::read_dir(dir) else {
+                continue;
+            };
+            let mut files: Vec<PathBuf> = entries
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| {
+                    p.file_name()
+                        .and_then(|n| n.to_str())
+                        .is_some_and(is_plugin_file_name)
+                })
+                .collect();
+            files.sort();
+            for file in files {
+                let key = file.canonicalize().unwrap_or_else(|_| file.clone());
+                if !seen.insert(key) {
+                    continue;
+                }
+                match PluginLibrary::open(&file) {
+                    Ok(library) => plugins.libraries.push(library),
+                    Err(e) => plugins.skipped.push((file, e)),
+                }
+            }
+        }
+        plugins
+    }
+
+    /// Resolves a `--domain` or `--algo` argument: a library path (its default), a
+    /// `path:Name[args]`, or a `Name[args]` looked up in every plugin found.
+    pub fn resolve(&self, kind: Kind, argument: &str) -> Result<Resolved> {
+        if let Some((path, spec)) = split_library_argument(argument) {
+            let library = PluginLibrary::open(&path)?;
+            let spec = match spec {
+                Some(spec) => spec,
+                None => match kind.entries(&library).first() {
+                    Some(entry) => entry.default_spec.clone(),
+                    None => {
+                        return Err(Error::new(format!(
+                            "{} provides no {}: give a library that does",
+                            path.display(),
+                            kind.word()
+                        )))
+                    }
+                },
+            };
+            return Ok(Resolved { library, spec });
+        }
+        let name = Spec::parse(argument)?.name;
+        let found = self
+            .libraries
+            .iter()
+            .find(|lib| kind.entries(lib).iter().any(|e| e.signature.name == name));
+        match found {
+            Some(library) => Ok(Resolved {
+                library: library.clone(),
+                spec: argument.to_string(),
+            }),
+            None => Err(self.unknown(kind, &name)),
+        }
+    }
+
+    fn unknown(&self, kind: Kind, name: &str) -> Error {
+        let known: Vec<String> = self
+            .libraries
+            .iter()
+            .flat_map(|lib| kind.entries(lib).iter().map(|e| e.signature.name.clone()))
+            .collect();
+        let known = if known.is_empty() {
+            "none".to_string()
+        } else {
+            known.join(", ")
+        };
+        let skipped = match self.skipped.len() {
+            0 => String::new(),
+            n => format!(
+                "; {n} librar{} could not be loaded",
+                if n == 1 { "y" } else { "ies" }
+            ),
+        };
+        Error::new(format!(
+            "unknown {} '{name}': the plugins found provide {known}{skipped} (see opof-host list; add plugin directories with --plugin-dir or {PLUGIN_PATH_VAR})",
+            kind.word()
+        ))
+    }
+}
+
+/// Splits `path`, or `path:Name[args]`, when it names an existing file; `None` for a
+/// plain spec. A path that does not exist but looks like one is an error later, when
+/// it fails to open.
+fn split_library_argument(argument: &str) -> Option<(PathBuf, Option<String>)> {
+    if Path::new(argument).is_file() {
+        return Some((PathBuf::from(argument), None));
+    }
+    for (i, _) in argument.match_indices(':') {
+        let (path, spec) = (&argument[..i], &argument[i + 1..]);
+        if Path::new(path).is_file() {
+            return Some((PathBuf::from(path), Some(spec.to_string())));
+        }
+    }
+    let looks_like_path = argument.contains(std::path::MAIN_SEPARATOR) && !argument.contains('[')
+        || argument.ends_with(std::env::consts::DLL_SUFFIX);
+    looks_like_path.then(|| (PathBuf::from(argument), None))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plugin_file_names() {
+        let so = format!(
+            "{}opof_grid2d{}",
+            std::env::consts::DLL_PREFIX,
+            std::env::consts::DLL_SUFFIX
+        );
+        assert!(is_plugin_file_name(&so));
+        assert!(!is_plugin_file_name("libc.so"));
+        assert!(!is_plugin_file_name("libopof_sdk.rlib"));
+    }
+
+    #[test]
+    fn library_arguments_are_told_from_specs() {
+        let dir = tempfile::tempdir().unwrap();
+        let lib = dir.path().join("libx.so");
+        std::fs::write(&lib, b"").unwrap();
+        let lib_s = lib.to_str().unwrap();
+        assert_eq!(split_library_argument(lib_s), Some((lib.clone(), None)));
+        assert_eq!(
+            split_library_argument(&format!("{lib_s}:Maze2D[5]")),
+            Some((lib.clone(), Some("Maze2D[5]".into())))
+        );
+        assert_eq!(split_library_argument("Maze2D[5]"), None);
+        assert_eq!(
+            split_library_argument("RandomWalk2D[11, data=a/b.jsonl]"),
+            None
+        );
+        assert!(split_library_argument("missing/libfoo.so").is_some());
+    }
+}

@@ -1,0 +1,152 @@
+//! Evaluation: a generator, or uniform random parameters, on the fixed test problems.
+
+use std::collections::BTreeMap;
+
+use opof_sdk::{
+    rand::{rngs::SmallRng, SeedableRng},
+    seed, Algorithm, Domain, DomainInfo, Error, Outcome, Parameters, Problem, Result, Split,
+};
+
+use super::{checked, Pool};
+use crate::state::Evaluation;
+
+/// Problems evaluated when the domain's test set is not a finite list.
+pub const DYNAMIC_TEST_PROBLEMS: usize = 100;
+
+/// The test problems and a pool of evaluation planners, separate from training's.
+pub struct Evaluator {
+    info: DomainInfo,
+    problems: Vec<Problem>,
+    pool: Pool,
+}
+
+impl Evaluator {
+    /// Draws the domain's whole `test` split (or [`DYNAMIC_TEST_PROBLEMS`] of it)
+    /// and starts `workers` evaluation planners.
+    pub fn new(domain: &dyn Domain, workers: usize) -> Result<Self> {
+        let mut set = domain.problem_set(Split::Test, 0)?;
+        let n = set.len().unwrap_or(DYNAMIC_TEST_PROBLEMS);
+        if n == 0 {
+            return Err(Error::new(
+                "the domain's test split is empty: evaluation needs at least one problem",
+            ));
+        }
+        let problems = (0..n).map(|_| set.next(None)).collect::<Result<_>>()?;
+        Ok(Evaluator {
+            info: domain.info(),
+            problems,
+            pool: Pool::new(domain, workers, "eval")?,
+        })
+    }
+
+    /// The test problems.
+    pub fn problems(&self) -> &[Problem] {
+        &self.problems
+    }
+
+    /// Evaluates `algorithm`'s generator, with its sampling seeded by `seed`.
+    pub fn generator(&mut self, algorithm: &dyn Algorithm, seed: u64) -> Result<Evaluation> {
+        let params = algorithm.generate(&self.problems, seed)?;
+        let name = algorithm.info().spec;
+        if params.len() != self.problems.len() {
+            return Err(Error::new(format!(
+                "algorithm {name} generated {} parameter sets for {} problems: fix the algorithm",
+                params.len(),
+                self.problems.len()
+            )));
+        }
+        for p in &params {
+            p.validate(&self.info.parameters).map_err(|e| {
+                Error::new(format!(
+                    "algorithm {name} generated parameters that do not fit {}: {e}: fix the algorithm",
+                    self.info.spec
+                ))
+            })?;
+        }
+        Ok(self.run(&params, seed))
+    }
+
+    /// Evaluates uniform random parameters, one draw per problem.
+    pub fn baseline(&mut self, seed: u64) -> Evaluation {
+        let params: Vec<Parameters> = (0..self.problems.len() as u64)
+            .map(|i| {
+                let mut rng = SmallRng::seed_from_u64(seed::derive(seed, "baseline", i));
+                Parameters::sample(&self.info.parameters, &mut rng)
+            })
+            .collect();
+        self.run(&params, seed)
+    }
+
+    fn run(&mut self, params: &[Parameters], seed: u64) -> Evaluation {
+        let problems = &self.problems;
+        let outcomes: Vec<std::result::Result<Outcome, String>> = self
+            .pool
+            .split(problems.len(), |_, planner, range| {
+                range
+                    .map(|i| {
+                        let call_seed = seed::derive(seed, "eval/call", i as u64);
+                        checked(planner.plan(&problems[i], &params[i], call_seed))
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .into_iter()
+            .flatten()
+            .collect();
+        summarize(&outcomes, self.info.objective_range[0])
+    }
+}
+
+/// The mean objective (a failure counts as `worst`), the mean of each metric over the
+/// calls that reported it, and the number of failures.
+pub fn summarize(outcomes: &[std::result::Result<Outcome, String>], worst: f64) -> Evaluation {
+    let mut sums: BTreeMap<String, (f64, u64)> = BTreeMap::new();
+    let mut objective = 0.0;
+    let mut failures = 0;
+    for outcome in outcomes {
+        match outcome {
+            Ok(o) => {
+                objective += o.objective;
+                for (k, v) in &o.metrics {
+                    if v.is_finite() {
+                        let e = sums.entry(k.clone()).or_default();
+                        e.0 += v;
+                        e.1 += 1;
+                    }
+                }
+            }
+            Err(_) => {
+                objective += worst;
+                failures += 1;
+            }
+        }
+    }
+    let mut metrics: BTreeMap<String, f64> = sums
+        .into_iter()
+        .map(|(k, (s, n))| (k, s / n as f64))
+        .collect();
+    metrics.insert("failures".into(), failures as f64);
+    Evaluation {
+        calls: 0,
+        wall_s: 0.0,
+        objective: objective / outcomes.len().max(1) as f64,
+        metrics,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn failures_count_as_the_worst_objective() {
+        let outcomes = vec![
+            Ok(Outcome::new(-0.5).with_metric("steps", 2.0)),
+            Err("boom".to_string()),
+            Ok(Outcome::new(-0.25)),
+        ];
+        let e = summarize(&outcomes, -1.0);
+        assert!((e.objective - (-1.75 / 3.0)).abs() < 1e-12);
+        assert_eq!(e.metrics["steps"], 2.0);
+        assert_eq!(e.metrics["failures"], 1.0);
+    }
+}

@@ -1,0 +1,59 @@
+//! `Pool`: W planner threads, and the planners that live on them.
+
+use opof_sdk::{Domain, Error, Planner, Result};
+
+/// A rayon pool of `workers` threads with one planner per thread.
+pub struct Pool {
+    threads: rayon::ThreadPool,
+    /// One planner per worker.
+    pub planners: Vec<Box<dyn Planner>>,
+}
+
+impl Pool {
+    /// A pool of `workers` threads, each with its own planner from `domain`.
+    pub fn new(domain: &dyn Domain, workers: usize, name: &'static str) -> Result<Pool> {
+        if workers == 0 {
+            return Err(Error::new("--workers must be at least 1"));
+        }
+        let threads = rayon::ThreadPoolBuilder::new()
+            .num_threads(workers)
+            .thread_name(move |i| format!("opof-{name}-{i}"))
+            .build()
+            .map_err(|e| Error::new(format!("cannot start {workers} worker threads: {e}")))?;
+        let planners = (0..workers)
+            .map(|_| domain.planner())
+            .collect::<Result<_>>()?;
+        Ok(Pool { threads, planners })
+    }
+
+    /// The number of workers.
+    pub fn workers(&self) -> usize {
+        self.planners.len()
+    }
+
+    /// The rayon pool and the planners, borrowed together.
+    pub fn parts(&mut self) -> (&rayon::ThreadPool, &mut [Box<dyn Planner>]) {
+        (&self.threads, &mut self.planners)
+    }
+
+    /// Runs `job(worker, planner, range)` on every worker in parallel, splitting
+    /// `0..n` into contiguous ranges, and returns the results in worker order.
+    pub fn split<T: Send>(
+        &mut self,
+        n: usize,
+        job: impl Fn(usize, &mut dyn Planner, std::ops::Range<usize>) -> T + Sync,
+    ) -> Vec<T> {
+        use rayon::prelude::*;
+        let workers = self.planners.len();
+        let job = &job;
+        self.threads.install(|| {
+            self.planners
+                .par_iter_mut()
+                .enumerate()
+                .map(|(w, planner)| {
+                    job(w, planner.as_mut(), n * w / workers..n * (w + 1) / workers)
+                })
+                .collect()
+        })
+    }
+}

@@ -1,0 +1,360 @@
+//! Training: planner workers and the learner loop, in segments between evaluations.
+//!
+//! Each segment starts every worker with a fresh `train` problem set seeded by
+//! `(run seed, segment, worker)`. Workers draw a problem, ask the learner for
+//! parameters, plan and send the record back. The learner (the calling thread) owns
+//! the algorithm: it answers all waiting workers with one `propose` call, feeds
+//! records to `observe` as they arrive, and stops granting calls at the segment's end.
+//! At the end of a segment no call is in flight, so the evaluation and the checkpoint
+//! see a quiescent state, and a resumed run continues exactly as an uninterrupted one
+//! (bit for bit with one worker).
+
+use std::{
+    sync::mpsc::{channel, Receiver, Sender},
+    time::Instant,
+};
+
+use indicatif::ProgressBar;
+use opof_sdk::{
+    seed, Algorithm, Domain, DomainInfo, Error, Parameters, Planner, Problem, ProblemSet, Record,
+    Result, Split,
+};
+
+use super::{checked, Evaluator, Pool};
+use crate::state::{Evaluation, HostState};
+
+/// The settings of a training run.
+#[derive(Clone, Debug)]
+pub struct TrainSettings {
+    /// Total training planner calls to reach.
+    pub calls: u64,
+    /// Training calls between evaluations.
+    pub eval_every: u64,
+    /// The run seed.
+    pub seed: u64,
+}
+
+/// Where the engine hands each evaluation, so the caller can record and checkpoint it.
+pub trait RunSink {
+    /// Called after every evaluation, with no call in flight.
+    fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm) -> Result<()>;
+}
+
+enum ToLearner {
+    Ask { worker: usize, problem: Problem },
+    Done(Box<Record>),
+    Fatal(Error),
+}
+
+enum ToWorker {
+    Plan {
+        proposal: u64,
+        problem: Problem,
+        parameters: Parameters,
+        seed: u64,
+    },
+    Stop,
+}
+
+/// A training engine: a domain with its training pool and its evaluator.
+pub struct Engine<'a> {
+    domain: &'a dyn Domain,
+    info: DomainInfo,
+    pool: Pool,
+    evaluator: Evaluator,
+}
+
+impl<'a> Engine<'a> {
+    /// Starts `workers` training planners and `workers` evaluation planners.
+    pub fn new(domain: &'a dyn Domain, workers: usize) -> Result<Self> {
+        Ok(Engine {
+            domain,
+            info: domain.info(),
+            pool: Pool::new(domain, workers, "train")?,
+            evaluator: Evaluator::new(domain, workers)?,
+        })
+    }
+
+    /// Trains `algorithm` until `settings.calls` calls are done, evaluating every
+    /// `eval_every` calls (and once before the first call), updating `state`.
+    pub fn train(
+        &mut self,
+        algorithm: &mut dyn Algorithm,
+        state: &mut HostState,
+        settings: &TrainSettings,
+        sink: &mut dyn RunSink,
+        progress: &ProgressBar,
+    ) -> Result<()> {
+        if settings.eval_every == 0 {
+            return Err(Error::new("--eval-every must be at least 1"));
+        }
+        let started = Instant::now();
+        let wall_before = state.wall_s;
+        let clock =
+            |state: &mut HostState| state.wall_s = wall_before + started.elapsed().as_secs_f64();
+        progress.set_length(settings.calls);
+        progress.set_position(state.calls);
+        if state.baseline.is_none() {
+            let seed = seed::derive(settings.seed, "baseline", 0);
+            state.baseline = Some(self.evaluator.baseline(seed));
+        }
+        if state.evals.is_empty() {
+            self.evaluate(algorithm, state, settings.seed)?;
+            clock(state);
+            sink.evaluated(state, algorithm)?;
+        }
+        while state.calls < settings.calls {
+            let next = (state.calls / settings.eval_every + 1) * settings.eval_every;
+            let outcome = self.segment(
+                algorithm,
+                state,
+                next.min(settings.calls),
+                settings.seed,
+                progress,
+            );
+            clock(state);
+            outcome?;
+            state.segment += 1;
+            self.evaluate(algorithm, state, settings.seed)?;
+            clock(state);
+            if let Some(last) = state.evals.last() {
+                progress.set_message(format!("objective {:.4}", last.objective));
+            }
+            sink.evaluated(state, algorithm)?;
+        }
+        Ok(())
+    }
+
+    fn evaluate(
+        &mut self,
+        algorithm: &dyn Algorithm,
+        state: &mut HostState,
+        run_seed: u64,
+    ) -> Result<()> {
+        let index = state.evals.len() as u64;
+        let eval = self
+            .evaluator
+            .generator(algorithm, seed::derive(run_seed, "eval", index))?;
+        state.evals.push(Evaluation {
+            calls: state.calls,
+            wall_s: state.wall_s,
+            ..eval
+        });
+        Ok(())
+    }
+
+    /// Runs training calls until `state.calls == end`, then stops every worker.
+    fn segment(
+        &mut self,
+        algorithm: &mut dyn Algorithm,
+        state: &mut HostState,
+        end: u64,
+        run_seed: u64,
+        progress: &ProgressBar,
+    ) -> Result<()> {
+        let workers = self.pool.workers();
+        let label = format!("train/segment-{}", state.segment);
+        let sets = (0..workers)
+            .map(|w| {
+                self.domain
+                    .problem_set(Split::Train, seed::derive(run_seed, &label, w as u64))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let (to_learner, inbox) = channel();
+        let (replies, inboxes): (Vec<_>, Vec<_>) = (0..workers).map(|_| channel()).unzip();
+        let learner = Learner {
+            info: &self.info,
+            inbox,
+            replies,
+            run_seed,
+            progress,
+        };
+        let (threads, planners) = self.pool.parts();
+        threads.in_place_scope(|scope| {
+            for (w, ((planner, set), inbox)) in
+                planners.iter_mut().zip(sets).zip(inboxes).enumerate()
+            {
+                let to_learner = to_learner.clone();
+                scope.spawn(move |_| work(w, planner.as_mut(), set, inbox, to_learner));
+            }
+            drop(to_learner);
+            learner.learn(algorithm, state, end)
+        })
+    }
+}
+
+/// A worker: draw, ask, plan, report, until told to stop.
+fn work(
+    worker: usize,
+    planner: &mut dyn Planner,
+    mut set: Box<dyn ProblemSet>,
+    inbox: Receiver<ToWorker>,
+    to_learner: Sender<ToLearner>,
+) {
+    let mut previous: Option<Record> = None;
+    loop {
+        let problem = match set.next(previous.as_ref()) {
+            Ok(p) => p,
+            Err(e) => {
+                let e = e.context("the training problem set failed");
+                let _ = to_learner.send(ToLearner::Fatal(e));
+                return;
+            }
+        };
+        if to_learner.send(ToLearner::Ask { worker, problem }).is_err() {
+            return;
+        }
+        let Ok(ToWorker::Plan {
+            proposal,
+            problem,
+            parameters,
+            seed,
+        }) = inbox.recv()
+        else {
+            return;
+        };
+        let outcome = checked(planner.plan(&problem, &parameters, seed));
+        let record = Record {
+            proposal,
+            problem,
+            parameters,
+            outcome,
+        };
+        if to_learner
+            .send(ToLearner::Done(Box::new(record.clone())))
+            .is_err()
+        {
+            return;
+        }
+        previous = Some(record);
+    }
+}
+
+/// The learner's side of a segment's channels.
+struct Learner<'a> {
+    info: &'a DomainInfo,
+    inbox: Receiver<ToLearner>,
+    replies: Vec<Sender<ToWorker>>,
+    run_seed: u64,
+    progress: &'a ProgressBar,
+}
+
+impl Learner<'_> {
+    /// Answers asks in batches until `end` calls are granted, observes every record,
+    /// and returns once every worker has stopped.
+    fn learn(&self, algorithm: &mut dyn Algorithm, state: &mut HostState, end: u64) -> Result<()> {
+        let mut issued = state.calls;
+        let mut error: Option<Error> = None;
+        let mut asks: Vec<(usize, Problem)> = Vec::new();
+        let mut records: Vec<Record> = Vec::new();
+        while let Ok(first) = self.inbox.recv() {
+            for message in std::iter::once(first).chain(self.inbox.try_iter()) {
+                match message {
+                    ToLearner::Ask { worker, problem } => asks.push((worker, problem)),
+                    ToLearner::Done(record) => records.push(*record),
+                    ToLearner::Fatal(e) => {
+                        error.get_or_insert(e);
+                    }
+                }
+            }
+            // Records first: with one worker, every proposal follows the observation
+            // of the call before it, whatever the timing.
+            if !records.is_empty() {
+                self.observe(algorithm, state, &records, &mut error);
+                records.clear();
+            }
+            if asks.is_empty() {
+                continue;
+            }
+            let grant = if error.is_some() {
+                0
+            } else {
+                (end - issued).min(asks.len() as u64) as usize
+            };
+            let (who, problems): (Vec<usize>, Vec<Problem>) = asks.drain(..grant).unzip();
+            for (worker, _) in asks.drain(..) {
+                let _ = self.replies[worker].send(ToWorker::Stop);
+            }
+            if problems.is_empty() {
+                continue;
+            }
+            match propose(self.info, algorithm, &problems) {
+                Ok(proposals) => {
+                    for ((worker, problem), parameters) in
+                        who.into_iter().zip(problems).zip(proposals)
+                    {
+                        let seed = seed::derive(self.run_seed, "train/call", issued);
+                        let plan = ToWorker::Plan {
+                            proposal: issued,
+                            problem,
+                            parameters,
+                            seed,
+                        };
+                        let _ = self.replies[worker].send(plan);
+                        issued += 1;
+                    }
+                }
+                Err(e) => {
+                    error.get_or_insert(e);
+                    for worker in who {
+                        let _ = self.replies[worker].send(ToWorker::Stop);
+                    }
+                }
+            }
+        }
+        error.map_or(Ok(()), Err)
+    }
+
+    fn observe(
+        &self,
+        algorithm: &mut dyn Algorithm,
+        state: &mut HostState,
+        records: &[Record],
+        error: &mut Option<Error>,
+    ) {
+        state.calls += records.len() as u64;
+        state.failed_calls += records.iter().filter(|r| r.outcome.is_err()).count() as u64;
+        self.progress.inc(records.len() as u64);
+        if error.is_some() {
+            return;
+        }
+        match algorithm.observe(records) {
+            Ok(d) if !d.is_empty() => state.diagnostics = d,
+            Ok(_) => {}
+            Err(e) => {
+                *error = Some(e.context(format!(
+                    "algorithm {} failed to learn",
+                    algorithm.info().spec
+                )))
+            }
+        }
+    }
+}
+
+/// One `propose` call, with the proposals checked against the parameter space.
+fn propose(
+    info: &DomainInfo,
+    algorithm: &mut dyn Algorithm,
+    problems: &[Problem],
+) -> Result<Vec<Parameters>> {
+    let name = algorithm.info().spec;
+    let proposals = algorithm
+        .propose(problems)
+        .map_err(|e| e.context(format!("algorithm {name} failed to propose parameters")))?;
+    if proposals.len() != problems.len() {
+        return Err(Error::new(format!(
+            "algorithm {name} proposed {} parameter sets for {} problems: fix the algorithm",
+            proposals.len(),
+            problems.len()
+        )));
+    }
+    for p in &proposals {
+        p.validate(&info.parameters).map_err(|e| {
+            Error::new(format!(
+                "algorithm {name} proposed parameters that do not fit {}: {e}: fix the algorithm",
+                info.spec
+            ))
+        })?;
+    }
+    Ok(proposals)
+}

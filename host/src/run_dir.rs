@@ -1,0 +1,333 @@
+//! The run directory: `config.json`, `summary.json`, `eval.csv` and `checkpoints/`.
+
+use std::{
+    io::Write,
+    path::{Path, PathBuf},
+};
+
+use opof_sdk::{Error, Result};
+use serde::{Deserialize, Serialize};
+
+use crate::state::{Evaluation, HostState};
+
+/// How many checkpoints a run keeps (the newest).
+pub const KEEP_CHECKPOINTS: usize = 3;
+
+/// `config.json`: what was run, so that `resume` and `eval` can rebuild it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunConfig {
+    /// Canonical spec of the domain.
+    pub domain: String,
+    /// Canonical spec of the algorithm.
+    pub algorithm: String,
+    /// The library the domain came from.
+    pub domain_library: PathBuf,
+    /// The library the algorithm came from.
+    pub algorithm_library: PathBuf,
+    /// The run seed.
+    pub seed: u64,
+    /// Planner worker threads.
+    pub workers: usize,
+    /// The budget in training planner calls.
+    pub calls: u64,
+    /// Training calls between evaluations.
+    pub eval_every: u64,
+    /// Versions of the host, the SDK and both plugins.
+    pub versions: Versions,
+    /// The command line that started the run.
+    pub command: Vec<String>,
+}
+
+/// Versions recorded in `config.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Versions {
+    /// opof-host.
+    pub host: String,
+    /// opof-sdk.
+    pub sdk: String,
+    /// `plugin version` of the domain's library.
+    pub domain_plugin: String,
+    /// `plugin version` of the algorithm's library.
+    pub algorithm_plugin: String,
+}
+
+/// `summary.json`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// Canonical spec of the domain.
+    pub domain: String,
+    /// Canonical spec of the algorithm.
+    pub algorithm: String,
+    /// The run seed.
+    pub seed: u64,
+    /// `running`, `finished`, or `failed` (then `error` says why).
+    pub status: String,
+    /// Why the run failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// Training planner calls done.
+    pub calls: u64,
+    /// Of those, calls whose planner failed.
+    pub failed_calls: u64,
+    /// Wall-clock seconds of the run, over every session.
+    pub wall_s: f64,
+    /// Every evaluation.
+    pub evals: Vec<Evaluation>,
+    /// The last evaluation.
+    #[serde(rename = "final")]
+    pub last: Option<Score>,
+    /// Uniform random parameters on the same test problems.
+    pub baseline: Option<Score>,
+    /// The algorithm's last diagnostics.
+    pub diagnostics: Vec<(String, f64)>,
+}
+
+/// `{objective, metrics}` of an evaluation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Score {
+    /// Mean objective.
+    pub objective: f64,
+    /// Mean metrics.
+    pub metrics: std::collections::BTreeMap<String, f64>,
+}
+
+impl From<&Evaluation> for Score {
+    fn from(e: &Evaluation) -> Self {
+        Score {
+            objective: e.objective,
+            metrics: e.metrics.clone(),
+        }
+    }
+}
+
+impl Summary {
+    /// The summary of a run in `state`.
+    pub fn new(config: &RunConfig, state: &HostState, status: &Status) -> Self {
+        Summary {
+            domain: config.domain.clone(),
+            algorithm: config.algorithm.clone(),
+            seed: config.seed,
+            status: status.word().into(),
+            error: match status {
+                Status::Failed(e) => Some(e.to_string()),
+                _ => None,
+            },
+            calls: state.calls,
+            failed_calls: state.failed_calls,
+            wall_s: state.wall_s,
+            evals: state.evals.clone(),
+            last: state.evals.last().map(Score::from),
+            baseline: state.baseline.as_ref().map(Score::from),
+            diagnostics: state.diagnostics.clone(),
+        }
+    }
+}
+
+/// Where a run stands, for `summary.json`.
+pub enum Status<'a> {
+    /// Still training.
+    Running,
+    /// Reached its budget.
+    Finished,
+    /// Stopped by an error.
+    Failed(&'a Error),
+}
+
+impl Status<'_> {
+    fn word(&self) -> &'static str {
+        match self {
+            Status::Running => "running",
+            Status::Finished => "finished",
+            Status::Failed(_) => "failed",
+        }
+    }
+}
+
+/// A run directory.
+#[derive(Clone, Debug)]
+pub struct RunDir {
+    path: PathBuf,
+}
+
+fn io_error(what: &str, path: &Path, e: std::io::Error) -> Error {
+    Error::new(format!("cannot {what} {}: {e}", path.display()))
+}
+
+/// Writes `bytes` to `path` through a temporary file and a rename.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let tmp = path.with_extension("tmp");
+    let mut file = std::fs::File::create(&tmp).map_err(|e| io_error("write", &tmp, e))?;
+    file.write_all(bytes)
+        .and_then(|_| file.sync_all())
+        .map_err(|e| io_error("write", &tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| io_error("write", path, e))
+}
+
+fn write_json<T: Serialize>(path: &Path, value: &T) -> Result<()> {
+    let mut text = serde_json::to_string_pretty(value).expect("plain data");
+    text.push('\n');
+    write_atomic(path, text.as_bytes())
+}
+
+fn read_json<T: for<'de> Deserialize<'de>>(path: &Path) -> Result<T> {
+    let text = std::fs::read_to_string(path).map_err(|e| io_error("read", path, e))?;
+    serde_json::from_str(&text).map_err(|e| {
+        Error::new(format!(
+            "{} is malformed ({e}): was it written by opof-host?",
+            path.display()
+        ))
+    })
+}
+
+impl RunDir {
+    /// Creates a new run directory; refuses one that already holds a run.
+    pub fn create(path: &Path) -> Result<Self> {
+        if path.join("config.json").exists() {
+            return Err(Error::new(format!(
+                "{} already holds a run: continue it with opof-host resume {0}, or choose another --out",
+                path.display()
+            )));
+        }
+        std::fs::create_dir_all(path.join("checkpoints"))
+            .map_err(|e| io_error("create", path, e))?;
+        Ok(RunDir {
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// Opens an existing run directory.
+    pub fn open(path: &Path) -> Result<Self> {
+        if !path.join("config.json").is_file() {
+            return Err(Error::new(format!(
+                "{} is not a run directory (no config.json): give the --out folder of an opof-host train run",
+                path.display()
+            )));
+        }
+        Ok(RunDir {
+            path: path.to_path_buf(),
+        })
+    }
+
+    /// The directory.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Writes `config.json`.
+    pub fn write_config(&self, config: &RunConfig) -> Result<()> {
+        write_json(&self.path.join("config.json"), config)
+    }
+
+    /// Reads `summary.json`.
+    pub fn read_summary(&self) -> Result<Summary> {
+        read_json(&self.path.join("summary.json"))
+    }
+
+    /// Reads `config.json`.
+    pub fn read_config(&self) -> Result<RunConfig> {
+        read_json(&self.path.join("config.json"))
+    }
+
+    /// Writes `summary.json` and `eval.csv` from the state.
+    pub fn write_results(
+        &self,
+        config: &RunConfig,
+        state: &HostState,
+        status: &Status,
+    ) -> Result<()> {
+        write_json(
+            &self.path.join("summary.json"),
+            &Summary::new(config, state, status),
+        )?;
+        write_atomic(
+            &self.path.join("eval.csv"),
+            eval_csv(&state.evals).as_bytes(),
+        )
+    }
+
+    /// The path of the checkpoint taken after `calls` training calls.
+    pub fn checkpoint_path(&self, calls: u64) -> PathBuf {
+        self.path
+            .join("checkpoints")
+            .join(format!("calls-{calls:012}.ckpt"))
+    }
+
+    /// Every checkpoint, oldest first.
+    pub fn checkpoints(&self) -> Vec<PathBuf> {
+        let mut found: Vec<PathBuf> = std::fs::read_dir(self.path.join("checkpoints"))
+            .into_iter()
+            .flatten()
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "ckpt"))
+            .collect();
+        found.sort();
+        found
+    }
+
+    /// Deletes all but the newest [`KEEP_CHECKPOINTS`] checkpoints.
+    pub fn prune_checkpoints(&self) {
+        let all = self.checkpoints();
+        for old in &all[..all.len().saturating_sub(KEEP_CHECKPOINTS)] {
+            let _ = std::fs::remove_file(old);
+        }
+    }
+}
+
+/// `eval.csv`: `calls,wall_s,objective`, then every metric name in sorted order.
+pub fn eval_csv(evals: &[Evaluation]) -> String {
+    let mut names: Vec<&String> = evals.iter().flat_map(|e| e.metrics.keys()).collect();
+    names.sort();
+    names.dedup();
+    let mut out = String::from("calls,wall_s,objective");
+    for n in &names {
+        out.push(',');
+        out.push_str(n);
+    }
+    out.push('\n');
+    for e in evals {
+        out.push_str(&format!("{},{:.3},{}", e.calls, e.wall_s, e.objective));
+        for n in &names {
+            out.push(',');
+            if let Some(v) = e.metrics.get(*n) {
+                out.push_str(&v.to_string());
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn eval_csv_has_a_column_per_metric() {
+        let e = |calls, m: &[(&str, f64)]| Evaluation {
+            calls,
+            wall_s: 1.0,
+            objective: -0.5,
+            metrics: m.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
+        };
+        let csv = eval_csv(&[
+            e(10, &[("steps", 3.0)]),
+            e(20, &[("failures", 0.0), ("steps", 2.0)]),
+        ]);
+        assert_eq!(
+            csv,
+            "calls,wall_s,objective,failures,steps\n10,1.000,-0.5,,3\n20,1.000,-0.5,0,2\n"
+        );
+    }
+
+    #[test]
+    fn a_directory_holding_a_run_is_not_overwritten() {
+        let dir = tempfile::tempdir().unwrap();
+        let run = RunDir::create(dir.path()).unwrap();
+        std::fs::write(run.path().join("config.json"), "{}").unwrap();
+        assert!(RunDir::create(dir.path())
+            .unwrap_err()
+            .to_string()
+            .contains("already holds a run"));
+        assert!(RunDir::open(&dir.path().join("nope")).is_err());
+    }
+}
