@@ -40,12 +40,14 @@ impl Value {
             "true" => Value::Bool(true),
             "false" => Value::Bool(false),
             _ => {
-                if let Ok(i) = word.parse::<i64>() {
-                    Value::Int(i)
-                } else if let Ok(f) = word.parse::<f64>() {
-                    Value::Float(f)
-                } else {
-                    Value::Str(word.to_string())
+                // Only words that start like a number are numbers: "nan" and "inf" are words.
+                let numeric = word
+                    .trim_start_matches(['-', '+'])
+                    .starts_with(|c: char| c.is_ascii_digit() || c == '.');
+                match (numeric, word.parse::<i64>(), word.parse::<f64>()) {
+                    (true, Ok(i), _) => Value::Int(i),
+                    (true, _, Ok(f)) if f.is_finite() => Value::Float(f),
+                    _ => Value::Str(word.to_string()),
                 }
             }
         }
@@ -644,6 +646,9 @@ mod tests {
             ])
         );
         assert_eq!(spec.args[3].value, Value::Str("a b".into()));
+        assert_eq!(Value::from_word("nan"), Value::Str("nan".into()));
+        assert_eq!(Value::from_word("-.5"), Value::Float(-0.5));
+        assert_eq!(Value::from_word("1e999"), Value::Str("1e999".into()));
     }
 
     #[test]

@@ -133,6 +133,10 @@ impl DomainFactory for RandomWalk2D {
             lists,
         })
     }
+
+    fn default_spec() -> String {
+        "RandomWalk2D[5]".into()
+    }
 }
 
 impl Domain for RandomWalk2D {
@@ -199,6 +203,10 @@ impl DomainFactory for Maze2D {
             size,
             lists,
         })
+    }
+
+    fn default_spec() -> String {
+        "Maze2D[5]".into()
     }
 }
 

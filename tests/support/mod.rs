@@ -1,0 +1,112 @@
+//! Helpers of the end-to-end tests: run the real `opof-host` binary with the plugin
+//! libraries cargo built for this test run.
+
+#![allow(dead_code)]
+
+use std::{
+    path::{Path, PathBuf},
+    process::Command,
+};
+
+/// The directory where cargo put the plugin cdylibs built as dev-dependencies.
+pub fn plugin_dir() -> PathBuf {
+    Path::new(env!("CARGO_BIN_EXE_opof-host"))
+        .parent()
+        .expect("target dir")
+        .join("deps")
+}
+
+/// The path of a plugin library built for the tests (`grid2d`, `random`, `fixture_faulty`...).
+pub fn library(name: &str) -> PathBuf {
+    let path = plugin_dir().join(format!(
+        "{}opof_{name}{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    ));
+    assert!(
+        path.is_file(),
+        "{} is missing: run the tests with cargo test --workspace",
+        path.display()
+    );
+    path
+}
+
+/// What a command printed.
+pub struct Output {
+    /// Whether it exited with status 0.
+    pub success: bool,
+    /// Its exit code.
+    pub code: Option<i32>,
+    /// Standard output.
+    pub stdout: String,
+    /// Standard error.
+    pub stderr: String,
+}
+
+/// Runs `opof-host ARGS --plugin-dir <test plugins> --quiet`.
+pub fn run(args: &[&str]) -> Output {
+    let out = Command::new(env!("CARGO_BIN_EXE_opof-host"))
+        .args(args)
+        .arg("--plugin-dir")
+        .arg(plugin_dir())
+        .arg("--quiet")
+        .env_remove("OPOF_PLUGIN_PATH")
+        .env_remove("OPOF_CONCURRENCY")
+        .output()
+        .expect("opof-host runs");
+    Output {
+        success: out.status.success(),
+        code: out.status.code(),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// Runs and asserts success; returns stdout.
+pub fn ok(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(out.success, "opof-host {args:?} failed:\n{}", out.stderr);
+    out.stdout
+}
+
+/// Runs and asserts the contract for failures: a non-zero exit and exactly one
+/// `error: ...` line on stderr. Returns that line.
+pub fn fails(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(
+        !out.success,
+        "opof-host {args:?} succeeded:\n{}",
+        out.stdout
+    );
+    assert_eq!(out.code, Some(1));
+    let lines: Vec<&str> = out.stderr.lines().collect();
+    assert_eq!(
+        lines.len(),
+        1,
+        "expected one line on stderr, got:\n{}",
+        out.stderr
+    );
+    assert!(lines[0].starts_with("error: "), "{}", lines[0]);
+    lines[0].to_string()
+}
+
+/// Parses a JSON file.
+pub fn json(path: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap()
+}
+
+/// A path as a string argument.
+pub fn arg(path: &Path) -> &str {
+    path.to_str().expect("utf-8 path")
+}
+
+/// The objectives of a summary's evaluations.
+pub fn objectives(summary: &serde_json::Value) -> Vec<f64> {
+    summary["evals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| e["objective"].as_f64().unwrap())
+        .collect()
+}
