@@ -49,10 +49,10 @@ fn check_contract_files(dir: &Path, domain: &str, calls: u64) -> serde_json::Val
     let mut lines = csv.lines();
     assert!(lines.next().unwrap().starts_with("calls,wall_s,objective,"));
     assert_eq!(lines.count(), evals.len());
-    assert!(!std::fs::read_dir(dir.join("checkpoints"))
+    assert!(std::fs::read_dir(dir.join("checkpoints"))
         .unwrap()
         .next()
-        .is_none());
+        .is_some());
     summary
 }
 
