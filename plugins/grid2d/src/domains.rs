@@ -193,7 +193,7 @@ impl DomainFactory for Maze2D {
 
     fn create(args: &Args) -> Result<Self> {
         let size: usize = args.get("size")?;
-        if size < 5 || size % 2 == 0 || size > 255 {
+        if size < 5 || size.is_multiple_of(2) || size > 255 {
             bail!("Maze2D needs an odd size between 5 and 255, got {size}");
         }
         let source = Source::from_args(args)?;
