@@ -162,9 +162,9 @@ impl<'a> Engine<'a> {
             .collect::<Result<Vec<_>>>()?;
         let (to_learner, inbox) = channel();
         let (replies, inboxes): (Vec<_>, Vec<_>) = (0..workers).map(|_| channel()).unzip();
-        let learner = Learner {
+        let mut learner = Learner {
             info: &self.info,
-            inbox,
+            inbox: Inbox::new(inbox),
             replies,
             run_seed,
             progress,
@@ -191,6 +191,7 @@ fn work(
     inbox: Receiver<ToWorker>,
     to_learner: Sender<ToLearner>,
 ) {
+    let mut inbox = Inbox::new(inbox);
     let mut previous: Option<Record> = None;
     loop {
         let problem = match set.next(previous.as_ref()) {
@@ -230,10 +231,53 @@ fn work(
     }
 }
 
+/// A receiving end that spins for a while before it sleeps, adapting how long: a
+/// worker and the learner hand messages back and forth once per call, and with fast
+/// planners waking a sleeping thread costs more than the call itself. When messages
+/// keep arriving while it spins, it spins up to [`Inbox::MAX_SPINS`] times; when it
+/// keeps having to sleep anyway (slow planners), it soon stops spinning, so it does
+/// not steal a core from the planners.
+struct Inbox<T> {
+    receiver: Receiver<T>,
+    spins: u32,
+}
+
+impl<T> Inbox<T> {
+    const MAX_SPINS: u32 = 20_000;
+    const MIN_SPINS: u32 = 16;
+
+    fn new(receiver: Receiver<T>) -> Self {
+        Inbox {
+            receiver,
+            spins: Self::MAX_SPINS,
+        }
+    }
+
+    fn recv(&mut self) -> Result<T, std::sync::mpsc::RecvError> {
+        use std::sync::mpsc::TryRecvError;
+        for _ in 0..self.spins {
+            match self.receiver.try_recv() {
+                Ok(message) => {
+                    self.spins = (self.spins * 2).min(Self::MAX_SPINS);
+                    return Ok(message);
+                }
+                Err(TryRecvError::Disconnected) => return Err(std::sync::mpsc::RecvError),
+                Err(TryRecvError::Empty) => std::hint::spin_loop(),
+            }
+        }
+        self.spins = (self.spins / 2).max(Self::MIN_SPINS);
+        self.receiver.recv()
+    }
+
+    fn try_iter(&self) -> std::sync::mpsc::TryIter<'_, T> {
+        self.receiver.try_iter()
+    }
+}
+
 /// The learner's side of a segment's channels.
 struct Learner<'a> {
     info: &'a DomainInfo,
-    inbox: Receiver<ToLearner>,
+    inbox: Inbox<ToLearner>,
     replies: Vec<Sender<ToWorker>>,
     run_seed: u64,
     progress: &'a ProgressBar,
@@ -242,7 +286,12 @@ struct Learner<'a> {
 impl Learner<'_> {
     /// Answers asks in batches until `end` calls are granted, observes every record,
     /// and returns once every worker has stopped.
-    fn learn(&self, algorithm: &mut dyn Algorithm, state: &mut HostState, end: u64) -> Result<()> {
+    fn learn(
+        &mut self,
+        algorithm: &mut dyn Algorithm,
+        state: &mut HostState,
+        end: u64,
+    ) -> Result<()> {
         let mut issued = state.calls;
         let mut error: Option<Error> = None;
         let mut asks: Vec<(usize, Problem)> = Vec::new();
