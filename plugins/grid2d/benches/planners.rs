@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use opof_grid2d::{Maze2D, RandomWalk2D};
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    Domain, DomainFactory, Parameters, Split,
+    DomainFactory, Parameters, Split,
 };
 
 fn bench_domain<D: DomainFactory>(c: &mut Criterion, group: &str) {
