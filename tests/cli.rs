@@ -113,6 +113,27 @@ fn a_library_path_names_its_default_and_path_colon_spec_names_one_entry() {
 }
 
 #[test]
+fn plugins_are_found_through_opof_plugin_path() {
+    let tmp = tempfile::tempdir().unwrap();
+    let copy = tmp.path().join(library("random").file_name().unwrap());
+    std::fs::copy(library("random"), &copy).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_opof-host"))
+        .args(["list", "--json"])
+        .env("OPOF_PLUGIN_PATH", tmp.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let listing: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let first = &listing["algorithms"][0];
+    assert_eq!(first["name"], "random");
+    assert_eq!(
+        first["library"],
+        arg(&copy),
+        "OPOF_PLUGIN_PATH is searched before the executable's directory"
+    );
+}
+
+#[test]
 fn help_and_version_print_and_succeed() {
     assert!(ok(&["--help"]).contains("train"));
     assert!(ok(&["--version"]).contains(env!("CARGO_PKG_VERSION")));

@@ -5,6 +5,7 @@ mod support;
 
 use std::path::Path;
 
+use opof_host::checkpoint::Checkpoint;
 use support::{arg, json, objectives, ok};
 
 fn train(dir: &Path, domain: &str, calls: &str, workers: &str, seed: &str) -> String {
@@ -114,11 +115,17 @@ fn one_worker_runs_are_reproducible_bit_for_bit() {
         objectives(&json(&a.join("summary.json"))),
         objectives(&json(&b.join("summary.json")))
     );
-    let state =
-        |d: &Path| std::fs::read(d.join("checkpoints").join("calls-000000003000.ckpt")).unwrap();
-    // The checkpoints differ only in wall-clock times; compare the algorithm state.
-    let tail = |bytes: Vec<u8>| bytes[bytes.len() - 300..bytes.len() - 4].to_vec();
-    assert_eq!(tail(state(&a)), tail(state(&b)));
+    // The checkpoints differ only in wall-clock times.
+    let checkpoint = |d: &Path| {
+        let mut c =
+            Checkpoint::read(&d.join("checkpoints").join("calls-000000003000.ckpt")).unwrap();
+        c.header.host.wall_s = 0.0;
+        for e in &mut c.header.host.evals {
+            e.wall_s = 0.0;
+        }
+        c
+    };
+    assert_eq!(checkpoint(&a), checkpoint(&b));
     let c = tmp.path().join("c");
     train(&c, "RandomWalk2D[5]", "3000", "1", "8");
     assert_ne!(
