@@ -173,6 +173,17 @@ fn planner_panics_are_recorded_as_failed_calls_and_the_run_goes_on() {
         assert_eq!(summary["status"], "finished");
         assert_eq!(summary["calls"], 400);
         assert_eq!(summary["failed_calls"], 100, "{mode}");
+        let (proposal, message) = (
+            &summary["failures"][0][0],
+            summary["failures"][0][1].as_str().unwrap(),
+        );
+        assert_eq!(proposal, 3, "the 4th call fails");
+        let expected = match mode {
+            "panic" => "panicked while planning: the fixture planner panics on call 4 at",
+            "error" => "the fixture planner fails on call 4",
+            _ => "the planner returned a non-finite objective (NaN)",
+        };
+        assert!(message.starts_with(expected), "{message}");
         // Evaluation planners fail too (every 4th of 20 test calls) and score the worst.
         assert_eq!(summary["final"]["metrics"]["failures"], 5.0);
     }

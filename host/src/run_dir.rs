@@ -69,6 +69,8 @@ pub struct Summary {
     pub calls: u64,
     /// Of those, calls whose planner failed.
     pub failed_calls: u64,
+    /// The first failed calls: proposal number and the planner's message.
+    pub failures: Vec<(u64, String)>,
     /// Wall-clock seconds of the run, over every session.
     pub wall_s: f64,
     /// Every evaluation.
@@ -114,6 +116,7 @@ impl Summary {
             },
             calls: state.calls,
             failed_calls: state.failed_calls,
+            failures: state.failures.clone(),
             wall_s: state.wall_s,
             evals: state.evals.clone(),
             last: state.evals.last().map(Score::from),

@@ -35,4 +35,10 @@ pub struct HostState {
     pub baseline: Option<Evaluation>,
     /// The algorithm's last diagnostics.
     pub diagnostics: Vec<(String, f64)>,
+    /// The first [`FAILURES_KEPT`] failed training calls: proposal number and message.
+    #[serde(default)]
+    pub failures: Vec<(u64, String)>,
 }
+
+/// How many failed calls a run keeps the message of.
+pub const FAILURES_KEPT: usize = 10;

@@ -21,7 +21,7 @@ use opof_sdk::{
 };
 
 use super::{checked, Evaluator, Pool};
-use crate::state::{Evaluation, HostState};
+use crate::state::{Evaluation, HostState, FAILURES_KEPT};
 
 /// The settings of a training run.
 #[derive(Clone, Debug)]
@@ -362,7 +362,14 @@ impl Learner<'_> {
         error: &mut Option<Error>,
     ) {
         state.calls += records.len() as u64;
-        state.failed_calls += records.iter().filter(|r| r.outcome.is_err()).count() as u64;
+        for record in records {
+            if let Err(message) = &record.outcome {
+                state.failed_calls += 1;
+                if state.failures.len() < FAILURES_KEPT {
+                    state.failures.push((record.proposal, message.clone()));
+                }
+            }
+        }
         self.progress.inc(records.len() as u64);
         if error.is_some() {
             return;
