@@ -13,6 +13,10 @@ use crate::{astar::AStar, grid::Grid};
 const START: &str = "#33ff33";
 const GOAL: &str = "#ff33ff";
 const BORDER: &str = "#c0c0c0";
+/// Space around the board, so arrows and labels at its edges stay in the picture.
+const MARGIN: f64 = 36.0;
+/// Top of the board, below the title.
+const TOP: f64 = 34.0 + MARGIN;
 
 struct Canvas {
     svg: String,
@@ -27,13 +31,13 @@ impl Canvas {
         let mut svg = String::new();
         let _ = write!(
             svg,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif">"#,
-            w = side + 20.0,
-            h = side + 60.0
+            r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif"><defs><marker id="head" viewBox="0 0 10 10" refX="8" refY="5" markerWidth="5" markerHeight="5" orient="auto"><path d="M0,0 L10,5 L0,10 z" fill="#555555"/></marker></defs><rect width="{w}" height="{h}" fill="#ffffff"/>"##,
+            w = side + 2.0 * MARGIN,
+            h = TOP + side + MARGIN + 20.0
         );
         let _ = write!(
             svg,
-            r#"<text x="10" y="22" font-size="14">{}</text>"#,
+            r#"<text x="{MARGIN}" y="22" font-size="14">{}</text>"#,
             escape(title)
         );
         Canvas {
@@ -44,7 +48,7 @@ impl Canvas {
     }
 
     fn origin(&self, (r, c): (usize, usize)) -> (f64, f64) {
-        (10.0 + c as f64 * self.cell, 34.0 + r as f64 * self.cell)
+        (MARGIN + c as f64 * self.cell, TOP + r as f64 * self.cell)
     }
 
     fn centre(&self, cell: (usize, usize)) -> (f64, f64) {
@@ -72,14 +76,14 @@ impl Canvas {
 
     fn finish(mut self, outcome: Option<&Outcome>) -> String {
         if let Some(o) = outcome {
-            let y = 34.0 + self.cell * self.size as f64 + 18.0;
+            let y = TOP + self.cell * self.size as f64 + MARGIN;
             let mut line = format!("objective {:.4}", o.objective);
             for (k, v) in &o.metrics {
                 let _ = write!(line, ", {k} {v}");
             }
             let _ = write!(
                 self.svg,
-                r#"<text x="10" y="{y}" font-size="12">{}</text>"#,
+                r#"<text x="{MARGIN}" y="{y}" font-size="12">{}</text>"#,
                 escape(&line)
             );
         }
@@ -121,15 +125,23 @@ pub fn random_walk(
     }
     if let Some(p) = p.filter(|p| p.len() == 4) {
         let (x, y) = canvas.centre(grid.start);
-        let reach = canvas.cell * 3.0;
+        let reach = canvas.cell * 2.5;
         for (prob, (dr, dc)) in p.iter().zip(crate::grid::MOVES) {
             let len = reach * *prob as f64;
             let (x2, y2) = (x + dc as f64 * len, y + dr as f64 * len);
+            let (tx, ty) = (
+                x + dc as f64 * (len + 16.0),
+                y + dr as f64 * (len + 12.0) + 4.0,
+            );
+            if len > 1.0 {
+                let _ = write!(
+                    canvas.svg,
+                    r##"<line x1="{x}" y1="{y}" x2="{x2}" y2="{y2}" stroke="#555555" stroke-width="2" marker-end="url(#head)"/>"##
+                );
+            }
             let _ = write!(
                 canvas.svg,
-                r##"<line x1="{x}" y1="{y}" x2="{x2}" y2="{y2}" stroke="#555555" stroke-width="2"/><text x="{tx}" y="{ty}" font-size="11" fill="#333333">{prob:.2}</text>"##,
-                tx = x2 + dc as f64 * 4.0 - 10.0,
-                ty = y2 + dr as f64 * 10.0 + 4.0
+                r##"<text x="{tx}" y="{ty}" font-size="11" text-anchor="middle" fill="#222222">{prob:.2}</text>"##
             );
         }
     }
