@@ -1,0 +1,2 @@
+//! GC (Generator-Critic) for opof-rs.
+pub mod distributions;
