@@ -65,7 +65,7 @@ pub fn power_spherical_rsample(mu: &Tensor, kappa: &Tensor) -> Tensor {
     let v = &e / (e.norm_scalaropt_dim(2.0, [-1].as_slice(), true) + EPS);
     let radial = (-(&t * &t) + 1.0).clamp_min(EPS).sqrt();
     let y = Tensor::cat(&[&t, &(v * radial)], -1);
-    let mut e1 = mu.zeros_like();
+    let e1 = mu.zeros_like();
     let _ = e1.narrow(-1, 0, 1).fill_(1.0);
     let u = &e1 - mu;
     let u = &u / (u.norm_scalaropt_dim(2.0, [-1].as_slice(), true) + EPS);

@@ -1,0 +1,146 @@
+//! The spec of `gc[...]`: every hyperparameter of §3.1, with the original's defaults.
+
+use opof_sdk::{bail, Args, Result, Signature, Value};
+
+use crate::{heads::Draw, network::Shape};
+
+/// GC's hyperparameters.
+#[derive(Clone, Debug)]
+pub struct Config {
+    /// Both networks' sizes.
+    pub shape: Shape,
+    /// Adam learning rate of both networks.
+    pub lr: f64,
+    /// Adam learning rate of the temperatures.
+    pub alpha_lr: f64,
+    /// Replay samples per training step.
+    pub batch: usize,
+    /// No training until the buffer holds this many results.
+    pub min_buffer: usize,
+    /// Buffer capacity.
+    pub max_buffer: usize,
+    /// Training steps per planner result once the buffer is warm (update-to-data ratio).
+    pub updates: f64,
+    /// libtorch intra-op threads.
+    pub threads: usize,
+    /// Width of the embedding of a `Set` feature.
+    pub set_width: usize,
+    /// How `generate` draws parameters.
+    pub draw: Draw,
+    /// Whether checkpoints hold the replay buffer (needed for an exact resume).
+    pub save_buffer: bool,
+    /// Clamp `log_alpha` to [−50, 20] after each step (the original's bounds are soft).
+    pub alpha_clamp: bool,
+}
+
+/// `gc[...]`'s signature.
+pub fn signature() -> Signature {
+    Signature::new(
+        "gc",
+        "Generator-Critic: a conditional generator trained through a learned critic",
+    )
+    .optional(
+        "latent",
+        Value::Int(512),
+        "width of the hidden layers of both networks",
+    )
+    .optional("blocks", Value::Int(4), "residual blocks per network")
+    .optional(
+        "block_size",
+        Value::Int(2),
+        "linear layers per residual block",
+    )
+    .optional(
+        "lr",
+        Value::Float(1e-4),
+        "Adam learning rate of both networks",
+    )
+    .optional(
+        "alpha_lr",
+        Value::None,
+        "Adam learning rate of the temperatures (3·lr)",
+    )
+    .optional("batch", Value::Int(64), "replay samples per training step")
+    .optional(
+        "min_buffer",
+        Value::Int(1000),
+        "results before the first training step",
+    )
+    .optional("max_buffer", Value::Int(100_000), "replay buffer capacity")
+    .optional(
+        "updates",
+        Value::Float(1.0),
+        "training steps per planner result",
+    )
+    .optional("threads", Value::Int(1), "libtorch intra-op threads")
+    .optional(
+        "set_width",
+        Value::Int(64),
+        "embedding width of a set feature",
+    )
+    .optional(
+        "draw",
+        Value::Str("sample".into()),
+        "what generate returns: sample or mean",
+    )
+    .optional(
+        "save_buffer",
+        Value::Bool(true),
+        "keep the replay buffer in checkpoints",
+    )
+    .optional(
+        "alpha_clamp",
+        Value::Bool(false),
+        "hard-clamp log_alpha to [-50, 20]",
+    )
+}
+
+impl Config {
+    /// Reads and checks the arguments.
+    pub fn from_args(args: &Args) -> Result<Config> {
+        let lr: f64 = args.get("lr")?;
+        let positive = |name: &str, v: usize| -> Result<usize> {
+            if v == 0 {
+                bail!("gc needs {name} >= 1");
+            }
+            Ok(v)
+        };
+        let config = Config {
+            shape: Shape {
+                latent: positive("latent", args.get("latent")?)?,
+                blocks: args.get("blocks")?,
+                block_size: positive("block_size", args.get("block_size")?)?,
+            },
+            lr,
+            alpha_lr: args.get::<Option<f64>>("alpha_lr")?.unwrap_or(3.0 * lr),
+            batch: positive("batch", args.get("batch")?)?,
+            min_buffer: positive("min_buffer", args.get("min_buffer")?)?,
+            max_buffer: positive("max_buffer", args.get("max_buffer")?)?,
+            updates: args.get("updates")?,
+            threads: positive("threads", args.get("threads")?)?,
+            set_width: positive("set_width", args.get("set_width")?)?,
+            draw: match args.get::<String>("draw")?.as_str() {
+                "sample" => Draw::Sample,
+                "mean" => Draw::Mean,
+                other => bail!("gc's draw must be sample or mean, got {other}"),
+            },
+            save_buffer: args.get("save_buffer")?,
+            alpha_clamp: args.get("alpha_clamp")?,
+        };
+        if !(lr > 0.0 && config.alpha_lr > 0.0) {
+            bail!("gc needs positive learning rates");
+        }
+        if !(config.updates >= 0.0 && config.updates.is_finite()) {
+            bail!("gc needs updates >= 0, got {}", config.updates);
+        }
+        // Quirk 11 of the original: a minimum above the capacity never trains.
+        if config.min_buffer > config.max_buffer {
+            bail!(
+                "gc's min_buffer ({}) exceeds max_buffer ({}): it would never train",
+                config.min_buffer,
+                config.max_buffer
+            );
+        }
+        Ok(config)
+    }
+}

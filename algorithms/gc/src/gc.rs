@@ -1,0 +1,520 @@
+//! `Gc`: the Generator-Critic algorithm (§3) behind the SDK's ask/tell interface.
+//!
+//! `propose` samples the generator (no gradient) for the waiting workers' problems;
+//! `observe` appends each result to the replay buffer and, once it holds `min_buffer`
+//! results, takes `updates` training steps per result: a critic step (maximum
+//! likelihood of the objective), a generator step (the critic's predicted mean plus
+//! the entropy bonus, through the reparameterized samples) and a temperature step.
+//! Every random draw is seeded from the run seed and a counter, so a resumed run draws
+//! exactly what an uninterrupted one would.
+//!
+//! The original's bugs (§3.11) are fixed: a step whose gradient is not finite is
+//! skipped (1); the temperature is not updated from a non-finite entropy (2); an
+//! optional hard clamp bounds `log_alpha` (3); `min_buffer > max_buffer` is refused
+//! (11); the buffer is a ring (10).
+
+use std::io::Cursor;
+
+use opof_sdk::{
+    bail,
+    rand::{rngs::SmallRng, SeedableRng},
+    seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    Parameters, Problem, Record, Result, Signature, Tensor as SdkTensor,
+};
+use serde::{Deserialize, Serialize};
+use tch::{Kind, Tensor};
+
+use crate::{
+    adam::{clipped, Adam},
+    config::{self, Config},
+    heads::{Draw, Head},
+    network::{feature_len, Encoder, FcResNet, Params},
+    replay::Replay,
+};
+
+const LOG_ALPHA_INIT: f64 = -1.0;
+const LOG_ALPHA_MIN: f64 = -50.0;
+const LOG_ALPHA_MAX: f64 = 20.0;
+const MAX_GRAD_NORM: f64 = 1.0;
+const CHECKPOINT_MAGIC: &[u8; 8] = b"OPOFGC01";
+/// Problems per forward pass in `generate`.
+const GENERATE_CHUNK: usize = 1024;
+
+/// An encoder and an FCResNet, with their parameters.
+struct Net {
+    params: Params,
+    encoder: Encoder,
+    trunk: FcResNet,
+}
+
+/// Counters that seed every draw and say where training is.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct Counters {
+    proposals: u64,
+    results: u64,
+    steps: u64,
+    /// Fractional training steps owed (for `updates` other than whole numbers).
+    credit: f64,
+}
+
+/// The last values of what training reports.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+struct Last {
+    critic_ll: f64,
+    perf: f64,
+    entropy: f64,
+    skipped_steps: u64,
+}
+
+/// GC: see the module documentation.
+pub struct Gc {
+    spec: String,
+    config: Config,
+    seed: u64,
+    worst: f64,
+    heads: Vec<Head>,
+    domain: DomainInfo,
+    feature_len: usize,
+    param_len: usize,
+    generator: Net,
+    critic: Net,
+    generator_adam: Adam,
+    critic_adam: Adam,
+    log_alpha: Tensor,
+    alpha_adam: Adam,
+    target_entropy: Tensor,
+    buffer: Replay,
+    counters: Counters,
+    last: Last,
+}
+
+impl AlgorithmFactory for Gc {
+    fn signature() -> Signature {
+        config::signature()
+    }
+
+    fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
+        let config = Config::from_args(args)?;
+        tch::set_num_threads(config.threads as i32);
+        tch::manual_seed(seed::derive(seed, "gc/init", 0) as i64);
+        let heads = domain
+            .parameters
+            .iter()
+            .map(|s| Head::new(*s))
+            .collect::<Result<Vec<_>>>()?;
+        let raw: usize = heads.iter().map(Head::raw_inputs).sum();
+        let targets: Vec<f64> = heads.iter().flat_map(Head::target_entropy).collect();
+        let param_len: usize = domain.parameters.iter().map(|s| s.size()).sum();
+        let feature_len = feature_len(&domain.features);
+        let net = |name: &str, extra: usize, outputs: usize| -> Result<Net> {
+            let mut params = Params::default();
+            let encoder = Encoder::new(
+                &mut params,
+                &format!("{name}.embedding"),
+                &domain.features,
+                config.set_width,
+            )?;
+            let trunk = FcResNet::new(
+                &mut params,
+                name,
+                encoder.width() + extra,
+                outputs,
+                config.shape,
+            );
+            Ok(Net {
+                params,
+                encoder,
+                trunk,
+            })
+        };
+        let generator = net("generator", 0, raw)?;
+        let critic = net("critic", param_len, 2)?;
+        let log_alpha = Tensor::full(
+            [targets.len() as i64],
+            LOG_ALPHA_INIT,
+            (Kind::Float, tch::Device::Cpu),
+        );
+        Ok(Gc {
+            spec: args.canonical(),
+            generator_adam: Adam::new(config.lr, generator.params.tensors.iter().map(|(_, t)| t)),
+            critic_adam: Adam::new(config.lr, critic.params.tensors.iter().map(|(_, t)| t)),
+            alpha_adam: Adam::new(config.alpha_lr, std::iter::once(&log_alpha)),
+            target_entropy: Tensor::from_slice(
+                &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
+            ),
+            buffer: Replay::new(feature_len, param_len, config.max_buffer),
+            log_alpha,
+            heads,
+            domain: domain.clone(),
+            feature_len,
+            param_len,
+            generator,
+            critic,
+            config,
+            seed,
+            worst: domain.objective_range[0],
+            counters: Counters::default(),
+            last: Last::default(),
+        })
+    }
+}
+
+impl Gc {
+    /// Problems' features as one `(B, F)` tensor.
+    fn features<'a>(&self, problems: impl Iterator<Item = &'a Problem>) -> Result<Tensor> {
+        let mut data = Vec::new();
+        let mut rows = 0;
+        for p in problems {
+            let before = data.len();
+            for f in &p.features {
+                data.extend_from_slice(&f.data);
+            }
+            if data.len() - before != self.feature_len {
+                bail!(
+                    "problem {} has {} feature values, but {} declares {}",
+                    p.id,
+                    data.len() - before,
+                    self.domain.spec,
+                    self.feature_len
+                );
+            }
+            rows += 1;
+        }
+        Ok(Tensor::from_slice(&data).view([rows, self.feature_len as i64]))
+    }
+
+    /// Parameters per space `(B, count, width)` and entropies `(B, K)`.
+    fn sample(&self, features: &Tensor, draw: Draw) -> (Vec<Tensor>, Tensor) {
+        let g = &self.generator;
+        let raw = g.trunk.forward(&g.encoder.forward(features));
+        let mut offset = 0;
+        let (mut values, mut entropies) = (Vec::new(), Vec::new());
+        for head in &self.heads {
+            let n = head.raw_inputs() as i64;
+            let (x, h) = head.draw(&raw.narrow(1, offset, n), draw);
+            offset += n;
+            values.push(x);
+            entropies.push(h);
+        }
+        (values, Tensor::cat(&entropies, 1))
+    }
+
+    /// The critic's `(loc, scale)` for flattened parameters `(B, P)`.
+    fn criticise(&self, features: &Tensor, params: &Tensor) -> (Tensor, Tensor) {
+        let c = &self.critic;
+        let input = Tensor::cat(&[c.encoder.forward(features), params.shallow_clone()], 1);
+        let out = c.trunk.forward(&input);
+        (out.select(1, 0), out.select(1, 1).softplus() + 1e-6)
+    }
+
+    /// Converts sampled tensors to one `Parameters` per problem.
+    fn to_parameters(&self, values: &[Tensor], batch: usize) -> Result<Vec<Parameters>> {
+        let mut per_space = Vec::with_capacity(values.len());
+        for v in values {
+            per_space.push(
+                Vec::<f32>::try_from(v.contiguous().view([-1]))
+                    .map_err(|e| Error::new(e.to_string()))?,
+            );
+        }
+        (0..batch)
+            .map(|b| {
+                let tensors = self
+                    .domain
+                    .parameters
+                    .iter()
+                    .zip(&per_space)
+                    .map(|(space, data)| {
+                        let n = space.size();
+                        SdkTensor::new(space.shape().to_vec(), data[b * n..(b + 1) * n].to_vec())
+                    })
+                    .collect::<Result<Vec<_>>>()?;
+                Ok(Parameters(tensors))
+            })
+            .collect()
+    }
+
+    fn train_step(&mut self) {
+        let step = self.counters.steps;
+        self.counters.steps += 1;
+        tch::manual_seed(seed::derive(self.seed, "gc/step", step) as i64);
+        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/batch", step));
+        let batch = self.config.batch;
+        let rows = Tensor::from_slice(&self.buffer.sample(batch, &mut rng))
+            .view([batch as i64, (self.feature_len + self.param_len + 1) as i64]);
+        let features = rows.narrow(1, 0, self.feature_len as i64);
+        let params = rows.narrow(1, self.feature_len as i64, self.param_len as i64);
+        let y = rows.select(1, (self.feature_len + self.param_len) as i64);
+
+        // Critic: maximum likelihood of the objectives (§3.5).
+        self.critic.params.zero_grad();
+        let (loc, scale) = self.criticise(&features, &params);
+        let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
+            - scale.log()
+            - 0.5 * (2.0 * std::f64::consts::PI).ln();
+        let ll = log_prob.mean(Kind::Float);
+        self.last.critic_ll = ll.double_value(&[]);
+        if self.last.critic_ll.is_finite() {
+            (-&ll).backward();
+            step_net(
+                &mut self.critic,
+                &mut self.critic_adam,
+                &mut self.last.skipped_steps,
+            );
+        }
+
+        // Generator: the critic's predicted mean plus the entropy bonus (§3.6).
+        self.generator.params.zero_grad();
+        let (values, entropy) = self.sample(&features, Draw::Sample);
+        let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
+        let (perf, _) = self.criticise(&features, &Tensor::cat(&flat, 1));
+        let alpha = self.log_alpha.exp().detach();
+        let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
+        let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
+        self.last.perf = perf.mean(Kind::Float).double_value(&[]);
+        if finite(&perf) && finite(&dual) {
+            (-(&perf + &dual)).mean(Kind::Float).backward();
+            step_net(
+                &mut self.generator,
+                &mut self.generator_adam,
+                &mut self.last.skipped_steps,
+            );
+        }
+
+        // Temperatures (§3.7), skipped when the entropy is not finite (quirk 2, fixed).
+        let entropy = entropy.detach();
+        self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
+        if finite(&entropy) {
+            let k = self.target_entropy.size()[0] as f64;
+            let g =
+                (entropy - &self.target_entropy).mean_dim([0].as_slice(), false, Kind::Float) / k;
+            // Soft bounds: drop a gradient whose descent would leave [min, max].
+            let outward_low = g.gt(0.0).logical_and(&self.log_alpha.lt(LOG_ALPHA_MIN));
+            let outward_high = g.lt(0.0).logical_and(&self.log_alpha.gt(LOG_ALPHA_MAX));
+            let g = g.masked_fill(&outward_low.logical_or(&outward_high), 0.0);
+            self.alpha_adam.step(&mut [&mut self.log_alpha], &[g]);
+            if self.config.alpha_clamp {
+                let _guard = tch::no_grad_guard();
+                let clamped = self.log_alpha.clamp(LOG_ALPHA_MIN, LOG_ALPHA_MAX);
+                self.log_alpha.copy_(&clamped);
+            }
+        }
+    }
+
+    fn diagnostics(&self) -> Diagnostics {
+        let mut d = vec![
+            ("buffer".to_string(), self.buffer.len() as f64),
+            ("steps".to_string(), self.counters.steps as f64),
+            ("recent_objective".to_string(), self.buffer.recent_mean(100)),
+        ];
+        if self.counters.steps > 0 {
+            d.extend([
+                ("critic_log_likelihood".to_string(), self.last.critic_ll),
+                ("predicted_objective".to_string(), self.last.perf),
+                ("entropy".to_string(), self.last.entropy),
+                (
+                    "log_alpha".to_string(),
+                    self.log_alpha.mean(Kind::Float).double_value(&[]),
+                ),
+                ("skipped_steps".to_string(), self.last.skipped_steps as f64),
+            ]);
+        }
+        d
+    }
+
+    fn named_tensors(&self) -> Vec<(String, Tensor)> {
+        let mut out = Vec::new();
+        for (prefix, net, adam) in [
+            ("g", &self.generator, &self.generator_adam),
+            ("c", &self.critic, &self.critic_adam),
+        ] {
+            for (i, (name, t)) in net.params.tensors.iter().enumerate() {
+                out.push((format!("{prefix}.{name}"), t.detach()));
+                out.push((format!("{prefix}.m{i}"), adam.m[i].shallow_clone()));
+                out.push((format!("{prefix}.v{i}"), adam.v[i].shallow_clone()));
+            }
+        }
+        out.push(("log_alpha".into(), self.log_alpha.shallow_clone()));
+        out.push(("alpha.m".into(), self.alpha_adam.m[0].shallow_clone()));
+        out.push(("alpha.v".into(), self.alpha_adam.v[0].shallow_clone()));
+        out
+    }
+}
+
+/// Takes an Adam step of `net` with its clipped gradients; skips it (and counts it)
+/// when the gradient is not finite (quirk 1, fixed).
+fn step_net(net: &mut Net, adam: &mut Adam, skipped: &mut u64) {
+    let grads: Vec<Tensor> = net.params.tensors.iter().map(|(_, t)| t.grad()).collect();
+    match clipped(grads, MAX_GRAD_NORM) {
+        Some(grads) => {
+            let mut params: Vec<&mut Tensor> =
+                net.params.tensors.iter_mut().map(|(_, t)| t).collect();
+            adam.step(&mut params, &grads);
+        }
+        None => *skipped += 1,
+    }
+}
+
+/// What a checkpoint header holds.
+#[derive(Serialize, Deserialize)]
+struct Header {
+    spec: String,
+    feature_len: usize,
+    param_len: usize,
+    counters: Counters,
+    last: Last,
+    adam_steps: [i64; 3],
+    buffer: bool,
+}
+
+fn section(out: &mut Vec<u8>, bytes: &[u8]) {
+    out.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
+    out.extend_from_slice(bytes);
+}
+
+fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
+    let len = u64::from_le_bytes(bytes.get(..8)?.try_into().ok()?) as usize;
+    let data = bytes.get(8..8 + len)?;
+    *bytes = &bytes[8 + len..];
+    Some(data)
+}
+
+impl Algorithm for Gc {
+    fn info(&self) -> AlgorithmInfo {
+        AlgorithmInfo {
+            spec: self.spec.clone(),
+            description: config::signature().doc,
+            conditional: true,
+        }
+    }
+
+    fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        let _guard = tch::no_grad_guard();
+        tch::manual_seed(seed::derive(self.seed, "gc/propose", self.counters.proposals) as i64);
+        self.counters.proposals += problems.len() as u64;
+        let features = self.features(problems.iter())?;
+        let (values, _) = self.sample(&features, Draw::Sample);
+        self.to_parameters(&values, problems.len())
+    }
+
+    fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
+        for record in records {
+            let features: Vec<f32> = record
+                .problem
+                .features
+                .iter()
+                .flat_map(|f| f.data.iter().copied())
+                .collect();
+            let params: Vec<f32> = record
+                .parameters
+                .0
+                .iter()
+                .flat_map(|t| t.data.iter().copied())
+                .collect();
+            if features.len() != self.feature_len || params.len() != self.param_len {
+                bail!(
+                    "a record does not fit {}: {} features and {} parameters",
+                    self.domain.spec,
+                    features.len(),
+                    params.len()
+                );
+            }
+            // A failed call teaches the critic the domain's worst objective.
+            let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
+            self.buffer.push(&features, &params, objective as f32);
+            self.counters.results += 1;
+            if self.buffer.len() >= self.config.min_buffer {
+                self.counters.credit += self.config.updates;
+                while self.counters.credit >= 1.0 {
+                    self.counters.credit -= 1.0;
+                    self.train_step();
+                }
+            }
+        }
+        Ok(self.diagnostics())
+    }
+
+    fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
+        let _guard = tch::no_grad_guard();
+        tch::manual_seed(seed::derive(seed, "gc/generate", 0) as i64);
+        let mut out = Vec::with_capacity(problems.len());
+        for chunk in problems.chunks(GENERATE_CHUNK) {
+            let features = self.features(chunk.iter())?;
+            let (values, _) = self.sample(&features, self.config.draw);
+            out.extend(self.to_parameters(&values, chunk.len())?);
+        }
+        Ok(out)
+    }
+
+    fn save(&self) -> Result<Vec<u8>> {
+        let header = Header {
+            spec: self.spec.clone(),
+            feature_len: self.feature_len,
+            param_len: self.param_len,
+            counters: self.counters.clone(),
+            last: self.last.clone(),
+            adam_steps: [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t],
+            buffer: self.config.save_buffer,
+        };
+        let mut tensors = Vec::new();
+        Tensor::save_multi_to_stream(&self.named_tensors(), Cursor::new(&mut tensors))
+            .map_err(|e| Error::new(format!("cannot save gc's tensors: {e}")))?;
+        let mut out = CHECKPOINT_MAGIC.to_vec();
+        section(&mut out, &serde_json::to_vec(&header).expect("plain data"));
+        section(&mut out, &tensors);
+        section(
+            &mut out,
+            &if self.config.save_buffer {
+                self.buffer.to_bytes()
+            } else {
+                Vec::new()
+            },
+        );
+        Ok(out)
+    }
+
+    fn load(&mut self, state: &[u8]) -> Result<()> {
+        let bad = || Error::new("not a gc checkpoint, or a damaged one");
+        let mut rest = state
+            .strip_prefix(CHECKPOINT_MAGIC.as_slice())
+            .ok_or_else(bad)?;
+        let header: Header =
+            serde_json::from_slice(read_section(&mut rest).ok_or_else(bad)?).map_err(|_| bad())?;
+        if header.spec != self.spec
+            || header.feature_len != self.feature_len
+            || header.param_len != self.param_len
+        {
+            bail!(
+                "the checkpoint is of {} with {} features and {} parameters; this is {} with {} and {}",
+                header.spec, header.feature_len, header.param_len, self.spec, self.feature_len, self.param_len
+            );
+        }
+        let tensors =
+            Tensor::load_multi_from_stream(Cursor::new(read_section(&mut rest).ok_or_else(bad)?))
+                .map_err(|e| Error::new(format!("cannot read gc's tensors: {e}")))?;
+        let buffer = read_section(&mut rest).ok_or_else(bad)?;
+        let mut stored: std::collections::HashMap<String, Tensor> = tensors.into_iter().collect();
+        let _guard = tch::no_grad_guard();
+        let names: Vec<String> = self.named_tensors().into_iter().map(|(n, _)| n).collect();
+        let mut targets = self.named_tensors();
+        for (name, target) in names.iter().zip(targets.iter_mut()) {
+            let source = stored
+                .remove(name)
+                .ok_or_else(|| Error::new(format!("the gc checkpoint lacks {name}")))?;
+            if source.size() != target.1.size() {
+                bail!(
+                    "the gc checkpoint's {name} has shape {:?}, expected {:?}",
+                    source.size(),
+                    target.1.size()
+                );
+            }
+            target.1.copy_(&source);
+        }
+        if header.buffer {
+            self.buffer.load_bytes(buffer).ok_or_else(bad)?;
+        }
+        [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t] = header.adam_steps;
+        self.counters = header.counters;
+        self.last = header.last;
+        Ok(())
+    }
+}

@@ -1,0 +1,139 @@
+//! The replay buffer (§3.4): a FIFO ring of `(features, parameters, objective)` rows,
+//! sampled uniformly with replacement.
+
+use opof_sdk::rand::Rng;
+
+/// A ring buffer of fixed-width rows of `f32`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Replay {
+    /// Values per row: features, then parameters, then the objective.
+    width: usize,
+    capacity: usize,
+    rows: Vec<f32>,
+    /// Rows written in all (the next row goes to `written % capacity`).
+    written: u64,
+}
+
+impl Replay {
+    /// An empty buffer of `capacity` rows of `features + parameters + 1` values.
+    pub fn new(features: usize, parameters: usize, capacity: usize) -> Self {
+        Replay {
+            width: features + parameters + 1,
+            capacity,
+            rows: Vec::new(),
+            written: 0,
+        }
+    }
+
+    /// Rows held.
+    pub fn len(&self) -> usize {
+        self.rows.len() / self.width
+    }
+
+    /// Whether no row is held.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    /// Appends a row, evicting the oldest when full.
+    pub fn push(&mut self, features: &[f32], parameters: &[f32], objective: f32) {
+        debug_assert_eq!(features.len() + parameters.len() + 1, self.width);
+        let slot = (self.written % self.capacity as u64) as usize;
+        let row = features
+            .iter()
+            .chain(parameters)
+            .copied()
+            .chain(std::iter::once(objective));
+        if self.len() < self.capacity {
+            self.rows.extend(row);
+        } else {
+            for (dst, v) in self.rows[slot * self.width..(slot + 1) * self.width]
+                .iter_mut()
+                .zip(row)
+            {
+                *dst = v;
+            }
+        }
+        self.written += 1;
+    }
+
+    /// `batch` rows drawn uniformly with replacement, concatenated.
+    pub fn sample<R: Rng>(&self, batch: usize, rng: &mut R) -> Vec<f32> {
+        let n = self.len();
+        let mut out = Vec::with_capacity(batch * self.width);
+        for _ in 0..batch {
+            let i = rng.gen_range(0..n);
+            out.extend_from_slice(&self.rows[i * self.width..(i + 1) * self.width]);
+        }
+        out
+    }
+
+    /// The mean objective of the last `n` rows written.
+    pub fn recent_mean(&self, n: usize) -> f64 {
+        let len = self.len();
+        let take = n.min(len);
+        if take == 0 {
+            return f64::NAN;
+        }
+        let newest = (self.written as usize + len - 1) % len.max(1);
+        (0..take)
+            .map(|k| self.rows[((newest + len - k) % len) * self.width + self.width - 1] as f64)
+            .sum::<f64>()
+            / take as f64
+    }
+
+    /// The raw state, for checkpoints.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut out = Vec::with_capacity(8 + self.rows.len() * 4);
+        out.extend_from_slice(&self.written.to_le_bytes());
+        for v in &self.rows {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+        out
+    }
+
+    /// Restores a state written by [`to_bytes`](Self::to_bytes) into a buffer of the
+    /// same shape; `None` if the bytes do not fit it.
+    pub fn load_bytes(&mut self, bytes: &[u8]) -> Option<()> {
+        let written = u64::from_le_bytes(bytes.get(..8)?.try_into().ok()?);
+        let rows: Vec<f32> = bytes[8..]
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        if !(bytes.len() - 8).is_multiple_of(4)
+            || !rows.len().is_multiple_of(self.width)
+            || rows.len() / self.width > self.capacity
+        {
+            return None;
+        }
+        self.rows = rows;
+        self.written = written;
+        Some(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+
+    #[test]
+    fn evicts_the_oldest_and_round_trips() {
+        let mut r = Replay::new(1, 1, 3);
+        for i in 0..5 {
+            r.push(&[i as f32], &[0.0], i as f32);
+        }
+        assert_eq!(r.len(), 3);
+        let rows: Vec<f32> = r
+            .sample(200, &mut SmallRng::seed_from_u64(0))
+            .chunks(3)
+            .map(|c| c[0])
+            .collect();
+        assert!(rows.iter().all(|&v| (2.0..=4.0).contains(&v)));
+        assert_eq!(r.recent_mean(2), 3.5);
+        let mut back = Replay::new(1, 1, 3);
+        back.load_bytes(&r.to_bytes()).unwrap();
+        assert_eq!(back, r);
+        assert!(Replay::new(2, 1, 3).load_bytes(&r.to_bytes()).is_none());
+    }
+}
