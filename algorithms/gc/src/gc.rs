@@ -262,10 +262,12 @@ impl Gc {
             );
         }
 
-        // Generator: the critic's predicted mean plus the entropy bonus (§3.6).
+        // Generator: the critic's predicted mean plus the entropy bonus (§3.6). The
+        // critic's weights are constants here: no gradient is computed for them.
         self.generator.params.zero_grad();
         let (values, entropy) = self.sample(&features, Draw::Sample);
         let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
+        self.critic.params.set_requires_grad(false);
         let (perf, _) = self.criticise(&features, &Tensor::cat(&flat, 1));
         let alpha = self.log_alpha.exp().detach();
         let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
@@ -279,6 +281,7 @@ impl Gc {
                 &mut self.last.skipped_steps,
             );
         }
+        self.critic.params.set_requires_grad(true);
 
         // Temperatures (§3.7), skipped when the entropy is not finite (quirk 2, fixed).
         let entropy = entropy.detach();
@@ -516,5 +519,136 @@ impl Algorithm for Gc {
         self.counters = header.counters;
         self.last = header.last;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace};
+
+    fn domain() -> DomainInfo {
+        DomainInfo {
+            spec: "Toy".into(),
+            description: String::new(),
+            parameters: vec![
+                ParameterSpace::Interval { count: 2 },
+                ParameterSpace::Simplex { count: 1, dim: 3 },
+            ],
+            features: vec![FeatureSpec {
+                name: "x".into(),
+                kind: FeatureKind::Flat { len: 1 },
+            }],
+            objective_range: [-1.0, 0.0],
+        }
+    }
+
+    fn gc(spec: &str) -> Gc {
+        Gc::create(&config::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
+    }
+
+    fn problems(n: usize, offset: u64) -> Vec<Problem> {
+        (0..n as u64)
+            .map(|i| Problem {
+                id: i + offset,
+                features: vec![SdkTensor::vector(vec![((i + offset) % 2) as f32])],
+                payload: vec![],
+            })
+            .collect()
+    }
+
+    /// One round of ask/tell; the objective rewards the first interval value near the
+    /// problem's feature (0 or 1).
+    fn round(alg: &mut Gc, n: usize, offset: u64) -> Diagnostics {
+        let ps = problems(n, offset);
+        let params = alg.propose(&ps).unwrap();
+        let records: Vec<Record> = ps
+            .into_iter()
+            .zip(params)
+            .enumerate()
+            .map(|(i, (problem, parameters))| {
+                let target = problem.features[0].data[0];
+                let objective = -((parameters.0[0].data[0] - target).abs() as f64);
+                Record {
+                    proposal: offset + i as u64,
+                    problem,
+                    parameters,
+                    outcome: Ok(Outcome::new(objective)),
+                }
+            })
+            .collect();
+        alg.observe(&records).unwrap()
+    }
+
+    fn value(d: &Diagnostics, name: &str) -> f64 {
+        d.iter().find(|(n, _)| n == name).map(|(_, v)| *v).unwrap()
+    }
+
+    #[test]
+    fn proposals_fit_the_spaces() {
+        let mut alg = gc("gc[latent=16, blocks=1, min_buffer=8, batch=4]");
+        let params = alg.propose(&problems(5, 0)).unwrap();
+        for p in &params {
+            p.validate(&domain().parameters).unwrap();
+        }
+    }
+
+    #[test]
+    fn training_steps_start_at_min_buffer_and_learn_a_conditional_generator() {
+        let mut alg = gc("gc[latent=32, blocks=1, lr=0.003, min_buffer=64, batch=32]");
+        let d = round(&mut alg, 63, 0);
+        assert_eq!(value(&d, "steps"), 0.0);
+        let d = round(&mut alg, 1, 63);
+        assert_eq!(value(&d, "steps"), 1.0);
+        for r in 0..150 {
+            round(&mut alg, 8, 64 + 8 * r);
+        }
+        // The generator's first interval value now follows the feature.
+        let ps = problems(200, 0);
+        let generated = alg.generate(&ps, 0).unwrap();
+        let error: f64 = ps
+            .iter()
+            .zip(&generated)
+            .map(|(p, g)| (g.0[0].data[0] - p.features[0].data[0]).abs() as f64)
+            .sum::<f64>()
+            / 200.0;
+        assert!(error < 0.3, "mean distance to the target {error}");
+    }
+
+    #[test]
+    fn save_and_load_continue_exactly() {
+        let mut a = gc("gc[latent=16, blocks=1, min_buffer=16, batch=8]");
+        for r in 0..5 {
+            round(&mut a, 8, 8 * r);
+        }
+        let mut b = gc("gc[latent=16, blocks=1, min_buffer=16, batch=8]");
+        b.load(&a.save().unwrap()).unwrap();
+        let (da, db) = (round(&mut a, 8, 40), round(&mut b, 8, 40));
+        assert_eq!(da, db);
+        assert_eq!(
+            a.generate(&problems(4, 0), 1).unwrap(),
+            b.generate(&problems(4, 0), 1).unwrap()
+        );
+        let mut other = gc("gc[latent=32, blocks=1, min_buffer=16, batch=8]");
+        assert!(other
+            .load(&a.save().unwrap())
+            .unwrap_err()
+            .message()
+            .contains("the checkpoint is of"));
+        assert!(other.load(b"junk").is_err());
+    }
+
+    #[test]
+    fn a_minimum_above_the_capacity_is_refused() {
+        let err = Gc::create(
+            &config::signature()
+                .parse("gc[min_buffer=10, max_buffer=5]")
+                .unwrap(),
+            &domain(),
+            0,
+        )
+        .err()
+        .unwrap();
+        assert!(err.message().contains("would never train"));
     }
 }

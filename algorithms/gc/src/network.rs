@@ -18,6 +18,13 @@ impl Params {
         t
     }
 
+    /// Turns gradient tracking of every tensor on or off.
+    pub fn set_requires_grad(&mut self, on: bool) {
+        for (_, t) in &mut self.tensors {
+            let _ = t.set_requires_grad(on);
+        }
+    }
+
     /// Clears every gradient.
     pub fn zero_grad(&mut self) {
         for (_, t) in &mut self.tensors {
@@ -279,5 +286,20 @@ mod tests {
         )
         .forward(&enc.forward(&a));
         assert_eq!(out.size(), vec![1, 3]);
+    }
+}
+
+#[cfg(test)]
+mod grad_toggle {
+    use super::*;
+
+    #[test]
+    fn toggling_requires_grad_restores_it() {
+        let mut p = Params::default();
+        let l = Linear::new(&mut p, "l", 3, 2);
+        p.set_requires_grad(false);
+        assert!(!l.w.requires_grad());
+        p.set_requires_grad(true);
+        assert!(l.w.requires_grad(), "restored");
     }
 }

@@ -245,8 +245,35 @@ fn guard<T>(what: &str, f: impl FnOnce() -> Result<T>) -> RResult<T, RString> {
     }
 }
 
+/// The longest message that crosses the boundary: a panic from deep inside a native
+/// library (libtorch) can carry a whole backtrace.
+const MAX_MESSAGE: usize = 400;
+
+/// A message on one line: its first line (also where it is an escaped `\n` inside a
+/// debug-printed value), whitespace collapsed, at most [`MAX_MESSAGE`] characters.
 fn one_line(message: &str) -> String {
-    message.split_whitespace().collect::<Vec<_>>().join(" ")
+    let first = message.split(['\n', '\r']).next().unwrap_or("");
+    let first = first.split("\\n").next().unwrap_or("");
+    let mut line = first.split_whitespace().collect::<Vec<_>>().join(" ");
+    if line.chars().count() > MAX_MESSAGE {
+        line = line.chars().take(MAX_MESSAGE).collect::<String>() + "...";
+    }
+    line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::one_line;
+
+    #[test]
+    fn messages_are_cut_to_their_first_line() {
+        assert_eq!(one_line("a  b\nframe #0: ..."), "a b");
+        assert_eq!(
+            one_line(r#"Torch("element 0\nException raised")"#),
+            r#"Torch("element 0"#
+        );
+        assert_eq!(one_line(&"x".repeat(1000)).len(), 403);
+    }
 }
 
 fn split_from(split: RStr<'_>) -> Result<Split> {
