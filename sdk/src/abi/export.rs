@@ -261,21 +261,6 @@ fn one_line(message: &str) -> String {
     line
 }
 
-#[cfg(test)]
-mod tests {
-    use super::one_line;
-
-    #[test]
-    fn messages_are_cut_to_their_first_line() {
-        assert_eq!(one_line("a  b\nframe #0: ..."), "a b");
-        assert_eq!(
-            one_line(r#"Torch("element 0\nException raised")"#),
-            r#"Torch("element 0"#
-        );
-        assert_eq!(one_line(&"x".repeat(1000)).len(), 403);
-    }
-}
-
 fn split_from(split: RStr<'_>) -> Result<Split> {
     Split::parse(split.as_str())
         .ok_or_else(|| Error::new(format!("unknown split '{split}': use train or test")))
@@ -411,5 +396,20 @@ impl FfiAlgorithm for AlgorithmAdapter {
 
     fn load(&mut self, state: RVec<u8>) -> RResult<(), RString> {
         guard("loading its state", || self.0.load(&state))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::one_line;
+
+    #[test]
+    fn messages_are_cut_to_their_first_line() {
+        assert_eq!(one_line("a  b\nframe #0: ..."), "a b");
+        assert_eq!(
+            one_line(r#"Torch("element 0\nException raised")"#),
+            r#"Torch("element 0"#
+        );
+        assert_eq!(one_line(&"x".repeat(1000)).len(), 403);
     }
 }
