@@ -59,8 +59,10 @@ impl Linear {
     }
 }
 
+/// The exact GELU, `x·Φ(x)`, from elementary operations: libtorch's own `gelu` goes
+/// through oneDNN, whose per-call set-up costs more than the arithmetic at these sizes.
 fn gelu(x: &Tensor) -> Tensor {
-    x.gelu("none")
+    x * ((x * std::f64::consts::FRAC_1_SQRT_2).erf() + 1.0) * 0.5
 }
 
 /// The sizes of an FCResNet.
@@ -248,6 +250,13 @@ mod tests {
         assert!(l.w.abs().max().double_value(&[]) <= bound);
         assert!(l.w.abs().max().double_value(&[]) > 0.95 * bound);
         assert_eq!(p.tensors.len(), 2);
+    }
+
+    #[test]
+    fn gelu_is_libtorchs_exact_gelu() {
+        let x = Tensor::linspace(-6.0, 6.0, 101, (Kind::Float, tch::Device::Cpu));
+        let diff = (gelu(&x) - x.gelu("none")).abs().max().double_value(&[]);
+        assert!(diff < 1e-6, "{diff}");
     }
 
     #[test]
