@@ -52,6 +52,8 @@ pub fn run(args: &[&str]) -> Output {
         .arg("--quiet")
         .env_remove("OPOF_PLUGIN_PATH")
         .env_remove("OPOF_CONCURRENCY")
+        // cargo test puts libtorch's directory there; the plugins must not need it.
+        .env_remove("LD_LIBRARY_PATH")
         .output()
         .expect("opof-host runs");
     Output {

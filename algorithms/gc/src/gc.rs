@@ -106,29 +106,19 @@ impl AlgorithmFactory for Gc {
         let targets: Vec<f64> = heads.iter().flat_map(Head::target_entropy).collect();
         let param_len: usize = domain.parameters.iter().map(|s| s.size()).sum();
         let feature_len = feature_len(&domain.features);
-        let net = |name: &str, extra: usize, outputs: usize| -> Result<Net> {
+        let net = |extra: usize, outputs: usize| -> Result<Net> {
             let mut params = Params::default();
-            let encoder = Encoder::new(
-                &mut params,
-                &format!("{name}.embedding"),
-                &domain.features,
-                config.set_width,
-            )?;
-            let trunk = FcResNet::new(
-                &mut params,
-                name,
-                encoder.width() + extra,
-                outputs,
-                config.shape,
-            );
+            let encoder = Encoder::new(&mut params, &domain.features, config.set_width)?;
+            let trunk = FcResNet::new(&mut params, encoder.width() + extra, outputs, config.shape);
+            params.finish();
             Ok(Net {
                 params,
                 encoder,
                 trunk,
             })
         };
-        let generator = net("generator", 0, raw)?;
-        let critic = net("critic", param_len, 2)?;
+        let generator = net(0, raw)?;
+        let critic = net(param_len, 2)?;
         let log_alpha = Tensor::full(
             [targets.len() as i64],
             LOG_ALPHA_INIT,
@@ -136,9 +126,9 @@ impl AlgorithmFactory for Gc {
         );
         Ok(Gc {
             spec: args.canonical(),
-            generator_adam: Adam::new(config.lr, generator.params.tensors.iter().map(|(_, t)| t)),
-            critic_adam: Adam::new(config.lr, critic.params.tensors.iter().map(|(_, t)| t)),
-            alpha_adam: Adam::new(config.alpha_lr, std::iter::once(&log_alpha)),
+            generator_adam: Adam::new(config.lr, generator.params.tensor()),
+            critic_adam: Adam::new(config.lr, critic.params.tensor()),
+            alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
             ),
@@ -186,7 +176,9 @@ impl Gc {
     /// Parameters per space `(B, count, width)` and entropies `(B, K)`.
     fn sample(&self, features: &Tensor, draw: Draw) -> (Vec<Tensor>, Tensor) {
         let g = &self.generator;
-        let raw = g.trunk.forward(&g.encoder.forward(features));
+        let raw = g
+            .trunk
+            .forward(&g.params, &g.encoder.forward(&g.params, features));
         let mut offset = 0;
         let (mut values, mut entropies) = (Vec::new(), Vec::new());
         for head in &self.heads {
@@ -202,8 +194,14 @@ impl Gc {
     /// The critic's `(loc, scale)` for flattened parameters `(B, P)`.
     fn criticise(&self, features: &Tensor, params: &Tensor) -> (Tensor, Tensor) {
         let c = &self.critic;
-        let input = Tensor::cat(&[c.encoder.forward(features), params.shallow_clone()], 1);
-        let out = c.trunk.forward(&input);
+        let input = Tensor::cat(
+            &[
+                c.encoder.forward(&c.params, features),
+                params.shallow_clone(),
+            ],
+            1,
+        );
+        let out = c.trunk.forward(&c.params, &input);
         (out.select(1, 0), out.select(1, 1).softplus() + 1e-6)
     }
 
@@ -294,7 +292,7 @@ impl Gc {
             let outward_low = g.gt(0.0).logical_and(&self.log_alpha.lt(LOG_ALPHA_MIN));
             let outward_high = g.lt(0.0).logical_and(&self.log_alpha.gt(LOG_ALPHA_MAX));
             let g = g.masked_fill(&outward_low.logical_or(&outward_high), 0.0);
-            self.alpha_adam.step(&mut [&mut self.log_alpha], &[g]);
+            self.alpha_adam.step(&mut self.log_alpha, &g);
             if self.config.alpha_clamp {
                 let _guard = tch::no_grad_guard();
                 let clamped = self.log_alpha.clamp(LOG_ALPHA_MIN, LOG_ALPHA_MAX);
@@ -324,21 +322,24 @@ impl Gc {
         d
     }
 
+    /// Every tensor of the state, by name: both networks' parameters and Adam
+    /// moments, the temperatures and theirs. The tensors share storage with the
+    /// state, so `copy_` into them restores it.
     fn named_tensors(&self) -> Vec<(String, Tensor)> {
         let mut out = Vec::new();
-        for (prefix, net, adam) in [
-            ("g", &self.generator, &self.generator_adam),
-            ("c", &self.critic, &self.critic_adam),
+        for (name, param, adam) in [
+            (
+                "generator",
+                self.generator.params.tensor(),
+                &self.generator_adam,
+            ),
+            ("critic", self.critic.params.tensor(), &self.critic_adam),
+            ("log_alpha", &self.log_alpha, &self.alpha_adam),
         ] {
-            for (i, (name, t)) in net.params.tensors.iter().enumerate() {
-                out.push((format!("{prefix}.{name}"), t.detach()));
-                out.push((format!("{prefix}.m{i}"), adam.m[i].shallow_clone()));
-                out.push((format!("{prefix}.v{i}"), adam.v[i].shallow_clone()));
-            }
+            out.push((name.to_string(), param.detach()));
+            out.push((format!("{name}.adam_m"), adam.m.shallow_clone()));
+            out.push((format!("{name}.adam_v"), adam.v.shallow_clone()));
         }
-        out.push(("log_alpha".into(), self.log_alpha.shallow_clone()));
-        out.push(("alpha.m".into(), self.alpha_adam.m[0].shallow_clone()));
-        out.push(("alpha.v".into(), self.alpha_adam.v[0].shallow_clone()));
         out
     }
 }
@@ -346,12 +347,11 @@ impl Gc {
 /// Takes an Adam step of `net` with its clipped gradients; skips it (and counts it)
 /// when the gradient is not finite (quirk 1, fixed).
 fn step_net(net: &mut Net, adam: &mut Adam, skipped: &mut u64) {
-    let grads: Vec<Tensor> = net.params.tensors.iter().map(|(_, t)| t.grad()).collect();
-    match clipped(grads, MAX_GRAD_NORM) {
-        Some(grads) => {
-            let mut params: Vec<&mut Tensor> =
-                net.params.tensors.iter_mut().map(|(_, t)| t).collect();
-            adam.step(&mut params, &grads);
+    let grad = net.params.tensor().grad();
+    match clipped(grad, MAX_GRAD_NORM) {
+        Some(grad) => {
+            let mut flat = net.params.tensor().shallow_clone();
+            adam.step(&mut flat, &grad);
         }
         None => *skipped += 1,
     }

@@ -4,31 +4,86 @@
 use opof_sdk::{bail, FeatureKind, FeatureSpec, Result};
 use tch::{Kind, Tensor};
 
-/// The trainable tensors of one network, in a fixed order, with their names.
+/// The trainable parameters of one network, held in one flat tensor: every weight and
+/// bias is a view into it. One flat tensor means one gradient, one norm and one Adam
+/// update per step instead of one per layer, which matters at small widths where
+/// libtorch's per-operation cost dominates the arithmetic.
 #[derive(Default)]
 pub struct Params {
-    /// `(name, tensor)`, every tensor requiring grad.
-    pub tensors: Vec<(String, Tensor)>,
+    /// All parameters, one leaf tensor requiring grad (undefined until [`finish`](Self::finish)).
+    pub flat: Option<Tensor>,
+    layout: Vec<Segment>,
+    len: i64,
 }
 
+struct Segment {
+    offset: i64,
+    shape: Vec<i64>,
+    bound: f64,
+}
+
+/// The index of one parameter tensor in a [`Params`].
+#[derive(Clone, Copy, Debug)]
+pub struct ParamId(usize);
+
 impl Params {
-    fn add(&mut self, name: String, tensor: Tensor) -> Tensor {
-        let t = tensor.set_requires_grad(true);
-        self.tensors.push((name, t.shallow_clone()));
-        t
+    /// Declares a tensor of `shape`, initialised uniform in ±`bound`.
+    fn declare(&mut self, shape: Vec<i64>, bound: f64) -> ParamId {
+        let numel: i64 = shape.iter().product();
+        self.layout.push(Segment {
+            offset: self.len,
+            shape,
+            bound,
+        });
+        self.len += numel;
+        ParamId(self.layout.len() - 1)
     }
 
-    /// Turns gradient tracking of every tensor on or off.
-    pub fn set_requires_grad(&mut self, on: bool) {
-        for (_, t) in &mut self.tensors {
-            let _ = t.set_requires_grad(on);
+    /// Allocates and initialises the declared tensors.
+    pub fn finish(&mut self) {
+        let flat = Tensor::empty([self.len], (Kind::Float, tch::Device::Cpu));
+        for s in &self.layout {
+            let numel: i64 = s.shape.iter().product();
+            let _ = flat.narrow(0, s.offset, numel).uniform_(-s.bound, s.bound);
         }
+        self.flat = Some(flat.set_requires_grad(true));
     }
 
-    /// Clears every gradient.
+    /// The number of scalars.
+    pub fn len(&self) -> usize {
+        self.len as usize
+    }
+
+    /// Whether there is no parameter.
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The flat tensor.
+    pub fn tensor(&self) -> &Tensor {
+        self.flat
+            .as_ref()
+            .expect("Params::finish is called when a network is built")
+    }
+
+    /// A view of one parameter tensor.
+    fn get(&self, id: ParamId) -> Tensor {
+        let s = &self.layout[id.0];
+        let numel: i64 = s.shape.iter().product();
+        self.tensor()
+            .narrow(0, s.offset, numel)
+            .view(s.shape.as_slice())
+    }
+
+    /// Turns gradient tracking on or off.
+    pub fn set_requires_grad(&mut self, on: bool) {
+        let _ = self.tensor().set_requires_grad(on);
+    }
+
+    /// Clears the gradient.
     pub fn zero_grad(&mut self) {
-        for (_, t) in &mut self.tensors {
-            t.zero_grad();
+        if let Some(flat) = &mut self.flat {
+            flat.zero_grad();
         }
     }
 }
@@ -36,26 +91,23 @@ impl Params {
 /// `y = x Wᵀ + b`, initialised as PyTorch's `nn.Linear`: weights and biases uniform
 /// in ±1/√fan_in.
 pub struct Linear {
-    w: Tensor,
-    b: Tensor,
+    w: ParamId,
+    b: ParamId,
 }
 
 impl Linear {
-    /// A new layer registered in `params` under `name`.
-    pub fn new(params: &mut Params, name: &str, fan_in: usize, fan_out: usize) -> Linear {
+    /// Declares a new layer in `params`.
+    pub fn new(params: &mut Params, fan_in: usize, fan_out: usize) -> Linear {
         let bound = 1.0 / (fan_in as f64).sqrt();
-        let opts = (Kind::Float, tch::Device::Cpu);
-        let w = Tensor::empty([fan_out as i64, fan_in as i64], opts).uniform_(-bound, bound);
-        let b = Tensor::empty([fan_out as i64], opts).uniform_(-bound, bound);
         Linear {
-            w: params.add(format!("{name}.weight"), w),
-            b: params.add(format!("{name}.bias"), b),
+            w: params.declare(vec![fan_out as i64, fan_in as i64], bound),
+            b: params.declare(vec![fan_out as i64], bound),
         }
     }
 
     /// Applies the layer.
-    pub fn forward(&self, x: &Tensor) -> Tensor {
-        x.linear(&self.w, Some(&self.b))
+    pub fn forward(&self, params: &Params, x: &Tensor) -> Tensor {
+        x.linear(&params.get(self.w), Some(&params.get(self.b)))
     }
 }
 
@@ -86,26 +138,13 @@ pub struct FcResNet {
 }
 
 impl FcResNet {
-    /// A new network from `inputs` to `outputs`.
-    pub fn new(
-        params: &mut Params,
-        name: &str,
-        inputs: usize,
-        outputs: usize,
-        shape: Shape,
-    ) -> Self {
-        let pre = Linear::new(params, &format!("{name}.pre"), inputs, shape.latent);
+    /// Declares a network from `inputs` to `outputs` in `params`.
+    pub fn new(params: &mut Params, inputs: usize, outputs: usize, shape: Shape) -> Self {
+        let pre = Linear::new(params, inputs, shape.latent);
         let hidden = (0..shape.blocks * shape.block_size)
-            .map(|i| {
-                Linear::new(
-                    params,
-                    &format!("{name}.hidden{i}"),
-                    shape.latent,
-                    shape.latent,
-                )
-            })
+            .map(|_| Linear::new(params, shape.latent, shape.latent))
             .collect();
-        let head = Linear::new(params, &format!("{name}.head"), shape.latent, outputs);
+        let head = Linear::new(params, shape.latent, outputs);
         FcResNet {
             pre,
             hidden,
@@ -115,18 +154,18 @@ impl FcResNet {
     }
 
     /// Applies the network.
-    pub fn forward(&self, e: &Tensor) -> Tensor {
-        let mut h = gelu(&self.pre.forward(e));
+    pub fn forward(&self, params: &Params, e: &Tensor) -> Tensor {
+        let mut h = gelu(&self.pre.forward(params, e));
         let mut skip = h.shallow_clone();
         for (i, layer) in self.hidden.iter().enumerate() {
             if i % self.block_size < self.block_size - 1 {
-                h = gelu(&layer.forward(&h));
+                h = gelu(&layer.forward(params, &h));
             } else {
-                h = gelu(&(layer.forward(&h) + &skip));
+                h = gelu(&(layer.forward(params, &h) + &skip));
                 skip = h.shallow_clone();
             }
         }
-        self.head.forward(&h)
+        self.head.forward(params, &h)
     }
 }
 
@@ -152,16 +191,12 @@ enum Part {
 }
 
 impl Encoder {
-    /// An encoder for `features`; sets are embedded in `set_width` values.
-    pub fn new(
-        params: &mut Params,
-        name: &str,
-        features: &[FeatureSpec],
-        set_width: usize,
-    ) -> Result<Self> {
+    /// Declares an encoder for `features` in `params`; sets are embedded in
+    /// `set_width` values.
+    pub fn new(params: &mut Params, features: &[FeatureSpec], set_width: usize) -> Result<Self> {
         let mut width = 0;
         let mut parts = Vec::with_capacity(features.len());
-        for (i, f) in features.iter().enumerate() {
+        for f in features {
             parts.push(match f.kind {
                 FeatureKind::Flat { len } => {
                     width += len;
@@ -172,13 +207,8 @@ impl Encoder {
                     Part::Set {
                         n,
                         d,
-                        first: Linear::new(params, &format!("{name}.set{i}.0"), d, set_width),
-                        second: Linear::new(
-                            params,
-                            &format!("{name}.set{i}.1"),
-                            set_width,
-                            set_width,
-                        ),
+                        first: Linear::new(params, d, set_width),
+                        second: Linear::new(params, set_width, set_width),
                     }
                 }
                 other => bail!(
@@ -196,7 +226,7 @@ impl Encoder {
     }
 
     /// Encodes `(B, Σ feature sizes)` into `(B, width)`.
-    pub fn forward(&self, features: &Tensor) -> Tensor {
+    pub fn forward(&self, params: &Params, features: &Tensor) -> Tensor {
         let batch = features.size()[0];
         let mut offset = 0;
         let mut encoded = Vec::with_capacity(self.parts.len());
@@ -215,7 +245,7 @@ impl Encoder {
                     let items = features
                         .narrow(1, offset, (n * d) as i64)
                         .view([batch, *n as i64, *d as i64]);
-                    let h = gelu(&second.forward(&gelu(&first.forward(&items))));
+                    let h = gelu(&second.forward(params, &gelu(&first.forward(params, &items))));
                     encoded.push(h.mean_dim([1].as_slice(), false, Kind::Float));
                     offset += (n * d) as i64;
                 }
@@ -245,11 +275,13 @@ mod tests {
     fn linear_init_follows_pytorch() {
         tch::manual_seed(0);
         let mut p = Params::default();
-        let l = Linear::new(&mut p, "l", 100, 300);
-        let bound = 0.1;
-        assert!(l.w.abs().max().double_value(&[]) <= bound);
-        assert!(l.w.abs().max().double_value(&[]) > 0.95 * bound);
-        assert_eq!(p.tensors.len(), 2);
+        let l = Linear::new(&mut p, 100, 300);
+        p.finish();
+        assert_eq!(p.len(), 100 * 300 + 300);
+        let w = p.get(l.w);
+        assert_eq!(w.size(), vec![300, 100]);
+        let max = w.abs().max().double_value(&[]);
+        assert!(max <= 0.1 && max > 0.095, "{max}");
     }
 
     #[test]
@@ -257,6 +289,30 @@ mod tests {
         let x = Tensor::linspace(-6.0, 6.0, 101, (Kind::Float, tch::Device::Cpu));
         let diff = (gelu(&x) - x.gelu("none")).abs().max().double_value(&[]);
         assert!(diff < 1e-6, "{diff}");
+    }
+
+    #[test]
+    fn gradients_of_every_layer_land_in_the_flat_tensor() {
+        let mut p = Params::default();
+        let net = FcResNet::new(
+            &mut p,
+            3,
+            2,
+            Shape {
+                latent: 4,
+                blocks: 1,
+                block_size: 2,
+            },
+        );
+        p.finish();
+        net.forward(&p, &Tensor::ones([5, 3], (Kind::Float, tch::Device::Cpu)))
+            .sum(Kind::Float)
+            .backward();
+        assert_eq!(p.tensor().grad().size(), vec![p.len() as i64]);
+        p.set_requires_grad(false);
+        assert!(!p.tensor().requires_grad());
+        p.set_requires_grad(true);
+        assert!(p.tensor().requires_grad());
     }
 
     #[test]
@@ -273,18 +329,9 @@ mod tests {
                 kind: FeatureKind::Set { n: 3, d: 2 },
             },
         ];
-        let enc = Encoder::new(&mut p, "e", &spec, 8).unwrap();
-        assert_eq!((enc.width(), feature_len(&spec)), (10, 8));
-        let a = Tensor::from_slice(&[9.0f32, 9.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]).view([1, 8]);
-        let b = Tensor::from_slice(&[9.0f32, 9.0, 5.0, 6.0, 1.0, 2.0, 3.0, 4.0]).view([1, 8]);
-        let diff = (enc.forward(&a) - enc.forward(&b))
-            .abs()
-            .max()
-            .double_value(&[]);
-        assert!(diff < 1e-6);
-        let out = FcResNet::new(
+        let enc = Encoder::new(&mut p, &spec, 8).unwrap();
+        let net = FcResNet::new(
             &mut p,
-            "n",
             10,
             3,
             Shape {
@@ -292,23 +339,16 @@ mod tests {
                 blocks: 2,
                 block_size: 2,
             },
-        )
-        .forward(&enc.forward(&a));
-        assert_eq!(out.size(), vec![1, 3]);
-    }
-}
-
-#[cfg(test)]
-mod grad_toggle {
-    use super::*;
-
-    #[test]
-    fn toggling_requires_grad_restores_it() {
-        let mut p = Params::default();
-        let l = Linear::new(&mut p, "l", 3, 2);
-        p.set_requires_grad(false);
-        assert!(!l.w.requires_grad());
-        p.set_requires_grad(true);
-        assert!(l.w.requires_grad(), "restored");
+        );
+        p.finish();
+        assert_eq!((enc.width(), feature_len(&spec)), (10, 8));
+        let a = Tensor::from_slice(&[9.0f32, 9.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]).view([1, 8]);
+        let b = Tensor::from_slice(&[9.0f32, 9.0, 5.0, 6.0, 1.0, 2.0, 3.0, 4.0]).view([1, 8]);
+        let diff = (enc.forward(&p, &a) - enc.forward(&p, &b))
+            .abs()
+            .max()
+            .double_value(&[]);
+        assert!(diff < 1e-6);
+        assert_eq!(net.forward(&p, &enc.forward(&p, &a)).size(), vec![1, 3]);
     }
 }

@@ -1,0 +1,92 @@
+//! GC through the real binary: the cdylib loads with no LD_LIBRARY_PATH, trains,
+//! resumes exactly and evaluates (the original's smoke tests, on both grid domains).
+
+mod support;
+
+use support::{arg, json, objectives, ok};
+
+const SMALL: &str = "gc[latent=32, blocks=1, batch=8, min_buffer=10]";
+
+fn diagnostic(summary: &serde_json::Value, name: &str) -> f64 {
+    summary["diagnostics"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|d| d[0] == name)
+        .unwrap_or_else(|| panic!("no diagnostic {name}"))[1]
+        .as_f64()
+        .unwrap()
+}
+
+fn train(dir: &std::path::Path, domain: &str, calls: &str) {
+    ok(&[
+        "train",
+        "--domain",
+        domain,
+        "--algo",
+        SMALL,
+        "--calls",
+        calls,
+        "--eval-every",
+        "30",
+        "--workers",
+        "1",
+        "--seed",
+        "4",
+        "--out",
+        arg(dir),
+    ]);
+}
+
+#[test]
+fn gc_is_listed_and_loads_without_ld_library_path() {
+    // support::run removes LD_LIBRARY_PATH: the library's RUNPATH must find libtorch.
+    let listing: serde_json::Value = serde_json::from_str(&ok(&["list", "--json"])).unwrap();
+    let gc = listing["algorithms"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["name"] == "gc")
+        .expect("gc is listed");
+    assert!(gc["signature"]
+        .as_str()
+        .unwrap()
+        .starts_with("gc[latent=512, blocks=4, block_size=2, lr=0.0001"));
+    assert!(!listing["skipped"].to_string().contains("libopof_gc"));
+}
+
+#[test]
+fn gc_trains_resumes_and_evaluates_on_both_grid_domains() {
+    for domain in ["RandomWalk2D[5]", "Maze2D[5]"] {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("run");
+        train(&dir, domain, "60");
+        let summary = json(&dir.join("summary.json"));
+        assert_eq!(summary["status"], "finished");
+        // One training step per result once the buffer holds min_buffer results.
+        assert_eq!(diagnostic(&summary, "steps"), 51.0, "{domain}");
+        assert_eq!(summary["evals"].as_array().unwrap().len(), 3);
+        ok(&["resume", arg(&dir), "--calls", "90"]);
+        let summary = json(&dir.join("summary.json"));
+        assert_eq!(diagnostic(&summary, "steps"), 81.0);
+        let report: serde_json::Value =
+            serde_json::from_str(&ok(&["eval", arg(&dir), "--json"])).unwrap();
+        assert_eq!(report["algorithm"], SMALL);
+        assert!(report["objective"].as_f64().unwrap() < 0.0);
+    }
+}
+
+#[test]
+fn gc_runs_resume_exactly() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (whole, split) = (tmp.path().join("whole"), tmp.path().join("split"));
+    train(&whole, "RandomWalk2D[5]", "90");
+    train(&split, "RandomWalk2D[5]", "60");
+    ok(&["resume", arg(&split), "--calls", "90"]);
+    let (w, s) = (
+        json(&whole.join("summary.json")),
+        json(&split.join("summary.json")),
+    );
+    assert_eq!(objectives(&w), objectives(&s));
+    assert_eq!(w["diagnostics"], s["diagnostics"]);
+}
