@@ -284,21 +284,13 @@ impl Gc {
         // Temperatures (§3.7), skipped when the entropy is not finite (quirk 2, fixed).
         let entropy = entropy.detach();
         self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
-        if finite(&entropy) {
-            let k = self.target_entropy.size()[0] as f64;
-            let g =
-                (entropy - &self.target_entropy).mean_dim([0].as_slice(), false, Kind::Float) / k;
-            // Soft bounds: drop a gradient whose descent would leave [min, max].
-            let outward_low = g.gt(0.0).logical_and(&self.log_alpha.lt(LOG_ALPHA_MIN));
-            let outward_high = g.lt(0.0).logical_and(&self.log_alpha.gt(LOG_ALPHA_MAX));
-            let g = g.masked_fill(&outward_low.logical_or(&outward_high), 0.0);
-            self.alpha_adam.step(&mut self.log_alpha, &g);
-            if self.config.alpha_clamp {
-                let _guard = tch::no_grad_guard();
-                let clamped = self.log_alpha.clamp(LOG_ALPHA_MIN, LOG_ALPHA_MAX);
-                self.log_alpha.copy_(&clamped);
-            }
-        }
+        temperature_step(
+            &mut self.log_alpha,
+            &mut self.alpha_adam,
+            &entropy,
+            &self.target_entropy,
+            self.config.alpha_clamp,
+        );
     }
 
     fn diagnostics(&self) -> Diagnostics {
@@ -342,6 +334,36 @@ impl Gc {
         }
         out
     }
+}
+
+/// One Adam step of the temperatures `log_alpha` on `L = mean_{b,k} log_alpha_k ·
+/// (H_{b,k} − H*_k)`: a temperature falls while its entropy is above target. A
+/// gradient whose descent would push a temperature further outside [−50, 20] is
+/// dropped (soft bounds, as the original; Adam's momentum can still carry it out),
+/// and `clamp` bounds it hard. Nothing happens, and `false` is returned, when the
+/// entropy is not finite: the original then turned `log_alpha` NaN for good.
+fn temperature_step(
+    log_alpha: &mut Tensor,
+    adam: &mut Adam,
+    entropy: &Tensor,
+    target: &Tensor,
+    clamp: bool,
+) -> bool {
+    if entropy.isfinite().all().int64_value(&[]) != 1 {
+        return false;
+    }
+    let k = target.size()[0] as f64;
+    let g = (entropy - target).mean_dim([0].as_slice(), false, Kind::Float) / k;
+    let outward_low = g.gt(0.0).logical_and(&log_alpha.lt(LOG_ALPHA_MIN));
+    let outward_high = g.lt(0.0).logical_and(&log_alpha.gt(LOG_ALPHA_MAX));
+    let g = g.masked_fill(&outward_low.logical_or(&outward_high), 0.0);
+    adam.step(log_alpha, &g);
+    if clamp {
+        let _guard = tch::no_grad_guard();
+        let clamped = log_alpha.clamp(LOG_ALPHA_MIN, LOG_ALPHA_MAX);
+        log_alpha.copy_(&clamped);
+    }
+    true
 }
 
 /// Takes an Adam step of `net` with its clipped gradients; skips it (and counts it)
@@ -636,6 +658,47 @@ mod tests {
             .message()
             .contains("the checkpoint is of"));
         assert!(other.load(b"junk").is_err());
+    }
+
+    #[test]
+    fn temperatures_follow_the_entropy_and_ignore_non_finite_entropy() {
+        let target = Tensor::from_slice(&[-3.0f32, -3.0]);
+        let mut log_alpha = Tensor::from_slice(&[-1.0f32, -1.0]);
+        let mut adam = Adam::new(0.1, &log_alpha);
+        // Entropy above target on the first, below on the second.
+        let entropy = Tensor::from_slice(&[0.0f32, -5.0, 0.0, -5.0]).view([2, 2]);
+        assert!(temperature_step(
+            &mut log_alpha,
+            &mut adam,
+            &entropy,
+            &target,
+            false
+        ));
+        let (a, b) = (log_alpha.double_value(&[0]), log_alpha.double_value(&[1]));
+        assert!(a < -1.0 && b > -1.0, "{a} {b}");
+        let nan = Tensor::from_slice(&[f32::NAN, 0.0, 0.0, 0.0]).view([2, 2]);
+        assert!(!temperature_step(
+            &mut log_alpha,
+            &mut adam,
+            &nan,
+            &target,
+            false
+        ));
+        assert_eq!(log_alpha.double_value(&[0]), a, "unchanged, and not NaN");
+    }
+
+    #[test]
+    fn temperature_bounds_are_soft_unless_clamped() {
+        let target = Tensor::from_slice(&[-3.0f32]);
+        let entropy = Tensor::from_slice(&[10.0f32]).view([1, 1]);
+        // Below the lower bound, a downward gradient is dropped...
+        let mut low = Tensor::from_slice(&[-60.0f32]);
+        let mut adam = Adam::new(0.1, &low);
+        temperature_step(&mut low, &mut adam, &entropy, &target, false);
+        assert_eq!(low.double_value(&[0]), -60.0);
+        // ...and a hard clamp brings it back inside.
+        temperature_step(&mut low, &mut adam, &entropy, &target, true);
+        assert_eq!(low.double_value(&[0]), LOG_ALPHA_MIN);
     }
 
     #[test]
