@@ -33,6 +33,12 @@ impl Adam {
     /// One step: `param -= lr · m̂ / (√v̂ + ε)` with gradient `g`.
     pub fn step(&mut self, param: &mut Tensor, g: &Tensor) {
         let _guard = tch::no_grad_guard();
+        *param -= self.update(g);
+    }
+
+    /// Advances the moments with gradient `g` and returns the step to subtract.
+    pub fn update(&mut self, g: &Tensor) -> Tensor {
+        let _guard = tch::no_grad_guard();
         self.t += 1;
         let bc1 = 1.0 - BETA1.powi(self.t as i32);
         let bc2 = 1.0 - BETA2.powi(self.t as i32);
@@ -41,7 +47,7 @@ impl Adam {
         self.v *= BETA2;
         self.v += g * g * (1.0 - BETA2);
         let denom = self.v.sqrt() / bc2.sqrt() + EPS;
-        *param -= &self.m / &denom * (self.lr / bc1);
+        &self.m / &denom * (self.lr / bc1)
     }
 }
 

@@ -126,8 +126,8 @@ impl AlgorithmFactory for Gc {
         );
         Ok(Gc {
             spec: args.canonical(),
-            generator_adam: Adam::new(config.lr, generator.params.tensor()),
-            critic_adam: Adam::new(config.lr, critic.params.tensor()),
+            generator_adam: Adam::new(config.lr, &generator.params.flat()),
+            critic_adam: Adam::new(config.lr, &critic.params.flat()),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -314,18 +314,16 @@ impl Gc {
         d
     }
 
-    /// Every tensor of the state, by name: both networks' parameters and Adam
-    /// moments, the temperatures and theirs. The tensors share storage with the
-    /// state, so `copy_` into them restores it.
+    /// Every tensor of the state, by name: both networks' parameters (flat copies)
+    /// and Adam moments, the temperatures and theirs. All but the network parameters
+    /// share storage with the state, so `copy_` into them restores it; `load` assigns
+    /// the parameters back.
     fn named_tensors(&self) -> Vec<(String, Tensor)> {
         let mut out = Vec::new();
+        let (generator, critic) = (self.generator.params.flat(), self.critic.params.flat());
         for (name, param, adam) in [
-            (
-                "generator",
-                self.generator.params.tensor(),
-                &self.generator_adam,
-            ),
-            ("critic", self.critic.params.tensor(), &self.critic_adam),
+            ("generator", &generator, &self.generator_adam),
+            ("critic", &critic, &self.critic_adam),
             ("log_alpha", &self.log_alpha, &self.alpha_adam),
         ] {
             out.push((name.to_string(), param.detach()));
@@ -369,11 +367,10 @@ fn temperature_step(
 /// Takes an Adam step of `net` with its clipped gradients; skips it (and counts it)
 /// when the gradient is not finite (quirk 1, fixed).
 fn step_net(net: &mut Net, adam: &mut Adam, skipped: &mut u64) {
-    let grad = net.params.tensor().grad();
-    match clipped(grad, MAX_GRAD_NORM) {
+    match clipped(net.params.flat_grad(), MAX_GRAD_NORM) {
         Some(grad) => {
-            let mut flat = net.params.tensor().shallow_clone();
-            adam.step(&mut flat, &grad);
+            let update = adam.update(&grad);
+            net.params.subtract(&update);
         }
         None => *skipped += 1,
     }
@@ -532,7 +529,11 @@ impl Algorithm for Gc {
                     target.1.size()
                 );
             }
-            target.1.copy_(&source);
+            match name.as_str() {
+                "generator" => self.generator.params.assign(&source),
+                "critic" => self.critic.params.assign(&source),
+                _ => target.1.copy_(&source),
+            }
         }
         if header.buffer {
             self.buffer.load_bytes(buffer).ok_or_else(bad)?;

@@ -4,14 +4,14 @@
 use opof_sdk::{bail, FeatureKind, FeatureSpec, Result};
 use tch::{Kind, Tensor};
 
-/// The trainable parameters of one network, held in one flat tensor: every weight and
-/// bias is a view into it. One flat tensor means one gradient, one norm and one Adam
-/// update per step instead of one per layer, which matters at small widths where
-/// libtorch's per-operation cost dominates the arithmetic.
+/// The trainable parameters of one network: one leaf tensor per weight and bias, and
+/// a flat view of them all for the optimizer. Gradients, norms and Adam updates are
+/// computed on the concatenated gradient (one operation each instead of one per
+/// layer, which matters at small widths where libtorch's per-operation cost dominates)
+/// and the update is scattered back to the layers.
 #[derive(Default)]
 pub struct Params {
-    /// All parameters, one leaf tensor requiring grad (undefined until [`finish`](Self::finish)).
-    pub flat: Option<Tensor>,
+    tensors: Vec<Tensor>,
     layout: Vec<Segment>,
     len: i64,
 }
@@ -27,7 +27,7 @@ struct Segment {
 pub struct ParamId(usize);
 
 impl Params {
-    /// Declares a tensor of `shape`, initialised uniform in ±`bound`.
+    /// Declares a tensor of `shape`, to be initialised uniform in ±`bound`.
     fn declare(&mut self, shape: Vec<i64>, bound: f64) -> ParamId {
         let numel: i64 = shape.iter().product();
         self.layout.push(Segment {
@@ -39,14 +39,17 @@ impl Params {
         ParamId(self.layout.len() - 1)
     }
 
-    /// Allocates and initialises the declared tensors.
+    /// Allocates and initialises the declared tensors, in declaration order.
     pub fn finish(&mut self) {
-        let flat = Tensor::empty([self.len], (Kind::Float, tch::Device::Cpu));
-        for s in &self.layout {
-            let numel: i64 = s.shape.iter().product();
-            let _ = flat.narrow(0, s.offset, numel).uniform_(-s.bound, s.bound);
-        }
-        self.flat = Some(flat.set_requires_grad(true));
+        self.tensors = self
+            .layout
+            .iter()
+            .map(|s| {
+                Tensor::empty(s.shape.as_slice(), (Kind::Float, tch::Device::Cpu))
+                    .uniform_(-s.bound, s.bound)
+                    .set_requires_grad(true)
+            })
+            .collect();
     }
 
     /// The number of scalars.
@@ -59,31 +62,62 @@ impl Params {
         self.len == 0
     }
 
-    /// The flat tensor.
-    pub fn tensor(&self) -> &Tensor {
-        self.flat
-            .as_ref()
-            .expect("Params::finish is called when a network is built")
+    fn get(&self, id: ParamId) -> &Tensor {
+        &self.tensors[id.0]
     }
 
-    /// A view of one parameter tensor.
-    fn get(&self, id: ParamId) -> Tensor {
-        let s = &self.layout[id.0];
-        let numel: i64 = s.shape.iter().product();
-        self.tensor()
-            .narrow(0, s.offset, numel)
-            .view(s.shape.as_slice())
+    /// All parameters concatenated, detached (a copy).
+    pub fn flat(&self) -> Tensor {
+        let parts: Vec<Tensor> = self.tensors.iter().map(|t| t.detach().view([-1])).collect();
+        Tensor::cat(&parts, 0)
+    }
+
+    /// All gradients concatenated (zeros where a tensor received none).
+    pub fn flat_grad(&self) -> Tensor {
+        let parts: Vec<Tensor> = self
+            .tensors
+            .iter()
+            .map(|t| {
+                let g = t.grad();
+                if g.defined() {
+                    g.view([-1])
+                } else {
+                    t.zeros_like().view([-1])
+                }
+            })
+            .collect();
+        Tensor::cat(&parts, 0)
+    }
+
+    /// Subtracts a flat update from the parameters.
+    pub fn subtract(&mut self, update: &Tensor) {
+        let _guard = tch::no_grad_guard();
+        for (t, s) in self.tensors.iter_mut().zip(&self.layout) {
+            let numel: i64 = s.shape.iter().product();
+            *t -= update.narrow(0, s.offset, numel).view(s.shape.as_slice());
+        }
+    }
+
+    /// Overwrites the parameters with a flat tensor of [`len`](Self::len) values.
+    pub fn assign(&mut self, flat: &Tensor) {
+        let _guard = tch::no_grad_guard();
+        for (t, s) in self.tensors.iter_mut().zip(&self.layout) {
+            let numel: i64 = s.shape.iter().product();
+            t.copy_(&flat.narrow(0, s.offset, numel).view(s.shape.as_slice()));
+        }
     }
 
     /// Turns gradient tracking on or off.
     pub fn set_requires_grad(&mut self, on: bool) {
-        let _ = self.tensor().set_requires_grad(on);
+        for t in &self.tensors {
+            let _ = t.set_requires_grad(on);
+        }
     }
 
-    /// Clears the gradient.
+    /// Clears the gradients.
     pub fn zero_grad(&mut self) {
-        if let Some(flat) = &mut self.flat {
-            flat.zero_grad();
+        for t in &mut self.tensors {
+            t.zero_grad();
         }
     }
 }
@@ -107,7 +141,7 @@ impl Linear {
 
     /// Applies the layer.
     pub fn forward(&self, params: &Params, x: &Tensor) -> Tensor {
-        x.linear(&params.get(self.w), Some(&params.get(self.b)))
+        x.linear(params.get(self.w), Some(params.get(self.b)))
     }
 }
 
@@ -308,11 +342,17 @@ mod tests {
         net.forward(&p, &Tensor::ones([5, 3], (Kind::Float, tch::Device::Cpu)))
             .sum(Kind::Float)
             .backward();
-        assert_eq!(p.tensor().grad().size(), vec![p.len() as i64]);
+        assert_eq!(p.flat_grad().size(), vec![p.len() as i64]);
+        let before = p.flat();
+        p.subtract(&Tensor::ones(
+            [p.len() as i64],
+            (Kind::Float, tch::Device::Cpu),
+        ));
+        assert!(((before - p.flat()) - 1.0).abs().max().double_value(&[]) < 1e-6);
         p.set_requires_grad(false);
-        assert!(!p.tensor().requires_grad());
+        assert!(!p.tensors[0].requires_grad());
         p.set_requires_grad(true);
-        assert!(p.tensor().requires_grad());
+        assert!(p.tensors[0].requires_grad());
     }
 
     #[test]
