@@ -516,23 +516,27 @@ impl Algorithm for Gc {
         let buffer = read_section(&mut rest).ok_or_else(bad)?;
         let mut stored: std::collections::HashMap<String, Tensor> = tensors.into_iter().collect();
         let _guard = tch::no_grad_guard();
-        let names: Vec<String> = self.named_tensors().into_iter().map(|(n, _)| n).collect();
-        let mut targets = self.named_tensors();
-        for (name, target) in names.iter().zip(targets.iter_mut()) {
+        // Check every tensor before changing anything, so a bad checkpoint leaves the
+        // algorithm as it was.
+        let mut targets = Vec::new();
+        for (name, target) in self.named_tensors() {
             let source = stored
-                .remove(name)
+                .remove(&name)
                 .ok_or_else(|| Error::new(format!("the gc checkpoint lacks {name}")))?;
-            if source.size() != target.1.size() {
+            if source.size() != target.size() {
                 bail!(
                     "the gc checkpoint's {name} has shape {:?}, expected {:?}",
                     source.size(),
-                    target.1.size()
+                    target.size()
                 );
             }
+            targets.push((name, target, source));
+        }
+        for (name, mut target, source) in targets {
             match name.as_str() {
                 "generator" => self.generator.params.assign(&source),
                 "critic" => self.critic.params.assign(&source),
-                _ => target.1.copy_(&source),
+                _ => target.copy_(&source),
             }
         }
         if header.buffer {

@@ -50,10 +50,13 @@ impl Pool {
             self.planners
                 .par_iter_mut()
                 .enumerate()
-                .map(|(w, planner)| {
-                    job(w, planner.as_mut(), n * w / workers..n * (w + 1) / workers)
-                })
+                .map(|(w, planner)| job(w, planner.as_mut(), share(n, w, workers)))
                 .collect()
         })
     }
+}
+
+/// Worker `w`'s contiguous share of `0..n` among `workers`.
+pub fn share(n: usize, w: usize, workers: usize) -> std::ops::Range<usize> {
+    n * w / workers..n * (w + 1) / workers
 }

@@ -10,7 +10,7 @@ use opof_sdk::{
 };
 use serde::Serialize;
 
-use super::{checked, Pool};
+use super::{checked, pool::share, Pool};
 
 /// What `opof-host probe --json` prints.
 #[derive(Clone, Debug, Serialize)]
@@ -69,7 +69,7 @@ pub fn probe(
     // Problems are drawn before timing starts, so the figures are the planner's.
     let per_worker: Vec<Vec<_>> = (0..workers)
         .map(|w| {
-            let range = calls as usize * w / workers..calls as usize * (w + 1) / workers;
+            let range = share(calls as usize, w, workers);
             range
                 .map(|_| sets[w].next(None))
                 .collect::<Result<Vec<_>>>()
