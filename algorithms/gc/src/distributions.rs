@@ -116,7 +116,7 @@ mod tests {
 
     #[test]
     fn samples_lie_in_their_spaces() {
-        tch::manual_seed(1);
+        let _rng = crate::rng::seeded(1);
         let alpha = Tensor::from_slice(&[1e-6f32, 0.3, 5.0, 100.0])
             .view([1, 4])
             .repeat([500, 1]);
@@ -155,7 +155,7 @@ mod tests {
     /// means of sample gradients must match the exact gradients.
     #[test]
     fn sample_gradients_match_exact_gradients() {
-        tch::manual_seed(2);
+        let _rng = crate::rng::seeded(2);
         let n = 200_000;
         let a = Tensor::from_slice(&[2.0f32]).set_requires_grad(true);
         let b = Tensor::from_slice(&[3.0f32]).set_requires_grad(true);
@@ -185,7 +185,7 @@ mod tests {
 
     #[test]
     fn power_spherical_gradients_reach_kappa() {
-        tch::manual_seed(3);
+        let _rng = crate::rng::seeded(3);
         let n = 50_000;
         let kappa = Tensor::from_slice(&[5.0f32]).set_requires_grad(true);
         let mu = Tensor::from_slice(&[1.0f32, 0.0])

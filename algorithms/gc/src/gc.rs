@@ -30,6 +30,7 @@ use crate::{
     heads::{Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
     replay::Replay,
+    rng,
 };
 
 const LOG_ALPHA_INIT: f64 = -1.0;
@@ -96,7 +97,7 @@ impl AlgorithmFactory for Gc {
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
         let config = Config::from_args(args)?;
         tch::set_num_threads(config.threads as i32);
-        tch::manual_seed(seed::derive(seed, "gc/init", 0) as i64);
+        let _rng = rng::seeded(seed::derive(seed, "gc/init", 0));
         let heads = domain
             .parameters
             .iter()
@@ -234,7 +235,7 @@ impl Gc {
     fn train_step(&mut self) {
         let step = self.counters.steps;
         self.counters.steps += 1;
-        tch::manual_seed(seed::derive(self.seed, "gc/step", step) as i64);
+        let _rng = rng::seeded(seed::derive(self.seed, "gc/step", step));
         let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/batch", step));
         let batch = self.config.batch;
         let rows = Tensor::from_slice(&self.buffer.sample(batch, &mut rng))
@@ -411,7 +412,11 @@ impl Algorithm for Gc {
 
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
         let _guard = tch::no_grad_guard();
-        tch::manual_seed(seed::derive(self.seed, "gc/propose", self.counters.proposals) as i64);
+        let _rng = rng::seeded(seed::derive(
+            self.seed,
+            "gc/propose",
+            self.counters.proposals,
+        ));
         self.counters.proposals += problems.len() as u64;
         let features = self.features(problems.iter())?;
         let (values, _) = self.sample(&features, Draw::Sample);
@@ -457,7 +462,7 @@ impl Algorithm for Gc {
 
     fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
         let _guard = tch::no_grad_guard();
-        tch::manual_seed(seed::derive(seed, "gc/generate", 0) as i64);
+        let _rng = rng::seeded(seed::derive(seed, "gc/generate", 0));
         let mut out = Vec::with_capacity(problems.len());
         for chunk in problems.chunks(GENERATE_CHUNK) {
             let features = self.features(chunk.iter())?;

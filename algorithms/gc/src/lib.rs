@@ -16,6 +16,7 @@ pub mod gc;
 pub mod heads;
 pub mod network;
 pub mod replay;
+pub mod rng;
 
 pub use gc::Gc;
 

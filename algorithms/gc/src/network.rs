@@ -307,7 +307,7 @@ mod tests {
 
     #[test]
     fn linear_init_follows_pytorch() {
-        tch::manual_seed(0);
+        let _rng = crate::rng::seeded(0);
         let mut p = Params::default();
         let l = Linear::new(&mut p, 100, 300);
         p.finish();
@@ -357,7 +357,7 @@ mod tests {
 
     #[test]
     fn set_encodings_ignore_item_order() {
-        tch::manual_seed(0);
+        let _rng = crate::rng::seeded(0);
         let mut p = Params::default();
         let spec = [
             FeatureSpec {
