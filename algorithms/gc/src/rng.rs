@@ -33,7 +33,13 @@ mod tests {
     fn the_same_seed_gives_the_same_draw_while_other_threads_draw() {
         let first = draw(7);
         let others: Vec<_> = (0..4)
-            .map(|t| std::thread::spawn(move || (0..50).map(|_| draw(100 + t)).count()))
+            .map(|t| {
+                std::thread::spawn(move || {
+                    for _ in 0..50 {
+                        draw(100 + t);
+                    }
+                })
+            })
             .collect();
         for _ in 0..50 {
             assert_eq!(draw(7), first);
