@@ -12,7 +12,11 @@ pub trait Algorithm: Send {
     /// What the algorithm is.
     fn info(&self) -> AlgorithmInfo;
 
-    /// Parameters for training calls on `problems`, one per problem. Proposals are
+    /// Parameters for training calls on `problems`, one per problem, or for a prefix
+    /// of them when the algorithm cannot propose more before it sees results (an
+    /// evolution strategy at the end of a generation): the other problems' workers
+    /// wait for the next [`observe`](Self::observe) and ask again. Returning none while
+    /// no call is in flight is an error, since nothing would ever come. Proposals are
     /// numbered in the order they are returned, over the whole run; every [`Record`]
     /// carries the number of the proposal it used.
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>>;

@@ -89,6 +89,7 @@ pub mod seed;
 pub mod space;
 pub mod spec;
 mod tensor;
+pub mod trials;
 
 pub use algorithm::{Algorithm, AlgorithmFactory, Diagnostics};
 pub use domain::{Domain, DomainFactory, Planner, ProblemSet};
@@ -99,6 +100,7 @@ pub use problem_list::ProblemList;
 pub use space::{ParameterSpace, Parameters};
 pub use spec::{Args, Signature, Spec, SpecError, Value};
 pub use tensor::Tensor;
+pub use trials::{Scored, Trials};
 
 /// The `rand` crate this SDK is built with, so plugins share its generators.
 pub use rand;

@@ -1,12 +1,10 @@
 //! `RandomSearch`: the state, the ask/tell loop and the checkpoint format.
 
-use std::collections::BTreeMap;
-
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, Rng, SeedableRng},
-    seed, space, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
-    ParameterSpace, Parameters, Problem, Record, Result, Signature, Value,
+    seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    Parameters, Problem, Record, Result, Signature, Trials, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -17,8 +15,6 @@ use serde::{Deserialize, Serialize};
 /// same candidates it would have drawn.
 pub struct RandomSearch {
     spec: String,
-    spaces: Vec<ParameterSpace>,
-    worst: f64,
     state: State,
 }
 
@@ -26,13 +22,9 @@ pub struct RandomSearch {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct State {
     spec: String,
-    inputs: usize,
     seed: u64,
-    batch: u64,
-    /// Proposals handed out so far.
-    proposed: u64,
-    /// Candidates still collecting results: index → (sum of objectives, results in).
-    open: BTreeMap<u64, (f64, u64)>,
+    /// Candidate `j` is trial `j`.
+    trials: Trials,
     /// Candidates fully scored.
     scored: u64,
     /// The best scored candidate: (index, mean objective).
@@ -54,38 +46,36 @@ impl AlgorithmFactory for RandomSearch {
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
         let batch: u64 = args.get("batch")?;
-        if batch == 0 {
-            bail!("random needs batch >= 1");
-        }
-        for s in &domain.parameters {
-            s.check()?;
-        }
+        let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
+            .map_err(|e| e.context("random"))?;
         let spec = args.canonical();
         Ok(RandomSearch {
             state: State {
                 spec: spec.clone(),
-                inputs: space::unit_inputs(&domain.parameters),
                 seed,
-                batch,
-                proposed: 0,
-                open: BTreeMap::new(),
+                trials,
                 scored: 0,
                 best: None,
             },
             spec,
-            spaces: domain.parameters.clone(),
-            worst: domain.objective_range[0],
         })
     }
 }
 
 impl RandomSearch {
+    /// The unit-cube point of candidate `index`.
+    fn unit(seed: u64, dimension: usize, index: u64) -> Vec<f64> {
+        let mut rng = SmallRng::seed_from_u64(seed::derive(seed, "random/candidate", index));
+        (0..dimension).map(|_| rng.gen::<f64>()).collect()
+    }
+
     /// The parameters of candidate `index`.
     pub fn candidate(&self, index: u64) -> Parameters {
-        let mut rng =
-            SmallRng::seed_from_u64(seed::derive(self.state.seed, "random/candidate", index));
-        let unit: Vec<f64> = (0..self.state.inputs).map(|_| rng.gen::<f64>()).collect();
-        Parameters::from_unit(&self.spaces, &unit).expect("draws in [0, 1) map into the space")
+        let trials = &self.state.trials;
+        let unit = Self::unit(self.state.seed, trials.dimension(), index);
+        trials
+            .parameters(&unit)
+            .expect("draws in [0, 1) map into the space")
     }
 
     /// The best candidate so far and its mean objective, if any candidate is scored.
@@ -104,45 +94,20 @@ impl Algorithm for RandomSearch {
     }
 
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
-        let mut out = Vec::with_capacity(problems.len());
-        let mut cached: Option<(u64, Parameters)> = None;
-        for _ in problems {
-            let index = self.state.proposed / self.state.batch;
-            if cached.as_ref().map(|(i, _)| *i) != Some(index) {
-                cached = Some((index, self.candidate(index)));
-            }
-            out.push(
-                cached
-                    .as_ref()
-                    .map(|(_, p)| p.clone())
-                    .expect("just cached"),
-            );
-            self.state.proposed += 1;
-        }
-        Ok(out)
+        let (seed, dimension) = (self.state.seed, self.state.trials.dimension());
+        self.state.trials.propose(problems.len(), |trial| {
+            Ok(Some(Self::unit(seed, dimension, trial)))
+        })
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
         let mut diagnostics = Vec::new();
-        for record in records {
-            let index = record.proposal / self.state.batch;
-            if record.proposal >= self.state.proposed {
-                bail!("record of proposal {} that was never made", record.proposal);
+        for scored in self.state.trials.observe(records)? {
+            self.state.scored += 1;
+            if self.state.best.is_none_or(|(_, b)| scored.mean > b) {
+                self.state.best = Some((scored.trial, scored.mean));
             }
-            // A failed call scores the domain's worst objective.
-            let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
-            let entry = self.state.open.entry(index).or_insert((0.0, 0));
-            entry.0 += objective;
-            entry.1 += 1;
-            if entry.1 == self.state.batch {
-                let mean = entry.0 / self.state.batch as f64;
-                self.state.open.remove(&index);
-                self.state.scored += 1;
-                if self.state.best.is_none_or(|(_, b)| mean > b) {
-                    self.state.best = Some((index, mean));
-                }
-                diagnostics.push(("candidate_mean".to_string(), mean));
-            }
+            diagnostics.push(("candidate_mean".to_string(), scored.mean));
         }
         if let Some((_, best)) = self.state.best {
             diagnostics.push(("best_mean".into(), best));
@@ -165,13 +130,15 @@ impl Algorithm for RandomSearch {
     fn load(&mut self, bytes: &[u8]) -> Result<()> {
         let state: State = serde_json::from_slice(bytes)
             .map_err(|e| Error::new(format!("not a random-search checkpoint ({e})")))?;
-        if state.spec != self.state.spec || state.inputs != self.state.inputs {
+        if state.spec != self.state.spec
+            || state.trials.dimension() != self.state.trials.dimension()
+        {
             bail!(
                 "the checkpoint is of {} on {} unit inputs, this run is {} on {}",
                 state.spec,
-                state.inputs,
+                state.trials.dimension(),
                 self.state.spec,
-                self.state.inputs
+                self.state.trials.dimension()
             );
         }
         self.state = state;
@@ -182,7 +149,7 @@ impl Algorithm for RandomSearch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, Tensor};
+    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace, Tensor};
 
     fn domain() -> DomainInfo {
         DomainInfo {
@@ -219,15 +186,16 @@ mod tests {
     /// Scores each proposal by its first probability: the best candidate is the one
     /// with the largest.
     fn run(alg: &mut RandomSearch, calls: usize) {
-        for chunk in 0..calls / 3 {
+        for _ in 0..calls / 3 {
             let ps = problems(3);
             let params = alg.propose(&ps).unwrap();
+            let first = alg.state.trials.proposed() - 3;
             let records: Vec<Record> = ps
                 .into_iter()
                 .zip(params)
                 .enumerate()
                 .map(|(i, (problem, parameters))| Record {
-                    proposal: (chunk * 3 + i) as u64,
+                    proposal: first + i as u64,
                     outcome: Ok(Outcome::new(parameters.0[0].data[0] as f64 - 1.0)),
                     problem,
                     parameters,

@@ -320,18 +320,19 @@ impl Learner<'_> {
             } else {
                 (end - issued).min(asks.len() as u64) as usize
             };
-            let (who, problems): (Vec<usize>, Vec<Problem>) = asks.drain(..grant).unzip();
-            for (worker, _) in asks.drain(..) {
+            for (worker, _) in asks.drain(grant..) {
                 let _ = self.replies[worker].send(ToWorker::Stop);
             }
-            if problems.is_empty() {
+            if asks.is_empty() {
                 continue;
             }
-            match propose(self.info, algorithm, &problems) {
+            let problems: Vec<Problem> = asks.iter().map(|(_, p)| p.clone()).collect();
+            let in_flight = issued - state.calls;
+            match propose(self.info, algorithm, &problems, in_flight) {
                 Ok(proposals) => {
-                    for ((worker, problem), parameters) in
-                        who.into_iter().zip(problems).zip(proposals)
-                    {
+                    // Asks beyond what the algorithm could propose wait for results.
+                    let answered: Vec<(usize, Problem)> = asks.drain(..proposals.len()).collect();
+                    for ((worker, problem), parameters) in answered.into_iter().zip(proposals) {
                         let seed = seed::derive(self.run_seed, "train/call", issued);
                         let plan = ToWorker::Plan {
                             proposal: issued,
@@ -345,7 +346,7 @@ impl Learner<'_> {
                 }
                 Err(e) => {
                     error.get_or_insert(e);
-                    for worker in who {
+                    for (worker, _) in asks.drain(..) {
                         let _ = self.replies[worker].send(ToWorker::Stop);
                     }
                 }
@@ -387,21 +388,30 @@ impl Learner<'_> {
     }
 }
 
-/// One `propose` call, with the proposals checked against the parameter space.
+/// One `propose` call, with the proposals checked against the parameter space. An
+/// algorithm may propose for a prefix of the problems, but not for none of them
+/// while no call is in flight.
 fn propose(
     info: &DomainInfo,
     algorithm: &mut dyn Algorithm,
     problems: &[Problem],
+    in_flight: u64,
 ) -> Result<Vec<Parameters>> {
     let name = algorithm.info().spec;
     let proposals = algorithm
         .propose(problems)
         .map_err(|e| e.context(format!("algorithm {name} failed to propose parameters")))?;
-    if proposals.len() != problems.len() {
+    if proposals.len() > problems.len() {
         return Err(Error::new(format!(
             "algorithm {name} proposed {} parameter sets for {} problems: fix the algorithm",
             proposals.len(),
             problems.len()
+        )));
+    }
+    if proposals.is_empty() && in_flight == 0 {
+        return Err(Error::new(format!(
+            "algorithm {name} proposed no parameters with no call in flight, so it would \
+             wait forever: fix the algorithm"
         )));
     }
     for p in &proposals {
