@@ -83,7 +83,7 @@ impl Trials {
     /// The number of the trial the next proposal starts, or `None` if the next
     /// proposal continues a trial whose calls are not all handed out.
     pub fn next_trial(&self) -> Option<u64> {
-        (self.proposed % self.batch == 0).then_some(self.proposed / self.batch)
+        (self.proposed.is_multiple_of(self.batch)).then_some(self.proposed / self.batch)
     }
 
     /// Trials whose results are not all in.
@@ -114,7 +114,7 @@ impl Trials {
         let mut current: Option<(u64, Parameters)> = None;
         while out.len() < count {
             let trial = self.proposed / self.batch;
-            if self.proposed % self.batch == 0 {
+            if self.proposed.is_multiple_of(self.batch) {
                 let Some(unit) = next(trial)? else { break };
                 if unit.len() != self.dimension() {
                     bail!(
