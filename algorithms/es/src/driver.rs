@@ -1,0 +1,340 @@
+//! `Es<S>`: runs any [`Strategy`] (CMA-ES, MMES) behind the SDK's ask/tell interface.
+//!
+//! The strategy asks for a batch of points of the unit cube (a generation, or a single
+//! start point); each point becomes one trial of `batch` planner calls, scored by its
+//! mean objective ([`Trials`]). Points are handed to the workers as they ask; when the
+//! batch is all handed out and its results are not all in, `propose` answers what it
+//! can and the host waits, so every generation is told complete and in order. Every
+//! draw is seeded from the run seed and the number of the batch, and the state is
+//! plain serde data, so a resumed run continues exactly.
+
+use opof_sdk::{
+    bail, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    Parameters, Problem, Record, Result, Signature, Trials, Value,
+};
+use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+/// An evolution strategy over `[0, 1]^n` that minimises a cost.
+pub trait Strategy: Clone + Serialize + DeserializeOwned + Send + 'static {
+    /// The algorithm's name and its strategy parameters, besides the driver's
+    /// `batch` and `report`.
+    fn signature() -> Signature;
+
+    /// The report the generator uses by default.
+    const DEFAULT_REPORT: Report;
+
+    /// A strategy on `n` unit-cube coordinates from bound arguments.
+    fn create(args: &Args, n: usize, rng: &mut ChaCha8Rng) -> Result<Self>;
+
+    /// The points to evaluate next: a generation, or a single start point.
+    fn ask(&mut self, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>>;
+
+    /// The costs of the points of the last [`ask`](Self::ask), in its order; may
+    /// restart the strategy, drawing from `rng`.
+    fn tell(&mut self, points: &[Vec<f64>], costs: &[f64], rng: &mut ChaCha8Rng);
+
+    /// The search distribution's mean.
+    fn mean(&self) -> Vec<f64>;
+
+    /// Extra cost for a point outside the cube (it is evaluated clipped).
+    fn penalty(&self, point: &[f64]) -> f64 {
+        let _ = point;
+        0.0
+    }
+
+    /// Step size, population, restarts...
+    fn diagnostics(&self) -> Diagnostics;
+}
+
+/// Which point the trained generator returns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Report {
+    /// The point with the best trial mean so far (biased by the winner's curse).
+    Best,
+    /// The search distribution's mean.
+    Mean,
+}
+
+impl Report {
+    fn parse(name: &str) -> Result<Self> {
+        match name {
+            "best" => Ok(Report::Best),
+            "mean" => Ok(Report::Mean),
+            other => bail!("report must be best or mean, not {other}"),
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Report::Best => "best",
+            Report::Mean => "mean",
+        }
+    }
+}
+
+/// A strategy behind the [`Algorithm`] interface.
+pub struct Es<S: Strategy> {
+    state: State<S>,
+}
+
+/// Everything [`Algorithm::save`] writes.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "S: Strategy")]
+struct State<S: Strategy> {
+    spec: String,
+    seed: u64,
+    report: Report,
+    strategy: S,
+    trials: Trials,
+    /// The points of the current ask, the trial of the first, and their costs.
+    points: Vec<Vec<f64>>,
+    first_trial: u64,
+    costs: Vec<Option<f64>>,
+    /// Asks so far: seeds the next one.
+    asks: u64,
+    /// The best point so far and its trial mean objective.
+    best: Option<(Vec<f64>, f64)>,
+}
+
+impl<S: Strategy + std::fmt::Debug> AlgorithmFactory for Es<S> {
+    fn signature() -> Signature {
+        S::signature()
+            .optional(
+                "batch",
+                Value::Int(50),
+                "planner calls averaged per candidate",
+            )
+            .optional(
+                "report",
+                Value::Str(S::DEFAULT_REPORT.name().into()),
+                "the generator's point: best (best trial so far) or mean (of the distribution)",
+            )
+    }
+
+    fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
+        let name = Self::signature().name;
+        let batch: u64 = args.get("batch")?;
+        let report = Report::parse(&args.get::<String>("report")?)?;
+        let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
+            .map_err(|e| e.context(name.clone()))?;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed::derive(seed, "es/create", 0));
+        let strategy =
+            S::create(args, trials.dimension(), &mut rng).map_err(|e| e.context(name))?;
+        Ok(Es {
+            state: State {
+                spec: args.canonical(),
+                seed,
+                report,
+                strategy,
+                trials,
+                points: Vec::new(),
+                first_trial: 0,
+                costs: Vec::new(),
+                asks: 0,
+                best: None,
+            },
+        })
+    }
+}
+
+impl<S: Strategy> State<S> {
+    /// The point for `trial`, asking the strategy for more when the last ask is told;
+    /// `None` while the last ask still waits for results.
+    fn point(&mut self, trial: u64) -> Option<Vec<f64>> {
+        let handed = (trial - self.first_trial) as usize;
+        if handed < self.points.len() {
+            return Some(self.points[handed].clone());
+        }
+        if self.costs.iter().any(Option::is_none) {
+            return None;
+        }
+        let mut rng = self.rng("es/ask");
+        self.points = self.strategy.ask(&mut rng);
+        self.costs = vec![None; self.points.len()];
+        self.first_trial = trial;
+        self.asks += 1;
+        self.points.first().cloned()
+    }
+
+    fn rng(&self, stream: &str) -> ChaCha8Rng {
+        ChaCha8Rng::seed_from_u64(seed::derive(self.seed, stream, self.asks))
+    }
+}
+
+impl<S: Strategy> Algorithm for Es<S> {
+    fn info(&self) -> AlgorithmInfo {
+        AlgorithmInfo {
+            spec: self.state.spec.clone(),
+            description: S::signature().doc,
+            conditional: false,
+        }
+    }
+
+    fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        let state = &mut self.state;
+        let mut trials = state.trials.clone();
+        let out = trials.propose(problems.len(), |trial| Ok(state.point(trial)))?;
+        state.trials = trials;
+        Ok(out)
+    }
+
+    fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
+        let state = &mut self.state;
+        let mut diagnostics = Vec::new();
+        for scored in state.trials.observe(records)? {
+            let Some(slot) = scored
+                .trial
+                .checked_sub(state.first_trial)
+                .and_then(|i| state.costs.get_mut(i as usize))
+            else {
+                bail!("trial {} is not of the current generation", scored.trial);
+            };
+            *slot = Some(-scored.mean + state.strategy.penalty(&scored.unit));
+            if state.best.as_ref().is_none_or(|(_, b)| scored.mean > *b) {
+                state.best = Some((scored.unit.clone(), scored.mean));
+            }
+            diagnostics.push(("candidate_mean".to_string(), scored.mean));
+            if state.costs.iter().all(Option::is_some) {
+                let costs: Vec<f64> = state.costs.iter().map(|c| c.expect("all in")).collect();
+                let mut rng = state.rng("es/tell");
+                state.strategy.tell(&state.points, &costs, &mut rng);
+            }
+        }
+        if let Some((_, best)) = &state.best {
+            diagnostics.push(("best_mean".into(), *best));
+        }
+        diagnostics.extend(state.strategy.diagnostics());
+        Ok(diagnostics)
+    }
+
+    fn generate(&self, problems: &[Problem], _seed: u64) -> Result<Vec<Parameters>> {
+        let state = &self.state;
+        let point = match (&state.best, state.report) {
+            (Some((best, _)), Report::Best) => best.clone(),
+            _ => state.strategy.mean(),
+        };
+        Ok(vec![state.trials.parameters(&point)?; problems.len()])
+    }
+
+    fn save(&self) -> Result<Vec<u8>> {
+        serde_json::to_vec(&self.state)
+            .map_err(|e| Error::new(format!("cannot encode the state: {e}")))
+    }
+
+    fn load(&mut self, bytes: &[u8]) -> Result<()> {
+        let name = S::signature().name;
+        let state: State<S> = serde_json::from_slice(bytes)
+            .map_err(|e| Error::new(format!("not a {name} checkpoint ({e})")))?;
+        if state.spec != self.state.spec
+            || state.trials.dimension() != self.state.trials.dimension()
+        {
+            bail!(
+                "the checkpoint is of {} on {} unit inputs, this run is {} on {}",
+                state.spec,
+                state.trials.dimension(),
+                self.state.spec,
+                self.state.trials.dimension()
+            );
+        }
+        self.state = state;
+        Ok(())
+    }
+}
+
+/// Restart on stagnation: the best cost of a restart has improved by less than
+/// `1e-12` over the last `window` generations.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Stagnation {
+    window: usize,
+    /// Best cost so far after each recent generation, oldest first.
+    history: std::collections::VecDeque<f64>,
+}
+
+impl Stagnation {
+    /// PyPop's window for `n` dimensions and population `lambda`: `10 + ⌈30n/λ⌉`.
+    pub fn new(n: usize, lambda: usize) -> Self {
+        Stagnation {
+            window: 10 + (30 * n).div_ceil(lambda),
+            history: Default::default(),
+        }
+    }
+
+    /// Records a generation's costs; true if the restart has stagnated.
+    pub fn stalled(&mut self, costs: &[f64]) -> bool {
+        let generation_best = costs.iter().copied().fold(f64::INFINITY, f64::min);
+        let best = self
+            .history
+            .back()
+            .map_or(generation_best, |b| b.min(generation_best));
+        self.history.push_back(best);
+        if self.history.len() > self.window + 1 {
+            self.history.pop_front();
+        }
+        self.history.len() > self.window && self.history[0] - best < 1e-12
+    }
+
+    /// Forgets the history (after a restart).
+    pub fn reset(&mut self) {
+        self.history.clear();
+    }
+}
+
+/// Recombination weights `w_i ∝ ln((λ+1)/2) − ln i` for the best `⌊λ/2⌋`, normalised,
+/// and their variance-effective mass `μ_eff = 1/Σw²`.
+pub fn weights(lambda: usize) -> (Vec<f64>, f64) {
+    let mu = lambda / 2;
+    let raw: Vec<f64> = (1..=mu)
+        .map(|i| ((lambda as f64 + 1.0) / 2.0).ln() - (i as f64).ln())
+        .collect();
+    let sum: f64 = raw.iter().sum();
+    let w: Vec<f64> = raw.iter().map(|r| r / sum).collect();
+    let mueff = 1.0 / w.iter().map(|x| x * x).sum::<f64>();
+    (w, mueff)
+}
+
+/// The indices of `costs` from best (lowest) to worst; NaN sorts last.
+pub fn ranking(costs: &[f64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..costs.len()).collect();
+    order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
+    order
+}
+
+/// The default population `4 + ⌊3 ln n⌋`.
+pub fn default_lambda(n: usize) -> usize {
+    4 + (3.0 * (n as f64).ln()).floor() as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn weights_match_the_spec_examples() {
+        let (w, mueff) = weights(10);
+        assert_eq!(w.len(), 5);
+        assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        assert!(w.windows(2).all(|p| p[0] > p[1]));
+        assert!((mueff - 3.1672).abs() < 1e-3, "{mueff}");
+        assert_eq!(default_lambda(4), 8);
+        assert_eq!(default_lambda(8), 10);
+        assert_eq!(default_lambda(12), 11);
+        assert_eq!(default_lambda(20), 12);
+    }
+
+    #[test]
+    fn stagnation_needs_a_whole_window_without_improvement() {
+        let mut s = Stagnation::new(3, 90);
+        assert_eq!(s.window, 11);
+        for g in 0..11 {
+            assert!(!s.stalled(&[1.0 - g as f64 * 0.1]), "improving at {g}");
+        }
+        for g in 0..10 {
+            assert!(!s.stalled(&[5.0]), "{g}");
+        }
+        assert!(s.stalled(&[5.0]));
+        s.reset();
+        assert!(!s.stalled(&[5.0]));
+    }
+}
