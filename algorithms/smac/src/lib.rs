@@ -1,0 +1,18 @@
+//! SMAC-style Bayesian optimization for opof-rs, `smac[batch=50, ...]`: the
+//! unconditional baseline of the OPOF paper, a native port of SMAC3 2.0's
+//! hyperparameter-optimization facade (random forest on log-scaled costs, log expected
+//! improvement, local plus random search, Sobol initial design, racing).
+
+pub mod acquisition;
+pub mod forest;
+pub mod maximizer;
+pub mod race;
+pub mod selector;
+pub mod smac;
+
+pub use smac::Smac;
+
+opof_sdk::export_plugin! {
+    domains: [],
+    algorithms: [Smac],
+}

@@ -1,0 +1,251 @@
+//! `Smac`: SMAC3 2.0's hyperparameter-optimization facade as OPOF runs it, behind the
+//! SDK's ask/tell interface.
+//!
+//! One trial is one configuration (a point of the unit cube) on one racing key, scored
+//! by the mean objective of `batch` planner calls; the cost is minus that. Trials run
+//! one at a time as in OPOF (one SMAC worker, the batch's calls in parallel): `propose`
+//! hands out the current trial's calls and then waits for its results. Configurations
+//! come from a scrambled Sobol design, then from the surrogate: a random forest on
+//! log-scaled costs, log expected improvement, the local-plus-random-search maximizer,
+//! with a uniform configuration interleaved with probability `random_prob`.
+//!
+//! Deliberate departures, each a parameter: the forest is fitted on at most `max_rows`
+//! trials (a uniform subsample beyond; 0 = all, as SMAC), so the cost per trial stops
+//! growing; the run history lives in memory with hash lookups and is written only with
+//! checkpoints; `seed` is the run's seed (OPOF fixed SMAC's at 0). When SMAC would end
+//! the run (its selector finds only known configurations), the remaining budget goes
+//! to uniform configurations, raced like the others.
+
+use opof_sdk::{
+    bail, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    Parameters, Problem, Record, Result, Signature, Trials, Value,
+};
+use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
+use serde::{Deserialize, Serialize};
+
+use crate::{
+    maximizer::uniform,
+    race::{History, Race},
+    selector::{Selector, SurrogateSettings},
+};
+
+/// Sobol's scrambled sequence is tabulated up to this many dimensions.
+const SOBOL_DIMENSIONS: usize = 256;
+
+/// SMAC-style Bayesian optimization.
+pub struct Smac {
+    state: State,
+}
+
+/// Everything [`Algorithm::save`] writes.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct State {
+    spec: String,
+    trials: Trials,
+    history: History,
+    race: Race,
+    selector: Selector,
+    /// Whether SMAC's own selector has run out.
+    exhausted: bool,
+    /// The trial whose calls are out: (configuration, key).
+    running: Option<(usize, u64)>,
+    rng: ChaCha8Rng,
+}
+
+impl AlgorithmFactory for Smac {
+    fn signature() -> Signature {
+        Signature::new(
+            "smac",
+            "SMAC3-style Bayesian optimization: random forest, log EI, racing (unconditional)",
+        )
+        .optional("batch", Value::Int(50), "planner calls averaged per trial")
+        .optional(
+            "initial",
+            Value::Int(0),
+            "Sobol initial design size; 0 is SMAC's 10 per dimension",
+        )
+        .optional("trees", Value::Int(10), "trees in the random forest")
+        .optional(
+            "retrain_after",
+            Value::Int(8),
+            "configurations taken from one maximizer list before refitting",
+        )
+        .optional(
+            "random_prob",
+            Value::Float(0.2),
+            "probability of interleaving a uniform configuration",
+        )
+        .optional(
+            "max_rows",
+            Value::Int(5000),
+            "trials the forest is fitted on at most (0: all, as SMAC3)",
+        )
+        .optional(
+            "candidates",
+            Value::Int(8),
+            "uniform candidates scored per maximization (SMAC3 2.0 scores 8)",
+        )
+    }
+
+    fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
+        let batch: u64 = args.get("batch")?;
+        let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
+            .map_err(|e| e.context("smac"))?;
+        let n = trials.dimension();
+        let initial: usize = args.get("initial")?;
+        let settings = SurrogateSettings {
+            trees: args.get("trees")?,
+            retrain_after: args.get("retrain_after")?,
+            random_prob: args.get("random_prob")?,
+            max_rows: args.get("max_rows")?,
+            candidates: args.get("candidates")?,
+        };
+        if settings.trees == 0 || settings.retrain_after == 0 {
+            bail!("smac needs trees >= 1 and retrain_after >= 1");
+        }
+        if !(0.0..=1.0).contains(&settings.random_prob) {
+            bail!(
+                "random_prob must lie in [0, 1], got {}",
+                settings.random_prob
+            );
+        }
+        let mut rng = ChaCha8Rng::seed_from_u64(seed::derive(seed, "smac", 0));
+        let race = Race::new(&mut rng);
+        let count = if initial == 0 { 10 * n } else { initial };
+        let design = sobol_design(count, n, seed, &mut rng);
+        Ok(Smac {
+            state: State {
+                spec: args.canonical(),
+                trials,
+                history: History::default(),
+                race,
+                selector: Selector::new(settings, seed, n, design),
+                exhausted: false,
+                running: None,
+                rng,
+            },
+        })
+    }
+}
+
+/// `count` scrambled Sobol points in `[0, 1)^n` (uniform points beyond 256 dimensions).
+fn sobol_design(count: usize, n: usize, seed: u64, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
+    if n > SOBOL_DIMENSIONS {
+        return (0..count).map(|_| uniform(n, rng)).collect();
+    }
+    let scramble = seed::derive(seed, "smac/sobol", 0) as u32;
+    (0..count as u32)
+        .map(|i| {
+            (0..n as u32)
+                .map(|d| sobol_burley::sample(i, d, scramble) as f64)
+                .collect()
+        })
+        .collect()
+}
+
+impl Smac {
+    /// The incumbent's configuration, if any trial was told.
+    pub fn incumbent(&self) -> Option<&[f64]> {
+        self.state
+            .race
+            .incumbent
+            .map(|i| self.state.history.configs[i].as_slice())
+    }
+
+    /// The race's next trial; once SMAC's selector is exhausted, uniform ones.
+    fn next_trial(&mut self) -> (usize, u64) {
+        let State {
+            race,
+            history,
+            selector,
+            rng,
+            exhausted,
+            ..
+        } = &mut self.state;
+        if !*exhausted {
+            if let Some(trial) = race.next(history, rng, |h, r| selector.select(h, r)) {
+                return trial;
+            }
+            *exhausted = true;
+        }
+        let config = history.add(uniform(selector.dimension(), rng));
+        (config, 0)
+    }
+}
+
+impl Algorithm for Smac {
+    fn info(&self) -> AlgorithmInfo {
+        AlgorithmInfo {
+            spec: self.state.spec.clone(),
+            description: Self::signature().doc,
+            conditional: false,
+        }
+    }
+
+    fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        // One trial at a time: a new one starts only when the last one is told.
+        let mut may_start = self.state.trials.open() == 0;
+        let mut trials = self.state.trials.clone();
+        let out = trials.propose(problems.len(), |_| {
+            if !may_start {
+                return Ok(None);
+            }
+            may_start = false;
+            let (config, key) = self.next_trial();
+            self.state.running = Some((config, key));
+            Ok(Some(self.state.history.configs[config].clone()))
+        })?;
+        self.state.trials = trials;
+        Ok(out)
+    }
+
+    fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
+        let mut diagnostics = Vec::new();
+        for scored in self.state.trials.observe(records)? {
+            let Some((config, key)) = self.state.running.take() else {
+                bail!("trial {} finished but none was running", scored.trial);
+            };
+            self.state.history.tell(config, key, -scored.mean);
+            self.state.race.update(&self.state.history, config);
+            diagnostics.push(("trial_mean".to_string(), scored.mean));
+        }
+        if let Some(inc) = self.state.race.incumbent {
+            let h = &self.state.history;
+            diagnostics.push(("incumbent_mean".into(), -h.mean_cost(inc)));
+            diagnostics.push(("incumbent_trials".into(), h.runs[inc].len() as f64));
+        }
+        diagnostics.push(("configs".into(), self.state.history.configs.len() as f64));
+        diagnostics.push(("trials".into(), self.state.history.rows.len() as f64));
+        Ok(diagnostics)
+    }
+
+    fn generate(&self, problems: &[Problem], _seed: u64) -> Result<Vec<Parameters>> {
+        let centre = vec![0.5; self.state.trials.dimension()];
+        let point = self.incumbent().unwrap_or(&centre);
+        Ok(vec![self.state.trials.parameters(point)?; problems.len()])
+    }
+
+    fn save(&self) -> Result<Vec<u8>> {
+        serde_json::to_vec(&self.state)
+            .map_err(|e| Error::new(format!("cannot encode the state: {e}")))
+    }
+
+    fn load(&mut self, bytes: &[u8]) -> Result<()> {
+        let mut state: State = serde_json::from_slice(bytes)
+            .map_err(|e| Error::new(format!("not a smac checkpoint ({e})")))?;
+        if state.spec != self.state.spec
+            || state.trials.dimension() != self.state.trials.dimension()
+        {
+            bail!(
+                "the checkpoint is of {} on {} unit inputs, this run is {} on {}",
+                state.spec,
+                state.trials.dimension(),
+                self.state.spec,
+                self.state.trials.dimension()
+            );
+        }
+        state.history.reindex();
+        self.state = state;
+        Ok(())
+    }
+}
