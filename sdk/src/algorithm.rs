@@ -21,6 +21,22 @@ pub trait Algorithm: Send {
     /// carries the number of the proposal it used.
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>>;
 
+    /// For algorithms that compare candidates on the same problems (common random
+    /// numbers): parameters for up to `count` calls, each with the index, below
+    /// `available`, of the problem of the domain's fixed training list
+    /// ([`crate::ProblemSet::get`]) it must be planned on. The host calls it instead of
+    /// [`propose`](Self::propose) when the training set is such a list; the same
+    /// prefix-and-wait rule applies. `Ok(None)`, the default, declines: the host then
+    /// uses `propose` for the rest of the run.
+    fn propose_indexed(
+        &mut self,
+        count: usize,
+        available: usize,
+    ) -> Result<Option<Vec<(usize, Parameters)>>> {
+        let _ = (count, available);
+        Ok(None)
+    }
+
     /// Learns from finished calls (in any order, failed calls included) and returns
     /// diagnostics.
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics>;

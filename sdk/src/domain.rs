@@ -42,6 +42,14 @@ pub trait ProblemSet: Send {
     /// The number of distinct problems, if the set is a finite list.
     fn len(&self) -> Option<usize>;
 
+    /// The problem at `index` of a finite list (in its stored order, not the order
+    /// served), so that an algorithm can plan several candidates on the same problems
+    /// (common random numbers). `None`, the default, for sets without random access.
+    fn get(&self, index: usize) -> Option<Problem> {
+        let _ = index;
+        None
+    }
+
     /// Whether the set is a finite list with no problem in it.
     fn is_empty(&self) -> bool {
         self.len() == Some(0)

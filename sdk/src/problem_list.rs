@@ -53,6 +53,10 @@ impl ProblemSet for ProblemList {
     fn len(&self) -> Option<usize> {
         Some(self.problems.len())
     }
+
+    fn get(&self, index: usize) -> Option<Problem> {
+        self.problems.get(index).cloned()
+    }
 }
 
 #[cfg(test)]

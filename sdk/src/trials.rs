@@ -42,6 +42,9 @@ pub struct Trials {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct OpenTrial {
     unit: Vec<f64>,
+    /// Which common problems the trial runs on (see [`Trials::propose_indexed`]).
+    #[serde(default)]
+    key: u64,
     sum: f64,
     done: u64,
     failures: u64,
@@ -110,12 +113,52 @@ impl Trials {
         count: usize,
         mut next: impl FnMut(u64) -> Result<Option<Vec<f64>>>,
     ) -> Result<Vec<Parameters>> {
+        let calls = self.calls(count, |trial| Ok(next(trial)?.map(|unit| (unit, 0))))?;
+        Ok(calls.into_iter().map(|(_, _, p)| p).collect())
+    }
+
+    /// As [`propose`](Self::propose), for common random numbers
+    /// ([`crate::Algorithm::propose_indexed`]): `next(trial)` also gives the trial a
+    /// key, and the `j`-th call of a trial keyed `k` runs on the `j`-th problem of a
+    /// permutation of the `available` training problems seeded by `k`. Trials with the
+    /// same key therefore run on the same problems, in the same order.
+    pub fn propose_indexed(
+        &mut self,
+        count: usize,
+        available: usize,
+        next: impl FnMut(u64) -> Result<Option<(Vec<f64>, u64)>>,
+    ) -> Result<Vec<(usize, Parameters)>> {
+        if available == 0 {
+            bail!("no training problems to choose from");
+        }
+        let calls = self.calls(count, next)?;
+        let mut permutation: Option<(u64, Vec<usize>)> = None;
+        Ok(calls
+            .into_iter()
+            .map(|(key, j, parameters)| {
+                if permutation.as_ref().is_none_or(|(k, _)| *k != key) {
+                    permutation = Some((key, common_problems(key, available)));
+                }
+                let (_, order) = permutation.as_ref().expect("set above");
+                (order[(j % available as u64) as usize], parameters)
+            })
+            .collect())
+    }
+
+    /// Hands out up to `count` calls as (trial key, call within the trial, parameters).
+    fn calls(
+        &mut self,
+        count: usize,
+        mut next: impl FnMut(u64) -> Result<Option<(Vec<f64>, u64)>>,
+    ) -> Result<Vec<(u64, u64, Parameters)>> {
         let mut out = Vec::with_capacity(count);
-        let mut current: Option<(u64, Parameters)> = None;
+        let mut current: Option<(u64, u64, Parameters)> = None;
         while out.len() < count {
             let trial = self.proposed / self.batch;
             if self.proposed.is_multiple_of(self.batch) {
-                let Some(unit) = next(trial)? else { break };
+                let Some((unit, key)) = next(trial)? else {
+                    break;
+                };
                 if unit.len() != self.dimension() {
                     bail!(
                         "a candidate has {} coordinates, the space takes {}",
@@ -128,20 +171,22 @@ impl Trials {
                     trial,
                     OpenTrial {
                         unit,
+                        key,
                         sum: 0.0,
                         done: 0,
                         failures: 0,
                     },
                 );
-                current = Some((trial, parameters));
+                current = Some((trial, key, parameters));
             }
-            if current.as_ref().is_none_or(|(t, _)| *t != trial) {
+            if current.as_ref().is_none_or(|(t, _, _)| *t != trial) {
                 let Some(open) = self.open.get(&trial) else {
                     bail!("trial {trial} has calls left but is not open: corrupt state");
                 };
-                current = Some((trial, self.parameters(&open.unit)?));
+                current = Some((trial, open.key, self.parameters(&open.unit)?));
             }
-            out.push(current.as_ref().map(|(_, p)| p.clone()).expect("set above"));
+            let (_, key, parameters) = current.as_ref().expect("set above");
+            out.push((*key, self.proposed % self.batch, parameters.clone()));
             self.proposed += 1;
         }
         Ok(out)
@@ -178,6 +223,18 @@ impl Trials {
         }
         Ok(scored)
     }
+}
+
+/// The order in which trials keyed `key` visit `available` problems.
+fn common_problems(key: u64, available: usize) -> Vec<usize> {
+    use rand::{rngs::SmallRng, seq::SliceRandom, SeedableRng};
+    let mut order: Vec<usize> = (0..available).collect();
+    order.shuffle(&mut SmallRng::seed_from_u64(crate::seed::derive(
+        key,
+        "trials/common-problems",
+        0,
+    )));
+    order
 }
 
 #[cfg(test)]
@@ -256,6 +313,31 @@ mod tests {
             .unwrap();
         assert!(p[0].0[0].data.iter().all(|v| v.is_finite()));
         assert!(Trials::new(&spaces, 0, -1.0).is_err());
+    }
+
+    #[test]
+    fn trials_with_one_key_run_on_the_same_distinct_problems() {
+        let spaces = [ParameterSpace::Interval { count: 1 }];
+        let mut trials = Trials::new(&spaces, 5, -1.0).unwrap();
+        let keys = [7, 9, 7];
+        let calls = trials
+            .propose_indexed(15, 100, |t| Ok(Some((vec![0.5], keys[t as usize]))))
+            .unwrap();
+        let problems: Vec<usize> = calls.iter().map(|(i, _)| *i).collect();
+        assert_eq!(problems[0..5], problems[10..15], "same key, same problems");
+        assert_ne!(problems[0..5], problems[5..10]);
+        let mut distinct = problems[0..5].to_vec();
+        distinct.sort();
+        distinct.dedup();
+        assert_eq!(distinct.len(), 5);
+        assert!(problems.iter().all(|&i| i < 100));
+        // Fewer problems than calls: the trial cycles through all of them.
+        let mut small = Trials::new(&spaces, 4, -1.0).unwrap();
+        let calls = small
+            .propose_indexed(4, 2, |_| Ok(Some((vec![0.5], 1))))
+            .unwrap();
+        assert_eq!(calls[0].0, calls[2].0);
+        assert_ne!(calls[0].0, calls[1].0);
     }
 
     #[test]

@@ -4,8 +4,12 @@
 //! The first run starts at the cube's centre; each restart doubles λ and starts at a
 //! uniform point. A point outside the cube is evaluated clipped, and its cost is
 //! raised by `penalty · ‖x − clip(x)‖²`, which pulls the distribution back inside.
-//! Restart when the step size (times the largest axis) falls below `1e-12`, the
-//! covariance's condition number exceeds `1e14`, or the best cost stagnates.
+//! Restart on Hansen's criteria: the step size (times the largest axis) below `1e-12`,
+//! the covariance's condition number above `1e14`, or the costs flat (TolFun: the
+//! range of the recent generations' best costs and of the last generation below
+//! `1e-12`; noisy objectives never trigger it). The reported mean is that of the
+//! restart whose last generation had the lowest average cost, so a fresh restart
+//! does not replace a converged one.
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use opof_sdk::{bail, Args, Diagnostics, Result, Signature, Value};
@@ -13,7 +17,7 @@ use rand_chacha::{rand_core::RngCore, ChaCha8Rng};
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::driver::{default_lambda, ranking, weights, Report, Stagnation, Strategy};
+use crate::driver::{default_lambda, ranking, weights, Report, Strategy};
 
 /// CMA-ES state: the distribution, its paths and the restart bookkeeping.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -36,7 +40,12 @@ pub struct CmaEs {
     d: DVector<f64>,
     generation: u64,
     eigen_generation: u64,
-    stagnation: Stagnation,
+    /// Best cost of each recent generation, oldest first (TolFun's window).
+    recent_best: std::collections::VecDeque<f64>,
+    /// The last generation's average cost in this restart.
+    last_average: Option<f64>,
+    /// The final mean of the best finished restart and its last average cost.
+    best_restart: Option<(Vec<f64>, f64)>,
 }
 
 /// The strategy parameters that follow from `n` and λ.
@@ -93,7 +102,23 @@ impl CmaEs {
         self.d = DVector::from_element(n, 1.0);
         self.generation = 0;
         self.eigen_generation = 0;
-        self.stagnation = Stagnation::new(n, lambda);
+        self.recent_best.clear();
+        self.last_average = None;
+    }
+
+    /// TolFun over `10 + ⌈30n/λ⌉` generations, after recording `costs`.
+    fn flat(&mut self, costs: &[f64]) -> bool {
+        let window = 10 + (30 * self.n).div_ceil(self.lambda);
+        let best = costs.iter().copied().fold(f64::INFINITY, f64::min);
+        self.recent_best.push_back(best);
+        if self.recent_best.len() > window {
+            self.recent_best.pop_front();
+        }
+        let values = self.recent_best.iter().chain(costs);
+        let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+        self.recent_best.len() == window && hi - lo < 1e-12
     }
 
     fn decompose(&mut self) {
@@ -105,11 +130,10 @@ impl CmaEs {
         self.eigen_generation = self.generation;
     }
 
-    fn should_restart(&self, stalled: bool) -> bool {
+    fn should_restart(&self, flat: bool) -> bool {
         let max_axis = self.c.diagonal().max().sqrt();
         let condition = (self.d.max() / self.d.min()).powi(2);
-        stalled
-            || self.sigma * max_axis < 1e-12
+        flat || self.sigma * max_axis < 1e-12
             || !condition.is_finite()
             || condition > 1e14
             || !self.sigma.is_finite()
@@ -147,6 +171,7 @@ impl Strategy for CmaEs {
     }
 
     const DEFAULT_REPORT: Report = Report::Mean;
+    const DEFAULT_CRN: bool = true;
 
     fn create(args: &Args, n: usize, _rng: &mut ChaCha8Rng) -> Result<Self> {
         let sigma0: f64 = args.get("sigma")?;
@@ -184,7 +209,9 @@ impl Strategy for CmaEs {
             d: DVector::from_element(n, 1.0),
             generation: 0,
             eigen_generation: 0,
-            stagnation: Stagnation::new(n, lambda),
+            recent_best: Default::default(),
+            last_average: None,
+            best_restart: None,
         };
         es.start(lambda, DVector::from_element(n, 0.5));
         Ok(es)
@@ -238,8 +265,13 @@ impl Strategy for CmaEs {
         if self.generation - self.eigen_generation >= k.eigen_every {
             self.decompose();
         }
-        let stalled = self.stagnation.stalled(costs);
-        if self.should_restart(stalled) && self.restarts < self.max_restarts {
+        let average = costs.iter().sum::<f64>() / costs.len() as f64;
+        self.last_average = Some(average);
+        let flat = self.flat(costs);
+        if self.should_restart(flat) && self.restarts < self.max_restarts {
+            if self.best_restart.as_ref().is_none_or(|(_, a)| average < *a) {
+                self.best_restart = Some((self.mean.iter().copied().collect(), average));
+            }
             self.restarts += 1;
             let mean = uniform(self.n, rng);
             self.start(self.lambda * 2, mean);
@@ -247,7 +279,10 @@ impl Strategy for CmaEs {
     }
 
     fn mean(&self) -> Vec<f64> {
-        self.mean.iter().copied().collect()
+        match (&self.best_restart, self.last_average) {
+            (Some((mean, best)), current) if current.is_none_or(|c| *best < c) => mean.clone(),
+            _ => self.mean.iter().copied().collect(),
+        }
     }
 
     fn penalty(&self, point: &[f64]) -> f64 {
@@ -316,6 +351,25 @@ mod tests {
         assert_eq!((s.lambda, s.restarts), (12, 1));
         assert_eq!(s.sigma, 0.3);
         assert_eq!(s.ask(&mut rng).len(), 12);
+        // Until the new restart has a generation, the old restart's mean is reported.
+        assert_eq!(s.mean(), s.best_restart.clone().unwrap().0);
+    }
+
+    #[test]
+    fn flat_costs_restart_but_noisy_ones_do_not() {
+        let mut s = es("cmaes[lambda=10]", 3);
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        for g in 0..40 {
+            let points = s.ask(&mut rng);
+            let costs: Vec<f64> = (0..10).map(|i| ((g * 10 + i) % 7) as f64).collect();
+            s.tell(&points, &costs, &mut rng);
+        }
+        assert_eq!(s.restarts, 0);
+        for _ in 0..19 {
+            let points = s.ask(&mut rng);
+            s.tell(&points, &[1.0; 10], &mut rng);
+        }
+        assert_eq!(s.restarts, 1, "19 flat generations fill the window of 19");
     }
 
     #[test]

@@ -24,6 +24,12 @@ pub trait Strategy: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The report the generator uses by default.
     const DEFAULT_REPORT: Report;
 
+    /// Whether the points of one ask run on the same problems by default. Right for
+    /// a strategy that ranks the points of one generation; wrong for one that also
+    /// compares a generation's costs with the previous one's (MMES), since a change of
+    /// problems then shifts every cost at once.
+    const DEFAULT_CRN: bool;
+
     /// A strategy on `n` unit-cube coordinates from bound arguments.
     fn create(args: &Args, n: usize, rng: &mut ChaCha8Rng) -> Result<Self>;
 
@@ -86,6 +92,8 @@ struct State<S: Strategy> {
     spec: String,
     seed: u64,
     report: Report,
+    /// Whether the points of one ask run on the same problems.
+    common_problems: bool,
     strategy: S,
     trials: Trials,
     /// The points of the current ask, the trial of the first, and their costs.
@@ -105,6 +113,11 @@ impl<S: Strategy + std::fmt::Debug> AlgorithmFactory for Es<S> {
                 "batch",
                 Value::Int(50),
                 "planner calls averaged per candidate",
+            )
+            .optional(
+                "crn",
+                Value::Bool(S::DEFAULT_CRN),
+                "common random numbers: the candidates of a generation run on the same problems",
             )
             .optional(
                 "report",
@@ -127,6 +140,7 @@ impl<S: Strategy + std::fmt::Debug> AlgorithmFactory for Es<S> {
                 spec: args.canonical(),
                 seed,
                 report,
+                common_problems: args.get("crn")?,
                 strategy,
                 trials,
                 points: Vec::new(),
@@ -178,6 +192,26 @@ impl<S: Strategy> Algorithm for Es<S> {
         let out = trials.propose(problems.len(), |trial| Ok(state.point(trial)))?;
         state.trials = trials;
         Ok(out)
+    }
+
+    fn propose_indexed(
+        &mut self,
+        count: usize,
+        available: usize,
+    ) -> Result<Option<Vec<(usize, Parameters)>>> {
+        let state = &mut self.state;
+        if !state.common_problems {
+            return Ok(None);
+        }
+        let mut trials = state.trials.clone();
+        let out = trials.propose_indexed(count, available, |trial| {
+            // Every point of one ask runs on the same problems.
+            Ok(state
+                .point(trial)
+                .map(|p| (p, seed::derive(state.seed, "es/problems", state.asks))))
+        })?;
+        state.trials = trials;
+        Ok(Some(out))
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
@@ -336,5 +370,104 @@ mod tests {
         assert!(s.stalled(&[5.0]));
         s.reset();
         assert!(!s.stalled(&[5.0]));
+    }
+}
+
+#[cfg(test)]
+mod algorithm_tests {
+    use super::*;
+    use crate::{cmaes::CmaEs, mmes::Mmes};
+    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace};
+
+    fn domain() -> DomainInfo {
+        DomainInfo {
+            spec: "Toy".into(),
+            description: String::new(),
+            parameters: vec![
+                ParameterSpace::Interval { count: 2 },
+                ParameterSpace::Simplex { count: 1, dim: 3 },
+            ],
+            features: vec![FeatureSpec {
+                name: "x".into(),
+                kind: FeatureKind::Flat { len: 1 },
+            }],
+            objective_range: [-5.0, 0.0],
+        }
+    }
+
+    fn create<S: Strategy + std::fmt::Debug>(spec: &str) -> Es<S> {
+        Es::<S>::create(&Es::<S>::signature().parse(spec).unwrap(), &domain(), 11).unwrap()
+    }
+
+    /// Three calls per round, observed in reverse order; the objective prefers a
+    /// first interval value of 0.8 and a simplex leaning on its last entry.
+    fn run<S: Strategy>(alg: &mut Es<S>, rounds: usize, indexed: bool) {
+        for _ in 0..rounds {
+            let proposals: Vec<(usize, Parameters)> = if indexed {
+                alg.propose_indexed(3, 40).unwrap().unwrap()
+            } else {
+                alg.propose(&[problem(0), problem(0), problem(0)])
+                    .unwrap()
+                    .into_iter()
+                    .map(|p| (0, p))
+                    .collect()
+            };
+            let first = alg.state.trials.proposed() - proposals.len() as u64;
+            let mut records: Vec<Record> = proposals
+                .into_iter()
+                .enumerate()
+                .map(|(i, (index, parameters))| {
+                    let x = &parameters.0;
+                    let objective = -(x[0].data[0] - 0.8).powi(2)
+                        - (1.0 - x[1].data[2]).powi(2)
+                        - index as f32 * 0.001;
+                    Record {
+                        proposal: first + i as u64,
+                        problem: problem(index as u64),
+                        parameters,
+                        outcome: Ok(Outcome::new(objective as f64)),
+                    }
+                })
+                .collect();
+            records.reverse();
+            alg.observe(&records).unwrap();
+        }
+    }
+
+    fn problem(id: u64) -> Problem {
+        Problem {
+            id,
+            features: vec![],
+            payload: vec![],
+        }
+    }
+
+    fn resumes_exactly<S: Strategy + std::fmt::Debug>(spec: &str, indexed: bool) {
+        let mut a: Es<S> = create(spec);
+        run(&mut a, 100, indexed);
+        let mut b: Es<S> = create(spec);
+        b.load(&a.save().unwrap()).unwrap();
+        run(&mut a, 100, indexed);
+        run(&mut b, 100, indexed);
+        assert!(a.save().unwrap() == b.save().unwrap(), "{spec}");
+        let mut other: Es<S> = create(&spec.replace("batch=4", "batch=5"));
+        assert!(other.load(&a.save().unwrap()).is_err());
+        assert!(other.load(b"junk").is_err());
+    }
+
+    #[test]
+    fn save_and_load_continue_exactly() {
+        resumes_exactly::<CmaEs>("cmaes[batch=4]", true);
+        resumes_exactly::<Mmes>("mmes[batch=4]", false);
+    }
+
+    #[test]
+    fn cmaes_moves_its_mean_towards_the_optimum_and_generates_it() {
+        let mut alg: Es<CmaEs> = create("cmaes[batch=4]");
+        run(&mut alg, 1500, true);
+        let generated = alg.generate(&[problem(0)], 0).unwrap();
+        let x = &generated[0].0;
+        assert!((x[0].data[0] - 0.8).abs() < 0.05, "{x:?}");
+        assert!(x[1].data[2] > 0.9, "{x:?}");
     }
 }

@@ -122,6 +122,10 @@ impl Strategy for Mmes {
     }
 
     const DEFAULT_REPORT: Report = Report::Best;
+    // The paired test compares each generation's ranked costs with the previous
+    // generation's: with common problems per generation, a change of problems would
+    // pass or fail every rank at once and make σ jump.
+    const DEFAULT_CRN: bool = false;
 
     fn create(args: &Args, n: usize, rng: &mut ChaCha8Rng) -> Result<Self> {
         let sigma0: f64 = args.get("sigma")?;

@@ -47,6 +47,8 @@ struct State {
     selector: Selector,
     /// Whether SMAC's own selector has run out.
     exhausted: bool,
+    /// Whether trials with the same racing key run on the same problems.
+    common_problems: bool,
     /// The trial whose calls are out: (configuration, key).
     running: Option<(usize, u64)>,
     rng: ChaCha8Rng,
@@ -79,6 +81,11 @@ impl AlgorithmFactory for Smac {
             "max_rows",
             Value::Int(5000),
             "trials the forest is fitted on at most (0: all, as SMAC3)",
+        )
+        .optional(
+            "crn",
+            Value::Bool(true),
+            "common random numbers: a racing key is a fixed set of training problems",
         )
         .optional(
             "candidates",
@@ -121,6 +128,7 @@ impl AlgorithmFactory for Smac {
                 race,
                 selector: Selector::new(settings, seed, n, design),
                 exhausted: false,
+                common_problems: args.get("crn")?,
                 running: None,
                 rng,
             },
@@ -144,6 +152,17 @@ fn sobol_design(count: usize, n: usize, seed: u64, rng: &mut ChaCha8Rng) -> Vec<
 }
 
 impl Smac {
+    /// Starts the next trial, if `may_start`: one trial at a time, a new one only
+    /// when the last one is told. Returns its configuration and racing key.
+    fn start_trial(&mut self, may_start: &mut bool) -> Option<(Vec<f64>, u64)> {
+        if !std::mem::take(may_start) {
+            return None;
+        }
+        let (config, key) = self.next_trial();
+        self.state.running = Some((config, key));
+        Some((self.state.history.configs[config].clone(), key))
+    }
+
     /// The incumbent's configuration, if any trial was told.
     pub fn incumbent(&self) -> Option<&[f64]> {
         self.state
@@ -183,20 +202,29 @@ impl Algorithm for Smac {
     }
 
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
-        // One trial at a time: a new one starts only when the last one is told.
         let mut may_start = self.state.trials.open() == 0;
         let mut trials = self.state.trials.clone();
         let out = trials.propose(problems.len(), |_| {
-            if !may_start {
-                return Ok(None);
-            }
-            may_start = false;
-            let (config, key) = self.next_trial();
-            self.state.running = Some((config, key));
-            Ok(Some(self.state.history.configs[config].clone()))
+            Ok(self.start_trial(&mut may_start).map(|(unit, _)| unit))
         })?;
         self.state.trials = trials;
         Ok(out)
+    }
+
+    fn propose_indexed(
+        &mut self,
+        count: usize,
+        available: usize,
+    ) -> Result<Option<Vec<(usize, Parameters)>>> {
+        if !self.state.common_problems {
+            return Ok(None);
+        }
+        let mut may_start = self.state.trials.open() == 0;
+        let mut trials = self.state.trials.clone();
+        let out =
+            trials.propose_indexed(count, available, |_| Ok(self.start_trial(&mut may_start)))?;
+        self.state.trials = trials;
+        Ok(Some(out))
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
@@ -247,5 +275,80 @@ impl Algorithm for Smac {
         state.history.reindex();
         self.state = state;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace};
+
+    fn domain() -> DomainInfo {
+        DomainInfo {
+            spec: "Toy".into(),
+            description: String::new(),
+            parameters: vec![ParameterSpace::Interval { count: 3 }],
+            features: vec![FeatureSpec {
+                name: "x".into(),
+                kind: FeatureKind::Flat { len: 1 },
+            }],
+            objective_range: [-3.0, 0.0],
+        }
+    }
+
+    fn smac(spec: &str) -> Smac {
+        Smac::create(&Smac::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
+    }
+
+    /// One call at a time on a bowl around (0.3, 0.6, 0.9) plus a per-problem offset.
+    fn run(alg: &mut Smac, calls: usize) {
+        for _ in 0..calls {
+            let chosen = alg.propose_indexed(1, 20).unwrap().unwrap();
+            let (index, parameters) = chosen.into_iter().next().unwrap();
+            let x = &parameters.0[0].data;
+            let objective = -(x[0] - 0.3).powi(2)
+                - (x[1] - 0.6).powi(2)
+                - (x[2] - 0.9).powi(2)
+                - index as f32 * 0.01;
+            let record = Record {
+                proposal: alg.state.trials.proposed() - 1,
+                problem: Problem {
+                    id: index as u64,
+                    features: vec![],
+                    payload: vec![],
+                },
+                parameters,
+                outcome: Ok(Outcome::new(objective as f64)),
+            };
+            alg.observe(&[record]).unwrap();
+        }
+    }
+
+    #[test]
+    fn it_approaches_the_optimum_of_a_bowl() {
+        let mut alg = smac("smac[batch=2]");
+        run(&mut alg, 600);
+        let best = alg.incumbent().unwrap();
+        let d = (best[0] - 0.3).powi(2) + (best[1] - 0.6).powi(2) + (best[2] - 0.9).powi(2);
+        assert!(d < 0.02, "incumbent {best:?}");
+    }
+
+    #[test]
+    fn save_and_load_continue_exactly() {
+        let mut a = smac("smac[batch=2]");
+        run(&mut a, 200);
+        let mut b = smac("smac[batch=2]");
+        b.load(&a.save().unwrap()).unwrap();
+        run(&mut a, 200);
+        run(&mut b, 200);
+        let (sa, sb) = (a.save().unwrap(), b.save().unwrap());
+        assert!(sa == sb, "the states differ after loading");
+        let mut other = smac("smac[batch=3]");
+        assert!(other
+            .load(&a.save().unwrap())
+            .unwrap_err()
+            .message()
+            .contains("smac[batch=2]"));
+        assert!(other.load(b"junk").is_err());
     }
 }

@@ -62,16 +62,24 @@ pub struct Engine<'a> {
     info: DomainInfo,
     pool: Pool,
     evaluator: Evaluator,
+    /// The training problems as a fixed list with random access, if the domain's
+    /// training set is one: what `propose_indexed` chooses from.
+    fixed: Option<Box<dyn ProblemSet>>,
+    /// Whether to offer the algorithm `propose_indexed` (until it declines).
+    indexed: bool,
 }
 
 impl<'a> Engine<'a> {
     /// Starts `workers` training planners and `workers` evaluation planners.
     pub fn new(domain: &'a dyn Domain, workers: usize) -> Result<Self> {
+        let fixed = random_access(domain.problem_set(Split::Train, 0)?);
         Ok(Engine {
             domain,
             info: domain.info(),
             pool: Pool::new(domain, workers, "train")?,
             evaluator: Evaluator::new(domain, workers)?,
+            indexed: fixed.is_some(),
+            fixed,
         })
     }
 
@@ -164,6 +172,8 @@ impl<'a> Engine<'a> {
         let (replies, inboxes): (Vec<_>, Vec<_>) = (0..workers).map(|_| channel()).unzip();
         let mut learner = Learner {
             info: &self.info,
+            fixed: self.fixed.as_deref(),
+            indexed: &mut self.indexed,
             inbox: Inbox::new(inbox),
             replies,
             run_seed,
@@ -181,6 +191,12 @@ impl<'a> Engine<'a> {
             learner.learn(algorithm, state, end)
         })
     }
+}
+
+/// `set` if it is a non-empty fixed list with random access ([`ProblemSet::get`]).
+fn random_access(set: Box<dyn ProblemSet>) -> Option<Box<dyn ProblemSet>> {
+    let usable = set.len().is_some_and(|n| n > 0) && set.get(0).is_some();
+    usable.then_some(set)
 }
 
 /// A worker: draw, ask, plan, report, until told to stop.
@@ -277,6 +293,8 @@ impl<T> Inbox<T> {
 /// The learner's side of a segment's channels.
 struct Learner<'a> {
     info: &'a DomainInfo,
+    fixed: Option<&'a dyn ProblemSet>,
+    indexed: &'a mut bool,
     inbox: Inbox<ToLearner>,
     replies: Vec<Sender<ToWorker>>,
     run_seed: u64,
@@ -326,13 +344,12 @@ impl Learner<'_> {
             if asks.is_empty() {
                 continue;
             }
-            let problems: Vec<Problem> = asks.iter().map(|(_, p)| p.clone()).collect();
             let in_flight = issued - state.calls;
-            match propose(self.info, algorithm, &problems, in_flight) {
+            match self.proposals(algorithm, &asks, in_flight) {
                 Ok(proposals) => {
                     // Asks beyond what the algorithm could propose wait for results.
-                    let answered: Vec<(usize, Problem)> = asks.drain(..proposals.len()).collect();
-                    for ((worker, problem), parameters) in answered.into_iter().zip(proposals) {
+                    let answered: Vec<usize> = asks.drain(..proposals.len()).map(|a| a.0).collect();
+                    for (worker, (problem, parameters)) in answered.into_iter().zip(proposals) {
                         let seed = seed::derive(self.run_seed, "train/call", issued);
                         let plan = ToWorker::Plan {
                             proposal: issued,
@@ -353,6 +370,45 @@ impl Learner<'_> {
             }
         }
         error.map_or(Ok(()), Err)
+    }
+
+    /// Parameters for a prefix of `asks`, each with the problem to plan: the worker's
+    /// own, or the fixed-list problem the algorithm chose for common random numbers.
+    fn proposals(
+        &mut self,
+        algorithm: &mut dyn Algorithm,
+        asks: &[(usize, Problem)],
+        in_flight: u64,
+    ) -> Result<Vec<(Problem, Parameters)>> {
+        if let (Some(list), true) = (self.fixed, *self.indexed) {
+            let available = list.len().unwrap_or(0);
+            let name = algorithm.info().spec;
+            let chosen = algorithm
+                .propose_indexed(asks.len(), available)
+                .map_err(|e| e.context(format!("algorithm {name} failed to propose parameters")))?;
+            match chosen {
+                Some(chosen) => {
+                    let mut out = Vec::with_capacity(chosen.len());
+                    for (index, parameters) in chosen {
+                        let Some(problem) = list.get(index).filter(|_| index < available) else {
+                            return Err(Error::new(format!(
+                                "algorithm {name} chose training problem {index} of \
+                                 {available}: fix the algorithm"
+                            )));
+                        };
+                        out.push((problem, parameters));
+                    }
+                    let (problems, params): (Vec<Problem>, Vec<Parameters>) =
+                        out.into_iter().unzip();
+                    check(self.info, &name, &params, asks.len(), in_flight)?;
+                    return Ok(problems.into_iter().zip(params).collect());
+                }
+                None => *self.indexed = false,
+            }
+        }
+        let problems: Vec<Problem> = asks.iter().map(|(_, p)| p.clone()).collect();
+        let params = propose(self.info, algorithm, &problems, in_flight)?;
+        Ok(problems.into_iter().zip(params).collect())
     }
 
     fn observe(
@@ -401,11 +457,23 @@ fn propose(
     let proposals = algorithm
         .propose(problems)
         .map_err(|e| e.context(format!("algorithm {name} failed to propose parameters")))?;
-    if proposals.len() > problems.len() {
+    check(info, &name, &proposals, problems.len(), in_flight)?;
+    Ok(proposals)
+}
+
+/// Checks proposals for `asked` calls: at most that many, at least one while no call
+/// is in flight, each fitting the parameter space.
+fn check(
+    info: &DomainInfo,
+    name: &str,
+    proposals: &[Parameters],
+    asked: usize,
+    in_flight: u64,
+) -> Result<()> {
+    if proposals.len() > asked {
         return Err(Error::new(format!(
-            "algorithm {name} proposed {} parameter sets for {} problems: fix the algorithm",
+            "algorithm {name} proposed {} parameter sets for {asked} problems: fix the algorithm",
             proposals.len(),
-            problems.len()
         )));
     }
     if proposals.is_empty() && in_flight == 0 {
@@ -414,7 +482,7 @@ fn propose(
              wait forever: fix the algorithm"
         )));
     }
-    for p in &proposals {
+    for p in proposals {
         p.validate(&info.parameters).map_err(|e| {
             Error::new(format!(
                 "algorithm {name} proposed parameters that do not fit {}: {e}: fix the algorithm",
@@ -422,5 +490,5 @@ fn propose(
             ))
         })?;
     }
-    Ok(proposals)
+    Ok(())
 }

@@ -10,7 +10,7 @@ use std::{
 use abi_stable::{
     prefix_type::PrefixTypeTrait,
     sabi_trait::TD_Opaque,
-    std_types::{ROption, RResult, RStr, RString, RVec},
+    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2},
 };
 
 use super::{
@@ -328,6 +328,13 @@ impl FfiProblemSet for ProblemSetAdapter {
             Err(_) => ROption::RNone,
         }
     }
+
+    fn get(&self, index: u64) -> ROption<RProblem> {
+        match catch_unwind(AssertUnwindSafe(|| self.0.get(index as usize))) {
+            Ok(problem) => problem.as_ref().map(RProblem::from).into(),
+            Err(_) => ROption::RNone,
+        }
+    }
 }
 
 struct PlannerAdapter(Box<dyn Planner>);
@@ -368,6 +375,21 @@ impl FfiAlgorithm for AlgorithmAdapter {
     fn propose(&mut self, problems: RVec<RProblem>) -> RResult<RVec<RVec<RTensor>>, RString> {
         guard("proposing parameters", || {
             Ok(proposals_to(self.0.propose(&problems_from(&problems))?))
+        })
+    }
+
+    fn propose_indexed(
+        &mut self,
+        count: u64,
+        available: u64,
+    ) -> RResult<ROption<RIndexedProposals>, RString> {
+        guard("proposing parameters", || {
+            let Some(indexed) = self.0.propose_indexed(count as usize, available as usize)? else {
+                return Ok(ROption::RNone);
+            };
+            let indices = indexed.iter().map(|(i, _)| *i as u64).collect();
+            let params = indexed.iter().map(|(_, p)| parameters_to_ffi(p)).collect();
+            Ok(ROption::RSome(Tuple2(indices, params)))
         })
     }
 

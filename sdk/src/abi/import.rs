@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use abi_stable::{
     library::{lib_header_from_path, LibraryError},
-    std_types::{ROption, RResult, RStr, RString, RVec},
+    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2},
 };
 
 use super::{
@@ -182,6 +182,13 @@ impl ProblemSet for RemoteProblemSet {
     fn len(&self) -> Option<usize> {
         self.0.len().into_option().map(|n| n as usize)
     }
+
+    fn get(&self, index: usize) -> Option<Problem> {
+        self.0
+            .get(index as u64)
+            .into_option()
+            .map(|p| Problem::from(&p))
+    }
 }
 
 struct RemotePlanner(FfiPlannerBox);
@@ -210,6 +217,21 @@ impl Algorithm for RemoteAlgorithm {
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
         let proposals = from_ffi(self.ffi.propose(problems_to(problems)))?;
         Ok(proposals.iter().map(parameters_from_ffi).collect())
+    }
+
+    fn propose_indexed(
+        &mut self,
+        count: usize,
+        available: usize,
+    ) -> Result<Option<Vec<(usize, Parameters)>>> {
+        let indexed = from_ffi(self.ffi.propose_indexed(count as u64, available as u64))?;
+        Ok(indexed.into_option().map(|Tuple2(indices, params)| {
+            indices
+                .iter()
+                .zip(params.iter())
+                .map(|(i, p)| (*i as usize, parameters_from_ffi(p)))
+                .collect()
+        }))
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {

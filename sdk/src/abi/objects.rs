@@ -7,7 +7,7 @@
 
 use abi_stable::{
     sabi_trait,
-    std_types::{RBox, ROption, RResult, RStr, RString, RVec},
+    std_types::{RBox, ROption, RResult, RStr, RString, RVec, Tuple2},
 };
 
 use super::types::{ROutcome, RProblem, RRecord, RTensor};
@@ -41,8 +41,11 @@ pub trait FfiProblemSet: Send {
     fn next(&mut self, previous: ROption<RRecord>) -> RResult<RProblem, RString>;
 
     /// See [`crate::ProblemSet::len`].
-    #[sabi(last_prefix_field)]
     fn len(&self) -> ROption<u64>;
+
+    /// See [`crate::ProblemSet::get`].
+    #[sabi(last_prefix_field)]
+    fn get(&self, index: u64) -> ROption<RProblem>;
 }
 
 /// A [`crate::Planner`] at the boundary.
@@ -67,6 +70,13 @@ pub trait FfiAlgorithm: Send {
     /// See [`crate::Algorithm::propose`].
     fn propose(&mut self, problems: RVec<RProblem>) -> RResult<RVec<RVec<RTensor>>, RString>;
 
+    /// See [`crate::Algorithm::propose_indexed`]: problem indices and parameters.
+    fn propose_indexed(
+        &mut self,
+        count: u64,
+        available: u64,
+    ) -> RResult<ROption<RIndexedProposals>, RString>;
+
     /// See [`crate::Algorithm::observe`]; diagnostics as a JSON list of pairs.
     fn observe(&mut self, records: RVec<RRecord>) -> RResult<RString, RString>;
 
@@ -84,6 +94,9 @@ pub trait FfiAlgorithm: Send {
     #[sabi(last_prefix_field)]
     fn load(&mut self, state: RVec<u8>) -> RResult<(), RString>;
 }
+
+/// Problem indices and the parameters for each, from `propose_indexed`.
+pub type RIndexedProposals = Tuple2<RVec<u64>, RVec<RVec<RTensor>>>;
 
 /// An owned [`FfiDomain`] object.
 pub type FfiDomainBox = FfiDomain_TO<'static, RBox<()>>;
