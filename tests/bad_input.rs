@@ -40,8 +40,9 @@ fn unknown_names_and_bad_arguments_say_what_exists() {
         err.contains("RandomWalk2D") && err.contains("Maze2D"),
         "{err}"
     );
-    let err = fails(&["train", "--domain", "Maze2D[5]", "--algo", "smac"]);
-    assert!(err.contains("unknown algorithm 'smac'"), "{err}");
+    let err = fails(&["train", "--domain", "Maze2D[5]", "--algo", "tpe"]);
+    assert!(err.contains("unknown algorithm 'tpe'"), "{err}");
+    assert!(err.contains("smac") && err.contains("cmaes"), "{err}");
     let err = fails(&["probe", "--domain", "Maze2D[6]"]);
     assert!(err.contains("Maze2D needs an odd size"), "{err}");
     let err = fails(&["probe", "--domain", "Maze2D[5, speed=2]"]);
