@@ -3,7 +3,8 @@
 //! between the best cut's neighbours, and with `log_y` predictions that average each
 //! leaf in the original scale and take mean and variance across trees.
 
-use rand_chacha::ChaCha8Rng;
+use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
+use rayon::prelude::*;
 use rand_distr::{Distribution, Uniform};
 
 use opof_sdk::rand::{seq::SliceRandom, Rng};
@@ -48,9 +49,15 @@ struct Cut {
 
 impl Forest {
     /// Fits `trees` trees to rows `x` (all of one length) and responses `y`.
+    /// Each tree draws from its own generator seeded from `rng`, so the forest is the
+    /// same however the trees are scheduled on threads.
     pub fn fit(x: &[Vec<f64>], y: &[f64], trees: usize, rng: &mut ChaCha8Rng) -> Forest {
         assert_eq!(x.len(), y.len(), "one response per row");
-        let trees = (0..trees).map(|_| Tree::fit(x, y, rng)).collect();
+        let seeds: Vec<u64> = (0..trees).map(|_| rng.gen()).collect();
+        let trees = seeds
+            .par_iter()
+            .map(|&s| Tree::fit(x, y, &mut ChaCha8Rng::seed_from_u64(s)))
+            .collect();
         Forest { trees }
     }
 
@@ -72,6 +79,9 @@ impl Forest {
 }
 
 impl Tree {
+    /// Grows a tree breadth-first. Each feature's points are sorted once; a node is a
+    /// range of positions that holds the same points in every feature's order, and a
+    /// split partitions each order stably, so no node ever sorts again.
     fn fit(x: &[Vec<f64>], y: &[f64], rng: &mut ChaCha8Rng) -> Tree {
         let n = x.len();
         let features = x.first().map_or(0, Vec::len);
@@ -83,23 +93,32 @@ impl Tree {
                 weight[pick.sample(rng)] += 1;
             }
         }
-        let root: Vec<usize> = (0..n).filter(|&i| weight[i] > 0).collect();
+        let drawn: Vec<usize> = (0..n).filter(|&i| weight[i] > 0).collect();
+        let mut sorted: Vec<Vec<usize>> = (0..features)
+            .map(|f| {
+                let mut order = drawn.clone();
+                order.sort_by(|&a, &b| x[a][f].total_cmp(&x[b][f]));
+                order
+            })
+            .collect();
         let mut nodes = vec![Node::Leaf { values: vec![] }];
-        let mut queue = std::collections::VecDeque::from([(0usize, root, 0usize)]);
-        let mut order: Vec<usize> = (0..features).collect();
-        while let Some((id, points, depth)) = queue.pop_front() {
+        let mut queue = std::collections::VecDeque::from([(0usize, 0usize, drawn.len(), 0usize)]);
+        let mut feature_order: Vec<usize> = (0..features).collect();
+        let mut goes_left = vec![false; n];
+        let mut scratch = Vec::with_capacity(drawn.len());
+        while let Some((id, lo, hi, depth)) = queue.pop_front() {
+            let points = if features > 0 { &sorted[0][lo..hi] } else { &drawn[lo..hi] };
             let total: u32 = points.iter().map(|&i| weight[i]).sum();
-            let pure = points
-                .iter()
-                .all(|&i| (y[i] - y[points[0]]).abs() <= PURITY);
+            let pure = points.iter().all(|&i| (y[i] - y[points[0]]).abs() <= PURITY);
             let splittable = depth < MAX_DEPTH
                 && points.len() >= 2
                 && total >= 2
                 && !pure
                 && nodes.len() + 2 <= MAX_NODES;
             let cut = if splittable {
-                order.shuffle(rng);
-                best_cut(x, y, &weight, &points, &order, rng)
+                feature_order.shuffle(rng);
+                let node: Vec<&[usize]> = sorted.iter().map(|o| &o[lo..hi]).collect();
+                best_cut(x, y, &weight, &node, &feature_order, rng)
             } else {
                 None
             };
@@ -109,9 +128,16 @@ impl Tree {
                 };
                 continue;
             };
-            let (right, left): (Vec<usize>, Vec<usize>) = points
-                .into_iter()
-                .partition(|&i| x[i][cut.feature] > cut.threshold);
+            for &i in points {
+                goes_left[i] = x[i][cut.feature] <= cut.threshold;
+            }
+            let left = points.iter().filter(|&&i| goes_left[i]).count();
+            for order in &mut sorted {
+                scratch.clear();
+                scratch.extend(order[lo..hi].iter().filter(|&&i| goes_left[i]));
+                scratch.extend(order[lo..hi].iter().filter(|&&i| !goes_left[i]));
+                order[lo..hi].copy_from_slice(&scratch);
+            }
             let (l, r) = (nodes.len(), nodes.len() + 1);
             nodes.push(Node::Leaf { values: vec![] });
             nodes.push(Node::Leaf { values: vec![] });
@@ -121,8 +147,8 @@ impl Tree {
                 left: l,
                 right: r,
             };
-            queue.push_back((l, left, depth + 1));
-            queue.push_back((r, right, depth + 1));
+            queue.push_back((l, lo, lo + left, depth + 1));
+            queue.push_back((r, lo + left, hi, depth + 1));
         }
         Tree { nodes }
     }
@@ -155,26 +181,26 @@ impl Tree {
 }
 
 /// The weighted-variance-minimising cut over `features` (in that order; earlier
-/// features win ties), or `None` if no feature separates the points.
+/// features win ties), or `None` if no feature separates the points. `sorted[f]`
+/// holds the node's points sorted by feature `f`.
 fn best_cut(
     x: &[Vec<f64>],
     y: &[f64],
     weight: &[u32],
-    points: &[usize],
+    sorted: &[&[usize]],
     features: &[usize],
     rng: &mut ChaCha8Rng,
 ) -> Option<Cut> {
     let (mut w_all, mut s_all, mut ss_all) = (0.0, 0.0, 0.0);
-    for &i in points {
+    for &i in sorted[0] {
         let w = weight[i] as f64;
         w_all += w;
         s_all += w * y[i];
         ss_all += w * y[i] * y[i];
     }
     let mut best: Option<(Cut, f64, f64)> = None;
-    let mut sorted = points.to_vec();
     for &f in features {
-        sorted.sort_by(|&a, &b| x[a][f].total_cmp(&x[b][f]));
+        let sorted = sorted[f];
         let (mut wl, mut sl, mut ssl) = (0.0, 0.0, 0.0);
         let mut k = 0;
         while k < sorted.len() {
@@ -262,7 +288,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(2);
         let x = vec![vec![0.2], vec![0.4]];
         let y = vec![0.0, 1.0];
-        let cut = best_cut(&x, &y, &[1, 1], &[0, 1], &[0], &mut rng).unwrap();
+        let cut = best_cut(&x, &y, &[1, 1], &[&[0, 1]], &[0], &mut rng).unwrap();
         assert!(cut.threshold > 0.2 && cut.threshold < 0.4);
         assert_eq!(cut.loss, 0.0);
     }

@@ -3,7 +3,8 @@
 //! evaluated configurations, merged into one list, best expected improvement first.
 
 use opof_sdk::rand::{seq::SliceRandom, Rng};
-use rand_chacha::ChaCha8Rng;
+use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
+use rayon::prelude::*;
 use rand_distr::{Distribution, Normal};
 
 use crate::{acquisition::log_ei, forest::Forest};
@@ -92,9 +93,18 @@ pub fn maximize(
             }
         }
     }
-    let mut local: Vec<(f64, Vec<f64>)> = starts
-        .into_iter()
-        .map(|s| local_search(surrogate, s, effort.plateau, rng))
+    // Each start climbs with its own seeded generator, in parallel.
+    let seeded: Vec<(Vec<f64>, u64)> = starts.into_iter().map(|s| (s, rng.gen())).collect();
+    let mut local: Vec<(f64, Vec<f64>)> = seeded
+        .into_par_iter()
+        .map(|(s, seed)| {
+            local_search(
+                surrogate,
+                s,
+                effort.plateau,
+                &mut ChaCha8Rng::seed_from_u64(seed),
+            )
+        })
         .collect();
     local.shuffle(rng);
     let mut all = random;
@@ -223,7 +233,8 @@ mod tests {
             plateau: 10,
         };
         let list = maximize(&s, &x, 2, effort, &mut rng);
-        assert!(list.len() >= 10 && list.len() <= 28);
+        // 8 random candidates, then at most 10 + 10 + 8 local-search starts.
+        assert!(list.len() >= 18 && list.len() <= 36, "{}", list.len());
         let eis: Vec<f64> = list.iter().map(|c| s.ei(c)).collect();
         assert!(eis.windows(2).all(|w| w[0] >= w[1]), "sorted by EI");
         let top = &list[0];
