@@ -4,8 +4,8 @@
 //! leaf in the original scale and take mean and variance across trees.
 
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
-use rayon::prelude::*;
 use rand_distr::{Distribution, Uniform};
+use rayon::prelude::*;
 
 use opof_sdk::rand::{seq::SliceRandom, Rng};
 
@@ -107,9 +107,15 @@ impl Tree {
         let mut goes_left = vec![false; n];
         let mut scratch = Vec::with_capacity(drawn.len());
         while let Some((id, lo, hi, depth)) = queue.pop_front() {
-            let points = if features > 0 { &sorted[0][lo..hi] } else { &drawn[lo..hi] };
+            let points = if features > 0 {
+                &sorted[0][lo..hi]
+            } else {
+                &drawn[lo..hi]
+            };
             let total: u32 = points.iter().map(|&i| weight[i]).sum();
-            let pure = points.iter().all(|&i| (y[i] - y[points[0]]).abs() <= PURITY);
+            let pure = points
+                .iter()
+                .all(|&i| (y[i] - y[points[0]]).abs() <= PURITY);
             let splittable = depth < MAX_DEPTH
                 && points.len() >= 2
                 && total >= 2

@@ -4,8 +4,8 @@
 
 use opof_sdk::rand::{seq::SliceRandom, Rng};
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
-use rayon::prelude::*;
 use rand_distr::{Distribution, Normal};
+use rayon::prelude::*;
 
 use crate::{acquisition::log_ei, forest::Forest};
 

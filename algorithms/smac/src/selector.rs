@@ -47,10 +47,11 @@ pub struct Selector {
     yielded: usize,
     /// Known configurations met in the current list.
     known: usize,
-    /// The last fit and the number of trials it saw; refitted identically after a
-    /// checkpoint is loaded, since the fit's randomness is seeded by that number.
+    /// The last fit: the number of trials it saw, the forest and the configurations of
+    /// those trials. Refitted identically after a checkpoint is loaded, since the fit's
+    /// randomness is seeded by the number of trials.
     #[serde(skip)]
-    forest: Option<(usize, Forest)>,
+    forest: Option<(usize, Forest, Vec<usize>)>,
 }
 
 impl Selector {
@@ -123,17 +124,14 @@ impl Selector {
         if rows == 0 {
             return;
         }
-        if self.forest.as_ref().is_none_or(|(r, _)| *r != rows) {
-            self.forest = Some((rows, self.fit(history)));
+        if self.forest.as_ref().is_none_or(|(r, _, _)| *r != rows) {
+            let (forest, seen) = self.fit(history);
+            self.forest = Some((rows, forest, seen));
         }
-        let (_, forest) = self.forest.as_ref().expect("fitted above");
-        let evaluated: Vec<Vec<f64>> = history
-            .configs
-            .iter()
-            .zip(&history.runs)
-            .filter(|(_, runs)| !runs.is_empty())
-            .map(|(c, _)| c.clone())
-            .collect();
+        let (_, forest, seen) = self.forest.as_ref().expect("fitted above");
+        // The evaluated configurations the forest saw: all of them unless `max_rows`
+        // subsampled the trials, so that this scoring stops growing with the run too.
+        let evaluated: Vec<Vec<f64>> = seen.iter().map(|&c| history.configs[c].clone()).collect();
         // η: the lowest predicted cost of an evaluated configuration.
         let eta = evaluated
             .iter()
@@ -149,8 +147,8 @@ impl Selector {
     }
 
     /// The forest on the trials so far (a seeded uniform subsample of `max_rows` of
-    /// them when there are more).
-    fn fit(&self, history: &History) -> Forest {
+    /// them when there are more), and the configurations of the trials it saw.
+    fn fit(&self, history: &History) -> (Forest, Vec<usize>) {
         let rows = history.rows.len();
         let mut rng =
             ChaCha8Rng::seed_from_u64(seed::derive(self.seed, "smac/forest", rows as u64));
@@ -169,6 +167,9 @@ impl Selector {
             .map(|&r| history.configs[history.rows[r].0].clone())
             .collect();
         let y: Vec<f64> = chosen.iter().map(|&r| y_all[r]).collect();
-        Forest::fit(&x, &y, self.settings.trees, &mut rng)
+        let mut seen: Vec<usize> = chosen.iter().map(|&r| history.rows[r].0).collect();
+        seen.sort_unstable();
+        seen.dedup();
+        (Forest::fit(&x, &y, self.settings.trees, &mut rng), seen)
     }
 }
