@@ -12,5 +12,6 @@ pub mod commands;
 pub mod discovery;
 pub mod engine;
 pub mod progress;
+pub mod record;
 pub mod run_dir;
 pub mod state;

@@ -2,13 +2,14 @@
 
 use std::path::{Path, PathBuf};
 
-use opof_sdk::{abi::SDK_VERSION, Algorithm, Domain, Error, Result};
+use opof_sdk::{abi::SDK_VERSION, Algorithm, Diagnostics, Domain, Error, Result, Split};
 
 use crate::{
     checkpoint::{Checkpoint, Header},
     discovery::Plugins,
     engine::{Engine, RunSink, TrainSettings},
     progress,
+    record::{Call, Recorder},
     run_dir::{RunConfig, RunDir, Status, Versions},
     state::HostState,
 };
@@ -179,14 +180,55 @@ fn default_out(config: &RunConfig) -> PathBuf {
     ))
 }
 
-/// Writes a checkpoint and the results after every evaluation.
+/// Test problems the run record holds pictures of, with the final generator's
+/// parameters.
+const RENDERED: usize = 3;
+
+/// Writes the run record as the run goes, and a checkpoint and the results after every
+/// evaluation.
 struct DirSink<'a> {
     run: &'a RunDir,
     config: &'a RunConfig,
+    domain: &'a dyn Domain,
+    recorder: Recorder,
+    /// Evaluations already in the record.
+    recorded: usize,
+}
+
+impl DirSink<'_> {
+    /// Attaches the domain's pictures of the first test problems with the generator's
+    /// parameters (nothing for domains that do not render).
+    fn attach_renders(&mut self, algorithm: &dyn Algorithm) -> Result<()> {
+        let mut set = self.domain.problem_set(Split::Test, 0)?;
+        let count = set.len().unwrap_or(RENDERED).min(RENDERED);
+        let problems = (0..count)
+            .map(|_| set.next(None))
+            .collect::<Result<Vec<_>>>()?;
+        let parameters = algorithm.generate(&problems, self.config.seed)?;
+        for (i, (problem, params)) in problems.iter().zip(&parameters).enumerate() {
+            if let Some(svg) = self.domain.render(problem, Some(params), None)? {
+                self.recorder
+                    .attach_svg(&format!("render/test-{i}.svg"), &svg)?;
+            }
+        }
+        Ok(())
+    }
 }
 
 impl RunSink for DirSink<'_> {
+    fn called(&mut self, calls: &[Call<'_>]) -> Result<()> {
+        self.recorder.calls(calls)
+    }
+
+    fn diagnosed(&mut self, calls: u64, diagnostics: &Diagnostics) -> Result<()> {
+        self.recorder.diagnostics(calls, diagnostics)
+    }
+
     fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm) -> Result<()> {
+        for evaluation in &state.evals[self.recorded.min(state.evals.len())..] {
+            self.recorder.evaluation(evaluation)?;
+        }
+        self.recorded = state.evals.len();
         let checkpoint = Checkpoint {
             header: Header {
                 domain: self.config.domain.clone(),
@@ -203,6 +245,9 @@ impl RunSink for DirSink<'_> {
         checkpoint.write(&self.run.checkpoint_path(state.calls))?;
         self.run.prune_checkpoints();
         let done = state.calls >= self.config.calls;
+        if done {
+            self.attach_renders(algorithm)?;
+        }
         self.run.write_results(
             self.config,
             state,
@@ -229,11 +274,21 @@ fn execute(
         seed: config.seed,
     };
     let bar = progress::calls_bar(quiet, "train");
+    let recorder = Recorder::create(&Recorder::next_path(run.path()))?;
+    let mut sink = DirSink {
+        run,
+        config,
+        domain,
+        recorder,
+        // A resumed run's record starts after the evaluations it already has.
+        recorded: state.evals.len(),
+    };
     let result = Engine::new(domain, config.workers).and_then(|mut engine| {
-        let mut sink = DirSink { run, config };
         engine.train(algorithm.as_mut(), &mut state, &settings, &mut sink, &bar)
     });
     bar.finish_and_clear();
+    let closed = sink.recorder.finish();
+    let result = result.and(closed);
     match result {
         Ok(()) => {
             run.write_results(config, &state, &Status::Finished)?;

@@ -16,12 +16,15 @@ use std::{
 
 use indicatif::ProgressBar;
 use opof_sdk::{
-    seed, Algorithm, Domain, DomainInfo, Error, Parameters, Planner, Problem, ProblemSet, Record,
-    Result, Split,
+    seed, Algorithm, Diagnostics, Domain, DomainInfo, Error, Parameters, Planner, Problem,
+    ProblemSet, Record, Result, Split,
 };
 
 use super::{checked, Evaluator, Pool};
-use crate::state::{Evaluation, HostState, FAILURES_KEPT};
+use crate::{
+    record::Call,
+    state::{Evaluation, HostState, FAILURES_KEPT},
+};
 
 /// The settings of a training run.
 #[derive(Clone, Debug)]
@@ -34,15 +37,40 @@ pub struct TrainSettings {
     pub seed: u64,
 }
 
-/// Where the engine hands each evaluation, so the caller can record and checkpoint it.
+/// Where the engine hands what happens, so the caller can record and checkpoint it.
 pub trait RunSink {
     /// Called after every evaluation, with no call in flight.
     fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm) -> Result<()>;
+
+    /// Called with training calls as the algorithm learns from them.
+    fn called(&mut self, calls: &[Call<'_>]) -> Result<()> {
+        let _ = calls;
+        Ok(())
+    }
+
+    /// Called with the algorithm's diagnostics after `calls` calls, at most
+    /// [`DIAGNOSTICS_PER_SECOND`] times a second.
+    fn diagnosed(&mut self, calls: u64, diagnostics: &Diagnostics) -> Result<()> {
+        let _ = (calls, diagnostics);
+        Ok(())
+    }
 }
 
+/// How often a run's diagnostics reach [`RunSink::diagnosed`] at most: an algorithm
+/// reports after every batch of results, which for fast planners is a million times
+/// a second.
+pub const DIAGNOSTICS_PER_SECOND: f64 = 20.0;
+
 enum ToLearner {
-    Ask { worker: usize, problem: Problem },
-    Done(Box<Record>),
+    Ask {
+        worker: usize,
+        problem: Problem,
+    },
+    Done {
+        record: Box<Record>,
+        worker: usize,
+        duration_s: f64,
+    },
     Fatal(Error),
 }
 
@@ -119,6 +147,7 @@ impl<'a> Engine<'a> {
                 next.min(settings.calls),
                 settings.seed,
                 progress,
+                sink,
             );
             clock(state);
             outcome?;
@@ -159,6 +188,7 @@ impl<'a> Engine<'a> {
         end: u64,
         run_seed: u64,
         progress: &ProgressBar,
+        sink: &mut dyn RunSink,
     ) -> Result<()> {
         let workers = self.pool.workers();
         let label = format!("train/segment-{}", state.segment);
@@ -172,6 +202,7 @@ impl<'a> Engine<'a> {
         let (replies, inboxes): (Vec<_>, Vec<_>) = (0..workers).map(|_| channel()).unzip();
         let mut learner = Learner {
             info: &self.info,
+            diagnosed: None,
             fixed: self.fixed.as_deref(),
             indexed: &mut self.indexed,
             inbox: Inbox::new(inbox),
@@ -188,7 +219,7 @@ impl<'a> Engine<'a> {
                 scope.spawn(move |_| work(w, planner.as_mut(), set, inbox, to_learner));
             }
             drop(to_learner);
-            learner.learn(algorithm, state, end)
+            learner.learn(algorithm, state, end, sink)
         })
     }
 }
@@ -230,17 +261,21 @@ fn work(
         else {
             return;
         };
+        let started = Instant::now();
         let outcome = checked(planner.plan(&problem, &parameters, seed));
+        let duration_s = started.elapsed().as_secs_f64();
         let record = Record {
             proposal,
             problem,
             parameters,
             outcome,
         };
-        if to_learner
-            .send(ToLearner::Done(Box::new(record.clone())))
-            .is_err()
-        {
+        let done = ToLearner::Done {
+            record: Box::new(record.clone()),
+            worker,
+            duration_s,
+        };
+        if to_learner.send(done).is_err() {
             return;
         }
         previous = Some(record);
@@ -293,6 +328,8 @@ impl<T> Inbox<T> {
 /// The learner's side of a segment's channels.
 struct Learner<'a> {
     info: &'a DomainInfo,
+    /// When diagnostics last went to the sink.
+    diagnosed: Option<Instant>,
     fixed: Option<&'a dyn ProblemSet>,
     indexed: &'a mut bool,
     inbox: Inbox<ToLearner>,
@@ -309,16 +346,25 @@ impl Learner<'_> {
         algorithm: &mut dyn Algorithm,
         state: &mut HostState,
         end: u64,
+        sink: &mut dyn RunSink,
     ) -> Result<()> {
         let mut issued = state.calls;
         let mut error: Option<Error> = None;
         let mut asks: Vec<(usize, Problem)> = Vec::new();
         let mut records: Vec<Record> = Vec::new();
+        let mut timings: Vec<(usize, f64)> = Vec::new();
         while let Ok(first) = self.inbox.recv() {
             for message in std::iter::once(first).chain(self.inbox.try_iter()) {
                 match message {
                     ToLearner::Ask { worker, problem } => asks.push((worker, problem)),
-                    ToLearner::Done(record) => records.push(*record),
+                    ToLearner::Done {
+                        record,
+                        worker,
+                        duration_s,
+                    } => {
+                        records.push(*record);
+                        timings.push((worker, duration_s));
+                    }
                     ToLearner::Fatal(e) => {
                         error.get_or_insert(e);
                     }
@@ -328,7 +374,22 @@ impl Learner<'_> {
             // of the call before it, whatever the timing.
             if !records.is_empty() {
                 self.observe(algorithm, state, &records, &mut error);
+                if error.is_none() {
+                    let calls: Vec<Call<'_>> = records
+                        .iter()
+                        .zip(&timings)
+                        .map(|(record, &(worker, duration_s))| Call {
+                            record,
+                            worker,
+                            duration_s,
+                        })
+                        .collect();
+                    if let Err(e) = self.record(sink, state, &calls) {
+                        error = Some(e);
+                    }
+                }
                 records.clear();
+                timings.clear();
             }
             if asks.is_empty() {
                 continue;
@@ -370,6 +431,24 @@ impl Learner<'_> {
             }
         }
         error.map_or(Ok(()), Err)
+    }
+
+    /// Hands finished calls, and now and then the diagnostics, to the sink.
+    fn record(
+        &mut self,
+        sink: &mut dyn RunSink,
+        state: &HostState,
+        calls: &[Call<'_>],
+    ) -> Result<()> {
+        sink.called(calls)?;
+        let due = self
+            .diagnosed
+            .is_none_or(|t| t.elapsed().as_secs_f64() >= 1.0 / DIAGNOSTICS_PER_SECOND);
+        if due && !state.diagnostics.is_empty() {
+            self.diagnosed = Some(Instant::now());
+            sink.diagnosed(state.calls, &state.diagnostics)?;
+        }
+        Ok(())
     }
 
     /// Parameters for a prefix of `asks`, each with the problem to plan: the worker's
