@@ -43,9 +43,11 @@ pub struct Output {
     pub stderr: String,
 }
 
-/// Runs `opof-host ARGS --plugin-dir <test plugins> --quiet`.
-pub fn run(args: &[&str]) -> Output {
-    let out = Command::new(env!("CARGO_BIN_EXE_opof-host"))
+/// The command `opof-host ARGS --plugin-dir <test plugins> --quiet`, in a clean
+/// environment.
+pub fn command(args: &[&str]) -> Command {
+    let mut command = Command::new(env!("CARGO_BIN_EXE_opof-host"));
+    command
         .args(args)
         .arg("--plugin-dir")
         .arg(plugin_dir())
@@ -53,9 +55,13 @@ pub fn run(args: &[&str]) -> Output {
         .env_remove("OPOF_PLUGIN_PATH")
         .env_remove("OPOF_CONCURRENCY")
         // cargo test puts libtorch's directory there; the plugins must not need it.
-        .env_remove("LD_LIBRARY_PATH")
-        .output()
-        .expect("opof-host runs");
+        .env_remove("LD_LIBRARY_PATH");
+    command
+}
+
+/// Runs `opof-host ARGS --plugin-dir <test plugins> --quiet`.
+pub fn run(args: &[&str]) -> Output {
+    let out = command(args).output().expect("opof-host runs");
     Output {
         success: out.status.success(),
         code: out.status.code(),
