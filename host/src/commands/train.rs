@@ -197,16 +197,25 @@ struct DirSink<'a> {
 
 impl DirSink<'_> {
     /// Attaches the domain's pictures of the first test problems with the generator's
-    /// parameters (nothing for domains that do not render).
+    /// parameters. A domain that does not render, or fails to, leaves them out: the
+    /// pictures are an illustration, not worth a finished run; failing to write the
+    /// record is an error.
     fn attach_renders(&mut self, algorithm: &dyn Algorithm) -> Result<()> {
-        let mut set = self.domain.problem_set(Split::Test, 0)?;
+        let Ok(mut set) = self.domain.problem_set(Split::Test, 0) else {
+            return Ok(());
+        };
         let count = set.len().unwrap_or(RENDERED).min(RENDERED);
-        let problems = (0..count)
+        let Ok(problems) = (0..count)
             .map(|_| set.next(None))
-            .collect::<Result<Vec<_>>>()?;
-        let parameters = algorithm.generate(&problems, self.config.seed)?;
+            .collect::<Result<Vec<_>>>()
+        else {
+            return Ok(());
+        };
+        let Ok(parameters) = algorithm.generate(&problems, self.config.seed) else {
+            return Ok(());
+        };
         for (i, (problem, params)) in problems.iter().zip(&parameters).enumerate() {
-            if let Some(svg) = self.domain.render(problem, Some(params), None)? {
+            if let Ok(Some(svg)) = self.domain.render(problem, Some(params), None) {
                 self.recorder
                     .attach_svg(&format!("render/test-{i}.svg"), &svg)?;
             }
