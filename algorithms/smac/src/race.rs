@@ -8,7 +8,7 @@ use opof_sdk::rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-/// Keys (seeds) a configuration can be run on: SMAC3's `max_config_calls`.
+/// Keys (seeds) a configuration can be run on by default: SMAC3's `max_config_calls`.
 pub const KEYS: usize = 3;
 /// Consecutive passes that yield no trial before the intensifier gives up.
 const RETRIES: usize = 16;
@@ -90,11 +90,11 @@ pub struct Race {
 }
 
 impl Race {
-    /// A race with [`KEYS`] distinct keys drawn from `rng`.
-    pub fn new(rng: &mut ChaCha8Rng) -> Self {
+    /// A race on `count` distinct keys drawn from `rng`.
+    pub fn new(count: usize, rng: &mut ChaCha8Rng) -> Self {
         use opof_sdk::rand::Rng;
-        let mut keys = Vec::with_capacity(KEYS);
-        while keys.len() < KEYS {
+        let mut keys = Vec::with_capacity(count);
+        while keys.len() < count {
             let k = rng.gen_range(0..(1u64 << 31) - 1);
             if !keys.contains(&k) {
                 keys.push(k);
@@ -155,7 +155,7 @@ impl Race {
                     .take(wanted)
                     .map(|k| (config, k)),
             );
-            if n < KEYS {
+            if n < self.keys.len() {
                 self.queue.push_back((config, 2 * n));
             }
             if self.pending.is_empty() {
@@ -212,7 +212,7 @@ mod tests {
     /// plus `noise(trial)`.
     fn race(trials: usize, noise: impl Fn(usize) -> f64) -> (Race, History, Vec<(usize, u64)>) {
         let mut rng = ChaCha8Rng::seed_from_u64(0);
-        let mut race = Race::new(&mut rng);
+        let mut race = Race::new(KEYS, &mut rng);
         let mut history = History::default();
         let mut log = vec![];
         for t in 0..trials {
@@ -250,7 +250,7 @@ mod tests {
     #[test]
     fn a_strictly_better_challenger_becomes_the_incumbent() {
         let mut rng = ChaCha8Rng::seed_from_u64(1);
-        let mut race = Race::new(&mut rng);
+        let mut race = Race::new(KEYS, &mut rng);
         let mut history = History::default();
         let a = history.add(vec![0.5]);
         let b = history.add(vec![0.6]);

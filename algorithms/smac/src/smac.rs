@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::{
     maximizer::uniform,
-    race::{History, Race},
+    race::{History, Race, KEYS},
     selector::{Selector, SurrogateSettings},
 };
 
@@ -83,6 +83,11 @@ impl AlgorithmFactory for Smac {
             "trials the forest is fitted on at most (0: all, as SMAC3)",
         )
         .optional(
+            "keys",
+            Value::Int(KEYS as i64),
+            "racing keys a configuration runs on at most (SMAC3's max_config_calls)",
+        )
+        .optional(
             "crn",
             Value::Bool(true),
             "common random numbers: a racing key is a fixed set of training problems",
@@ -117,7 +122,11 @@ impl AlgorithmFactory for Smac {
             );
         }
         let mut rng = ChaCha8Rng::seed_from_u64(seed::derive(seed, "smac", 0));
-        let race = Race::new(&mut rng);
+        let keys: usize = args.get("keys")?;
+        if keys == 0 {
+            bail!("smac needs keys >= 1");
+        }
+        let race = Race::new(keys, &mut rng);
         let count = if initial == 0 { 10 * n } else { initial };
         let design = sobol_design(count, n, seed, &mut rng);
         Ok(Smac {
