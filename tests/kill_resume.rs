@@ -47,7 +47,13 @@ fn start_and_kill(args: &[String], dir: &Path, delay: Duration) -> bool {
         .expect("opof-host starts");
     let checkpoints = dir.join("checkpoints");
     let deadline = Instant::now() + Duration::from_secs(60);
-    while std::fs::read_dir(&checkpoints).map_or(true, |mut d| d.next().is_none()) {
+    // A finished checkpoint, not the temporary file it is written through.
+    let has_checkpoint = || {
+        std::fs::read_dir(&checkpoints).is_ok_and(|mut d| {
+            d.any(|e| e.is_ok_and(|e| e.path().extension().is_some_and(|x| x == "ckpt")))
+        })
+    };
+    while !has_checkpoint() {
         assert!(Instant::now() < deadline, "no checkpoint within a minute");
         if child.try_wait().unwrap().is_some() {
             return false;
