@@ -107,3 +107,24 @@ fn runs_killed_at_any_moment_resume_to_the_same_evaluations() {
     }
     assert!(killed >= 3, "only {killed} runs were killed while running");
 }
+
+#[test]
+fn a_run_that_died_before_its_first_checkpoint_resumes_from_its_config() {
+    let (whole, died) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let args = train_args(whole.path());
+    ok(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    // What a kill during the first evaluation leaves: the config, no checkpoint.
+    std::fs::create_dir_all(died.path().join("checkpoints")).unwrap();
+    std::fs::copy(
+        whole.path().join("config.json"),
+        died.path().join("config.json"),
+    )
+    .unwrap();
+    let err = support::fails(&["eval", arg(died.path())]);
+    assert!(err.contains("opof-host resume starts it again"), "{err}");
+    ok(&["resume", arg(died.path())]);
+    assert_eq!(
+        objectives(&json(&died.path().join("summary.json"))),
+        objectives(&json(&whole.path().join("summary.json")))
+    );
+}

@@ -70,9 +70,25 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
 }
 
 /// Continues the run in `dir` from its newest checkpoint, to `calls` total calls if given.
+/// A run that stopped before its first checkpoint starts again from its config.
 pub fn resume(plugins: &Plugins, dir: &Path, calls: Option<u64>, quiet: bool) -> Result<String> {
     let run = RunDir::open(dir)?;
     let mut config = run.read_config()?;
+    if run.checkpoints().is_empty() {
+        if let Some(calls) = calls {
+            config.calls = calls;
+            run.write_config(&config)?;
+        }
+        let (domain, algorithm) = open_run(plugins, &config)?;
+        return execute(
+            &run,
+            &config,
+            domain.as_ref(),
+            algorithm,
+            HostState::default(),
+            quiet,
+        );
+    }
     let Restored {
         domain,
         algorithm,
@@ -115,7 +131,7 @@ pub struct Restored {
 pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Restored> {
     let newest = run.checkpoints().pop().ok_or_else(|| {
         Error::new(format!(
-            "{} has no checkpoint yet (the run stopped before its first evaluation): start it again with opof-host train",
+            "{} has no checkpoint yet (the run stopped before its first evaluation): opof-host resume starts it again",
             run.path().display()
         ))
     })?;
@@ -131,16 +147,7 @@ pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Re
             config.algorithm
         )));
     }
-    let (domain, _, _) = super::open_domain(
-        plugins,
-        &super::reopen_argument(&config.domain_library, &config.domain),
-    )?;
-    let (mut algorithm, _, _) = super::open_algorithm(
-        plugins,
-        &super::reopen_argument(&config.algorithm_library, &config.algorithm),
-        domain.as_ref(),
-        config.seed,
-    )?;
+    let (domain, mut algorithm) = open_run(plugins, config)?;
     algorithm.load(&checkpoint.algorithm_state).map_err(|e| {
         e.context(format!(
             "cannot restore the algorithm from {}",
@@ -153,6 +160,24 @@ pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Re
         checkpoint,
         path: newest,
     })
+}
+
+/// The run's domain and a fresh algorithm, from the libraries and specs of its config.
+fn open_run(
+    plugins: &Plugins,
+    config: &RunConfig,
+) -> Result<(Box<dyn Domain>, Box<dyn Algorithm>)> {
+    let (domain, _, _) = super::open_domain(
+        plugins,
+        &super::reopen_argument(&config.domain_library, &config.domain),
+    )?;
+    let (algorithm, _, _) = super::open_algorithm(
+        plugins,
+        &super::reopen_argument(&config.algorithm_library, &config.algorithm),
+        domain.as_ref(),
+        config.seed,
+    )?;
+    Ok((domain, algorithm))
 }
 
 fn default_out(config: &RunConfig) -> PathBuf {
