@@ -85,6 +85,7 @@ mod error;
 mod info;
 mod problem;
 mod problem_list;
+pub mod saved;
 pub mod seed;
 pub mod space;
 pub mod spec;

@@ -89,6 +89,19 @@ impl Trials {
         (self.proposed.is_multiple_of(self.batch)).then_some(self.proposed / self.batch)
     }
 
+    /// Checks that a saved state, of an algorithm spec `saved_spec` with trials
+    /// `saved`, belongs to this run of `spec`: the same spec and candidate length.
+    pub fn check_resumes(&self, spec: &str, saved_spec: &str, saved: &Trials) -> Result<()> {
+        if saved_spec != spec || saved.dimension() != self.dimension() {
+            bail!(
+                "the checkpoint is of {saved_spec} on {} unit inputs, this run is {spec} on {}",
+                saved.dimension(),
+                self.dimension()
+            );
+        }
+        Ok(())
+    }
+
     /// Trials whose results are not all in.
     pub fn open(&self) -> usize {
         self.open.len()

@@ -13,11 +13,11 @@
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use opof_sdk::{bail, Args, Diagnostics, Result, Signature, Value};
-use rand_chacha::{rand_core::RngCore, ChaCha8Rng};
+use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::driver::{default_lambda, ranking, weights, Report, Strategy};
+use crate::driver::{default_lambda, initial_sigma, ranking, uniform, weights, Report, Strategy};
 
 /// CMA-ES state: the distribution, its paths and the restart bookkeeping.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -140,12 +140,6 @@ impl CmaEs {
     }
 }
 
-fn uniform(n: usize, rng: &mut ChaCha8Rng) -> DVector<f64> {
-    DVector::from_fn(n, |_, _| {
-        (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    })
-}
-
 impl Strategy for CmaEs {
     fn signature() -> Signature {
         Signature::new(
@@ -174,13 +168,10 @@ impl Strategy for CmaEs {
     const DEFAULT_CRN: bool = true;
 
     fn create(args: &Args, n: usize, _rng: &mut ChaCha8Rng) -> Result<Self> {
-        let sigma0: f64 = args.get("sigma")?;
+        let sigma0 = initial_sigma(args)?;
         let lambda: usize = args.get("lambda")?;
         let penalty: f64 = args.get("penalty")?;
         let max_restarts: u32 = args.get("restarts")?;
-        if !(sigma0 > 0.0 && sigma0.is_finite()) {
-            bail!("sigma must be positive, got {sigma0}");
-        }
         if penalty < 0.0 {
             bail!("penalty must be at least 0, got {penalty}");
         }
@@ -273,7 +264,7 @@ impl Strategy for CmaEs {
                 self.best_restart = Some((self.mean.iter().copied().collect(), average));
             }
             self.restarts += 1;
-            let mean = uniform(self.n, rng);
+            let mean = DVector::from_vec(uniform(self.n, rng));
             self.start(self.lambda * 2, mean);
         }
     }

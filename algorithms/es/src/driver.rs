@@ -9,7 +9,7 @@
 //! plain serde data, so a resumed run continues exactly.
 
 use opof_sdk::{
-    bail, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    bail, saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
     Parameters, Problem, Record, Result, Signature, Trials, Value,
 };
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
@@ -253,66 +253,34 @@ impl<S: Strategy> Algorithm for Es<S> {
     }
 
     fn save(&self) -> Result<Vec<u8>> {
-        serde_json::to_vec(&self.state)
-            .map_err(|e| Error::new(format!("cannot encode the state: {e}")))
+        saved::encode(&self.state)
     }
 
     fn load(&mut self, bytes: &[u8]) -> Result<()> {
-        let name = S::signature().name;
-        let state: State<S> = serde_json::from_slice(bytes)
-            .map_err(|e| Error::new(format!("not a {name} checkpoint ({e})")))?;
-        if state.spec != self.state.spec
-            || state.trials.dimension() != self.state.trials.dimension()
-        {
-            bail!(
-                "the checkpoint is of {} on {} unit inputs, this run is {} on {}",
-                state.spec,
-                state.trials.dimension(),
-                self.state.spec,
-                self.state.trials.dimension()
-            );
-        }
+        let state: State<S> = saved::decode(bytes, &S::signature().name)?;
+        self.state
+            .trials
+            .check_resumes(&self.state.spec, &state.spec, &state.trials)?;
         self.state = state;
         Ok(())
     }
 }
 
-/// Restart on stagnation: the best cost of a restart has improved by less than
-/// `1e-12` over the last `window` generations.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Stagnation {
-    window: usize,
-    /// Best cost so far after each recent generation, oldest first.
-    history: std::collections::VecDeque<f64>,
+/// A uniform point of `[0, 1)^n`: a strategy's start or restart.
+pub fn uniform(n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
+    use rand_chacha::rand_core::RngCore;
+    (0..n)
+        .map(|_| (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
+        .collect()
 }
 
-impl Stagnation {
-    /// PyPop's window for `n` dimensions and population `lambda`: `10 + ⌈30n/λ⌉`.
-    pub fn new(n: usize, lambda: usize) -> Self {
-        Stagnation {
-            window: 10 + (30 * n).div_ceil(lambda),
-            history: Default::default(),
-        }
+/// The `sigma` argument: the initial step size, positive and finite.
+pub fn initial_sigma(args: &Args) -> Result<f64> {
+    let sigma: f64 = args.get("sigma")?;
+    if !(sigma > 0.0 && sigma.is_finite()) {
+        bail!("sigma must be positive, got {sigma}");
     }
-
-    /// Records a generation's costs; true if the restart has stagnated.
-    pub fn stalled(&mut self, costs: &[f64]) -> bool {
-        let generation_best = costs.iter().copied().fold(f64::INFINITY, f64::min);
-        let best = self
-            .history
-            .back()
-            .map_or(generation_best, |b| b.min(generation_best));
-        self.history.push_back(best);
-        if self.history.len() > self.window + 1 {
-            self.history.pop_front();
-        }
-        self.history.len() > self.window && self.history[0] - best < 1e-12
-    }
-
-    /// Forgets the history (after a restart).
-    pub fn reset(&mut self) {
-        self.history.clear();
-    }
+    Ok(sigma)
 }
 
 /// Recombination weights `w_i ∝ ln((λ+1)/2) − ln i` for the best `⌊λ/2⌋`, normalised,
@@ -355,21 +323,6 @@ mod tests {
         assert_eq!(default_lambda(8), 10);
         assert_eq!(default_lambda(12), 11);
         assert_eq!(default_lambda(20), 12);
-    }
-
-    #[test]
-    fn stagnation_needs_a_whole_window_without_improvement() {
-        let mut s = Stagnation::new(3, 90);
-        assert_eq!(s.window, 11);
-        for g in 0..11 {
-            assert!(!s.stalled(&[1.0 - g as f64 * 0.1]), "improving at {g}");
-        }
-        for g in 0..10 {
-            assert!(!s.stalled(&[5.0]), "{g}");
-        }
-        assert!(s.stalled(&[5.0]));
-        s.reset();
-        assert!(!s.stalled(&[5.0]));
     }
 }
 

@@ -11,12 +11,12 @@
 //! so `c_a` is capped at `0.95`, its value at `n = 4`.
 
 use libm::erfc;
-use opof_sdk::{bail, Args, Diagnostics, Result, Signature, Value};
-use rand_chacha::{rand_core::RngCore, ChaCha8Rng};
+use opof_sdk::{Args, Diagnostics, Result, Signature, Value};
+use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Geometric, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::driver::{default_lambda, ranking, weights, Report, Stagnation, Strategy};
+use crate::driver::{default_lambda, initial_sigma, ranking, uniform, weights, Report, Strategy};
 
 /// The largest `c_a`: PyPop's `3.8/n` at `n = 4`.
 pub const MAX_CA: f64 = 0.95;
@@ -63,10 +63,42 @@ fn phi(x: f64) -> f64 {
     0.5 * erfc(-x / std::f64::consts::SQRT_2)
 }
 
-fn uniform(n: usize, rng: &mut ChaCha8Rng) -> Vec<f64> {
-    (0..n)
-        .map(|_| (rng.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
-        .collect()
+/// Restart on stagnation: the best cost of a restart has improved by less than
+/// `1e-12` over the last `window` generations.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Stagnation {
+    window: usize,
+    /// Best cost so far after each recent generation, oldest first.
+    history: std::collections::VecDeque<f64>,
+}
+
+impl Stagnation {
+    /// PyPop's window for `n` dimensions and population `lambda`: `10 + ⌈30n/λ⌉`.
+    pub fn new(n: usize, lambda: usize) -> Self {
+        Stagnation {
+            window: 10 + (30 * n).div_ceil(lambda),
+            history: Default::default(),
+        }
+    }
+
+    /// Records a generation's costs; true if the restart has stagnated.
+    pub fn stalled(&mut self, costs: &[f64]) -> bool {
+        let generation_best = costs.iter().copied().fold(f64::INFINITY, f64::min);
+        let best = self
+            .history
+            .back()
+            .map_or(generation_best, |b| b.min(generation_best));
+        self.history.push_back(best);
+        if self.history.len() > self.window + 1 {
+            self.history.pop_front();
+        }
+        self.history.len() > self.window && self.history[0] - best < 1e-12
+    }
+
+    /// Forgets the history (after a restart).
+    pub fn reset(&mut self) {
+        self.history.clear();
+    }
 }
 
 impl Mmes {
@@ -128,10 +160,7 @@ impl Strategy for Mmes {
     const DEFAULT_CRN: bool = false;
 
     fn create(args: &Args, n: usize, rng: &mut ChaCha8Rng) -> Result<Self> {
-        let sigma0: f64 = args.get("sigma")?;
-        if !(sigma0 > 0.0 && sigma0.is_finite()) {
-            bail!("sigma must be positive, got {sigma0}");
-        }
+        let sigma0 = initial_sigma(args)?;
         let nf = n as f64;
         let lambda = default_lambda(n);
         let m = 2 * (nf.sqrt().ceil() as usize).max(1);
@@ -265,12 +294,27 @@ impl Strategy for Mmes {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use rand_chacha::rand_core::SeedableRng;
+    use rand_chacha::rand_core::{RngCore, SeedableRng};
 
     fn mmes(n: usize) -> (Mmes, ChaCha8Rng) {
         let args = <Mmes as Strategy>::signature().parse("mmes").unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         (Mmes::create(&args, n, &mut rng).unwrap(), rng)
+    }
+
+    #[test]
+    fn stagnation_needs_a_whole_window_without_improvement() {
+        let mut s = Stagnation::new(3, 90);
+        assert_eq!(s.window, 11);
+        for g in 0..11 {
+            assert!(!s.stalled(&[1.0 - g as f64 * 0.1]), "improving at {g}");
+        }
+        for g in 0..10 {
+            assert!(!s.stalled(&[5.0]), "{g}");
+        }
+        assert!(s.stalled(&[5.0]));
+        s.reset();
+        assert!(!s.stalled(&[5.0]));
     }
 
     #[test]

@@ -1,9 +1,8 @@
 //! `RandomSearch`: the state, the ask/tell loop and the checkpoint format.
 
 use opof_sdk::{
-    bail,
     rand::{rngs::SmallRng, Rng, SeedableRng},
-    seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
     Parameters, Problem, Record, Result, Signature, Trials, Value,
 };
 use serde::{Deserialize, Serialize};
@@ -123,24 +122,14 @@ impl Algorithm for RandomSearch {
     }
 
     fn save(&self) -> Result<Vec<u8>> {
-        serde_json::to_vec(&self.state)
-            .map_err(|e| Error::new(format!("cannot encode the state: {e}")))
+        saved::encode(&self.state)
     }
 
     fn load(&mut self, bytes: &[u8]) -> Result<()> {
-        let state: State = serde_json::from_slice(bytes)
-            .map_err(|e| Error::new(format!("not a random-search checkpoint ({e})")))?;
-        if state.spec != self.state.spec
-            || state.trials.dimension() != self.state.trials.dimension()
-        {
-            bail!(
-                "the checkpoint is of {} on {} unit inputs, this run is {} on {}",
-                state.spec,
-                state.trials.dimension(),
-                self.state.spec,
-                self.state.trials.dimension()
-            );
-        }
+        let state: State = saved::decode(bytes, "random-search")?;
+        self.state
+            .trials
+            .check_resumes(&self.state.spec, &state.spec, &state.trials)?;
         self.state = state;
         Ok(())
     }

@@ -17,7 +17,7 @@
 //! to uniform configurations, raced like the others.
 
 use opof_sdk::{
-    bail, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    bail, saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
     Parameters, Problem, Record, Result, Signature, Trials, Value,
 };
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
@@ -263,24 +263,14 @@ impl Algorithm for Smac {
     }
 
     fn save(&self) -> Result<Vec<u8>> {
-        serde_json::to_vec(&self.state)
-            .map_err(|e| Error::new(format!("cannot encode the state: {e}")))
+        saved::encode(&self.state)
     }
 
     fn load(&mut self, bytes: &[u8]) -> Result<()> {
-        let mut state: State = serde_json::from_slice(bytes)
-            .map_err(|e| Error::new(format!("not a smac checkpoint ({e})")))?;
-        if state.spec != self.state.spec
-            || state.trials.dimension() != self.state.trials.dimension()
-        {
-            bail!(
-                "the checkpoint is of {} on {} unit inputs, this run is {} on {}",
-                state.spec,
-                state.trials.dimension(),
-                self.state.spec,
-                self.state.trials.dimension()
-            );
-        }
+        let mut state: State = saved::decode(bytes, "smac")?;
+        self.state
+            .trials
+            .check_resumes(&self.state.spec, &state.spec, &state.trials)?;
         state.history.reindex();
         self.state = state;
         Ok(())
