@@ -9,6 +9,7 @@ use opof_sdk::{Error, Result, Split};
 use crate::{
     commands::{self, default_workers},
     discovery::{search_dirs, Plugins},
+    registry::Registry,
 };
 
 /// opof-rs: learn planner parameters from black-box planner calls.
@@ -16,7 +17,7 @@ use crate::{
 #[command(
     name = "opof-host",
     version,
-    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true,
     arg_required_else_help = true
 )]
 pub struct Cli {
@@ -24,6 +25,11 @@ pub struct Cli {
     /// OPOF_PLUGIN_PATH and the executable's directory).
     #[arg(long = "plugin-dir", value_name = "DIR", global = true)]
     plugin_dirs: Vec<PathBuf>,
+
+    /// The plugin registry [default: OPOF_REGISTRY, or opof-rs/registry in the user's
+    /// data directory].
+    #[arg(long, value_name = "DIR", global = true)]
+    registry: Option<PathBuf>,
 
     /// No progress bars.
     #[arg(long, short, global = true)]
@@ -114,6 +120,40 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Package, install, list and remove plugins in the registry.
+    #[command(subcommand)]
+    Plugin(PluginCommand),
+}
+
+#[derive(Subcommand, Debug)]
+enum PluginCommand {
+    /// Make a package (library, manifest, SHA-256) from a built plugin library.
+    Pack {
+        /// The plugin library.
+        library: PathBuf,
+        /// The directory to write the package to.
+        #[arg(long, default_value = ".")]
+        out: PathBuf,
+    },
+    /// Verify a package and install it into the registry.
+    Install {
+        /// The package made by `plugin pack`.
+        archive: PathBuf,
+        /// Replace an installed package of the same name and version.
+        #[arg(long)]
+        force: bool,
+    },
+    /// List the installed plugins.
+    List {
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Remove an installed plugin: every version, or NAME@VERSION.
+    Remove {
+        /// NAME or NAME@VERSION (`grid2d@0.1`).
+        plugin: String,
+    },
 }
 
 #[derive(Args, Debug, Default)]
@@ -156,7 +196,18 @@ pub fn run(args: Vec<String>) -> Result<String> {
             return Err(Error::new(format!("{line} (see opof-host --help)")));
         }
     };
-    let plugins = || Plugins::discover(&search_dirs(&cli.plugin_dirs));
+    if cli.command.is_some() && (cli.train.domain.is_some() || cli.train.algo.is_some()) {
+        return Err(Error::new(
+            "--domain and --algo before a command belong to it: write them after the command (opof-host train --domain D --algo A)",
+        ));
+    }
+    let registry = Registry::locate(cli.registry.as_deref());
+    let plugins = || {
+        Plugins::discover(
+            &search_dirs(&cli.plugin_dirs, registry.as_ref()),
+            registry.clone(),
+        )
+    };
     let workers = |w: Option<usize>| w.unwrap_or_else(default_workers);
     match cli.command {
         Some(Command::List { json }) => Ok(commands::list::run(&plugins(), json)),
@@ -202,6 +253,16 @@ pub fn run(args: Vec<String>) -> Result<String> {
             };
             commands::eval::run(&plugins(), source, workers(w), seed, json)
         }
+        Some(Command::Plugin(command)) => match command {
+            PluginCommand::Pack { library, out } => commands::plugin::pack(&library, &out),
+            PluginCommand::Install { archive, force } => {
+                commands::plugin::install(registry.as_ref(), &archive, force)
+            }
+            PluginCommand::List { json } => commands::plugin::list(registry.as_ref(), json),
+            PluginCommand::Remove { plugin } => {
+                commands::plugin::remove(registry.as_ref(), &plugin)
+            }
+        },
         Some(Command::Render {
             domain,
             run,

@@ -1,8 +1,10 @@
 //! Finding plugin libraries and resolving `--domain` / `--algo` arguments to them.
 //!
 //! Libraries are searched, in this order, in every `--plugin-dir`, in the directories
-//! of `OPOF_PLUGIN_PATH` (`:`-separated), and next to the `opof-host` executable, so a
-//! fresh `cargo build` works with no install step. Only files named like plugins
+//! of `OPOF_PLUGIN_PATH` (`:`-separated), among the newest versions of the plugins
+//! installed in the registry, and next to the `opof-host` executable, so a fresh
+//! `cargo build` works with no install step. `NAME@VERSION:Spec` picks an installed
+//! version of a plugin by name. Only files named like plugins
 //! (`libopof_*.so`, `libopof_*.dylib`, `opof_*.dll`) are opened while searching; a
 //! library given by path is opened whatever its name.
 
@@ -13,6 +15,8 @@ use std::{
 
 use opof_sdk::{abi::PluginLibrary, Error, ManifestEntry, Result, Spec};
 
+use crate::registry::{parse_pin, Registry};
+
 /// The environment variable listing extra plugin directories.
 pub const PLUGIN_PATH_VAR: &str = "OPOF_PLUGIN_PATH";
 
@@ -22,6 +26,8 @@ pub struct Plugins {
     pub libraries: Vec<PluginLibrary>,
     /// Files that looked like plugins but failed to load, with the reason.
     pub skipped: Vec<(PathBuf, Error)>,
+    /// The registry searched, which also resolves pinned versions.
+    pub registry: Option<Registry>,
 }
 
 /// What a library provides of one interface.
@@ -60,10 +66,13 @@ pub struct Resolved {
 }
 
 /// The directories searched, in order.
-pub fn search_dirs(extra: &[PathBuf]) -> Vec<PathBuf> {
+pub fn search_dirs(extra: &[PathBuf], registry: Option<&Registry>) -> Vec<PathBuf> {
     let mut dirs: Vec<PathBuf> = extra.to_vec();
     if let Some(path) = std::env::var_os(PLUGIN_PATH_VAR) {
         dirs.extend(std::env::split_paths(&path).filter(|p| !p.as_os_str().is_empty()));
+    }
+    if let Some(registry) = registry {
+        dirs.extend(registry.newest().into_iter().map(|i| i.dir));
     }
     if let Some(dir) = std::env::current_exe()
         .ok()
@@ -81,12 +90,15 @@ pub fn is_plugin_file_name(name: &str) -> bool {
 }
 
 impl Plugins {
-    /// Searches `dirs` and loads every plugin library there.
-    pub fn discover(dirs: &[PathBuf]) -> Plugins {
+    /// Searches `dirs` and loads every plugin library there; `registry` resolves
+    /// pinned versions (its newest versions are searched when `dirs` include them, as
+    /// [`search_dirs`] does).
+    pub fn discover(dirs: &[PathBuf], registry: Option<Registry>) -> Plugins {
         let mut seen = HashSet::new();
         let mut plugins = Plugins {
             libraries: Vec::new(),
             skipped: Vec::new(),
+            registry,
         };
         for dir in dirs {
             let Ok(entries) = std::fs::read_dir(dir) else {
@@ -118,6 +130,22 @@ impl Plugins {
     /// Resolves a `--domain` or `--algo` argument: a library path (its default), a
     /// `path:Name[args]`, or a `Name[args]` looked up in every plugin found.
     pub fn resolve(&self, kind: Kind, argument: &str) -> Result<Resolved> {
+        if let Some((pin, spec)) = split_pinned_argument(argument) {
+            let (name, version) = pin;
+            let registry = self.registry.as_ref().ok_or_else(|| {
+                Error::new(format!(
+                    "{argument} names an installed plugin, but there is no registry: set --registry DIR or OPOF_REGISTRY"
+                ))
+            })?;
+            let installed = registry.find(name, version)?;
+            return self.resolve(
+                kind,
+                &match spec {
+                    Some(spec) => format!("{}:{spec}", installed.library().display()),
+                    None => installed.library().display().to_string(),
+                },
+            );
+        }
         if let Some((path, spec)) = split_library_argument(argument) {
             let library = PluginLibrary::open(&path)?;
             let spec = match spec {
@@ -171,6 +199,15 @@ impl Plugins {
             "unknown {} '{name}': the plugins found provide {known}{skipped} (see opof-host list; add plugin directories with --plugin-dir or {PLUGIN_PATH_VAR})",
             kind.word()
         ))
+    }
+}
+
+/// Splits `NAME@VERSION`, or `NAME@VERSION:Name[args]`, when the argument pins an
+/// installed plugin.
+fn split_pinned_argument(argument: &str) -> Option<((&str, &str), Option<&str>)> {
+    match argument.split_once(':') {
+        Some((pin, spec)) => parse_pin(pin).map(|p| (p, Some(spec))),
+        None => parse_pin(argument).map(|p| (p, None)),
     }
 }
 

@@ -13,5 +13,6 @@ pub mod discovery;
 pub mod engine;
 pub mod progress;
 pub mod record;
+pub mod registry;
 pub mod run_dir;
 pub mod state;

@@ -46,14 +46,21 @@ pub struct Output {
 /// The command `opof-host ARGS --plugin-dir <test plugins> --quiet`, in a clean
 /// environment.
 pub fn command(args: &[&str]) -> Command {
+    command_in(&plugin_dir(), args)
+}
+
+/// The command `opof-host ARGS --plugin-dir DIR --quiet`, in a clean environment whose
+/// registry (`OPOF_REGISTRY`) is empty, so that what the user installed is not seen.
+pub fn command_in(dir: &Path, args: &[&str]) -> Command {
     let mut command = Command::new(env!("CARGO_BIN_EXE_opof-host"));
     command
         .args(args)
         .arg("--plugin-dir")
-        .arg(plugin_dir())
+        .arg(dir)
         .arg("--quiet")
         .env_remove("OPOF_PLUGIN_PATH")
         .env_remove("OPOF_CONCURRENCY")
+        .env("OPOF_REGISTRY", plugin_dir().join("no-registry"))
         // cargo test puts libtorch's directory there; the plugins must not need it.
         .env_remove("LD_LIBRARY_PATH");
     command
@@ -61,7 +68,12 @@ pub fn command(args: &[&str]) -> Command {
 
 /// Runs `opof-host ARGS --plugin-dir <test plugins> --quiet`.
 pub fn run(args: &[&str]) -> Output {
-    let out = command(args).output().expect("opof-host runs");
+    output(command(args))
+}
+
+/// Runs a command and collects what it printed.
+pub fn output(mut command: Command) -> Output {
+    let out = command.output().expect("opof-host runs");
     Output {
         success: out.status.success(),
         code: out.status.code(),
@@ -80,7 +92,11 @@ pub fn ok(args: &[&str]) -> String {
 /// Runs and asserts the contract for failures: a non-zero exit and exactly one
 /// `error: ...` line on stderr. Returns that line.
 pub fn fails(args: &[&str]) -> String {
-    let out = run(args);
+    one_error_line(args, run(args))
+}
+
+/// Asserts that `out` is a failure with exactly one `error: ...` line; returns it.
+pub fn one_error_line(args: &[&str], out: Output) -> String {
     assert!(
         !out.success,
         "opof-host {args:?} succeeded:\n{}",
