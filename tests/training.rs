@@ -54,6 +54,18 @@ fn check_contract_files(dir: &Path, domain: &str, calls: u64) -> serde_json::Val
         .unwrap()
         .next()
         .is_some());
+    let svg = std::fs::read_to_string(dir.join("plots/training.svg")).unwrap();
+    assert!(
+        svg.contains(domain) && svg.contains("uniform random"),
+        "{domain}"
+    );
+    // The paper's figures of the size-5 grid domains are reference lines.
+    assert!(
+        svg.contains("paper gc") && svg.contains("paper smac"),
+        "{domain}"
+    );
+    let png = std::fs::read(dir.join("plots/training.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
     summary
 }
 
@@ -78,6 +90,15 @@ fn train_resume_and_eval_on_both_domains() {
             // A* is deterministic and random search's generator is fixed: the same score.
             assert_eq!(report["objective"], summary["final"]["objective"]);
         }
+        // Two runs on one figure, told apart by their seeds.
+        let other = tmp.path().join("other");
+        train(&other, domain, "1000", "1", "2");
+        let stem = tmp.path().join("compare");
+        let written = ok(&["plot", arg(&dir), arg(&other), "--out", arg(&stem)]);
+        assert_eq!(written.lines().count(), 2, "{written}");
+        let svg = std::fs::read_to_string(stem.with_extension("svg")).unwrap();
+        assert!(svg.contains("random[batch=20] s1") && svg.contains("random[batch=20] s2"));
+        assert!(stem.with_extension("png").is_file());
     }
 }
 

@@ -120,6 +120,16 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Draw several runs on one figure (SVG and PNG): test objective against planner
+    /// calls and wall time, with baselines and published figures.
+    Plot {
+        /// The run directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Where to write: STEM.svg and STEM.png.
+        #[arg(long, default_value = "compare")]
+        out: PathBuf,
+    },
     /// Package, install, list and remove plugins in the registry.
     #[command(subcommand)]
     Plugin(PluginCommand),
@@ -253,6 +263,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
             };
             commands::eval::run(&plugins(), source, workers(w), seed, json)
         }
+        Some(Command::Plot { dirs, out }) => commands::plot::run(&dirs, &out),
         Some(Command::Plugin(command)) => match command {
             PluginCommand::Pack { library, out } => commands::plugin::pack(&library, &out),
             PluginCommand::Install { archive, force } => {

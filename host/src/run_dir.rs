@@ -5,10 +5,13 @@ use std::{
     path::{Path, PathBuf},
 };
 
-use opof_sdk::{Error, Result};
+use opof_sdk::{Error, Reference, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::state::{Evaluation, HostState};
+use crate::{
+    plot::{runs_figure, RunLine},
+    state::{Evaluation, HostState},
+};
 
 /// How many checkpoints a run keeps (the newest).
 pub const KEEP_CHECKPOINTS: usize = 3;
@@ -36,6 +39,9 @@ pub struct RunConfig {
     pub versions: Versions,
     /// The command line that started the run.
     pub command: Vec<String>,
+    /// The domain's published figures, drawn in the plots.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub references: Vec<Reference>,
 }
 
 /// Versions recorded in `config.json`.
@@ -245,7 +251,21 @@ impl RunDir {
         write_atomic(
             &self.path.join("eval.csv"),
             eval_csv(&state.evals).as_bytes(),
-        )
+        )?;
+        self.write_plots(config, state)
+    }
+
+    /// `plots/training.svg` and `.png`: the test objective against planner calls and
+    /// wall time, with the baseline and the published figures.
+    pub fn write_plots(&self, config: &RunConfig, state: &HostState) -> Result<()> {
+        runs_figure(&[RunLine {
+            label: config.algorithm.clone(),
+            domain: &config.domain,
+            evals: &state.evals,
+            baseline: state.baseline.as_ref().map(|b| b.objective),
+            references: &config.references,
+        }])
+        .write(&self.path.join("plots").join("training"))
     }
 
     /// The path of the checkpoint taken after `calls` training calls.

@@ -17,6 +17,28 @@ pub struct DomainInfo {
     pub features: Vec<FeatureSpec>,
     /// The least and greatest objective a planner call can return.
     pub objective_range: [f64; 2],
+    /// Published results on this instance (the paper's table), drawn in plots and
+    /// compared against by `opof-host bench`; empty when none are known.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub references: Vec<Reference>,
+}
+
+/// A published result of an algorithm on a domain instance, with the budget it had.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Reference {
+    /// Where it comes from (`OPOF paper, Table 2`).
+    pub source: String,
+    /// The algorithm's spec name (`gc`, `smac`).
+    pub algorithm: String,
+    /// The mean evaluation objective reported.
+    pub objective: f64,
+    /// The training budget in planner calls.
+    pub calls: u64,
+    /// The planner workers it trained with.
+    pub workers: usize,
+    /// Its training wall time in hours, when reported.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hours: Option<f64>,
 }
 
 /// What an algorithm instance says about itself.

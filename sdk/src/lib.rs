@@ -38,6 +38,7 @@
 //!             parameters: vec![ParameterSpace::Interval { count: 1 }],
 //!             features: vec![FeatureSpec { name: "target".into(), kind: FeatureKind::Flat { len: 1 } }],
 //!             objective_range: [-1.0, 0.0],
+//!             references: Vec::new(),
 //!         }
 //!     }
 //!     fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>> {
@@ -95,7 +96,7 @@ pub mod trials;
 pub use algorithm::{Algorithm, AlgorithmFactory, Diagnostics};
 pub use domain::{Domain, DomainFactory, Planner, ProblemSet};
 pub use error::{Error, Result};
-pub use info::{AlgorithmInfo, DomainInfo, Manifest, ManifestEntry};
+pub use info::{AlgorithmInfo, DomainInfo, Manifest, ManifestEntry, Reference};
 pub use problem::{FeatureKind, FeatureSpec, Outcome, Problem, Record, Split};
 pub use problem_list::ProblemList;
 pub use space::{ParameterSpace, Parameters};

@@ -57,6 +57,7 @@ impl Domain for Knapsack {
                 },
             }],
             objective_range: [0.0, 1.0],
+            references: Vec::new(),
         }
     }
 

@@ -3,6 +3,7 @@
 
 pub mod eval;
 pub mod list;
+pub mod plot;
 pub mod plugin;
 pub mod probe;
 pub mod render;

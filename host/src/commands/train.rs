@@ -55,6 +55,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
             algorithm_plugin: algorithm_version,
         },
         command: args.command,
+        references: domain.info().references,
     };
     let out = args.out.unwrap_or_else(|| default_out(&config));
     let run = RunDir::create(&out)?;

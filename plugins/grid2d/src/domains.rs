@@ -13,6 +13,7 @@ use crate::{
     dataset::{self, Lists},
     generate,
     grid::Grid,
+    paper,
     random_walk::{IllegalMove, RandomWalkPlanner},
     render,
 };
@@ -147,6 +148,11 @@ impl Domain for RandomWalk2D {
             parameters: vec![ParameterSpace::Simplex { count: 1, dim: 4 }],
             features: grid_features(self.size),
             objective_range: [-1.0, -1.0 / (4 * self.size * self.size) as f64],
+            // The paper ran the as-coded absorbing walk (spec §5.1).
+            references: match self.rule {
+                IllegalMove::Absorb => paper::random_walk(self.size),
+                IllegalMove::Bounce => Vec::new(),
+            },
         }
     }
 
@@ -220,6 +226,7 @@ impl Domain for Maze2D {
             }],
             features: grid_features(self.size),
             objective_range: [-1.0, 0.0],
+            references: paper::maze(self.size),
         }
     }
 

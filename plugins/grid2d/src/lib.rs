@@ -17,6 +17,7 @@ pub mod dataset;
 pub mod domains;
 pub mod generate;
 pub mod grid;
+pub mod paper;
 pub mod random_walk;
 pub mod render;
 

@@ -1,0 +1,70 @@
+//! `opof-host plot DIR... [--out STEM]`: several runs on one figure, to compare
+//! algorithms or settings on a domain.
+
+use std::path::{Path, PathBuf};
+
+use opof_sdk::{Error, Result};
+
+use crate::{
+    plot::{runs_figure, RunLine},
+    run_dir::{RunConfig, RunDir, Summary},
+};
+
+/// The legend label of each run: its algorithm, with the seed or the directory added
+/// where that alone would not tell runs apart.
+fn labels(runs: &[(PathBuf, RunConfig, Summary)]) -> Vec<String> {
+    let count = |f: &dyn Fn(&(PathBuf, RunConfig, Summary)) -> String, label: &str| {
+        runs.iter().filter(|r| f(r) == label).count()
+    };
+    let by_algorithm = |r: &(PathBuf, RunConfig, Summary)| r.1.algorithm.clone();
+    let with_seed = |r: &(PathBuf, RunConfig, Summary)| format!("{} s{}", r.1.algorithm, r.1.seed);
+    runs.iter()
+        .map(|run| {
+            let plain = by_algorithm(run);
+            if count(&by_algorithm, &plain) == 1 {
+                return plain;
+            }
+            let seeded = with_seed(run);
+            if count(&with_seed, &seeded) == 1 {
+                return seeded;
+            }
+            let name = run.0.file_name().map_or_else(
+                || run.0.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            format!("{plain} ({name})")
+        })
+        .collect()
+}
+
+/// Draws the runs in `dirs` to `STEM.svg` and `STEM.png`; returns what it wrote.
+pub fn run(dirs: &[PathBuf], stem: &Path) -> Result<String> {
+    if dirs.is_empty() {
+        return Err(Error::new("plot needs at least one run directory"));
+    }
+    let runs = dirs
+        .iter()
+        .map(|dir| {
+            let run = RunDir::open(dir)?;
+            Ok((dir.clone(), run.read_config()?, run.read_summary()?))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let labels = labels(&runs);
+    let lines: Vec<RunLine> = runs
+        .iter()
+        .zip(labels)
+        .map(|((_, config, summary), label)| RunLine {
+            label,
+            domain: &config.domain,
+            evals: &summary.evals,
+            baseline: summary.baseline.as_ref().map(|b| b.objective),
+            references: &config.references,
+        })
+        .collect();
+    runs_figure(&lines).write(stem)?;
+    Ok(format!(
+        "{}\n{}\n",
+        stem.with_extension("svg").display(),
+        stem.with_extension("png").display()
+    ))
+}
