@@ -130,6 +130,31 @@ enum Command {
         #[arg(long, default_value = "compare")]
         out: PathBuf,
     },
+    /// The paper's results table: train (domain, algorithm) pairs at a scale of the
+    /// paper's budgets, then write bench.md with the paper's figures beside ours.
+    Bench {
+        /// A domain (repeatable) [default: the paper's six grid-world rows].
+        #[arg(long = "domain")]
+        domains: Vec<String>,
+        /// An algorithm (repeatable) [default: gc and smac].
+        #[arg(long = "algo")]
+        algorithms: Vec<String>,
+        /// The fraction of the paper's planner-call budgets.
+        #[arg(long, default_value_t = 1.0, conflicts_with = "quick")]
+        scale: f64,
+        /// A small bench: 1% of the paper's budgets.
+        #[arg(long)]
+        quick: bool,
+        /// Workers of every run [default: the paper's, at most OPOF_CONCURRENCY or the CPUs].
+        #[arg(long)]
+        workers: Option<usize>,
+        /// Seed of every run.
+        #[arg(long, default_value_t = 0)]
+        seed: u64,
+        /// The bench directory (runs/, plots/, bench.md, bench.json).
+        #[arg(long, default_value = "bench")]
+        out: PathBuf,
+    },
     /// Package, install, list and remove plugins in the registry.
     #[command(subcommand)]
     Plugin(PluginCommand),
@@ -264,6 +289,30 @@ pub fn run(args: Vec<String>) -> Result<String> {
             commands::eval::run(&plugins(), source, workers(w), seed, json)
         }
         Some(Command::Plot { dirs, out }) => commands::plot::run(&dirs, &out),
+        Some(Command::Bench {
+            domains,
+            algorithms,
+            scale,
+            quick,
+            workers,
+            seed,
+            out,
+        }) => commands::bench::run(
+            &plugins(),
+            commands::bench::BenchArgs {
+                domains,
+                algorithms,
+                scale: if quick {
+                    commands::bench::QUICK_SCALE
+                } else {
+                    scale
+                },
+                workers,
+                seed,
+                out,
+            },
+            cli.quiet,
+        ),
         Some(Command::Plugin(command)) => match command {
             PluginCommand::Pack { library, out } => commands::plugin::pack(&library, &out),
             PluginCommand::Install { archive, force } => {

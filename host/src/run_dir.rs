@@ -162,6 +162,22 @@ fn io_error(what: &str, path: &Path, e: std::io::Error) -> Error {
     Error::new(format!("cannot {what} {}: {e}", path.display()))
 }
 
+/// `spec` as part of a file name: letters, digits, `-` and `.` kept, the rest `_`
+/// (`Maze2D[5]` becomes `Maze2D_5`).
+pub fn path_safe(spec: &str) -> String {
+    spec.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '.' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect::<String>()
+        .trim_matches('_')
+        .to_string()
+}
+
 /// Writes `bytes` to `path` through a temporary file and a rename.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let tmp = path.with_extension("tmp");

@@ -1,6 +1,7 @@
 //! One module per command: the glue between the command line, the plugins, the engine
 //! and the run directory.
 
+pub mod bench;
 pub mod eval;
 pub mod list;
 pub mod plot;

@@ -10,7 +10,7 @@ use crate::{
     engine::{Engine, RunSink, TrainSettings},
     progress,
     record::{Call, Recorder},
-    run_dir::{RunConfig, RunDir, Status, Versions},
+    run_dir::{path_safe, RunConfig, RunDir, Status, Versions},
     state::HostState,
 };
 
@@ -182,26 +182,13 @@ fn open_run(
 }
 
 fn default_out(config: &RunConfig) -> PathBuf {
-    let clean = |s: &str| -> String {
-        s.chars()
-            .map(|c| {
-                if c.is_ascii_alphanumeric() || c == '-' || c == '.' {
-                    c
-                } else {
-                    '_'
-                }
-            })
-            .collect::<String>()
-            .trim_matches('_')
-            .to_string()
-    };
     let stamp = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs());
     PathBuf::from("runs").join(format!(
         "{}-{}-s{}-{stamp}",
-        clean(&config.domain),
-        clean(&config.algorithm),
+        path_safe(&config.domain),
+        path_safe(&config.algorithm),
         config.seed
     ))
 }

@@ -1,0 +1,388 @@
+//! `opof-host bench`: the paper's results table as one command. Each (domain,
+//! algorithm) pair trains at a scale of the paper's budget, one after the other, each
+//! with the workers the paper gave it (at most the machine's CPUs); then `bench.md`
+//! sets the paper's figure beside ours (the mean of the last 5 evaluations, as the
+//! paper reports), with the calls, the wall time and one plot per domain.
+//!
+//! A bench directory can be run again: finished runs are reused and unfinished or
+//! shorter ones resumed, so an interrupted bench continues where it stopped.
+
+use std::{
+    fmt::Write as _,
+    path::{Path, PathBuf},
+};
+
+use opof_sdk::{Error, Reference, Result, Spec};
+use serde::Serialize;
+
+use crate::{
+    discovery::Plugins,
+    run_dir::{path_safe, RunDir},
+};
+
+/// The paper's grid-world rows, the default domains.
+pub const DEFAULT_DOMAINS: [&str; 6] = [
+    "RandomWalk2D[5]",
+    "RandomWalk2D[11]",
+    "RandomWalk2D[21]",
+    "Maze2D[5]",
+    "Maze2D[11]",
+    "Maze2D[21]",
+];
+
+/// The paper's two columns, the default algorithms.
+pub const DEFAULT_ALGORITHMS: [&str; 2] = ["gc", "smac"];
+
+/// The budget scale of `--quick`: small enough for a test.
+pub const QUICK_SCALE: f64 = 0.01;
+
+/// The budget of a domain with no published figure, before scaling.
+const DEFAULT_CALLS: u64 = 100_000;
+
+/// The fewest calls a scaled run gets.
+const MIN_CALLS: u64 = 100;
+
+/// The paper evaluates every 1000 calls (200 evaluations of a 200K-call run); a
+/// scaled run evaluates as often, but at most [`MAX_EVALUATIONS`] times in all. Every
+/// evaluation writes a checkpoint, and GC's is tens of megabytes.
+const PAPER_EVAL_EVERY: u64 = 1000;
+const MAX_EVALUATIONS: u64 = 200;
+
+/// How many of the last evaluations (after training started) "ours" averages.
+const LAST: usize = 5;
+
+/// The evaluation cadence of a run of `calls` planner calls.
+fn eval_every(calls: u64) -> u64 {
+    (calls / MAX_EVALUATIONS)
+        .max(PAPER_EVAL_EVERY.min(calls))
+        .max(1)
+}
+
+/// What `bench` was asked for.
+pub struct BenchArgs {
+    /// `--domain`, repeatable; the paper's grid rows when empty.
+    pub domains: Vec<String>,
+    /// `--algo`, repeatable; `gc` and `smac` when empty.
+    pub algorithms: Vec<String>,
+    /// The fraction of the paper's budgets.
+    pub scale: f64,
+    /// `--workers`, instead of the paper's (capped by the CPUs).
+    pub workers: Option<usize>,
+    /// The seed of every run.
+    pub seed: u64,
+    /// The bench directory.
+    pub out: PathBuf,
+}
+
+/// One row of the table.
+#[derive(Serialize)]
+struct Row {
+    domain: String,
+    algorithm: String,
+    paper: Option<Reference>,
+    ours: Option<f64>,
+    baseline: Option<f64>,
+    calls: u64,
+    workers: usize,
+    wall_s: f64,
+    run: String,
+    error: Option<String>,
+}
+
+/// The budget and workers of `algorithm` on a domain with `references`, at `scale`.
+fn budget(
+    references: &[Reference],
+    algorithm: &str,
+    scale: f64,
+    workers: Option<usize>,
+) -> (Option<Reference>, u64, usize) {
+    let paper = references
+        .iter()
+        .find(|r| r.algorithm == algorithm)
+        .cloned();
+    let like = paper.as_ref().or(references.first());
+    let full = like.map_or(DEFAULT_CALLS, |r| r.calls);
+    let calls = ((full as f64 * scale).round() as u64).max(MIN_CALLS);
+    let cpus = super::default_workers();
+    let workers = workers.unwrap_or_else(|| like.map_or(cpus, |r| r.workers.min(cpus)));
+    (paper, calls, workers.max(1))
+}
+
+/// The mean objective of the last [`LAST`] evaluations of `(calls, objective)`, leaving
+/// out the one before training whenever there are others.
+fn last_mean(evals: &[(u64, f64)]) -> Option<f64> {
+    let trained: Vec<f64> = evals.iter().filter(|e| e.0 > 0).map(|e| e.1).collect();
+    let objectives = match trained.is_empty() {
+        true => evals.iter().map(|e| e.1).collect(),
+        false => trained,
+    };
+    let tail = &objectives[objectives.len().saturating_sub(LAST)..];
+    (!tail.is_empty()).then(|| tail.iter().sum::<f64>() / tail.len() as f64)
+}
+
+/// Trains (or reuses, or resumes) one pair; the row says how it went.
+fn bench_pair(
+    plugins: &Plugins,
+    args: &BenchArgs,
+    domain: &str,
+    references: &[Reference],
+    algorithm: &str,
+    quiet: bool,
+) -> Row {
+    let name = Spec::parse(algorithm).map_or_else(|_| algorithm.to_string(), |s| s.name);
+    let (paper, calls, workers) = budget(references, &name, args.scale, args.workers);
+    let dir = args
+        .out
+        .join("runs")
+        .join(format!("{}-{}", path_safe(domain), path_safe(algorithm)));
+    let mut row = Row {
+        domain: domain.to_string(),
+        algorithm: algorithm.to_string(),
+        paper,
+        ours: None,
+        baseline: None,
+        calls,
+        workers,
+        wall_s: 0.0,
+        run: dir.display().to_string(),
+        error: None,
+    };
+    let done = RunDir::open(&dir).and_then(|run| run.read_summary());
+    let result = match done {
+        Ok(summary) if summary.status == "finished" && summary.calls >= calls => Ok(()),
+        Ok(_) => super::train::resume(plugins, &dir, Some(calls), quiet).map(drop),
+        Err(_) if dir.join("config.json").is_file() => {
+            super::train::resume(plugins, &dir, Some(calls), quiet).map(drop)
+        }
+        Err(_) => super::train::train(
+            plugins,
+            super::train::NewRun {
+                domain,
+                algorithm,
+                calls,
+                workers,
+                seed: args.seed,
+                eval_every: eval_every(calls),
+                out: Some(dir.clone()),
+                command: vec![
+                    "opof-host".into(),
+                    "bench".into(),
+                    format!("--scale={}", args.scale),
+                ],
+            },
+            quiet,
+        )
+        .map(drop),
+    };
+    if let Err(e) = result {
+        row.error = Some(e.to_string());
+    }
+    if let Ok(summary) = RunDir::open(&dir).and_then(|run| run.read_summary()) {
+        let objectives: Vec<(u64, f64)> = (summary.evals.iter())
+            .map(|e| (e.calls, e.objective))
+            .collect();
+        row.algorithm = summary.algorithm;
+        row.ours = last_mean(&objectives);
+        row.baseline = summary.baseline.map(|b| b.objective);
+        row.calls = summary.calls;
+        row.wall_s = summary.wall_s;
+    }
+    row
+}
+
+/// Runs the bench; writes `bench.md`, `bench.json` and the plots into `args.out`.
+pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
+    if !(args.scale.is_finite() && args.scale > 0.0) {
+        return Err(Error::new(format!(
+            "--scale must be a positive fraction of the paper's budgets, got {}",
+            args.scale
+        )));
+    }
+    let or_default = |given: &[String], default: &[&str]| match given.is_empty() {
+        true => default.iter().map(|s| s.to_string()).collect(),
+        false => given.to_vec(),
+    };
+    let domains = or_default(&args.domains, &DEFAULT_DOMAINS);
+    let algorithms = or_default(&args.algorithms, &DEFAULT_ALGORITHMS);
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| Error::new(format!("cannot create {}: {e}", args.out.display())))?;
+    let mut rows = Vec::new();
+    let mut plots = Vec::new();
+    for domain_argument in &domains {
+        let opened = super::open_domain(plugins, domain_argument).map(|(d, _, _)| d.info());
+        let info = match opened {
+            Ok(info) => info,
+            Err(e) => {
+                for algorithm in &algorithms {
+                    rows.push(Row {
+                        domain: domain_argument.clone(),
+                        algorithm: algorithm.clone(),
+                        paper: None,
+                        ours: None,
+                        baseline: None,
+                        calls: 0,
+                        workers: 0,
+                        wall_s: 0.0,
+                        run: String::new(),
+                        error: Some(e.to_string()),
+                    });
+                }
+                continue;
+            }
+        };
+        let first = rows.len();
+        for algorithm in &algorithms {
+            rows.push(bench_pair(
+                plugins,
+                &args,
+                domain_argument,
+                &info.references,
+                algorithm,
+                quiet,
+            ));
+        }
+        let dirs: Vec<PathBuf> = rows[first..]
+            .iter()
+            .filter(|r| r.ours.is_some())
+            .map(|r| PathBuf::from(&r.run))
+            .collect();
+        if !dirs.is_empty() {
+            let stem = args.out.join("plots").join(path_safe(&info.spec));
+            super::plot::run(&dirs, &stem)?;
+            plots.push((info.spec.clone(), stem));
+        }
+    }
+    let markdown = table(&args, &rows, &plots);
+    crate::run_dir::write_atomic(&args.out.join("bench.md"), markdown.as_bytes())?;
+    let json = serde_json::to_vec_pretty(&rows).expect("plain data");
+    crate::run_dir::write_atomic(&args.out.join("bench.json"), &json)?;
+    let failed = rows.iter().filter(|r| r.error.is_some()).count();
+    let written = args.out.join("bench.md");
+    if failed > 0 {
+        return Err(Error::new(format!(
+            "{failed} of {} bench runs failed (see {}); run the same bench again to resume them",
+            rows.len(),
+            written.display()
+        )));
+    }
+    Ok(markdown + &format!("\nwritten to {}\n", written.display()))
+}
+
+/// `1.2 s`, `3.4 min`, `1.5 h`.
+fn duration(seconds: f64) -> String {
+    match seconds {
+        s if s >= 5400.0 => format!("{:.1} h", s / 3600.0),
+        s if s >= 90.0 => format!("{:.1} min", s / 60.0),
+        s => format!("{s:.1} s"),
+    }
+}
+
+/// `bench.md`.
+fn table(args: &BenchArgs, rows: &[Row], plots: &[(String, PathBuf)]) -> String {
+    let number = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{v:.3}"));
+    let mut out = String::from("# opof-rs bench\n\n");
+    let _ = writeln!(
+        out,
+        "Budgets at {} of the paper's (seed {}, {} CPUs, {}). A run evaluates every \
+         {PAPER_EVAL_EVERY} calls, as the paper did, or at most {MAX_EVALUATIONS} times. \
+         \"ours\" is the mean test objective of its last {LAST} evaluations, as the paper \
+         reports; \"uniform random\" is uniform random parameters on the same test \
+         problems. Paper times are training hours on a 24-thread CPU and an RTX 3060.\n",
+        args.scale,
+        args.seed,
+        super::default_workers(),
+        crate::registry::HOST_TARGET,
+    );
+    out.push_str("| domain | algorithm | paper | ours | uniform random | calls | workers | wall | paper time |\n");
+    out.push_str("|---|---|---|---|---|---|---|---|---|\n");
+    for row in rows {
+        let paper = row.paper.as_ref();
+        let ours = match &row.error {
+            Some(e) => format!("failed: {}", e.replace('|', "\\|")),
+            None => number(row.ours),
+        };
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            row.domain,
+            row.algorithm,
+            number(paper.map(|p| p.objective)),
+            ours,
+            number(row.baseline),
+            row.calls,
+            row.workers,
+            duration(row.wall_s),
+            paper
+                .and_then(|p| p.hours)
+                .map_or("—".into(), |h| format!("{h} h")),
+        );
+    }
+    for (domain, stem) in plots {
+        let relative = |ext: &str| {
+            let file = stem.with_extension(ext);
+            file.strip_prefix(&args.out)
+                .map_or(file.clone(), Path::to_path_buf)
+                .display()
+                .to_string()
+        };
+        let _ = write!(
+            out,
+            "\n## {domain}\n\n![{domain}]({}) ([SVG]({}))\n",
+            relative("png"),
+            relative("svg")
+        );
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn reference(algorithm: &str, calls: u64) -> Reference {
+        Reference {
+            source: "OPOF paper, Table 2".into(),
+            algorithm: algorithm.into(),
+            objective: -0.5,
+            calls,
+            workers: 8,
+            hours: Some(1.0),
+        }
+    }
+
+    #[test]
+    fn budgets_scale_the_paper_s() {
+        let refs = [reference("gc", 200_000), reference("smac", 150_000)];
+        let (paper, calls, workers) = budget(&refs, "smac", 0.01, Some(3));
+        assert_eq!(paper.unwrap().algorithm, "smac");
+        assert_eq!((calls, workers), (1500, 3));
+        // An algorithm the paper did not run gets the domain's budget.
+        let (paper, calls, _) = budget(&refs, "cmaes", 0.5, None);
+        assert!(paper.is_none());
+        assert_eq!(calls, 100_000);
+        // No references at all: the default budget, never fewer than MIN_CALLS.
+        assert_eq!(budget(&[], "random", 0.0001, None).1, MIN_CALLS);
+        assert_eq!(budget(&[], "random", 1.0, None).1, DEFAULT_CALLS);
+        assert!(budget(&refs, "gc", 1.0, None).2 <= 8);
+    }
+
+    #[test]
+    fn ours_is_the_mean_of_the_last_five() {
+        assert_eq!(last_mean(&[]), None);
+        assert_eq!(last_mean(&[(0, -2.0)]), Some(-2.0));
+        assert_eq!(last_mean(&[(0, -2.0), (10, -1.0), (20, -0.5)]), Some(-0.75));
+        let long: Vec<(u64, f64)> = [-9.0, -1.0, -1.0, -1.0, -1.0, -0.5]
+            .iter()
+            .enumerate()
+            .map(|(i, &o)| (i as u64 + 1, o))
+            .collect();
+        assert_eq!(last_mean(&long), Some(-0.9));
+        assert_eq!(eval_every(200_000), 1000);
+        assert_eq!(eval_every(2_000), 1000);
+        assert_eq!(eval_every(1_000_000), 5000);
+        assert_eq!(eval_every(300), 300);
+        assert_eq!(duration(12.34), "12.3 s");
+        assert_eq!(duration(600.0), "10.0 min");
+        assert_eq!(duration(7200.0), "2.0 h");
+    }
+}
