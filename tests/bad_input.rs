@@ -100,7 +100,57 @@ fn a_plugin_built_against_another_sdk_is_refused_before_it_is_called() {
 }
 
 #[test]
-fn wrong_shaped_proposals_stop_the_run_and_keep_what_was_recorded() {
+fn invalid_proposals_are_recorded_as_failed_calls_no_planner_sees() {
+    for (kind, reason) in [
+        ("nan", "must be finite, got NaN"),
+        ("range", "must lie in [0, 1], got 2"),
+        ("shape", "must have shape [1, 1], got [2, 1]"),
+    ] {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("run");
+        let algo = format!("invalid[every=4, kind={kind}]");
+        ok(&[
+            "train",
+            "--domain",
+            "Faulty[every=0]",
+            "--algo",
+            &algo,
+            "--calls",
+            "200",
+            "--eval-every",
+            "100",
+            "--workers",
+            "1",
+            "--out",
+            arg(&dir),
+        ]);
+        let summary = json(&dir.join("summary.json"));
+        assert_eq!(summary["status"], "finished", "{kind}");
+        assert_eq!(summary["calls"], 200);
+        // Every fourth proposal, rejected before the planner (which never fails here).
+        assert_eq!(summary["failed_calls"], 50, "{kind}");
+        let (proposal, message) = (&summary["failures"][0][0], &summary["failures"][0][1]);
+        assert_eq!(proposal, 3, "the fourth proposal is the first rejected");
+        let message = message.as_str().unwrap();
+        assert!(
+            message.contains("algorithm invalid[every=4, kind=")
+                && message.contains("do not fit Faulty[every=0], so no planner saw them")
+                && message.contains(reason),
+            "{message}"
+        );
+        // The algorithm learned of every rejection.
+        let seen = summary["diagnostics"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|d| d[0] == "failures_seen")
+            .map(|d| d[1].as_f64().unwrap());
+        assert_eq!(seen, Some(50.0), "{kind}");
+    }
+}
+
+#[test]
+fn an_algorithm_proposing_only_invalid_parameters_stops_the_run_and_keeps_the_record() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");
     let err = fails(&[
@@ -108,22 +158,27 @@ fn wrong_shaped_proposals_stop_the_run_and_keep_what_was_recorded() {
         "--domain",
         "Faulty[every=0]",
         "--algo",
-        "wrongshape",
+        "invalid",
         "--calls",
-        "100",
+        "1000",
         "--workers",
         "1",
         "--out",
         arg(&dir),
     ]);
     assert!(
-        err.contains("algorithm wrongshape proposed parameters that do not fit Faulty[every=0]"),
+        err.contains("algorithm invalid[every=1, kind=shape] proposed parameters that do not fit Faulty[every=0]"),
         "{err}"
     );
     assert!(err.contains("must have shape [1, 1], got [2, 1]"), "{err}");
+    assert!(
+        err.contains("it proposed 100 invalid parameter sets in a row: fix the algorithm"),
+        "{err}"
+    );
     let summary = json(&dir.join("summary.json"));
     assert_eq!(summary["status"], "failed");
-    assert!(summary["error"].as_str().unwrap().contains("wrongshape"));
+    assert!(summary["error"].as_str().unwrap().contains("in a row"));
+    assert_eq!(summary["failed_calls"], 100);
     assert_eq!(
         summary["evals"].as_array().unwrap().len(),
         1,

@@ -80,9 +80,17 @@ enum ToWorker {
         problem: Problem,
         parameters: Parameters,
         seed: u64,
+        /// Why the parameters were rejected, if they were: the call is recorded as
+        /// failed and no planner sees them.
+        rejected: Option<String>,
     },
     Stop,
 }
+
+/// How many invalid parameter sets in a row an algorithm may propose before the run
+/// stops: each is recorded as a failed call, but an algorithm that proposes nothing
+/// else would spend the whole budget on them.
+pub const MAX_INVALID_IN_A_ROW: u64 = 100;
 
 /// A training engine: a domain with its training pool and its evaluator.
 pub struct Engine<'a> {
@@ -209,6 +217,7 @@ impl<'a> Engine<'a> {
             replies,
             run_seed,
             progress,
+            invalid_in_a_row: 0,
         };
         let (threads, planners) = self.pool.parts();
         threads.in_place_scope(|scope| {
@@ -257,12 +266,16 @@ fn work(
             problem,
             parameters,
             seed,
+            rejected,
         }) = inbox.recv()
         else {
             return;
         };
         let started = Instant::now();
-        let outcome = checked(planner.plan(&problem, &parameters, seed));
+        let outcome = match rejected {
+            Some(reason) => Err(reason),
+            None => checked(planner.plan(&problem, &parameters, seed)),
+        };
         let duration_s = started.elapsed().as_secs_f64();
         let record = Record {
             proposal,
@@ -336,6 +349,8 @@ struct Learner<'a> {
     replies: Vec<Sender<ToWorker>>,
     run_seed: u64,
     progress: &'a ProgressBar,
+    /// Invalid proposals since the last valid one.
+    invalid_in_a_row: u64,
 }
 
 impl Learner<'_> {
@@ -410,13 +425,16 @@ impl Learner<'_> {
                 Ok(proposals) => {
                     // Asks beyond what the algorithm could propose wait for results.
                     let answered: Vec<usize> = asks.drain(..proposals.len()).map(|a| a.0).collect();
+                    let name = algorithm.info().spec;
                     for (worker, (problem, parameters)) in answered.into_iter().zip(proposals) {
                         let seed = seed::derive(self.run_seed, "train/call", issued);
+                        let rejected = self.screen(&name, &parameters, &mut error);
                         let plan = ToWorker::Plan {
                             proposal: issued,
                             problem,
                             parameters,
                             seed,
+                            rejected,
                         };
                         let _ = self.replies[worker].send(plan);
                         issued += 1;
@@ -431,6 +449,32 @@ impl Learner<'_> {
             }
         }
         error.map_or(Ok(()), Err)
+    }
+
+    /// Checks one proposal against the parameter space: `None` if it may be planned,
+    /// else why not. Stops the run (through `error`) after [`MAX_INVALID_IN_A_ROW`]
+    /// rejections in a row.
+    fn screen(
+        &mut self,
+        name: &str,
+        parameters: &Parameters,
+        error: &mut Option<Error>,
+    ) -> Option<String> {
+        let Err(e) = parameters.validate(&self.info.parameters) else {
+            self.invalid_in_a_row = 0;
+            return None;
+        };
+        let reason = format!(
+            "algorithm {name} proposed parameters that do not fit {}, so no planner saw them: {e}",
+            self.info.spec
+        );
+        self.invalid_in_a_row += 1;
+        if self.invalid_in_a_row >= MAX_INVALID_IN_A_ROW {
+            error.get_or_insert(Error::new(format!(
+                "{reason}; it proposed {MAX_INVALID_IN_A_ROW} invalid parameter sets in a row: fix the algorithm"
+            )));
+        }
+        Some(reason)
     }
 
     /// Hands finished calls, and now and then the diagnostics, to the sink.
@@ -479,14 +523,14 @@ impl Learner<'_> {
                     }
                     let (problems, params): (Vec<Problem>, Vec<Parameters>) =
                         out.into_iter().unzip();
-                    check(self.info, &name, &params, asks.len(), in_flight)?;
+                    check(&name, &params, asks.len(), in_flight)?;
                     return Ok(problems.into_iter().zip(params).collect());
                 }
                 None => *self.indexed = false,
             }
         }
         let problems: Vec<Problem> = asks.iter().map(|(_, p)| p.clone()).collect();
-        let params = propose(self.info, algorithm, &problems, in_flight)?;
+        let params = propose(algorithm, &problems, in_flight)?;
         Ok(problems.into_iter().zip(params).collect())
     }
 
@@ -523,11 +567,9 @@ impl Learner<'_> {
     }
 }
 
-/// One `propose` call, with the proposals checked against the parameter space. An
-/// algorithm may propose for a prefix of the problems, but not for none of them
-/// while no call is in flight.
+/// One `propose` call, with the number of proposals checked. An algorithm may propose
+/// for a prefix of the problems, but not for none of them while no call is in flight.
 fn propose(
-    info: &DomainInfo,
     algorithm: &mut dyn Algorithm,
     problems: &[Problem],
     in_flight: u64,
@@ -536,19 +578,13 @@ fn propose(
     let proposals = algorithm
         .propose(problems)
         .map_err(|e| e.context(format!("algorithm {name} failed to propose parameters")))?;
-    check(info, &name, &proposals, problems.len(), in_flight)?;
+    check(&name, &proposals, problems.len(), in_flight)?;
     Ok(proposals)
 }
 
-/// Checks proposals for `asked` calls: at most that many, at least one while no call
-/// is in flight, each fitting the parameter space.
-fn check(
-    info: &DomainInfo,
-    name: &str,
-    proposals: &[Parameters],
-    asked: usize,
-    in_flight: u64,
-) -> Result<()> {
+/// Checks the number of proposals for `asked` calls: at most that many, at least one
+/// while no call is in flight. (Each is checked against the space as it is sent.)
+fn check(name: &str, proposals: &[Parameters], asked: usize, in_flight: u64) -> Result<()> {
     if proposals.len() > asked {
         return Err(Error::new(format!(
             "algorithm {name} proposed {} parameter sets for {asked} problems: fix the algorithm",
@@ -560,14 +596,6 @@ fn check(
             "algorithm {name} proposed no parameters with no call in flight, so it would \
              wait forever: fix the algorithm"
         )));
-    }
-    for p in proposals {
-        p.validate(&info.parameters).map_err(|e| {
-            Error::new(format!(
-                "algorithm {name} proposed parameters that do not fit {}: {e}: fix the algorithm",
-                info.spec
-            ))
-        })?;
     }
     Ok(())
 }
