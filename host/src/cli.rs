@@ -65,6 +65,8 @@ enum Command {
         /// Seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        #[command(flatten)]
+        isolate: IsolateArgs,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -155,6 +157,16 @@ enum Command {
         #[arg(long, default_value = "bench")]
         out: PathBuf,
     },
+    /// A planner worker process of `--isolate` (started by opof-host itself).
+    #[command(name = "worker", hide = true)]
+    Worker {
+        /// The domain's plugin library.
+        #[arg(long)]
+        library: PathBuf,
+        /// The domain's spec.
+        #[arg(long)]
+        domain: String,
+    },
     /// Package, install, list and remove plugins in the registry.
     #[command(subcommand)]
     Plugin(PluginCommand),
@@ -214,6 +226,28 @@ struct TrainArgs {
     /// The run directory [default: runs/<domain>-<algo>-s<seed>-<time>].
     #[arg(long)]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    isolate: IsolateArgs,
+}
+
+#[derive(Args, Debug, Default, Clone, Copy)]
+struct IsolateArgs {
+    /// Run each worker's planner in a child process: a crash, an abort or a timeout
+    /// costs one failed call and a restart, not the run.
+    #[arg(long)]
+    isolate: bool,
+    /// With --isolate: the longest a planner call may take, in seconds.
+    #[arg(long, value_name = "SECONDS", requires = "isolate")]
+    call_timeout: Option<f64>,
+}
+
+impl From<IsolateArgs> for commands::Isolate {
+    fn from(args: IsolateArgs) -> Self {
+        commands::Isolate {
+            isolate: args.isolate,
+            call_timeout_s: args.call_timeout,
+        }
+    }
 }
 
 /// Runs the command line `args`; returns what to print on stdout.
@@ -222,12 +256,20 @@ pub fn run(args: Vec<String>) -> Result<String> {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => return Ok(e.to_string()),
         Err(e) => {
-            let first = e.to_string();
-            let line = first
+            // clap's message, up to its usage section, as one line.
+            let text = e.to_string();
+            let line = text
                 .lines()
-                .next()
-                .unwrap_or("invalid arguments")
-                .trim_start_matches("error: ");
+                .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
+                .map(str::trim)
+                .collect::<Vec<_>>()
+                .join(" ");
+            let line = line.trim_start_matches("error: ");
+            let line = if line.is_empty() {
+                "invalid arguments"
+            } else {
+                line
+            };
             return Err(Error::new(format!("{line} (see opof-host --help)")));
         }
     };
@@ -251,14 +293,18 @@ pub fn run(args: Vec<String>) -> Result<String> {
             calls,
             workers: w,
             seed,
+            isolate,
             json,
         }) => commands::probe::run(
             &plugins(),
-            &domain,
-            calls,
-            workers(w),
-            seed,
-            json,
+            commands::probe::ProbeArgs {
+                domain: &domain,
+                calls,
+                workers: workers(w),
+                seed,
+                isolate: isolate.into(),
+                json,
+            },
             cli.quiet,
         ),
         Some(Command::Train(train)) => train_command(&plugins(), train, args, cli.quiet),
@@ -289,6 +335,9 @@ pub fn run(args: Vec<String>) -> Result<String> {
             commands::eval::run(&plugins(), source, workers(w), seed, json)
         }
         Some(Command::Plot { dirs, out }) => commands::plot::run(&dirs, &out),
+        Some(Command::Worker { library, domain }) => {
+            crate::isolate::worker::serve(&library, &domain)
+        }
         Some(Command::Bench {
             domains,
             algorithms,
@@ -371,6 +420,7 @@ fn train_command(
             eval_every: args.eval_every,
             out: args.out,
             command,
+            isolate: args.isolate.into(),
         },
         quiet,
     )

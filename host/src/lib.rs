@@ -11,6 +11,7 @@ pub mod cli;
 pub mod commands;
 pub mod discovery;
 pub mod engine;
+pub mod isolate;
 pub mod plot;
 pub mod progress;
 pub mod record;

@@ -39,6 +39,12 @@ pub struct RunConfig {
     pub versions: Versions,
     /// The command line that started the run.
     pub command: Vec<String>,
+    /// Whether planners run in worker processes (`--isolate`).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub isolate: bool,
+    /// The longest a planner call may take, in seconds (`--call-timeout`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub call_timeout_s: Option<f64>,
     /// The domain's published figures, drawn in the plots.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub references: Vec<Reference>,

@@ -169,6 +169,7 @@ fn bench_pair(
                     "bench".into(),
                     format!("--scale={}", args.scale),
                 ],
+                isolate: super::Isolate::default(),
             },
             quiet,
         )

@@ -76,7 +76,7 @@ pub fn run(
             )
         }
     };
-    let mut evaluator = Evaluator::new(domain.as_ref(), workers)?;
+    let mut evaluator = Evaluator::new(domain.as_ref(), workers, None)?;
     let score = evaluator.generator(
         algorithm.as_ref(),
         opof_sdk::seed::derive(seed, "eval-command", 0),

@@ -57,6 +57,43 @@ pub fn open_algorithm(
     Ok((algorithm, resolved.library.path().to_path_buf(), version))
 }
 
+/// `--isolate` and `--call-timeout`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Isolate {
+    /// Planners in worker processes.
+    pub isolate: bool,
+    /// The longest a call may take, in seconds.
+    pub call_timeout_s: Option<f64>,
+}
+
+/// The isolation of planners in worker processes that `--isolate` and
+/// `--call-timeout SECONDS` ask for, for the domain `spec` of `library`.
+pub fn isolation(
+    isolate: bool,
+    library: &std::path::Path,
+    spec: &str,
+    call_timeout_s: Option<f64>,
+) -> Result<Option<crate::isolate::Isolation>> {
+    let timeout = match call_timeout_s {
+        None => None,
+        Some(s) if s.is_finite() && s > 0.0 => Some(std::time::Duration::from_secs_f64(s)),
+        Some(s) => {
+            return Err(opof_sdk::Error::new(format!(
+                "--call-timeout must be a positive number of seconds, got {s}"
+            )))
+        }
+    };
+    if !isolate {
+        return match timeout {
+            Some(_) => Err(opof_sdk::Error::new(
+                "--call-timeout needs --isolate: only a planner in a worker process can be stopped",
+            )),
+            None => Ok(None),
+        };
+    }
+    crate::isolate::Isolation::new(library.to_path_buf(), spec.to_string(), timeout).map(Some)
+}
+
 /// The `--domain`/`--algo` argument that reopens what a run recorded: its library if it
 /// is still there, else the spec alone, looked up in the plugins found.
 pub fn reopen_argument(library: &std::path::Path, spec: &str) -> String {

@@ -2,21 +2,51 @@
 
 use opof_sdk::Result;
 
+use super::Isolate;
 use crate::{discovery::Plugins, engine, progress};
 
+/// What `probe` was asked for.
+pub struct ProbeArgs<'a> {
+    /// `--domain`.
+    pub domain: &'a str,
+    /// `--calls`.
+    pub calls: u64,
+    /// `--workers`.
+    pub workers: usize,
+    /// `--seed`.
+    pub seed: u64,
+    /// `--isolate` and `--call-timeout`.
+    pub isolate: Isolate,
+    /// `--json`.
+    pub json: bool,
+}
+
 /// Runs the probe and formats its report.
-pub fn run(
-    plugins: &Plugins,
-    domain: &str,
-    calls: u64,
-    workers: usize,
-    seed: u64,
-    json: bool,
-    quiet: bool,
-) -> Result<String> {
-    let (domain, _, _) = super::open_domain(plugins, domain)?;
+pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String> {
+    let ProbeArgs {
+        domain,
+        calls,
+        workers,
+        seed,
+        isolate,
+        json,
+    } = args;
+    let (domain, library, _) = super::open_domain(plugins, domain)?;
+    let isolation = super::isolation(
+        isolate.isolate,
+        &library,
+        &domain.info().spec,
+        isolate.call_timeout_s,
+    )?;
     let bar = progress::calls_bar(quiet, "probe");
-    let report = engine::probe(domain.as_ref(), calls, workers, seed, &bar)?;
+    let report = engine::probe(
+        domain.as_ref(),
+        calls,
+        workers,
+        seed,
+        isolation.as_ref(),
+        &bar,
+    )?;
     if json {
         return Ok(serde_json::to_string(&report).expect("plain data") + "\n");
     }

@@ -32,6 +32,8 @@ pub struct NewRun<'a> {
     pub out: Option<PathBuf>,
     /// The command line, for `config.json`.
     pub command: Vec<String>,
+    /// `--isolate` and `--call-timeout`.
+    pub isolate: super::Isolate,
 }
 
 /// Starts a run.
@@ -55,6 +57,8 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
             algorithm_plugin: algorithm_version,
         },
         command: args.command,
+        isolate: args.isolate.isolate,
+        call_timeout_s: args.isolate.call_timeout_s,
         references: domain.info().references,
     };
     let out = args.out.unwrap_or_else(|| default_out(&config));
@@ -305,7 +309,13 @@ fn execute(
         // A resumed run's record starts after the evaluations it already has.
         recorded: state.evals.len(),
     };
-    let result = Engine::new(domain, config.workers).and_then(|mut engine| {
+    let isolation = super::isolation(
+        config.isolate,
+        &config.domain_library,
+        &config.domain,
+        config.call_timeout_s,
+    )?;
+    let result = Engine::new(domain, config.workers, isolation.as_ref()).and_then(|mut engine| {
         engine.train(algorithm.as_mut(), &mut state, &settings, &mut sink, &bar)
     });
     bar.finish_and_clear();

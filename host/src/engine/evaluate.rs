@@ -8,7 +8,7 @@ use opof_sdk::{
 };
 
 use super::{checked, Pool};
-use crate::state::Evaluation;
+use crate::{isolate::Isolation, state::Evaluation};
 
 /// Problems evaluated when the domain's test set is not a finite list.
 pub const DYNAMIC_TEST_PROBLEMS: usize = 100;
@@ -23,7 +23,7 @@ pub struct Evaluator {
 impl Evaluator {
     /// Draws the domain's whole `test` split (or [`DYNAMIC_TEST_PROBLEMS`] of it)
     /// and starts `workers` evaluation planners.
-    pub fn new(domain: &dyn Domain, workers: usize) -> Result<Self> {
+    pub fn new(domain: &dyn Domain, workers: usize, isolation: Option<&Isolation>) -> Result<Self> {
         let mut set = domain.problem_set(Split::Test, 0)?;
         let n = set.len().unwrap_or(DYNAMIC_TEST_PROBLEMS);
         if n == 0 {
@@ -35,7 +35,7 @@ impl Evaluator {
         Ok(Evaluator {
             info: domain.info(),
             problems,
-            pool: Pool::new(domain, workers, "eval")?,
+            pool: Pool::new(domain, workers, "eval", isolation)?,
         })
     }
 

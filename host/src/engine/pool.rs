@@ -2,6 +2,8 @@
 
 use opof_sdk::{Domain, Error, Planner, Result};
 
+use crate::isolate::Isolation;
+
 /// A rayon pool of `workers` threads with one planner per thread.
 pub struct Pool {
     threads: rayon::ThreadPool,
@@ -10,8 +12,14 @@ pub struct Pool {
 }
 
 impl Pool {
-    /// A pool of `workers` threads, each with its own planner from `domain`.
-    pub fn new(domain: &dyn Domain, workers: usize, name: &'static str) -> Result<Pool> {
+    /// A pool of `workers` threads, each with its own planner from `domain`, or in a
+    /// worker process of its own with `isolation`.
+    pub fn new(
+        domain: &dyn Domain,
+        workers: usize,
+        name: &'static str,
+        isolation: Option<&Isolation>,
+    ) -> Result<Pool> {
         if workers == 0 {
             return Err(Error::new("--workers must be at least 1"));
         }
@@ -21,7 +29,10 @@ impl Pool {
             .build()
             .map_err(|e| Error::new(format!("cannot start {workers} worker threads: {e}")))?;
         let planners = (0..workers)
-            .map(|_| domain.planner())
+            .map(|_| match isolation {
+                Some(isolation) => isolation.planner(),
+                None => domain.planner(),
+            })
             .collect::<Result<_>>()?;
         Ok(Pool { threads, planners })
     }

@@ -11,6 +11,7 @@ use opof_sdk::{
 use serde::Serialize;
 
 use super::{checked, pool::share, Pool};
+use crate::isolate::Isolation;
 
 /// What `opof-host probe --json` prints.
 #[derive(Clone, Debug, Serialize)]
@@ -48,16 +49,18 @@ struct Tally {
 }
 
 /// Makes `calls` planner calls with uniform random parameters on `train` problems,
-/// spread over `workers` threads, each with its own planner and problem set.
+/// spread over `workers` threads, each with its own planner (in a worker process with
+/// `isolation`) and problem set.
 pub fn probe(
     domain: &dyn Domain,
     calls: u64,
     workers: usize,
     run_seed: u64,
+    isolation: Option<&Isolation>,
     progress: &ProgressBar,
 ) -> Result<ProbeReport> {
     let info = domain.info();
-    let mut pool = Pool::new(domain, workers, "probe")?;
+    let mut pool = Pool::new(domain, workers, "probe", isolation)?;
     let mut sets = (0..workers)
         .map(|w| {
             domain.problem_set(

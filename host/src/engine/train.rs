@@ -22,6 +22,7 @@ use opof_sdk::{
 
 use super::{checked, Evaluator, Pool};
 use crate::{
+    isolate::Isolation,
     record::Call,
     state::{Evaluation, HostState, FAILURES_KEPT},
 };
@@ -106,14 +107,19 @@ pub struct Engine<'a> {
 }
 
 impl<'a> Engine<'a> {
-    /// Starts `workers` training planners and `workers` evaluation planners.
-    pub fn new(domain: &'a dyn Domain, workers: usize) -> Result<Self> {
+    /// Starts `workers` training planners and `workers` evaluation planners, in worker
+    /// processes of their own with `isolation`.
+    pub fn new(
+        domain: &'a dyn Domain,
+        workers: usize,
+        isolation: Option<&Isolation>,
+    ) -> Result<Self> {
         let fixed = random_access(domain.problem_set(Split::Train, 0)?);
         Ok(Engine {
             domain,
             info: domain.info(),
-            pool: Pool::new(domain, workers, "train")?,
-            evaluator: Evaluator::new(domain, workers)?,
+            pool: Pool::new(domain, workers, "train", isolation)?,
+            evaluator: Evaluator::new(domain, workers, isolation)?,
             indexed: fixed.is_some(),
             fixed,
         })
