@@ -234,6 +234,46 @@ fn a_corrupt_checkpoint_is_named_and_not_loaded() {
 }
 
 #[test]
+fn a_checkpoint_of_an_incompatible_plugin_version_is_refused() {
+    use opof_host::checkpoint::Checkpoint;
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    ok(&[
+        "train",
+        "--domain",
+        "Maze2D[5]",
+        "--algo",
+        "random",
+        "--calls",
+        "1000",
+        "--workers",
+        "1",
+        "--out",
+        arg(&dir),
+    ]);
+    let newest = dir.join("checkpoints").join("calls-000000001000.ckpt");
+    let mut checkpoint = Checkpoint::read(&newest).unwrap();
+    let versions = checkpoint
+        .header
+        .versions
+        .as_mut()
+        .expect("checkpoints carry versions");
+    assert_eq!(versions.algorithm_plugin, env!("CARGO_PKG_VERSION"));
+    versions.algorithm_plugin = "0.9.0".into();
+    checkpoint.write(&newest).unwrap();
+    let err = fails(&["resume", arg(&dir), "--calls", "2000"]);
+    assert!(
+        err.contains(
+            "calls-000000001000.ckpt is unusable: it was written with the algorithm plugin 0.9.0"
+        ),
+        "{err}"
+    );
+    let err = fails(&["eval", "--checkpoint", arg(&newest)]);
+    assert!(err.contains("may misread"), "{err}");
+    assert_eq!(json(&dir.join("summary.json"))["calls"], 1000);
+}
+
+#[test]
 fn bad_instance_files_are_reported_with_their_line_number() {
     let tmp = tempfile::tempdir().unwrap();
     let data = tmp.path().join("mine.jsonl");

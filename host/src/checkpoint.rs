@@ -10,7 +10,7 @@ use std::path::Path;
 use opof_sdk::{Error, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::state::HostState;
+use crate::{registry::package::sdk_compatible, run_dir::Versions, state::HostState};
 
 const MAGIC: &[u8; 8] = b"OPOFCKPT";
 const FORMAT: u32 = 1;
@@ -22,8 +22,38 @@ pub struct Header {
     pub domain: String,
     /// Canonical spec of the algorithm.
     pub algorithm: String,
+    /// The versions of the host, the SDK and the plugins that wrote it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub versions: Option<Versions>,
     /// The host's state when the checkpoint was taken.
     pub host: HostState,
+}
+
+impl Header {
+    /// Refuses a checkpoint written by an algorithm plugin or an SDK incompatible with
+    /// the ones loaded now (another major version, or another minor one before 1.0),
+    /// whose state this algorithm may misread.
+    pub fn check_versions(&self, now: &Versions) -> std::result::Result<(), String> {
+        let Some(then) = &self.versions else {
+            return Ok(());
+        };
+        let pairs = [
+            (
+                "the algorithm plugin",
+                &then.algorithm_plugin,
+                &now.algorithm_plugin,
+            ),
+            ("opof-sdk", &then.sdk, &now.sdk),
+        ];
+        for (what, was, is) in pairs {
+            if !sdk_compatible(was, is) {
+                return Err(format!(
+                    "it was written with {what} {was}, which this {is} may misread: resume with the version that wrote it"
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// A checkpoint in memory.
@@ -108,11 +138,37 @@ impl Checkpoint {
 mod tests {
     use super::*;
 
+    fn versions(algorithm_plugin: &str) -> Versions {
+        Versions {
+            host: "0.1.0".into(),
+            sdk: "0.1.0".into(),
+            domain_plugin: "0.1.0".into(),
+            algorithm_plugin: algorithm_plugin.into(),
+        }
+    }
+
+    #[test]
+    fn versions_that_may_misread_the_state_are_refused() {
+        let header = sample().header;
+        assert!(header.check_versions(&versions("0.1.9")).is_ok());
+        let why = header.check_versions(&versions("0.2.0")).unwrap_err();
+        assert!(
+            why.contains("the algorithm plugin 0.1.0, which this 0.2.0 may misread"),
+            "{why}"
+        );
+        let old = Header {
+            versions: None,
+            ..header
+        };
+        assert!(old.check_versions(&versions("9.0.0")).is_ok());
+    }
+
     fn sample() -> Checkpoint {
         Checkpoint {
             header: Header {
                 domain: "RandomWalk2D[5]".into(),
                 algorithm: "random".into(),
+                versions: Some(versions("0.1.0")),
                 host: HostState::default(),
             },
             algorithm_state: vec![1, 2, 3],

@@ -50,7 +50,7 @@ pub struct RunConfig {
     pub references: Vec<Reference>,
 }
 
-/// Versions recorded in `config.json`.
+/// Versions recorded in `config.json` and in checkpoints.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Versions {
     /// opof-host.
@@ -61,6 +61,18 @@ pub struct Versions {
     pub domain_plugin: String,
     /// `plugin version` of the algorithm's library.
     pub algorithm_plugin: String,
+}
+
+impl Versions {
+    /// This host and SDK, with the given plugin versions.
+    pub fn current(domain_plugin: String, algorithm_plugin: String) -> Self {
+        Versions {
+            host: env!("CARGO_PKG_VERSION").into(),
+            sdk: opof_sdk::abi::SDK_VERSION.into(),
+            domain_plugin,
+            algorithm_plugin,
+        }
+    }
 }
 
 /// `summary.json`.

@@ -58,9 +58,13 @@ pub fn run(
         Source::Checkpoint { file, domain } => {
             let checkpoint = Checkpoint::read(file)?;
             let domain_arg = domain.unwrap_or(&checkpoint.header.domain);
-            let (domain, _, _) = super::open_domain(plugins, domain_arg)?;
-            let (mut algorithm, _, _) =
+            let (domain, _, domain_plugin) = super::open_domain(plugins, domain_arg)?;
+            let (mut algorithm, _, algorithm_plugin) =
                 super::open_algorithm(plugins, &checkpoint.header.algorithm, domain.as_ref(), 0)?;
+            let now = crate::run_dir::Versions::current(domain_plugin, algorithm_plugin);
+            checkpoint.header.check_versions(&now).map_err(|why| {
+                Error::new(format!("checkpoint {} is unusable: {why}", file.display()))
+            })?;
             algorithm.load(&checkpoint.algorithm_state).map_err(|e| {
                 Error::new(format!(
                     "cannot restore {} from {}: {e}",

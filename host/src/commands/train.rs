@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use opof_sdk::{abi::SDK_VERSION, Algorithm, Diagnostics, Domain, Error, Result, Split};
+use opof_sdk::{Algorithm, Diagnostics, Domain, Error, Result, Split};
 
 use crate::{
     checkpoint::{Checkpoint, Header},
@@ -50,12 +50,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         workers: args.workers,
         calls: args.calls,
         eval_every: args.eval_every,
-        versions: Versions {
-            host: env!("CARGO_PKG_VERSION").into(),
-            sdk: SDK_VERSION.into(),
-            domain_plugin: domain_version,
-            algorithm_plugin: algorithm_version,
-        },
+        versions: Versions::current(domain_version, algorithm_version),
         command: args.command,
         isolate: args.isolate.isolate,
         call_timeout_s: args.isolate.call_timeout_s,
@@ -84,7 +79,13 @@ pub fn resume(plugins: &Plugins, dir: &Path, calls: Option<u64>, quiet: bool) ->
             config.calls = calls;
             run.write_config(&config)?;
         }
-        let (domain, algorithm) = open_run(plugins, &config)?;
+        let OpenRun {
+            domain,
+            algorithm,
+            versions,
+        } = open_run(plugins, &config)?;
+        config.versions = versions;
+        run.write_config(&config)?;
         return execute(
             &run,
             &config,
@@ -98,8 +99,12 @@ pub fn resume(plugins: &Plugins, dir: &Path, calls: Option<u64>, quiet: bool) ->
         domain,
         algorithm,
         checkpoint,
+        versions,
         ..
     } = restore(plugins, &run, &config)?;
+    // What writes the checkpoints from now on.
+    config.versions = versions;
+    run.write_config(&config)?;
     if let Some(calls) = calls {
         if calls < checkpoint.header.host.calls {
             return Err(Error::new(format!(
@@ -130,6 +135,8 @@ pub struct Restored {
     pub checkpoint: Checkpoint,
     /// Its file.
     pub path: PathBuf,
+    /// The versions of what was loaded to restore it.
+    pub versions: Versions,
 }
 
 /// The domain, and the algorithm restored from the run's newest checkpoint.
@@ -152,7 +159,17 @@ pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Re
             config.algorithm
         )));
     }
-    let (domain, mut algorithm) = open_run(plugins, config)?;
+    let OpenRun {
+        domain,
+        mut algorithm,
+        versions,
+    } = open_run(plugins, config)?;
+    checkpoint.header.check_versions(&versions).map_err(|why| {
+        Error::new(format!(
+            "checkpoint {} is unusable: {why}",
+            newest.display()
+        ))
+    })?;
     algorithm.load(&checkpoint.algorithm_state).map_err(|e| {
         e.context(format!(
             "cannot restore the algorithm from {}",
@@ -164,25 +181,35 @@ pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Re
         algorithm,
         checkpoint,
         path: newest,
+        versions,
     })
 }
 
+/// A run's domain and a fresh algorithm, with the versions of what was loaded.
+struct OpenRun {
+    domain: Box<dyn Domain>,
+    algorithm: Box<dyn Algorithm>,
+    versions: Versions,
+}
+
 /// The run's domain and a fresh algorithm, from the libraries and specs of its config.
-fn open_run(
-    plugins: &Plugins,
-    config: &RunConfig,
-) -> Result<(Box<dyn Domain>, Box<dyn Algorithm>)> {
-    let (domain, _, _) = super::open_domain(
+fn open_run(plugins: &Plugins, config: &RunConfig) -> Result<OpenRun> {
+    let (domain, _, domain_plugin) = super::open_domain(
         plugins,
         &super::reopen_argument(&config.domain_library, &config.domain),
     )?;
-    let (algorithm, _, _) = super::open_algorithm(
+    let (algorithm, _, algorithm_plugin) = super::open_algorithm(
         plugins,
         &super::reopen_argument(&config.algorithm_library, &config.algorithm),
         domain.as_ref(),
         config.seed,
     )?;
-    Ok((domain, algorithm))
+    let versions = Versions::current(domain_plugin, algorithm_plugin);
+    Ok(OpenRun {
+        domain,
+        algorithm,
+        versions,
+    })
 }
 
 fn default_out(config: &RunConfig) -> PathBuf {
@@ -259,6 +286,7 @@ impl RunSink for DirSink<'_> {
             header: Header {
                 domain: self.config.domain.clone(),
                 algorithm: self.config.algorithm.clone(),
+                versions: Some(self.config.versions.clone()),
                 host: state.clone(),
             },
             algorithm_state: algorithm.save().map_err(|e| {
