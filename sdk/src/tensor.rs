@@ -20,7 +20,9 @@ pub struct Tensor {
 impl Tensor {
     /// Creates a tensor, checking that `data` has as many values as `shape` implies.
     pub fn new(shape: Vec<usize>, data: Vec<f32>) -> Result<Self> {
-        let expected: usize = shape.iter().product();
+        let Some(expected) = shape.iter().try_fold(1usize, |n, &d| n.checked_mul(d)) else {
+            bail!("a tensor of shape {shape:?} is too large to exist");
+        };
         if expected != data.len() {
             bail!(
                 "a tensor of shape {shape:?} needs {expected} values, got {}",

@@ -300,10 +300,14 @@ impl FfiDomain for DomainAdapter {
         outcome: ROption<ROutcome>,
     ) -> RResult<ROption<RString>, RString> {
         guard("rendering", || {
-            let parameters = parameters.as_ref().map(parameters_from_ffi).into_option();
+            let parameters = parameters
+                .as_ref()
+                .map(parameters_from_ffi)
+                .into_option()
+                .transpose()?;
             let outcome = outcome.as_ref().map(Outcome::from).into_option();
             let svg = self.0.render(
-                &Problem::from(problem),
+                &Problem::try_from(problem)?,
                 parameters.as_ref(),
                 outcome.as_ref(),
             )?;
@@ -317,7 +321,11 @@ struct ProblemSetAdapter(Box<dyn ProblemSet>);
 impl FfiProblemSet for ProblemSetAdapter {
     fn next(&mut self, previous: ROption<RRecord>) -> RResult<RProblem, RString> {
         guard("drawing a problem", || {
-            let previous = previous.as_ref().map(Record::from).into_option();
+            let previous = previous
+                .as_ref()
+                .map(Record::try_from)
+                .into_option()
+                .transpose()?;
             Ok(RProblem::from(&self.0.next(previous.as_ref())?))
         })
     }
@@ -348,8 +356,8 @@ impl FfiPlanner for PlannerAdapter {
     ) -> RResult<ROutcome, RString> {
         guard("planning", || {
             let outcome = self.0.plan(
-                &Problem::from(problem),
-                &parameters_from_ffi(parameters),
+                &Problem::try_from(problem)?,
+                &parameters_from_ffi(parameters)?,
                 seed,
             )?;
             Ok(ROutcome::from(&outcome))
@@ -359,8 +367,8 @@ impl FfiPlanner for PlannerAdapter {
 
 struct AlgorithmAdapter(Box<dyn Algorithm>);
 
-fn problems_from(problems: &RVec<RProblem>) -> Vec<Problem> {
-    problems.iter().map(Problem::from).collect()
+fn problems_from(problems: &RVec<RProblem>) -> Result<Vec<Problem>> {
+    problems.iter().map(Problem::try_from).collect()
 }
 
 fn proposals_to(params: Vec<crate::Parameters>) -> RVec<RVec<RTensor>> {
@@ -374,7 +382,7 @@ impl FfiAlgorithm for AlgorithmAdapter {
 
     fn propose(&mut self, problems: RVec<RProblem>) -> RResult<RVec<RVec<RTensor>>, RString> {
         guard("proposing parameters", || {
-            Ok(proposals_to(self.0.propose(&problems_from(&problems))?))
+            Ok(proposals_to(self.0.propose(&problems_from(&problems)?)?))
         })
     }
 
@@ -395,7 +403,9 @@ impl FfiAlgorithm for AlgorithmAdapter {
 
     fn observe(&mut self, records: RVec<RRecord>) -> RResult<RString, RString> {
         guard("learning from records", || {
-            let records: Vec<Record> = records.iter().map(Record::from).collect();
+            let records = (records.iter())
+                .map(Record::try_from)
+                .collect::<Result<Vec<Record>>>()?;
             json(&self.0.observe(&records)?)
         })
     }
@@ -407,7 +417,7 @@ impl FfiAlgorithm for AlgorithmAdapter {
     ) -> RResult<RVec<RVec<RTensor>>, RString> {
         guard("generating parameters", || {
             Ok(proposals_to(
-                self.0.generate(&problems_from(&problems), seed)?,
+                self.0.generate(&problems_from(&problems)?, seed)?,
             ))
         })
     }

@@ -10,7 +10,7 @@ use abi_stable::{
 
 use super::{
     objects::*,
-    types::{parameters_from_ffi, parameters_to_ffi, ROutcome, RProblem, RRecord},
+    types::{parameters_from_ffi, parameters_to_ffi, ROutcome, RProblem, RRecord, RTensor},
     PluginModRef, SDK_VERSION,
 };
 use crate::{
@@ -133,6 +133,19 @@ fn from_ffi<T>(result: RResult<T, RString>) -> Result<T> {
         .map_err(|e| Error::new(e.into_string()))
 }
 
+/// Parameter sets from an algorithm, each checked for agreeing shapes and data.
+fn decode_parameters(sets: &RVec<RVec<RTensor>>, algorithm: &str) -> Result<Vec<Parameters>> {
+    (sets.iter())
+        .map(|p| {
+            parameters_from_ffi(p).map_err(|e| {
+                e.context(format!(
+                    "algorithm {algorithm} sent malformed parameters: fix the algorithm"
+                ))
+            })
+        })
+        .collect()
+}
+
 fn problems_to(problems: &[Problem]) -> RVec<RProblem> {
     problems.iter().map(RProblem::from).collect()
 }
@@ -176,7 +189,8 @@ struct RemoteProblemSet(FfiProblemSetBox);
 impl ProblemSet for RemoteProblemSet {
     fn next(&mut self, previous: Option<&Record>) -> Result<Problem> {
         let previous: ROption<RRecord> = previous.map(RRecord::from).into();
-        Ok(Problem::from(&from_ffi(self.0.next(previous))?))
+        Problem::try_from(&from_ffi(self.0.next(previous))?)
+            .map_err(|e| e.context("the domain's problem set sent a malformed problem"))
     }
 
     fn len(&self) -> Option<usize> {
@@ -187,7 +201,7 @@ impl ProblemSet for RemoteProblemSet {
         self.0
             .get(index as u64)
             .into_option()
-            .map(|p| Problem::from(&p))
+            .and_then(|p| Problem::try_from(&p).ok())
     }
 }
 
@@ -216,7 +230,7 @@ impl Algorithm for RemoteAlgorithm {
 
     fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
         let proposals = from_ffi(self.ffi.propose(problems_to(problems)))?;
-        Ok(proposals.iter().map(parameters_from_ffi).collect())
+        decode_parameters(&proposals, &self.info.spec)
     }
 
     fn propose_indexed(
@@ -225,13 +239,20 @@ impl Algorithm for RemoteAlgorithm {
         available: usize,
     ) -> Result<Option<Vec<(usize, Parameters)>>> {
         let indexed = from_ffi(self.ffi.propose_indexed(count as u64, available as u64))?;
-        Ok(indexed.into_option().map(|Tuple2(indices, params)| {
-            indices
-                .iter()
-                .zip(params.iter())
-                .map(|(i, p)| (*i as usize, parameters_from_ffi(p)))
-                .collect()
-        }))
+        let Some(Tuple2(indices, params)) = indexed.into_option() else {
+            return Ok(None);
+        };
+        if indices.len() != params.len() {
+            return Err(Error::new(format!(
+                "algorithm {} sent {} problem indices for {} parameter sets: fix the algorithm",
+                self.info.spec,
+                indices.len(),
+                params.len()
+            )));
+        }
+        let params = decode_parameters(&params, &self.info.spec)?;
+        let indices = indices.iter().map(|&i| usize::try_from(i).unwrap_or(usize::MAX));
+        Ok(Some(indices.zip(params).collect()))
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
@@ -245,7 +266,7 @@ impl Algorithm for RemoteAlgorithm {
 
     fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
         let generated = from_ffi(self.ffi.generate(problems_to(problems), seed))?;
-        Ok(generated.iter().map(parameters_from_ffi).collect())
+        decode_parameters(&generated, &self.info.spec)
     }
 
     fn save(&self) -> Result<Vec<u8>> {

@@ -9,7 +9,7 @@ use abi_stable::{
     StableAbi,
 };
 
-use crate::{Outcome, Parameters, Problem, Record, Tensor};
+use crate::{Error, Outcome, Parameters, Problem, Record, Result, Tensor};
 
 /// A [`Tensor`] at the boundary.
 #[repr(C)]
@@ -68,12 +68,16 @@ impl From<&Tensor> for RTensor {
     }
 }
 
-impl From<&RTensor> for Tensor {
-    fn from(t: &RTensor) -> Self {
-        Tensor {
-            shape: t.shape.iter().map(|&d| d as usize).collect(),
-            data: t.data.to_vec(),
-        }
+impl TryFrom<&RTensor> for Tensor {
+    type Error = Error;
+
+    /// Checks that the shape and the data agree: whatever crosses the boundary is
+    /// checked, not trusted.
+    fn try_from(t: &RTensor) -> Result<Self> {
+        let shape = (t.shape.iter())
+            .map(|&d| usize::try_from(d).map_err(|_| Error::new(format!("a tensor dimension of {d} is too large"))))
+            .collect::<Result<Vec<usize>>>()?;
+        Tensor::new(shape, t.data.to_vec())
     }
 }
 
@@ -87,13 +91,21 @@ impl From<&Problem> for RProblem {
     }
 }
 
-impl From<&RProblem> for Problem {
-    fn from(p: &RProblem) -> Self {
-        Problem {
+impl TryFrom<&RProblem> for Problem {
+    type Error = Error;
+
+    fn try_from(p: &RProblem) -> Result<Self> {
+        let features = (p.features.iter().enumerate())
+            .map(|(i, t)| {
+                Tensor::try_from(t)
+                    .map_err(|e| e.context(format!("problem {}, feature {i}", p.id)))
+            })
+            .collect::<Result<_>>()?;
+        Ok(Problem {
             id: p.id,
-            features: p.features.iter().map(Tensor::from).collect(),
+            features,
             payload: p.payload.to_vec(),
-        }
+        })
     }
 }
 
@@ -102,9 +114,12 @@ pub fn parameters_to_ffi(p: &Parameters) -> RVec<RTensor> {
     p.0.iter().map(RTensor::from).collect()
 }
 
-/// Parameters from the boundary.
-pub fn parameters_from_ffi(p: &RVec<RTensor>) -> Parameters {
-    Parameters(p.iter().map(Tensor::from).collect())
+/// Parameters from the boundary, each tensor checked for agreeing shape and data.
+pub fn parameters_from_ffi(p: &RVec<RTensor>) -> Result<Parameters> {
+    (p.iter().enumerate())
+        .map(|(i, t)| Tensor::try_from(t).map_err(|e| e.context(format!("parameters, space {i}"))))
+        .collect::<Result<_>>()
+        .map(Parameters)
 }
 
 impl From<&Outcome> for ROutcome {
@@ -149,23 +164,49 @@ impl From<&Record> for RRecord {
     }
 }
 
-impl From<&RRecord> for Record {
-    fn from(r: &RRecord) -> Self {
-        Record {
+impl TryFrom<&RRecord> for Record {
+    type Error = Error;
+
+    fn try_from(r: &RRecord) -> Result<Self> {
+        Ok(Record {
             proposal: r.proposal,
-            problem: Problem::from(&r.problem),
-            parameters: parameters_from_ffi(&r.parameters),
+            problem: Problem::try_from(&r.problem)?,
+            parameters: parameters_from_ffi(&r.parameters)?,
             outcome: match &r.outcome {
                 RResult::ROk(o) => Ok(Outcome::from(o)),
                 RResult::RErr(e) => Err(e.to_string()),
             },
-        }
+        })
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn malformed_tensors_from_the_other_side_are_refused() {
+        let short = RTensor {
+            shape: RVec::from(vec![2, 3]),
+            data: RVec::from(vec![0.0; 5]),
+        };
+        let message = Tensor::try_from(&short).unwrap_err().to_string();
+        assert!(message.contains("shape [2, 3] needs 6 values, got 5"), "{message}");
+        let huge = RTensor {
+            shape: RVec::from(vec![u64::MAX, u64::MAX]),
+            data: RVec::new(),
+        };
+        assert!(Tensor::try_from(&huge).unwrap_err().to_string().contains("too large"));
+        let problem = RProblem {
+            id: 3,
+            features: RVec::from(vec![short.clone()]),
+            payload: RVec::new(),
+        };
+        let message = Problem::try_from(&problem).unwrap_err().to_string();
+        assert!(message.contains("problem 3, feature 0"), "{message}");
+        let message = parameters_from_ffi(&RVec::from(vec![short])).unwrap_err().to_string();
+        assert!(message.contains("parameters, space 0"), "{message}");
+    }
 
     #[test]
     fn records_survive_the_round_trip() {
@@ -179,11 +220,11 @@ mod tests {
             parameters: Parameters(vec![Tensor::vector(vec![0.5])]),
             outcome: Ok(Outcome::new(-0.5).with_metric("length", 3.0)),
         };
-        assert_eq!(Record::from(&RRecord::from(&record)), record);
+        assert_eq!(Record::try_from(&RRecord::from(&record)).unwrap(), record);
         let failed = Record {
             outcome: Err("boom".into()),
             ..record
         };
-        assert_eq!(Record::from(&RRecord::from(&failed)), failed);
+        assert_eq!(Record::try_from(&RRecord::from(&failed)).unwrap(), failed);
     }
 }
