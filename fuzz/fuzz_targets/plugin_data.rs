@@ -3,8 +3,8 @@
 //! isolated workers. Each is decoded or refused with a message, never a panic.
 #![no_main]
 
-use libfuzzer_sys::fuzz_target;
 use abi_stable::std_types::RVec;
+use libfuzzer_sys::fuzz_target;
 use opof_host::{isolate::protocol, registry::PackageManifest};
 use opof_sdk::{
     abi::{parameters_from_ffi, RProblem, RTensor},

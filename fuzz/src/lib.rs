@@ -31,6 +31,10 @@ pub fn load<A: AlgorithmFactory>(spec: &str, state: &[u8]) {
     let mut algorithm = A::create(&args, &domain(), 0).expect("created");
     let before = algorithm.save().expect("saved");
     if algorithm.load(state).is_err() {
-        assert_eq!(algorithm.save().expect("saved"), before, "{spec} was half-loaded");
+        assert_eq!(
+            algorithm.save().expect("saved"),
+            before,
+            "{spec} was half-loaded"
+        );
     }
 }

@@ -251,7 +251,9 @@ impl Algorithm for RemoteAlgorithm {
             )));
         }
         let params = decode_parameters(&params, &self.info.spec)?;
-        let indices = indices.iter().map(|&i| usize::try_from(i).unwrap_or(usize::MAX));
+        let indices = indices
+            .iter()
+            .map(|&i| usize::try_from(i).unwrap_or(usize::MAX));
         Ok(Some(indices.zip(params).collect()))
     }
 

@@ -75,7 +75,10 @@ impl TryFrom<&RTensor> for Tensor {
     /// checked, not trusted.
     fn try_from(t: &RTensor) -> Result<Self> {
         let shape = (t.shape.iter())
-            .map(|&d| usize::try_from(d).map_err(|_| Error::new(format!("a tensor dimension of {d} is too large"))))
+            .map(|&d| {
+                usize::try_from(d)
+                    .map_err(|_| Error::new(format!("a tensor dimension of {d} is too large")))
+            })
             .collect::<Result<Vec<usize>>>()?;
         Tensor::new(shape, t.data.to_vec())
     }
@@ -97,8 +100,7 @@ impl TryFrom<&RProblem> for Problem {
     fn try_from(p: &RProblem) -> Result<Self> {
         let features = (p.features.iter().enumerate())
             .map(|(i, t)| {
-                Tensor::try_from(t)
-                    .map_err(|e| e.context(format!("problem {}, feature {i}", p.id)))
+                Tensor::try_from(t).map_err(|e| e.context(format!("problem {}, feature {i}", p.id)))
             })
             .collect::<Result<_>>()?;
         Ok(Problem {
@@ -191,12 +193,18 @@ mod tests {
             data: RVec::from(vec![0.0; 5]),
         };
         let message = Tensor::try_from(&short).unwrap_err().to_string();
-        assert!(message.contains("shape [2, 3] needs 6 values, got 5"), "{message}");
+        assert!(
+            message.contains("shape [2, 3] needs 6 values, got 5"),
+            "{message}"
+        );
         let huge = RTensor {
             shape: RVec::from(vec![u64::MAX, u64::MAX]),
             data: RVec::new(),
         };
-        assert!(Tensor::try_from(&huge).unwrap_err().to_string().contains("too large"));
+        assert!(Tensor::try_from(&huge)
+            .unwrap_err()
+            .to_string()
+            .contains("too large"));
         let problem = RProblem {
             id: 3,
             features: RVec::from(vec![short.clone()]),
@@ -204,7 +212,9 @@ mod tests {
         };
         let message = Problem::try_from(&problem).unwrap_err().to_string();
         assert!(message.contains("problem 3, feature 0"), "{message}");
-        let message = parameters_from_ffi(&RVec::from(vec![short])).unwrap_err().to_string();
+        let message = parameters_from_ffi(&RVec::from(vec![short]))
+            .unwrap_err()
+            .to_string();
         assert!(message.contains("parameters, space 0"), "{message}");
     }
 
