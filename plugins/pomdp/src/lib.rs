@@ -6,8 +6,10 @@
 //! episode evaluation are still to come, and the domain is exported only when they are.
 
 pub mod belief;
+pub mod despot;
 pub mod light_dark;
 pub mod macro_action;
+pub mod planner;
 pub mod task;
 
 /// The discount per primitive step of both tasks.

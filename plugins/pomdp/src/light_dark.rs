@@ -85,7 +85,7 @@ pub enum Action {
 pub type Observation = Option<[f32; 2]>;
 
 /// The cell an observation branches to in DESPOT (spec §3.7); the dark has its own.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum ObservationCell {
     /// No observation.
     Dark,

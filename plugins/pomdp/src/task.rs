@@ -41,3 +41,48 @@ pub trait Task {
     /// Draws a state from the initial belief.
     fn sample_prior(&self, rng: &mut SmallRng) -> Self::State;
 }
+
+/// What executing a macro-action did (spec §2.2).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Executed<S, O> {
+    /// The state after each executed primitive step; the last is the final state.
+    pub states: Vec<S>,
+    /// The observation of each executed step.
+    pub observations: Vec<O>,
+    /// `Σ γʲ rⱼ` over the executed steps.
+    pub discounted: f64,
+    /// `Σ rⱼ`.
+    pub undiscounted: f64,
+}
+
+/// Applies `actions` to a copy of `state` in order, at most `max_steps` of them,
+/// stopping early once the state is terminal; observations are sampled.
+pub fn execute_macro<T: Task>(
+    task: &T,
+    state: &T::State,
+    actions: &[T::Action],
+    max_steps: usize,
+    rng: &mut SmallRng,
+) -> Executed<T::State, T::Observation> {
+    let mut executed = Executed {
+        states: Vec::with_capacity(actions.len()),
+        observations: Vec::with_capacity(actions.len()),
+        discounted: 0.0,
+        undiscounted: 0.0,
+    };
+    let mut current = state.clone();
+    let mut discount = 1.0;
+    for &action in actions.iter().take(max_steps) {
+        if T::is_terminal(&current) {
+            break;
+        }
+        let step = task.step(&current, action, None, rng);
+        executed.discounted += discount * step.reward;
+        executed.undiscounted += step.reward;
+        discount *= crate::GAMMA;
+        current = step.next;
+        executed.states.push(current.clone());
+        executed.observations.push(step.observation);
+    }
+    executed
+}

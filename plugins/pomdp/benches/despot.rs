@@ -1,0 +1,39 @@
+//! DESPOT on LightDark: one planner call of 100 trials from a fresh initial belief of
+//! 10,000 particles, with uniformly random macro-action parameters (L = 8).
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use opof_pomdp::{
+    belief::{Belief, PARTICLES},
+    despot::Budget,
+    light_dark::LightDark,
+    planner::solve_light_dark,
+};
+use opof_sdk::{
+    rand::{rngs::SmallRng, SeedableRng},
+    ParameterSpace,
+};
+
+fn despot(c: &mut Criterion) {
+    let mut rng = SmallRng::seed_from_u64(0);
+    let (task, _) = LightDark::random(&mut rng);
+    let belief = Belief::initial(&task, PARTICLES, &mut rng);
+    let parameters = ParameterSpace::Sphere { count: 8, dim: 6 }.sample(&mut rng);
+    let mut seed = 0;
+    c.bench_function("despot/light_dark/L=8/100_trials", |b| {
+        b.iter(|| {
+            seed += 1;
+            solve_light_dark(
+                &task,
+                &belief,
+                &parameters.data,
+                8,
+                Budget::Trials(100),
+                seed,
+            )
+            .unwrap()
+        })
+    });
+}
+
+criterion_group!(benches, despot);
+criterion_main!(benches);
