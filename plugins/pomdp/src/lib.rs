@@ -1,12 +1,16 @@
-//! The building blocks of `POMDPMacro[task, length]` (the OPOF paper's POMDP domain;
-//! facts in the project's POMDP spec): the tasks' models, the particle belief and the
-//! macro-actions built from the learned Bezier curves.
+//! `POMDPMacro[task, length]`, the OPOF paper's POMDP domain (facts in the project's
+//! POMDP spec): DESPOT plans over 8 macro-actions built from learned Bezier curves, on a
+//! particle belief, and the optimizer learns the curves per belief.
 //!
-//! Not yet a plugin: DESPOT, the planner call, the dynamic problem set and the
-//! episode evaluation are still to come, and the domain is exported only when they are.
+//! Implemented: the LightDark task, the belief, the macro-actions, DESPOT, the planner
+//! call and the progressive problem set. Not yet: PuckPush, the closed-loop episode
+//! evaluation of the paper (the host evaluates single planner calls on fresh beliefs)
+//! and rendering.
 
 pub mod belief;
 pub mod despot;
+pub mod domain;
+pub mod episode;
 pub mod light_dark;
 pub mod macro_action;
 pub mod planner;
@@ -14,3 +18,10 @@ pub mod task;
 
 /// The discount per primitive step of both tasks.
 pub const GAMMA: f64 = 0.98;
+
+pub use domain::PomdpMacro;
+
+opof_sdk::export_plugin! {
+    domains: [PomdpMacro],
+    algorithms: [],
+}

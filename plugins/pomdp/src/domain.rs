@@ -1,0 +1,325 @@
+//! `POMDPMacro[task, length, trials, particles]`: the domain the host loads. Each
+//! planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
+//! learned `Sphere(8, 6)` parameter (plus stop); the objective is DESPOT's root lower
+//! bound. Training problems follow episodes: each worker's set steps its episode with
+//! the macro-action its planner chose (spec §9).
+//!
+//! `LightDark` is implemented; `PuckPush` is refused with a message until its model lands.
+
+use std::time::Duration;
+
+use opof_sdk::{
+    bail,
+    rand::{rngs::SmallRng, SeedableRng},
+    seed, Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
+    ParameterSpace, Parameters, Planner, Problem, ProblemSet, Record, Result, Signature, Split,
+    Value,
+};
+
+use crate::{
+    belief::PARTICLES,
+    despot::Budget,
+    episode::{Instance, PARTICLE_FLOATS},
+    light_dark::Action,
+    planner::{light_dark_macros, solve_light_dark},
+};
+
+/// The planning time of a call in the original.
+pub const PLANNING_TIME: Duration = Duration::from_millis(100);
+
+/// LightDark's default macro-action length.
+pub const LIGHT_DARK_LENGTH: usize = 8;
+
+/// The seed of the evaluation episodes, the same for every run.
+const TEST_SEED: u64 = 0x7e57;
+
+/// `POMDPMacro[...]`.
+pub struct PomdpMacro {
+    spec: String,
+    length: usize,
+    budget: Budget,
+    particles: usize,
+}
+
+impl DomainFactory for PomdpMacro {
+    fn signature() -> Signature {
+        Signature::new(
+            "POMDPMacro",
+            "DESPOT with learned Bezier macro-actions on a POMDP task",
+        )
+        .required("task", "LightDark (PuckPush is not implemented yet)")
+        .optional("length", Value::Int(0), "primitive steps per macro-action; 0 is the task's default (8)")
+        .optional(
+            "trials",
+            Value::Int(0),
+            "DESPOT trials per call, deterministic given the seed; 0 plans for 100 ms as the original",
+        )
+        .optional("particles", Value::Int(PARTICLES as i64), "belief particles")
+    }
+
+    fn create(args: &Args) -> Result<Self> {
+        let task: String = args.get("task")?;
+        match task.as_str() {
+            "LightDark" => {}
+            "PuckPush" => bail!(
+                "POMDPMacro's PuckPush task is not implemented yet: use POMDPMacro[LightDark]"
+            ),
+            other => bail!("POMDPMacro has no task '{other}': use LightDark"),
+        }
+        let length: i64 = args.get("length")?;
+        let trials: i64 = args.get("trials")?;
+        let particles: i64 = args.get("particles")?;
+        if !(0..=60).contains(&length) {
+            bail!("length must be between 1 and 60 (or 0 for the default), got {length}");
+        }
+        if trials < 0 {
+            bail!("trials must be at least 0, got {trials}");
+        }
+        if particles < 1 {
+            bail!("particles must be at least 1, got {particles}");
+        }
+        Ok(PomdpMacro {
+            spec: args.canonical(),
+            length: if length == 0 {
+                LIGHT_DARK_LENGTH
+            } else {
+                length as usize
+            },
+            budget: match trials {
+                0 => Budget::Time(PLANNING_TIME),
+                n => Budget::Trials(n as u64),
+            },
+            particles: particles as usize,
+        })
+    }
+
+    fn default_spec() -> String {
+        "POMDPMacro[LightDark, trials=100]".into()
+    }
+}
+
+impl Domain for PomdpMacro {
+    fn info(&self) -> DomainInfo {
+        DomainInfo {
+            spec: self.spec.clone(),
+            description: Self::signature().doc,
+            parameters: vec![ParameterSpace::Sphere { count: 8, dim: 6 }],
+            features: vec![
+                FeatureSpec {
+                    name: "context: goal and light".into(),
+                    kind: FeatureKind::Flat { len: 3 },
+                },
+                FeatureSpec {
+                    name: "belief: particles [step, x, y]".into(),
+                    kind: FeatureKind::Set {
+                        n: self.particles,
+                        d: PARTICLE_FLOATS,
+                    },
+                },
+            ],
+            objective_range: [-106.0, 100.0],
+            // The paper's figures are closed-loop episode returns, which this domain
+            // does not evaluate yet: none are shown beside its single-call objective.
+            references: Vec::new(),
+        }
+    }
+
+    fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>> {
+        let seed = match split {
+            Split::Train => seed::derive(seed, "pomdp/train", 0),
+            Split::Test => TEST_SEED,
+        };
+        Ok(Box::new(Episodes {
+            rng: SmallRng::seed_from_u64(seed),
+            particles: self.particles,
+            length: self.length,
+            episode: 0,
+            step: 0,
+        }))
+    }
+
+    fn planner(&self) -> Result<Box<dyn Planner>> {
+        Ok(Box::new(DespotPlanner {
+            length: self.length,
+            budget: self.budget,
+        }))
+    }
+}
+
+/// The problem of an instance: the context and belief as features, the whole instance
+/// as the payload.
+fn problem(instance: &Instance, id: u64) -> Result<Problem> {
+    let rows = instance.belief.particles().len();
+    Ok(Problem {
+        id,
+        features: vec![
+            opof_sdk::Tensor::vector(instance.task.context().to_vec()),
+            opof_sdk::Tensor::new(vec![rows, PARTICLE_FLOATS], instance.belief_rows())?,
+        ],
+        payload: instance.encode(),
+    })
+}
+
+/// The progressive problem set (spec §9): a fresh episode, then the same episode
+/// stepped with each planner call's chosen macro-action until it ends.
+struct Episodes {
+    rng: SmallRng,
+    particles: usize,
+    length: usize,
+    episode: u64,
+    step: u64,
+}
+
+impl Episodes {
+    fn fresh(&mut self) -> Result<Problem> {
+        self.episode += 1;
+        self.step = 0;
+        let instance = Instance::start(self.particles, &mut self.rng);
+        problem(&instance, self.episode << 16)
+    }
+
+    /// The next instance of the episode `record` planned, or `None` when it ended.
+    fn advance(&mut self, record: &Record) -> Result<Option<Problem>> {
+        let Ok(outcome) = &record.outcome else {
+            return Ok(None);
+        };
+        let Some(&[action]) = outcome.artifact.as_deref() else {
+            return Err(Error::new("a POMDPMacro result lacks its chosen action"));
+        };
+        let parameters = record
+            .parameters
+            .0
+            .first()
+            .ok_or_else(|| Error::new("a POMDPMacro record has no parameters"))?;
+        let macros = light_dark_macros(&parameters.data, self.length)?;
+        let chosen: &[Action] = macros.get(action as usize).ok_or_else(|| {
+            Error::new(format!(
+                "action {action} is not one of the {} macro-actions",
+                macros.len()
+            ))
+        })?;
+        let mut instance = Instance::decode(&record.problem.payload)?;
+        let stepped = instance.step(chosen, &mut self.rng);
+        if stepped.terminal {
+            return Ok(None);
+        }
+        self.step += 1;
+        Ok(Some(problem(&instance, (self.episode << 16) | self.step)?))
+    }
+}
+
+impl ProblemSet for Episodes {
+    fn next(&mut self, previous: Option<&Record>) -> Result<Problem> {
+        match previous {
+            Some(record) => match self.advance(record)? {
+                Some(next) => Ok(next),
+                None => self.fresh(),
+            },
+            None => self.fresh(),
+        }
+    }
+
+    fn len(&self) -> Option<usize> {
+        None
+    }
+}
+
+/// DESPOT on the problem's belief.
+struct DespotPlanner {
+    length: usize,
+    budget: Budget,
+}
+
+impl Planner for DespotPlanner {
+    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+        let instance = Instance::decode(&problem.payload)?;
+        let curves = parameters
+            .0
+            .first()
+            .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
+        let decision = solve_light_dark(
+            &instance.task,
+            &instance.belief,
+            &curves.data,
+            self.length,
+            self.budget,
+            seed,
+        )?;
+        let mut outcome = Outcome::new(decision.value)
+            .with_metric("depth", decision.depth as f64)
+            .with_metric("num_nodes", decision.nodes as f64)
+            .with_metric("trials", decision.trials as f64);
+        outcome.artifact = Some(vec![decision.action as u8]);
+        Ok(outcome)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn domain(spec: &str) -> PomdpMacro {
+        PomdpMacro::create(&PomdpMacro::signature().parse(spec).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn specs_and_refusals() {
+        let d = domain("POMDPMacro[LightDark, trials=10, particles=100]");
+        assert_eq!(d.length, 8);
+        assert_eq!(d.budget, Budget::Trials(10));
+        let info = d.info();
+        assert_eq!(
+            info.parameters,
+            vec![ParameterSpace::Sphere { count: 8, dim: 6 }]
+        );
+        let parse = |s: &str| PomdpMacro::create(&PomdpMacro::signature().parse(s).unwrap());
+        let puck = parse("POMDPMacro[PuckPush]").err().unwrap().to_string();
+        assert!(puck.contains("not implemented yet"), "{puck}");
+        assert!(parse("POMDPMacro[Tag]").is_err());
+        assert!(parse("POMDPMacro[LightDark, length=61]").is_err());
+        assert_eq!(
+            domain("POMDPMacro[LightDark]").budget,
+            Budget::Time(PLANNING_TIME)
+        );
+    }
+
+    #[test]
+    fn episodes_advance_with_the_chosen_macro_action_and_restart_when_done() {
+        let d = domain("POMDPMacro[LightDark, trials=20, particles=200]");
+        let mut set = d.problem_set(Split::Train, 3).unwrap();
+        let mut planner = d.planner().unwrap();
+        let mut rng = SmallRng::seed_from_u64(4);
+        let space = ParameterSpace::Sphere { count: 8, dim: 6 };
+        let mut problem = set.next(None).unwrap();
+        assert_eq!(problem.features[1].shape, vec![200, 3]);
+        let (mut advanced, mut restarted) = (0, 0);
+        for call in 0..30u64 {
+            let parameters = Parameters(vec![space.sample(&mut rng)]);
+            let outcome = planner.plan(&problem, &parameters, call).unwrap();
+            assert!(
+                (-106.0..=100.0).contains(&outcome.objective),
+                "{}",
+                outcome.objective
+            );
+            let record = Record {
+                proposal: call,
+                problem: problem.clone(),
+                parameters,
+                outcome: Ok(outcome),
+            };
+            let next = set.next(Some(&record)).unwrap();
+            if next.id >> 16 == problem.id >> 16 {
+                assert_eq!(next.id, problem.id + 1);
+                advanced += 1;
+            } else {
+                restarted += 1;
+            }
+            problem = next;
+        }
+        assert!(advanced > 0 && restarted > 0, "{advanced} {restarted}");
+        // The evaluation set is the same whatever the seed.
+        let a = d.problem_set(Split::Test, 1).unwrap().next(None).unwrap();
+        let b = d.problem_set(Split::Test, 2).unwrap().next(None).unwrap();
+        assert_eq!(a, b);
+    }
+}

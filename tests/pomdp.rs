@@ -1,0 +1,67 @@
+//! `POMDPMacro[LightDark]` through the host: DESPOT planner calls with a trial budget,
+//! training on the progressive problem set, and determinism with one worker.
+
+mod support;
+
+use support::{arg, fails, json, objectives, ok};
+
+const DOMAIN: &str = "POMDPMacro[LightDark, trials=10, particles=300]";
+
+#[test]
+fn probe_plans_fresh_beliefs_within_the_objective_range() {
+    let report: serde_json::Value = serde_json::from_str(&ok(&[
+        "probe",
+        "--domain",
+        DOMAIN,
+        "--calls",
+        "40",
+        "--workers",
+        "2",
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(report["calls"], 40);
+    assert_eq!(report["failures"], 0);
+    let mean = report["objective_mean"].as_f64().unwrap();
+    assert!((-106.0..100.0).contains(&mean), "{mean}");
+    assert_eq!(report["metrics"]["trials"], 10.0);
+}
+
+#[test]
+fn training_follows_episodes_and_is_reproducible_with_one_worker() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |name: &str| {
+        let dir = tmp.path().join(name);
+        ok(&[
+            "train",
+            "--domain",
+            DOMAIN,
+            "--algo",
+            "random[batch=5]",
+            "--calls",
+            "60",
+            "--eval-every",
+            "30",
+            "--workers",
+            "1",
+            "--out",
+            arg(&dir),
+        ]);
+        json(&dir.join("summary.json"))
+    };
+    let (a, b) = (run("a"), run("b"));
+    assert_eq!(a["status"], "finished");
+    assert_eq!(a["calls"], 60);
+    assert_eq!(a["failed_calls"], 0);
+    assert_eq!(objectives(&a), objectives(&b));
+    assert_eq!(a["final"]["metrics"]["trials"], 10.0);
+}
+
+#[test]
+fn puck_push_is_refused_until_it_exists() {
+    let line = fails(&["probe", "--domain", "POMDPMacro[PuckPush]", "--calls", "1"]);
+    assert!(
+        line.contains("PuckPush task is not implemented yet"),
+        "{line}"
+    );
+}
