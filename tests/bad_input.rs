@@ -190,10 +190,8 @@ fn an_algorithm_proposing_only_invalid_parameters_stops_the_run_and_keeps_the_re
         .is_file());
 }
 
-#[test]
-fn a_corrupt_checkpoint_is_named_and_not_loaded() {
-    let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("run");
+/// A finished 1000-call random-search run on Maze2D[5] in `dir`.
+fn train_maze(dir: &std::path::Path) {
     ok(&[
         "train",
         "--domain",
@@ -205,8 +203,15 @@ fn a_corrupt_checkpoint_is_named_and_not_loaded() {
         "--workers",
         "1",
         "--out",
-        arg(&dir),
+        arg(dir),
     ]);
+}
+
+#[test]
+fn a_corrupt_checkpoint_is_named_and_not_loaded() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    train_maze(&dir);
     let newest = dir.join("checkpoints").join("calls-000000001000.ckpt");
     let bytes = std::fs::read(&newest).unwrap();
     std::fs::write(&newest, &bytes[..bytes.len() / 2]).unwrap();
@@ -238,19 +243,7 @@ fn a_checkpoint_of_an_incompatible_plugin_version_is_refused() {
     use opof_host::checkpoint::Checkpoint;
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");
-    ok(&[
-        "train",
-        "--domain",
-        "Maze2D[5]",
-        "--algo",
-        "random",
-        "--calls",
-        "1000",
-        "--workers",
-        "1",
-        "--out",
-        arg(&dir),
-    ]);
+    train_maze(&dir);
     let newest = dir.join("checkpoints").join("calls-000000001000.ckpt");
     let mut checkpoint = Checkpoint::read(&newest).unwrap();
     let versions = checkpoint
