@@ -1,11 +1,13 @@
 //! `POMDPMacro[LightDark]` through the host: DESPOT planner calls with a trial budget,
-//! training on the progressive problem set, and determinism with one worker.
+//! training on the progressive problem set, evaluation by the domain's own closed-loop
+//! episodes (across the plugin boundary, with the host's generator), and determinism
+//! with one worker.
 
 mod support;
 
 use support::{arg, fails, json, objectives, ok};
 
-const DOMAIN: &str = "POMDPMacro[LightDark, trials=10, particles=300]";
+const DOMAIN: &str = "POMDPMacro[LightDark, trials=10, particles=300, episodes=8]";
 
 #[test]
 fn probe_plans_fresh_beliefs_within_the_objective_range() {
@@ -54,7 +56,19 @@ fn training_follows_episodes_and_is_reproducible_with_one_worker() {
     assert_eq!(a["calls"], 60);
     assert_eq!(a["failed_calls"], 0);
     assert_eq!(objectives(&a), objectives(&b));
-    assert_eq!(a["final"]["metrics"]["trials"], 10.0);
+    // Evaluations are the domain's own: closed-loop episode returns.
+    let last = &a["final"];
+    assert_eq!(last["objective"], last["metrics"]["reward"]);
+    let success = last["metrics"]["success"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&success), "{last}");
+    assert!(a["baseline"]["metrics"]["reward"].is_number());
+    let paper: Vec<f64> = json(&tmp.path().join("a/config.json"))["references"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["objective"].as_f64().unwrap())
+        .collect();
+    assert_eq!(paper, [39.4, 11.0]);
 }
 
 #[test]

@@ -1,5 +1,7 @@
 //! The traits a domain implements: [`Domain`], its [`ProblemSet`]s and its [`Planner`].
 
+use serde::{Deserialize, Serialize};
+
 use crate::{Args, DomainInfo, Outcome, Parameters, Problem, Record, Result, Signature, Split};
 
 /// A planner optimization domain: a distribution of problems, a parameter space and a
@@ -30,6 +32,37 @@ pub trait Domain: Send + Sync {
         let _ = (problem, parameters, outcome);
         Ok(None)
     }
+
+    /// The domain's own evaluation of a generator, for domains where it is not "one
+    /// planner call per test problem" (POMDP episodes call the generator at every
+    /// step): the mean objective and metrics of whatever the domain measures, using up
+    /// to `workers` threads and seeded by `seed`. `Ok(None)`, the default, lets the host
+    /// plan each test problem once.
+    fn evaluate(
+        &self,
+        generator: &mut dyn Generator,
+        workers: usize,
+        seed: u64,
+    ) -> Result<Option<Evaluated>> {
+        let _ = (generator, workers, seed);
+        Ok(None)
+    }
+}
+
+/// The generator under evaluation, as [`Domain::evaluate`] calls it: parameters for a
+/// batch of problems (stochastic or not, as the algorithm's `generate` is).
+pub trait Generator {
+    /// One parameter set per problem.
+    fn generate(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>>;
+}
+
+/// What [`Domain::evaluate`] measured.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Evaluated {
+    /// The mean objective (the value plots and `summary.json` report).
+    pub objective: f64,
+    /// Mean metrics.
+    pub metrics: Vec<(String, f64)>,
 }
 
 /// A source of problems.

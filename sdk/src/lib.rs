@@ -94,7 +94,7 @@ mod tensor;
 pub mod trials;
 
 pub use algorithm::{Algorithm, AlgorithmFactory, Diagnostics};
-pub use domain::{Domain, DomainFactory, Planner, ProblemSet};
+pub use domain::{Domain, DomainFactory, Evaluated, Generator, Planner, ProblemSet};
 pub use error::{Error, Result};
 pub use info::{AlgorithmInfo, DomainInfo, Manifest, ManifestEntry, Reference};
 pub use problem::{FeatureKind, FeatureSpec, Outcome, Problem, Record, Split};

@@ -82,10 +82,12 @@ pub fn run(
     };
     let mut evaluator = Evaluator::new(domain.as_ref(), workers, None)?;
     let score = evaluator.generator(
+        domain.as_ref(),
         algorithm.as_ref(),
         opof_sdk::seed::derive(seed, "eval-command", 0),
     )?;
-    let baseline = evaluator.baseline(opof_sdk::seed::derive(seed, "baseline", 0));
+    let baseline =
+        evaluator.baseline(domain.as_ref(), opof_sdk::seed::derive(seed, "baseline", 0))?;
     let report = Report {
         domain: domain.info().spec,
         algorithm: algorithm.info().spec,

@@ -4,7 +4,8 @@ use std::collections::BTreeMap;
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Algorithm, Domain, DomainInfo, Error, Outcome, Parameters, Problem, Result, Split,
+    seed, Algorithm, Domain, DomainInfo, Error, Generator, Outcome, Parameters, Problem, Result,
+    Split,
 };
 
 use super::{checked, Pool};
@@ -44,37 +45,63 @@ impl Evaluator {
         &self.problems
     }
 
-    /// Evaluates `algorithm`'s generator, with its sampling seeded by `seed`.
-    pub fn generator(&mut self, algorithm: &dyn Algorithm, seed: u64) -> Result<Evaluation> {
-        let params = algorithm.generate(&self.problems, seed)?;
-        let name = algorithm.info().spec;
-        if params.len() != self.problems.len() {
-            return Err(Error::new(format!(
-                "algorithm {name} generated {} parameter sets for {} problems: fix the algorithm",
-                params.len(),
-                self.problems.len()
-            )));
+    /// Evaluates `algorithm`'s generator, with its sampling seeded by `seed`: through
+    /// the domain's own evaluation if it has one, else one planner call per test problem.
+    pub fn generator(
+        &mut self,
+        domain: &dyn Domain,
+        algorithm: &dyn Algorithm,
+        seed: u64,
+    ) -> Result<Evaluation> {
+        let mut generator = AlgorithmGenerator {
+            algorithm,
+            info: &self.info,
+            seed,
+            calls: 0,
+        };
+        if let Some(own) = self.own(domain, &mut generator, seed)? {
+            return Ok(own);
         }
-        for p in &params {
-            p.validate(&self.info.parameters).map_err(|e| {
-                Error::new(format!(
-                    "algorithm {name} generated parameters that do not fit {}: {e}: fix the algorithm",
-                    self.info.spec
-                ))
-            })?;
-        }
+        let params = checked_generate(algorithm, &self.info, &self.problems, seed)?;
         Ok(self.run(&params, seed))
     }
 
-    /// Evaluates uniform random parameters, one draw per problem.
-    pub fn baseline(&mut self, seed: u64) -> Evaluation {
+    /// Evaluates uniform random parameters, one draw per problem (or per call of the
+    /// domain's own evaluation).
+    pub fn baseline(&mut self, domain: &dyn Domain, seed: u64) -> Result<Evaluation> {
+        let mut uniform = UniformGenerator {
+            spaces: &self.info.parameters,
+            rng: SmallRng::seed_from_u64(seed::derive(seed, "baseline/own", 0)),
+        };
+        if let Some(own) = self.own(domain, &mut uniform, seed)? {
+            return Ok(own);
+        }
         let params: Vec<Parameters> = (0..self.problems.len() as u64)
             .map(|i| {
                 let mut rng = SmallRng::seed_from_u64(seed::derive(seed, "baseline", i));
                 Parameters::sample(&self.info.parameters, &mut rng)
             })
             .collect();
-        self.run(&params, seed)
+        Ok(self.run(&params, seed))
+    }
+
+    /// The domain's own evaluation of `generator`, if it has one.
+    fn own(
+        &self,
+        domain: &dyn Domain,
+        generator: &mut dyn Generator,
+        seed: u64,
+    ) -> Result<Option<Evaluation>> {
+        let workers = self.pool.workers();
+        let evaluated = domain
+            .evaluate(generator, workers, seed)
+            .map_err(|e| e.context(format!("domain {} failed to evaluate", self.info.spec)))?;
+        Ok(evaluated.map(|e| Evaluation {
+            calls: 0,
+            wall_s: 0.0,
+            objective: e.objective,
+            metrics: e.metrics.into_iter().collect(),
+        }))
     }
 
     fn run(&mut self, params: &[Parameters], seed: u64) -> Evaluation {
@@ -93,6 +120,66 @@ impl Evaluator {
             .flatten()
             .collect();
         summarize(&outcomes, self.info.objective_range[0])
+    }
+}
+
+/// `algorithm.generate` with its answer checked: one parameter set per problem, each
+/// fitting the space.
+fn checked_generate(
+    algorithm: &dyn Algorithm,
+    info: &DomainInfo,
+    problems: &[Problem],
+    seed: u64,
+) -> Result<Vec<Parameters>> {
+    let params = algorithm.generate(problems, seed)?;
+    let name = algorithm.info().spec;
+    if params.len() != problems.len() {
+        return Err(Error::new(format!(
+            "algorithm {name} generated {} parameter sets for {} problems: fix the algorithm",
+            params.len(),
+            problems.len()
+        )));
+    }
+    for p in &params {
+        p.validate(&info.parameters).map_err(|e| {
+            Error::new(format!(
+                "algorithm {name} generated parameters that do not fit {}: {e}: fix the algorithm",
+                info.spec
+            ))
+        })?;
+    }
+    Ok(params)
+}
+
+/// An algorithm's generator as a domain's own evaluation calls it: each call seeded
+/// afresh from the evaluation's seed.
+struct AlgorithmGenerator<'a> {
+    algorithm: &'a dyn Algorithm,
+    info: &'a DomainInfo,
+    seed: u64,
+    calls: u64,
+}
+
+impl Generator for AlgorithmGenerator<'_> {
+    fn generate(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        let seed = seed::derive(self.seed, "eval/generate", self.calls);
+        self.calls += 1;
+        checked_generate(self.algorithm, self.info, problems, seed)
+    }
+}
+
+/// Uniform random parameters, the baseline, for a domain's own evaluation.
+struct UniformGenerator<'a> {
+    spaces: &'a [opof_sdk::ParameterSpace],
+    rng: SmallRng,
+}
+
+impl Generator for UniformGenerator<'_> {
+    fn generate(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        Ok(problems
+            .iter()
+            .map(|_| Parameters::sample(self.spaces, &mut self.rng))
+            .collect())
     }
 }
 

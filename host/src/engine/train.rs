@@ -146,7 +146,7 @@ impl<'a> Engine<'a> {
         progress.set_position(state.calls);
         if state.baseline.is_none() {
             let seed = seed::derive(settings.seed, "baseline", 0);
-            state.baseline = Some(self.evaluator.baseline(seed));
+            state.baseline = Some(self.evaluator.baseline(self.domain, seed)?);
         }
         if state.evals.is_empty() {
             self.evaluate(algorithm, state, settings.seed)?;
@@ -183,9 +183,11 @@ impl<'a> Engine<'a> {
         run_seed: u64,
     ) -> Result<()> {
         let index = state.evals.len() as u64;
-        let eval = self
-            .evaluator
-            .generator(algorithm, seed::derive(run_seed, "eval", index))?;
+        let eval = self.evaluator.generator(
+            self.domain,
+            algorithm,
+            seed::derive(run_seed, "eval", index),
+        )?;
         state.evals.push(Evaluation {
             calls: state.calls,
             wall_s: state.wall_s,

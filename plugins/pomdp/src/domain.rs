@@ -1,8 +1,9 @@
-//! `POMDPMacro[task, length, trials, particles]`: the domain the host loads. Each
-//! planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
+//! `POMDPMacro[task, length, trials, particles, episodes]`: the domain the host loads.
+//! Each planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
 //! learned `Sphere(8, 6)` parameter (plus stop); the objective is DESPOT's root lower
 //! bound. Training problems follow episodes: each worker's set steps its episode with
-//! the macro-action its planner chose (spec §9).
+//! the macro-action its planner chose (spec §9). Evaluation runs closed-loop episodes
+//! and reports their mean undiscounted return (spec §10), the paper's measure.
 //!
 //! `LightDark` is implemented; `PuckPush` is refused with a message until its model lands.
 
@@ -11,9 +12,9 @@ use std::time::Duration;
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
-    ParameterSpace, Parameters, Planner, Problem, ProblemSet, Record, Result, Signature, Split,
-    Value,
+    seed, Args, Domain, DomainFactory, DomainInfo, Error, Evaluated, FeatureKind, FeatureSpec,
+    Generator, Outcome, ParameterSpace, Parameters, Planner, Problem, ProblemSet, Record,
+    Reference, Result, Signature, Split, Value,
 };
 
 use crate::{
@@ -33,12 +34,16 @@ pub const LIGHT_DARK_LENGTH: usize = 8;
 /// The seed of the evaluation episodes, the same for every run.
 const TEST_SEED: u64 = 0x7e57;
 
+/// Episodes of an evaluation (spec §10).
+pub const EPISODES: usize = 50;
+
 /// `POMDPMacro[...]`.
 pub struct PomdpMacro {
     spec: String,
     length: usize,
     budget: Budget,
     particles: usize,
+    episodes: usize,
 }
 
 impl DomainFactory for PomdpMacro {
@@ -55,6 +60,11 @@ impl DomainFactory for PomdpMacro {
             "DESPOT trials per call, deterministic given the seed; 0 plans for 100 ms as the original",
         )
         .optional("particles", Value::Int(PARTICLES as i64), "belief particles")
+        .optional(
+            "episodes",
+            Value::Int(EPISODES as i64),
+            "closed-loop episodes of an evaluation",
+        )
     }
 
     fn create(args: &Args) -> Result<Self> {
@@ -78,6 +88,10 @@ impl DomainFactory for PomdpMacro {
         if particles < 1 {
             bail!("particles must be at least 1, got {particles}");
         }
+        let episodes: i64 = args.get("episodes")?;
+        if episodes < 1 {
+            bail!("episodes must be at least 1, got {episodes}");
+        }
         Ok(PomdpMacro {
             spec: args.canonical(),
             length: if length == 0 {
@@ -90,6 +104,7 @@ impl DomainFactory for PomdpMacro {
                 n => Budget::Trials(n as u64),
             },
             particles: particles as usize,
+            episodes: episodes as usize,
         })
     }
 
@@ -118,9 +133,7 @@ impl Domain for PomdpMacro {
                 },
             ],
             objective_range: [-106.0, 100.0],
-            // The paper's figures are closed-loop episode returns, which this domain
-            // does not evaluate yet: none are shown beside its single-call objective.
-            references: Vec::new(),
+            references: paper_references(&self.spec, self.length),
         }
     }
 
@@ -143,6 +156,212 @@ impl Domain for PomdpMacro {
             length: self.length,
             budget: self.budget,
         }))
+    }
+
+    /// Closed-loop episodes (spec §10): the generator is called at every macro step of
+    /// every running episode (batched), DESPOT plans with its macro-actions and the
+    /// chosen one is executed. All the episodes run to their end, so unlike the
+    /// original (the first 50 of more to finish) short episodes are not favoured.
+    fn evaluate(
+        &self,
+        generator: &mut dyn Generator,
+        workers: usize,
+        seed: u64,
+    ) -> Result<Option<Evaluated>> {
+        let mut episodes: Vec<Episode> = (0..self.episodes as u64)
+            .map(|i| {
+                let mut rng = SmallRng::seed_from_u64(seed::derive(TEST_SEED, "episode", i));
+                let instance = Instance::start(self.particles, &mut rng);
+                Episode::new(instance, rng)
+            })
+            .collect();
+        let planner = DespotPlanner {
+            length: self.length,
+            budget: self.budget,
+        };
+        let mut round = 0u64;
+        loop {
+            let running: Vec<usize> = (0..episodes.len()).filter(|&i| !episodes[i].done).collect();
+            if running.is_empty() {
+                break;
+            }
+            let problems = running
+                .iter()
+                .map(|&i| problem(&episodes[i].instance, i as u64))
+                .collect::<Result<Vec<_>>>()?;
+            let parameters = generator.generate(&problems)?;
+            if parameters.len() != problems.len() {
+                bail!(
+                    "the generator answered {} problems with {} parameter sets",
+                    problems.len(),
+                    parameters.len()
+                );
+            }
+            let plans = plan_all(
+                &planner,
+                &problems,
+                &parameters,
+                workers.max(1),
+                seed::derive(seed, "eval/round", round),
+            );
+            for ((&i, parameters), plan) in running.iter().zip(&parameters).zip(plans) {
+                episodes[i].advance(parameters, plan?, self.length)?;
+            }
+            round += 1;
+        }
+        Ok(Some(summarize(&episodes)))
+    }
+}
+
+/// The paper's figures (Table 2, closed-loop returns) for the task's default length.
+fn paper_references(spec: &str, length: usize) -> Vec<Reference> {
+    if !spec.starts_with("POMDPMacro[LightDark") || length != LIGHT_DARK_LENGTH {
+        return Vec::new();
+    }
+    [("gc", 39.4, 4.4, 500_000), ("smac", 11.0, 9.3, 500_000)]
+        .into_iter()
+        .map(|(algorithm, objective, hours, calls)| Reference {
+            source: "OPOF paper, Table 2".into(),
+            algorithm: algorithm.into(),
+            objective,
+            calls,
+            workers: 16,
+            hours: Some(hours),
+        })
+        .collect()
+}
+
+/// Plans every problem with its parameters on up to `workers` threads.
+fn plan_all(
+    planner: &DespotPlanner,
+    problems: &[Problem],
+    parameters: &[Parameters],
+    workers: usize,
+    seed: u64,
+) -> Vec<Result<Outcome>> {
+    let chunk = problems.len().div_ceil(workers).max(1);
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = problems
+            .chunks(chunk)
+            .zip(parameters.chunks(chunk))
+            .enumerate()
+            .map(|(c, (problems, parameters))| {
+                scope.spawn(move || {
+                    let mut planner = *planner;
+                    problems
+                        .iter()
+                        .zip(parameters)
+                        .enumerate()
+                        .map(|(j, (p, x))| {
+                            let call = seed::derive(seed, "call", (c * chunk + j) as u64);
+                            planner.plan(p, x, call)
+                        })
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| vec![Err(Error::new("a planner thread panicked"))])
+            })
+            .collect()
+    })
+}
+
+/// One evaluation episode and what it has gathered.
+struct Episode {
+    instance: Instance,
+    rng: SmallRng,
+    done: bool,
+    reward: f64,
+    steps: usize,
+    max_nodes: f64,
+    min_belief_error: f64,
+    failure: bool,
+}
+
+impl Episode {
+    fn new(instance: Instance, rng: SmallRng) -> Self {
+        Episode {
+            instance,
+            rng,
+            done: false,
+            reward: 0.0,
+            steps: 0,
+            max_nodes: 0.0,
+            min_belief_error: f64::INFINITY,
+            failure: false,
+        }
+    }
+
+    /// Executes the macro-action the planner chose.
+    fn advance(&mut self, parameters: &Parameters, plan: Outcome, length: usize) -> Result<()> {
+        let action = plan
+            .artifact
+            .as_deref()
+            .and_then(|a| a.first().copied())
+            .ok_or_else(|| Error::new("a POMDPMacro result lacks its chosen action"))?;
+        let curves = parameters
+            .0
+            .first()
+            .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
+        let macros = light_dark_macros(&curves.data, length)?;
+        let chosen = macros
+            .get(action as usize)
+            .ok_or_else(|| Error::new(format!("action {action} is not a macro-action")))?;
+        let stepped = self.instance.step(chosen, &mut self.rng);
+        self.reward += stepped.reward;
+        self.steps += stepped.steps;
+        self.max_nodes = self.max_nodes.max(plan.metric("num_nodes").unwrap_or(0.0));
+        self.min_belief_error = self.min_belief_error.min(stepped.min_belief_error);
+        if stepped.terminal {
+            self.done = true;
+            self.failure = stepped.failure;
+        }
+        Ok(())
+    }
+}
+
+/// The metrics of spec §10 over finished episodes; `objective` = mean `reward`.
+fn summarize(episodes: &[Episode]) -> Evaluated {
+    let n = episodes.len().max(1) as f64;
+    let mean = |f: &dyn Fn(&Episode) -> f64| episodes.iter().map(f).sum::<f64>() / n;
+    let reward = mean(&|e| e.reward);
+    let mut metrics = vec![
+        ("reward".to_string(), reward),
+        (
+            "success".to_string(),
+            mean(&|e| if e.failure { 0.0 } else { 1.0 }),
+        ),
+        ("num_nodes".to_string(), mean(&|e| e.max_nodes)),
+    ];
+    let errors: Vec<f64> = episodes
+        .iter()
+        .map(|e| e.min_belief_error)
+        .filter(|v| v.is_finite())
+        .collect();
+    if !errors.is_empty() {
+        metrics.push((
+            "min_belief_error".into(),
+            errors.iter().sum::<f64>() / errors.len() as f64,
+        ));
+    }
+    let successes: Vec<f64> = episodes
+        .iter()
+        .filter(|e| !e.failure)
+        .map(|e| e.steps as f64)
+        .collect();
+    if !successes.is_empty() {
+        metrics.push((
+            "steps".into(),
+            successes.iter().sum::<f64>() / successes.len() as f64,
+        ));
+    }
+    Evaluated {
+        objective: reward,
+        metrics,
     }
 }
 
@@ -225,6 +444,7 @@ impl ProblemSet for Episodes {
 }
 
 /// DESPOT on the problem's belief.
+#[derive(Clone, Copy)]
 struct DespotPlanner {
     length: usize,
     budget: Budget,
@@ -281,6 +501,46 @@ mod tests {
             domain("POMDPMacro[LightDark]").budget,
             Budget::Time(PLANNING_TIME)
         );
+    }
+
+    struct Uniform(SmallRng);
+
+    impl Generator for Uniform {
+        fn generate(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+            let space = ParameterSpace::Sphere { count: 8, dim: 6 };
+            Ok(problems
+                .iter()
+                .map(|_| Parameters(vec![space.sample(&mut self.0)]))
+                .collect())
+        }
+    }
+
+    #[test]
+    fn evaluation_runs_closed_loop_episodes_to_their_end() {
+        let d = domain("POMDPMacro[LightDark, trials=10, particles=200, episodes=6]");
+        let run = |seed| {
+            d.evaluate(&mut Uniform(SmallRng::seed_from_u64(1)), 2, seed)
+                .unwrap()
+                .expect("the domain evaluates itself")
+        };
+        let evaluated = run(5);
+        let metric = |k: &str| evaluated.metrics.iter().find(|m| m.0 == k).map(|m| m.1);
+        assert_eq!(Some(evaluated.objective), metric("reward"));
+        // Episode returns lie in [−105.9, 100].
+        assert!(
+            (-105.9..=100.0).contains(&evaluated.objective),
+            "{evaluated:?}"
+        );
+        let success = metric("success").unwrap();
+        assert!((0.0..=1.0).contains(&success));
+        assert!(metric("num_nodes").unwrap() >= 1.0);
+        // Deterministic given the seed and the generator.
+        assert_eq!(run(5), evaluated);
+        assert_eq!(info_references(&d), 2);
+    }
+
+    fn info_references(d: &PomdpMacro) -> usize {
+        d.info().references.len()
     }
 
     #[test]

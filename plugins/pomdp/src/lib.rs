@@ -3,9 +3,8 @@
 //! particle belief, and the optimizer learns the curves per belief.
 //!
 //! Implemented: the LightDark task, the belief, the macro-actions, DESPOT, the planner
-//! call and the progressive problem set. Not yet: PuckPush, the closed-loop episode
-//! evaluation of the paper (the host evaluates single planner calls on fresh beliefs)
-//! and rendering.
+//! call, the progressive problem set and the closed-loop episode evaluation. Not yet:
+//! PuckPush and rendering.
 
 pub mod belief;
 pub mod despot;

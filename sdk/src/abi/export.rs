@@ -314,6 +314,36 @@ impl FfiDomain for DomainAdapter {
             Ok(svg.map(RString::from).into())
         })
     }
+
+    fn evaluate(
+        &self,
+        generator: FfiGeneratorMut<'_>,
+        workers: u64,
+        seed: u64,
+    ) -> RResult<ROption<RString>, RString> {
+        guard("evaluating", || {
+            let mut generator = LentGenerator(generator);
+            match self.0.evaluate(&mut generator, workers as usize, seed)? {
+                Some(evaluated) => Ok(ROption::RSome(json(&evaluated)?)),
+                None => Ok(ROption::RNone),
+            }
+        })
+    }
+}
+
+/// The host's generator, lent to the domain's evaluation.
+struct LentGenerator<'a>(FfiGeneratorMut<'a>);
+
+impl crate::Generator for LentGenerator<'_> {
+    fn generate(&mut self, problems: &[Problem]) -> Result<Vec<crate::Parameters>> {
+        let sent = problems.iter().map(RProblem::from).collect();
+        let params = self
+            .0
+            .generate(sent)
+            .into_result()
+            .map_err(|e| Error::new(e.into_string()))?;
+        params.iter().map(parameters_from_ffi).collect()
+    }
 }
 
 struct ProblemSetAdapter(Box<dyn ProblemSet>);

@@ -182,6 +182,48 @@ impl Domain for RemoteDomain {
         ))?;
         Ok(svg.into_option().map(RString::into_string))
     }
+
+    fn evaluate(
+        &self,
+        generator: &mut dyn crate::Generator,
+        workers: usize,
+        seed: u64,
+    ) -> Result<Option<crate::Evaluated>> {
+        let mut adapter = GeneratorAdapter(generator);
+        let lent = FfiGenerator_TO::from_ptr(&mut adapter, abi_stable::sabi_trait::TD_Opaque);
+        let json = from_ffi(self.ffi.evaluate(lent, workers as u64, seed))?;
+        json.into_option()
+            .map(|j| {
+                serde_json::from_str(&j).map_err(|e| {
+                    Error::new(format!(
+                        "domain {} sent an unreadable evaluation: {e}",
+                        self.info.spec
+                    ))
+                })
+            })
+            .transpose()
+    }
+}
+
+/// A host-side [`crate::Generator`] lent to a plugin's evaluation; a panic in it is
+/// reported to the plugin as an error rather than unwinding through the boundary.
+struct GeneratorAdapter<'a>(&'a mut dyn crate::Generator);
+
+impl FfiGenerator for GeneratorAdapter<'_> {
+    fn generate(&mut self, problems: RVec<RProblem>) -> RResult<RVec<RVec<RTensor>>, RString> {
+        let run = || -> Result<RVec<RVec<RTensor>>> {
+            let problems = (problems.iter())
+                .map(Problem::try_from)
+                .collect::<Result<Vec<_>>>()?;
+            let params = self.0.generate(&problems)?;
+            Ok(params.iter().map(parameters_to_ffi).collect())
+        };
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
+            Ok(Ok(params)) => RResult::ROk(params),
+            Ok(Err(e)) => RResult::RErr(RString::from(e.message())),
+            Err(_) => RResult::RErr(RString::from("the generator panicked")),
+        }
+    }
 }
 
 struct RemoteProblemSet(FfiProblemSetBox);

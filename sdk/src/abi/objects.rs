@@ -8,6 +8,7 @@
 use abi_stable::{
     sabi_trait,
     std_types::{RBox, ROption, RResult, RStr, RString, RVec, Tuple2},
+    RMut,
 };
 
 use super::types::{ROutcome, RProblem, RRecord, RTensor};
@@ -32,7 +33,30 @@ pub trait FfiDomain: Send + Sync {
         parameters: ROption<RVec<RTensor>>,
         outcome: ROption<ROutcome>,
     ) -> RResult<ROption<RString>, RString>;
+
+    /// See [`crate::Domain::evaluate`]; the result as JSON. Appended after the prefix:
+    /// a library built before it has no such method, and this default answers for it.
+    fn evaluate(
+        &self,
+        generator: FfiGeneratorMut<'_>,
+        workers: u64,
+        seed: u64,
+    ) -> RResult<ROption<RString>, RString> {
+        let _ = (generator, workers, seed);
+        RResult::ROk(ROption::RNone)
+    }
 }
+
+/// A [`crate::Generator`] lent across the boundary for one evaluation.
+#[sabi_trait]
+pub trait FfiGenerator {
+    /// See [`crate::Generator::generate`].
+    #[sabi(last_prefix_field)]
+    fn generate(&mut self, problems: RVec<RProblem>) -> RResult<RVec<RVec<RTensor>>, RString>;
+}
+
+/// A borrowed [`FfiGenerator`] object.
+pub type FfiGeneratorMut<'a> = FfiGenerator_TO<'a, RMut<'a, ()>>;
 
 /// A [`crate::ProblemSet`] at the boundary.
 #[sabi_trait]
