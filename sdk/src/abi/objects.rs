@@ -34,8 +34,8 @@ pub trait FfiDomain: Send + Sync {
         outcome: ROption<ROutcome>,
     ) -> RResult<ROption<RString>, RString>;
 
-    /// See [`crate::Domain::evaluate`]; the result as JSON. Appended after the prefix:
-    /// a library built before it has no such method, and this default answers for it.
+    /// See [`crate::Domain::evaluate`]; the result as JSON. Appended after the prefix,
+    /// with a default answering "no evaluation of its own".
     fn evaluate(
         &self,
         generator: FfiGeneratorMut<'_>,
