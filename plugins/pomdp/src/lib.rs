@@ -13,6 +13,7 @@ pub mod episode;
 pub mod light_dark;
 pub mod macro_action;
 pub mod planner;
+pub mod puck_push;
 pub mod task;
 
 /// The discount per primitive step of both tasks.
