@@ -72,10 +72,40 @@ fn training_follows_episodes_and_is_reproducible_with_one_worker() {
 }
 
 #[test]
-fn puck_push_is_refused_until_it_exists() {
-    let line = fails(&["probe", "--domain", "POMDPMacro[PuckPush]", "--calls", "1"]);
-    assert!(
-        line.contains("PuckPush task is not implemented yet"),
-        "{line}"
-    );
+fn puck_push_plans_and_evaluates_its_episodes() {
+    let report: serde_json::Value = serde_json::from_str(&ok(&[
+        "probe",
+        "--domain",
+        "POMDPMacro[PuckPush, trials=10, particles=200]",
+        "--calls",
+        "20",
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(report["failures"], 0);
+    let mean = report["objective_mean"].as_f64().unwrap();
+    assert!((-110.0..100.0).contains(&mean), "{mean}");
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    ok(&[
+        "train",
+        "--domain",
+        "POMDPMacro[PuckPush, trials=5, particles=100, episodes=3]",
+        "--algo",
+        "random[batch=5]",
+        "--calls",
+        "10",
+        "--eval-every",
+        "10",
+        "--workers",
+        "2",
+        "--out",
+        arg(&dir),
+    ]);
+    let summary = json(&dir.join("summary.json"));
+    assert_eq!(summary["status"], "finished");
+    let reward = summary["final"]["metrics"]["reward"].as_f64().unwrap();
+    assert!((-110.0..=100.0).contains(&reward), "{reward}");
+    let line = fails(&["probe", "--domain", "POMDPMacro[Tag]", "--calls", "1"]);
+    assert!(line.contains("no task 'Tag'"), "{line}");
 }

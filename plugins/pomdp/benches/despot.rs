@@ -6,7 +6,7 @@ use opof_pomdp::{
     belief::{Belief, PARTICLES},
     despot::Budget,
     light_dark::LightDark,
-    planner::solve_light_dark,
+    planner::solve,
 };
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
@@ -22,7 +22,7 @@ fn despot(c: &mut Criterion) {
     c.bench_function("despot/light_dark/L=8/100_trials", |b| {
         b.iter(|| {
             seed += 1;
-            solve_light_dark(
+            solve(
                 &task,
                 &belief,
                 &parameters.data,

@@ -1,13 +1,11 @@
 //! `POMDPMacro[task, length, trials, particles, episodes]`: the domain the host loads.
 //! Each planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
-//! learned `Sphere(8, 6)` parameter (plus stop); the objective is DESPOT's root lower
-//! bound. Training problems follow episodes: each worker's set steps its episode with
-//! the macro-action its planner chose (spec §9). Evaluation runs closed-loop episodes
-//! and reports their mean undiscounted return (spec §10), the paper's measure.
-//!
-//! `LightDark` is implemented; `PuckPush` is refused with a message until its model lands.
+//! learned `Sphere(8, 6)` parameter (plus stop in LightDark); the objective is DESPOT's
+//! root lower bound. Training problems follow episodes: each worker's set steps its
+//! episode with the macro-action its planner chose (spec §9). Evaluation runs closed-loop
+//! episodes and reports their mean undiscounted return (spec §10), the paper's measure.
 
-use std::time::Duration;
+use std::{marker::PhantomData, time::Duration};
 
 use opof_sdk::{
     bail,
@@ -18,18 +16,12 @@ use opof_sdk::{
 };
 
 use crate::{
-    belief::PARTICLES,
-    despot::Budget,
-    episode::{Instance, PARTICLE_FLOATS},
-    light_dark::Action,
-    planner::{light_dark_macros, solve_light_dark},
+    belief::PARTICLES, despot::Budget, episode::Instance, light_dark::LightDark, planner::solve,
+    puck_push::PuckPush, task::PomdpTask,
 };
 
 /// The planning time of a call in the original.
 pub const PLANNING_TIME: Duration = Duration::from_millis(100);
-
-/// LightDark's default macro-action length.
-pub const LIGHT_DARK_LENGTH: usize = 8;
 
 /// The seed of the evaluation episodes, the same for every run.
 const TEST_SEED: u64 = 0x7e57;
@@ -37,9 +29,23 @@ const TEST_SEED: u64 = 0x7e57;
 /// Episodes of an evaluation (spec §10).
 pub const EPISODES: usize = 50;
 
+/// The two tasks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum TaskKind {
+    LightDark,
+    PuckPush,
+}
+
 /// `POMDPMacro[...]`.
 pub struct PomdpMacro {
     spec: String,
+    task: TaskKind,
+    settings: Settings,
+}
+
+/// What every part of the domain shares.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Settings {
     length: usize,
     budget: Budget,
     particles: usize,
@@ -52,8 +58,12 @@ impl DomainFactory for PomdpMacro {
             "POMDPMacro",
             "DESPOT with learned Bezier macro-actions on a POMDP task",
         )
-        .required("task", "LightDark (PuckPush is not implemented yet)")
-        .optional("length", Value::Int(0), "primitive steps per macro-action; 0 is the task's default (8)")
+        .required("task", "LightDark or PuckPush")
+        .optional(
+            "length",
+            Value::Int(0),
+            "primitive steps per macro-action; 0 is the task's default (8, 5)",
+        )
         .optional(
             "trials",
             Value::Int(0),
@@ -68,19 +78,28 @@ impl DomainFactory for PomdpMacro {
     }
 
     fn create(args: &Args) -> Result<Self> {
-        let task: String = args.get("task")?;
-        match task.as_str() {
-            "LightDark" => {}
-            "PuckPush" => bail!(
-                "POMDPMacro's PuckPush task is not implemented yet: use POMDPMacro[LightDark]"
+        let name: String = args.get("task")?;
+        let (task, default_length, horizon) = match name.as_str() {
+            "LightDark" => (
+                TaskKind::LightDark,
+                LightDark::DEFAULT_LENGTH,
+                LightDark::SEARCH_DEPTH,
             ),
-            other => bail!("POMDPMacro has no task '{other}': use LightDark"),
-        }
+            "PuckPush" => (
+                TaskKind::PuckPush,
+                PuckPush::DEFAULT_LENGTH,
+                PuckPush::SEARCH_DEPTH,
+            ),
+            other => bail!("POMDPMacro has no task '{other}': use LightDark or PuckPush"),
+        };
         let length: i64 = args.get("length")?;
         let trials: i64 = args.get("trials")?;
         let particles: i64 = args.get("particles")?;
-        if !(0..=60).contains(&length) {
-            bail!("length must be between 1 and 60 (or 0 for the default), got {length}");
+        let episodes: i64 = args.get("episodes")?;
+        if length < 0 || length as usize > horizon {
+            bail!(
+                "length must be between 1 and the search horizon {horizon} (or 0 for the default), got {length}"
+            );
         }
         if trials < 0 {
             bail!("trials must be at least 0, got {trials}");
@@ -88,23 +107,25 @@ impl DomainFactory for PomdpMacro {
         if particles < 1 {
             bail!("particles must be at least 1, got {particles}");
         }
-        let episodes: i64 = args.get("episodes")?;
         if episodes < 1 {
             bail!("episodes must be at least 1, got {episodes}");
         }
         Ok(PomdpMacro {
             spec: args.canonical(),
-            length: if length == 0 {
-                LIGHT_DARK_LENGTH
-            } else {
-                length as usize
+            task,
+            settings: Settings {
+                length: if length == 0 {
+                    default_length
+                } else {
+                    length as usize
+                },
+                budget: match trials {
+                    0 => Budget::Time(PLANNING_TIME),
+                    n => Budget::Trials(n as u64),
+                },
+                particles: particles as usize,
+                episodes: episodes as usize,
             },
-            budget: match trials {
-                0 => Budget::Time(PLANNING_TIME),
-                n => Budget::Trials(n as u64),
-            },
-            particles: particles as usize,
-            episodes: episodes as usize,
         })
     }
 
@@ -113,27 +134,41 @@ impl DomainFactory for PomdpMacro {
     }
 }
 
-impl Domain for PomdpMacro {
-    fn info(&self) -> DomainInfo {
+impl PomdpMacro {
+    fn info_of<T: PomdpTask>(&self) -> DomainInfo {
         DomainInfo {
             spec: self.spec.clone(),
             description: Self::signature().doc,
             parameters: vec![ParameterSpace::Sphere { count: 8, dim: 6 }],
             features: vec![
                 FeatureSpec {
-                    name: "context: goal and light".into(),
-                    kind: FeatureKind::Flat { len: 3 },
+                    name: "context: the task parameters".into(),
+                    kind: FeatureKind::Flat {
+                        len: T::CONTEXT_FLOATS,
+                    },
                 },
                 FeatureSpec {
-                    name: "belief: particles [step, x, y]".into(),
+                    name: "belief: the particles".into(),
                     kind: FeatureKind::Set {
-                        n: self.particles,
-                        d: PARTICLE_FLOATS,
+                        n: self.settings.particles,
+                        d: T::PARTICLE_FLOATS,
                     },
                 },
             ],
-            objective_range: [-106.0, 100.0],
-            references: paper_references(&self.spec, self.length),
+            objective_range: match self.task {
+                TaskKind::LightDark => [-106.0, 100.0],
+                TaskKind::PuckPush => [-110.0, 100.0],
+            },
+            references: paper_references(self.task, self.settings.length),
+        }
+    }
+}
+
+impl Domain for PomdpMacro {
+    fn info(&self) -> DomainInfo {
+        match self.task {
+            TaskKind::LightDark => self.info_of::<LightDark>(),
+            TaskKind::PuckPush => self.info_of::<PuckPush>(),
         }
     }
 
@@ -142,20 +177,17 @@ impl Domain for PomdpMacro {
             Split::Train => seed::derive(seed, "pomdp/train", 0),
             Split::Test => TEST_SEED,
         };
-        Ok(Box::new(Episodes {
-            rng: SmallRng::seed_from_u64(seed),
-            particles: self.particles,
-            length: self.length,
-            episode: 0,
-            step: 0,
-        }))
+        Ok(match self.task {
+            TaskKind::LightDark => Box::new(Episodes::<LightDark>::new(self.settings, seed)),
+            TaskKind::PuckPush => Box::new(Episodes::<PuckPush>::new(self.settings, seed)),
+        })
     }
 
     fn planner(&self) -> Result<Box<dyn Planner>> {
-        Ok(Box::new(DespotPlanner {
-            length: self.length,
-            budget: self.budget,
-        }))
+        Ok(match self.task {
+            TaskKind::LightDark => Box::new(DespotPlanner::<LightDark>::new(self.settings)),
+            TaskKind::PuckPush => Box::new(DespotPlanner::<PuckPush>::new(self.settings)),
+        })
     }
 
     /// Closed-loop episodes (spec §10): the generator is called at every macro step of
@@ -168,59 +200,31 @@ impl Domain for PomdpMacro {
         workers: usize,
         seed: u64,
     ) -> Result<Option<Evaluated>> {
-        let mut episodes: Vec<Episode> = (0..self.episodes as u64)
-            .map(|i| {
-                let mut rng = SmallRng::seed_from_u64(seed::derive(TEST_SEED, "episode", i));
-                let instance = Instance::start(self.particles, &mut rng);
-                Episode::new(instance, rng)
-            })
-            .collect();
-        let planner = DespotPlanner {
-            length: self.length,
-            budget: self.budget,
+        let evaluated = match self.task {
+            TaskKind::LightDark => {
+                evaluate_episodes::<LightDark>(self.settings, generator, workers, seed)
+            }
+            TaskKind::PuckPush => {
+                evaluate_episodes::<PuckPush>(self.settings, generator, workers, seed)
+            }
         };
-        let mut round = 0u64;
-        loop {
-            let running: Vec<usize> = (0..episodes.len()).filter(|&i| !episodes[i].done).collect();
-            if running.is_empty() {
-                break;
-            }
-            let problems = running
-                .iter()
-                .map(|&i| problem(&episodes[i].instance, i as u64))
-                .collect::<Result<Vec<_>>>()?;
-            let parameters = generator.generate(&problems)?;
-            if parameters.len() != problems.len() {
-                bail!(
-                    "the generator answered {} problems with {} parameter sets",
-                    problems.len(),
-                    parameters.len()
-                );
-            }
-            let plans = plan_all(
-                &planner,
-                &problems,
-                &parameters,
-                workers.max(1),
-                seed::derive(seed, "eval/round", round),
-            );
-            for ((&i, parameters), plan) in running.iter().zip(&parameters).zip(plans) {
-                episodes[i].advance(parameters, plan?, self.length)?;
-            }
-            round += 1;
-        }
-        Ok(Some(summarize(&episodes)))
+        evaluated.map(Some)
     }
 }
 
-/// The paper's figures (Table 2, closed-loop returns) for the task's default length.
-fn paper_references(spec: &str, length: usize) -> Vec<Reference> {
-    if !spec.starts_with("POMDPMacro[LightDark") || length != LIGHT_DARK_LENGTH {
-        return Vec::new();
-    }
-    [("gc", 39.4, 4.4, 500_000), ("smac", 11.0, 9.3, 500_000)]
-        .into_iter()
-        .map(|(algorithm, objective, hours, calls)| Reference {
+/// The paper's figures (Table 2, closed-loop returns) at the task's default length.
+fn paper_references(task: TaskKind, length: usize) -> Vec<Reference> {
+    let rows: &[(&str, f64, f64, u64)] = match task {
+        TaskKind::LightDark if length == LightDark::DEFAULT_LENGTH => {
+            &[("gc", 39.4, 4.4, 500_000), ("smac", 11.0, 9.3, 500_000)]
+        }
+        TaskKind::PuckPush if length == PuckPush::DEFAULT_LENGTH => {
+            &[("gc", 78.6, 17.0, 1_000_000), ("smac", 66.8, 25.8, 500_000)]
+        }
+        _ => &[],
+    };
+    rows.iter()
+        .map(|&(algorithm, objective, hours, calls)| Reference {
             source: "OPOF paper, Table 2".into(),
             algorithm: algorithm.into(),
             objective,
@@ -231,9 +235,51 @@ fn paper_references(spec: &str, length: usize) -> Vec<Reference> {
         .collect()
 }
 
+fn evaluate_episodes<T: PomdpTask>(
+    settings: Settings,
+    generator: &mut dyn Generator,
+    workers: usize,
+    seed: u64,
+) -> Result<Evaluated> {
+    let mut episodes: Vec<Episode<T>> = (0..settings.episodes as u64)
+        .map(|i| {
+            let mut rng = SmallRng::seed_from_u64(seed::derive(TEST_SEED, "episode", i));
+            let instance = Instance::start(settings.particles, &mut rng);
+            Episode::new(instance, rng)
+        })
+        .collect();
+    let planner = DespotPlanner::<T>::new(settings);
+    let mut round = 0u64;
+    loop {
+        let running: Vec<usize> = (0..episodes.len()).filter(|&i| !episodes[i].done).collect();
+        if running.is_empty() {
+            break;
+        }
+        let problems = running
+            .iter()
+            .map(|&i| problem(&episodes[i].instance, i as u64))
+            .collect::<Result<Vec<_>>>()?;
+        let parameters = generator.generate(&problems)?;
+        if parameters.len() != problems.len() {
+            bail!(
+                "the generator answered {} problems with {} parameter sets",
+                problems.len(),
+                parameters.len()
+            );
+        }
+        let round_seed = seed::derive(seed, "eval/round", round);
+        let plans = plan_all(&planner, &problems, &parameters, workers.max(1), round_seed);
+        for ((&i, parameters), plan) in running.iter().zip(&parameters).zip(plans) {
+            episodes[i].advance(parameters, plan?, settings.length)?;
+        }
+        round += 1;
+    }
+    Ok(summarize(&episodes))
+}
+
 /// Plans every problem with its parameters on up to `workers` threads.
-fn plan_all(
-    planner: &DespotPlanner,
+fn plan_all<T: PomdpTask>(
+    planner: &DespotPlanner<T>,
     problems: &[Problem],
     parameters: &[Parameters],
     workers: usize,
@@ -270,9 +316,32 @@ fn plan_all(
     })
 }
 
+/// The macro-action a planner result chose, among those of its parameters.
+fn chosen_macro<T: PomdpTask>(
+    parameters: &Parameters,
+    outcome: &Outcome,
+    length: usize,
+) -> Result<Vec<T::Action>> {
+    let action = outcome
+        .artifact
+        .as_deref()
+        .and_then(|a| a.first().copied())
+        .ok_or_else(|| Error::new("a POMDPMacro result lacks its chosen action"))?;
+    let curves = parameters
+        .0
+        .first()
+        .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
+    let mut macros = T::macros(&curves.data, length)?;
+    let count = macros.len();
+    if action as usize >= count {
+        bail!("action {action} is not one of the {count} macro-actions");
+    }
+    Ok(macros.swap_remove(action as usize))
+}
+
 /// One evaluation episode and what it has gathered.
-struct Episode {
-    instance: Instance,
+struct Episode<T: PomdpTask> {
+    instance: Instance<T>,
     rng: SmallRng,
     done: bool,
     reward: f64,
@@ -282,8 +351,8 @@ struct Episode {
     failure: bool,
 }
 
-impl Episode {
-    fn new(instance: Instance, rng: SmallRng) -> Self {
+impl<T: PomdpTask> Episode<T> {
+    fn new(instance: Instance<T>, rng: SmallRng) -> Self {
         Episode {
             instance,
             rng,
@@ -298,20 +367,8 @@ impl Episode {
 
     /// Executes the macro-action the planner chose.
     fn advance(&mut self, parameters: &Parameters, plan: Outcome, length: usize) -> Result<()> {
-        let action = plan
-            .artifact
-            .as_deref()
-            .and_then(|a| a.first().copied())
-            .ok_or_else(|| Error::new("a POMDPMacro result lacks its chosen action"))?;
-        let curves = parameters
-            .0
-            .first()
-            .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
-        let macros = light_dark_macros(&curves.data, length)?;
-        let chosen = macros
-            .get(action as usize)
-            .ok_or_else(|| Error::new(format!("action {action} is not a macro-action")))?;
-        let stepped = self.instance.step(chosen, &mut self.rng);
+        let chosen = chosen_macro::<T>(parameters, &plan, length)?;
+        let stepped = self.instance.step(&chosen, &mut self.rng);
         self.reward += stepped.reward;
         self.steps += stepped.steps;
         self.max_nodes = self.max_nodes.max(plan.metric("num_nodes").unwrap_or(0.0));
@@ -325,9 +382,9 @@ impl Episode {
 }
 
 /// The metrics of spec §10 over finished episodes; `objective` = mean `reward`.
-fn summarize(episodes: &[Episode]) -> Evaluated {
+fn summarize<T: PomdpTask>(episodes: &[Episode<T>]) -> Evaluated {
     let n = episodes.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&Episode) -> f64| episodes.iter().map(f).sum::<f64>() / n;
+    let mean = |f: &dyn Fn(&Episode<T>) -> f64| episodes.iter().map(f).sum::<f64>() / n;
     let reward = mean(&|e| e.reward);
     let mut metrics = vec![
         ("reward".to_string(), reward),
@@ -337,27 +394,21 @@ fn summarize(episodes: &[Episode]) -> Evaluated {
         ),
         ("num_nodes".to_string(), mean(&|e| e.max_nodes)),
     ];
-    let errors: Vec<f64> = episodes
-        .iter()
+    let errors: Vec<f64> = (episodes.iter())
         .map(|e| e.min_belief_error)
         .filter(|v| v.is_finite())
         .collect();
     if !errors.is_empty() {
-        metrics.push((
-            "min_belief_error".into(),
-            errors.iter().sum::<f64>() / errors.len() as f64,
-        ));
+        let error = errors.iter().sum::<f64>() / errors.len() as f64;
+        metrics.push(("min_belief_error".into(), error));
     }
-    let successes: Vec<f64> = episodes
-        .iter()
+    let successes: Vec<f64> = (episodes.iter())
         .filter(|e| !e.failure)
         .map(|e| e.steps as f64)
         .collect();
     if !successes.is_empty() {
-        metrics.push((
-            "steps".into(),
-            successes.iter().sum::<f64>() / successes.len() as f64,
-        ));
+        let steps = successes.iter().sum::<f64>() / successes.len() as f64;
+        metrics.push(("steps".into(), steps));
     }
     Evaluated {
         objective: reward,
@@ -367,13 +418,13 @@ fn summarize(episodes: &[Episode]) -> Evaluated {
 
 /// The problem of an instance: the context and belief as features, the whole instance
 /// as the payload.
-fn problem(instance: &Instance, id: u64) -> Result<Problem> {
+fn problem<T: PomdpTask>(instance: &Instance<T>, id: u64) -> Result<Problem> {
     let rows = instance.belief.particles().len();
     Ok(Problem {
         id,
         features: vec![
-            opof_sdk::Tensor::vector(instance.task.context().to_vec()),
-            opof_sdk::Tensor::new(vec![rows, PARTICLE_FLOATS], instance.belief_rows())?,
+            opof_sdk::Tensor::vector(instance.context()),
+            opof_sdk::Tensor::new(vec![rows, T::PARTICLE_FLOATS], instance.belief_rows())?,
         ],
         payload: instance.encode(),
     })
@@ -381,19 +432,29 @@ fn problem(instance: &Instance, id: u64) -> Result<Problem> {
 
 /// The progressive problem set (spec §9): a fresh episode, then the same episode
 /// stepped with each planner call's chosen macro-action until it ends.
-struct Episodes {
+struct Episodes<T: PomdpTask> {
     rng: SmallRng,
-    particles: usize,
-    length: usize,
+    settings: Settings,
     episode: u64,
     step: u64,
+    task: PhantomData<T>,
 }
 
-impl Episodes {
+impl<T: PomdpTask> Episodes<T> {
+    fn new(settings: Settings, seed: u64) -> Self {
+        Episodes {
+            rng: SmallRng::seed_from_u64(seed),
+            settings,
+            episode: 0,
+            step: 0,
+            task: PhantomData,
+        }
+    }
+
     fn fresh(&mut self) -> Result<Problem> {
         self.episode += 1;
         self.step = 0;
-        let instance = Instance::start(self.particles, &mut self.rng);
+        let instance = Instance::<T>::start(self.settings.particles, &mut self.rng);
         problem(&instance, self.episode << 16)
     }
 
@@ -402,23 +463,9 @@ impl Episodes {
         let Ok(outcome) = &record.outcome else {
             return Ok(None);
         };
-        let Some(&[action]) = outcome.artifact.as_deref() else {
-            return Err(Error::new("a POMDPMacro result lacks its chosen action"));
-        };
-        let parameters = record
-            .parameters
-            .0
-            .first()
-            .ok_or_else(|| Error::new("a POMDPMacro record has no parameters"))?;
-        let macros = light_dark_macros(&parameters.data, self.length)?;
-        let chosen: &[Action] = macros.get(action as usize).ok_or_else(|| {
-            Error::new(format!(
-                "action {action} is not one of the {} macro-actions",
-                macros.len()
-            ))
-        })?;
-        let mut instance = Instance::decode(&record.problem.payload)?;
-        let stepped = instance.step(chosen, &mut self.rng);
+        let chosen = chosen_macro::<T>(&record.parameters, outcome, self.settings.length)?;
+        let mut instance = Instance::<T>::decode(&record.problem.payload)?;
+        let stepped = instance.step(&chosen, &mut self.rng);
         if stepped.terminal {
             return Ok(None);
         }
@@ -427,7 +474,7 @@ impl Episodes {
     }
 }
 
-impl ProblemSet for Episodes {
+impl<T: PomdpTask> ProblemSet for Episodes<T> {
     fn next(&mut self, previous: Option<&Record>) -> Result<Problem> {
         match previous {
             Some(record) => match self.advance(record)? {
@@ -444,20 +491,38 @@ impl ProblemSet for Episodes {
 }
 
 /// DESPOT on the problem's belief.
-#[derive(Clone, Copy)]
-struct DespotPlanner {
+struct DespotPlanner<T> {
     length: usize,
     budget: Budget,
+    task: PhantomData<T>,
 }
 
-impl Planner for DespotPlanner {
+impl<T> Clone for DespotPlanner<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<T> Copy for DespotPlanner<T> {}
+
+impl<T: PomdpTask> DespotPlanner<T> {
+    fn new(settings: Settings) -> Self {
+        DespotPlanner {
+            length: settings.length,
+            budget: settings.budget,
+            task: PhantomData,
+        }
+    }
+}
+
+impl<T: PomdpTask> Planner for DespotPlanner<T> {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
-        let instance = Instance::decode(&problem.payload)?;
+        let instance = Instance::<T>::decode(&problem.payload)?;
         let curves = parameters
             .0
             .first()
             .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
-        let decision = solve_light_dark(
+        let decision = solve(
             &instance.task,
             &instance.belief,
             &curves.data,
@@ -485,20 +550,24 @@ mod tests {
     #[test]
     fn specs_and_refusals() {
         let d = domain("POMDPMacro[LightDark, trials=10, particles=100]");
-        assert_eq!(d.length, 8);
-        assert_eq!(d.budget, Budget::Trials(10));
+        assert_eq!(d.settings.length, 8);
+        assert_eq!(d.settings.budget, Budget::Trials(10));
+        let puck = domain("POMDPMacro[PuckPush, trials=10]");
+        assert_eq!(puck.settings.length, 5);
+        let info = puck.info();
+        assert_eq!(info.features[0].kind, FeatureKind::Flat { len: 2 });
+        assert_eq!(info.features[1].kind, FeatureKind::Set { n: 10_000, d: 5 });
+        assert_eq!(info.references[0].objective, 78.6);
         let info = d.info();
         assert_eq!(
             info.parameters,
             vec![ParameterSpace::Sphere { count: 8, dim: 6 }]
         );
         let parse = |s: &str| PomdpMacro::create(&PomdpMacro::signature().parse(s).unwrap());
-        let puck = parse("POMDPMacro[PuckPush]").err().unwrap().to_string();
-        assert!(puck.contains("not implemented yet"), "{puck}");
         assert!(parse("POMDPMacro[Tag]").is_err());
         assert!(parse("POMDPMacro[LightDark, length=61]").is_err());
         assert_eq!(
-            domain("POMDPMacro[LightDark]").budget,
+            domain("POMDPMacro[LightDark]").settings.budget,
             Budget::Time(PLANNING_TIME)
         );
     }

@@ -1,29 +1,23 @@
-//! A LightDark episode as the learner sees it: the problem instance (task parameters,
-//! true state, belief) and its encoding, its start (spec §7.3), and one environment step
-//! with the planner's chosen macro-action (spec §7.2).
+//! An episode as the learner sees it: the problem instance (task parameters, true
+//! state, belief) and its encoding, its start (spec §7.3), and one environment step with
+//! the planner's chosen macro-action (spec §7.2).
 
 use opof_sdk::{bail, rand::rngs::SmallRng, Result};
 
 use crate::{
     belief::Belief,
-    light_dark::{Action, LightDark, State, MAX_STEPS},
-    task::{execute_macro, Task},
+    task::{execute_macro, PomdpTask},
 };
-
-/// Floats of the task parameters in a payload: goal, light, start mean.
-const TASK_FLOATS: usize = 5;
-/// Floats of a particle: `[step, x, y]`.
-pub const PARTICLE_FLOATS: usize = 3;
 
 /// One decision point of an episode.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Instance {
+pub struct Instance<T: PomdpTask> {
     /// The episode's task parameters.
-    pub task: LightDark,
+    pub task: T,
     /// The true state (never shown to the planner or the learner).
-    pub state: State,
+    pub state: T::State,
     /// The belief.
-    pub belief: Belief<LightDark>,
+    pub belief: Belief<T>,
 }
 
 /// What one environment step did (spec §7.2).
@@ -41,11 +35,11 @@ pub struct Stepped {
     pub min_belief_error: f64,
 }
 
-impl Instance {
+impl<T: PomdpTask> Instance<T> {
     /// A new episode: random task parameters, the true state and the belief drawn from
     /// the prior.
-    pub fn start(particles: usize, rng: &mut SmallRng) -> Instance {
-        let (task, _) = LightDark::random(rng);
+    pub fn start(particles: usize, rng: &mut SmallRng) -> Self {
+        let task = T::random(rng);
         Instance {
             task,
             state: task.sample_prior(rng),
@@ -53,37 +47,39 @@ impl Instance {
         }
     }
 
-    /// The learner's features: the belief's particles, row by row, and the context.
+    /// The learner's context: the first floats of the task parameters.
+    pub fn context(&self) -> Vec<f32> {
+        let mut floats = self.task.encode_task();
+        floats.truncate(T::CONTEXT_FLOATS);
+        floats
+    }
+
+    /// The belief's particles, row by row.
     pub fn belief_rows(&self) -> Vec<f32> {
         self.belief
             .particles()
             .iter()
-            .flat_map(State::encode)
+            .flat_map(T::encode_state)
             .collect()
     }
 
     /// The payload: task parameters, true state, belief, as little-endian `f32`.
     pub fn encode(&self) -> Vec<u8> {
-        let t = &self.task;
-        let head = [
-            t.goal[0],
-            t.goal[1],
-            t.light_x,
-            t.start_mean[0],
-            t.start_mean[1],
-        ];
-        head.into_iter()
-            .chain(self.state.encode())
+        self.task
+            .encode_task()
+            .into_iter()
+            .chain(T::encode_state(&self.state))
             .chain(self.belief_rows())
             .flat_map(f32::to_le_bytes)
             .collect()
     }
 
     /// An instance from its payload; every state decodes live (spec §2.4).
-    pub fn decode(payload: &[u8]) -> Result<Instance> {
+    pub fn decode(payload: &[u8]) -> Result<Self> {
+        let name = T::NAME;
         if !payload.len().is_multiple_of(4) {
             bail!(
-                "a LightDark payload is a list of f32, got {} bytes",
+                "a {name} payload is a list of f32, got {} bytes",
                 payload.len()
             );
         }
@@ -91,40 +87,32 @@ impl Instance {
             .chunks_exact(4)
             .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
             .collect();
-        let head = TASK_FLOATS + PARTICLE_FLOATS;
+        let (width, head) = (T::PARTICLE_FLOATS, T::TASK_FLOATS + T::PARTICLE_FLOATS);
         let rows = floats.len().saturating_sub(head);
-        if floats.len() < head + PARTICLE_FLOATS || !rows.is_multiple_of(PARTICLE_FLOATS) {
+        if floats.len() < head + width || !rows.is_multiple_of(width) {
             bail!(
-                "a LightDark payload needs task parameters, a state and a belief; got {} floats",
+                "a {name} payload needs task parameters, a state and a belief; got {} floats",
                 floats.len()
             );
         }
         if floats.iter().any(|v| !v.is_finite()) {
-            bail!("a LightDark payload holds a non-finite number");
+            bail!("a {name} payload holds a non-finite number");
         }
-        let particle = |r: &[f32]| State::decode([r[0], r[1], r[2]]);
         Ok(Instance {
-            task: LightDark {
-                goal: [floats[0], floats[1]],
-                light_x: floats[2],
-                start_mean: [floats[3], floats[4]],
-            },
-            state: particle(&floats[TASK_FLOATS..head]),
+            task: T::decode_task(&floats[..T::TASK_FLOATS]),
+            state: T::decode_state(&floats[T::TASK_FLOATS..head]),
             belief: Belief::from_particles(
-                floats[head..]
-                    .chunks(PARTICLE_FLOATS)
-                    .map(particle)
-                    .collect(),
+                floats[head..].chunks(width).map(T::decode_state).collect(),
             ),
         })
     }
 
     /// Executes `actions` on the true state and updates the belief with each
-    /// observation, while the belief has a live particle (spec §7.2).
-    pub fn step(&mut self, actions: &[Action], rng: &mut SmallRng) -> Stepped {
+    /// observation, while the belief has a live particle (spec §7.2). The step cap is
+    /// the task's own.
+    pub fn step(&mut self, actions: &[T::Action], rng: &mut SmallRng) -> Stepped {
         self.belief.resample_non_terminal(rng);
-        let left = MAX_STEPS.saturating_sub(self.state.step) as usize;
-        let executed = execute_macro(&self.task, &self.state, actions, left, rng);
+        let executed = execute_macro(&self.task, &self.state, actions, usize::MAX, rng);
         let mut min_belief_error = f64::INFINITY;
         for ((state, observation), &action) in executed
             .states
@@ -137,20 +125,14 @@ impl Instance {
             }
             self.belief.update(&self.task, action, observation, rng);
             self.state = *state;
-            let truth = state.position;
-            let error = self.belief.error(
-                |p| {
-                    (((p.position[0] - truth[0]).powi(2) + (p.position[1] - truth[1]).powi(2))
-                        .sqrt()) as f64
-                },
-                rng,
-            );
+            let error = self.belief.error(|p| T::particle_error(p, state), rng);
             min_belief_error = min_belief_error.min(error);
         }
         let belief_done = self.belief.is_terminal();
+        let (state_done, state_failed) = (T::is_terminal(&self.state), T::failed(&self.state));
         Stepped {
-            terminal: belief_done || self.state.terminal,
-            failure: self.state.failure || (belief_done && !self.state.terminal),
+            terminal: belief_done || state_done,
+            failure: state_failed || (belief_done && !state_done),
             reward: executed.undiscounted,
             steps: executed.states.len(),
             min_belief_error,
@@ -161,26 +143,27 @@ impl Instance {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::light_dark::{Action, LightDark};
     use opof_sdk::rand::SeedableRng;
 
     #[test]
     fn instances_round_trip_through_their_payload_live() {
         let mut rng = SmallRng::seed_from_u64(1);
-        let mut instance = Instance::start(200, &mut rng);
+        let mut instance = Instance::<LightDark>::start(200, &mut rng);
         instance.state.terminal = true;
-        let back = Instance::decode(&instance.encode()).unwrap();
+        let back = Instance::<LightDark>::decode(&instance.encode()).unwrap();
         assert_eq!(back.task, instance.task);
         assert_eq!(back.state.position, instance.state.position);
         assert!(!back.state.terminal, "flags are not encoded (spec §2.4)");
         assert_eq!(back.belief.particles().len(), 200);
-        assert!(Instance::decode(&[0u8; 7]).is_err());
-        assert!(Instance::decode(&[0u8; 16]).is_err());
+        assert!(Instance::<LightDark>::decode(&[0u8; 7]).is_err());
+        assert!(Instance::<LightDark>::decode(&[0u8; 16]).is_err());
     }
 
     #[test]
     fn stopping_at_the_goal_ends_the_episode_with_100() {
         let mut rng = SmallRng::seed_from_u64(2);
-        let mut instance = Instance::start(100, &mut rng);
+        let mut instance = Instance::<LightDark>::start(100, &mut rng);
         instance.state.position = instance.task.goal;
         let stepped = instance.step(&[Action::Stop], &mut rng);
         assert!(stepped.terminal && !stepped.failure, "{stepped:?}");
@@ -190,7 +173,7 @@ mod tests {
     #[test]
     fn moves_advance_the_state_and_the_belief_together() {
         let mut rng = SmallRng::seed_from_u64(3);
-        let mut instance = Instance::start(500, &mut rng);
+        let mut instance = Instance::<LightDark>::start(500, &mut rng);
         let before = instance.state.position;
         let stepped = instance.step(&[Action::Move(0.0); 4], &mut rng);
         assert!(!stepped.terminal);

@@ -6,7 +6,8 @@ use opof_sdk::rand::{rngs::SmallRng, Rng};
 use rand_distr::{Distribution, Normal};
 
 use crate::{
-    task::{Step, Task},
+    macro_action::curve_headings,
+    task::{PomdpTask, Step, Task},
     GAMMA,
 };
 
@@ -237,6 +238,10 @@ impl Task for LightDark {
         state.terminal
     }
 
+    fn failed(state: &State) -> bool {
+        state.failure
+    }
+
     fn sample_prior(&self, rng: &mut SmallRng) -> State {
         let spread = Normal::new(0.0f32, START_STD).expect("a valid deviation");
         State {
@@ -248,6 +253,70 @@ impl Task for LightDark {
             terminal: false,
             failure: false,
         }
+    }
+}
+
+impl PomdpTask for LightDark {
+    const NAME: &'static str = "LightDark";
+    const SCENARIOS: usize = 20;
+    const SEARCH_DEPTH: usize = 60;
+    const DEFAULT_LENGTH: usize = 8;
+    const PARTICLE_FLOATS: usize = 3;
+    const TASK_FLOATS: usize = 5;
+    const CONTEXT_FLOATS: usize = 3;
+    type Cell = ObservationCell;
+
+    fn random(rng: &mut SmallRng) -> Self {
+        LightDark::random(rng).0
+    }
+
+    fn encode_task(&self) -> Vec<f32> {
+        vec![
+            self.goal[0],
+            self.goal[1],
+            self.light_x,
+            self.start_mean[0],
+            self.start_mean[1],
+        ]
+    }
+
+    fn decode_task(f: &[f32]) -> Self {
+        LightDark {
+            goal: [f[0], f[1]],
+            light_x: f[2],
+            start_mean: [f[3], f[4]],
+        }
+    }
+
+    fn encode_state(state: &State) -> Vec<f32> {
+        state.encode().to_vec()
+    }
+
+    fn decode_state(f: &[f32]) -> State {
+        State::decode([f[0], f[1], f[2]])
+    }
+
+    /// The 8 curves' moves, then the single stop (index 8).
+    fn macros(parameters: &[f32], length: usize) -> opof_sdk::Result<Vec<Vec<Action>>> {
+        let mut macros: Vec<Vec<Action>> = curve_headings(parameters, length)?
+            .into_iter()
+            .map(|headings| headings.into_iter().map(Action::Move).collect())
+            .collect();
+        macros.push(vec![Action::Stop]);
+        Ok(macros)
+    }
+
+    fn cell(observation: &Observation) -> ObservationCell {
+        LightDark::cell(observation)
+    }
+
+    fn value_bound(&self, state: &State) -> f64 {
+        self.upper_bound(state)
+    }
+
+    fn particle_error(particle: &State, truth: &State) -> f64 {
+        let [a, b] = [particle.position, truth.position];
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt() as f64
     }
 }
 

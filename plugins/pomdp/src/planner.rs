@@ -7,18 +7,12 @@ use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 use crate::{
     belief::Belief,
     despot::{self, Budget, Config, Decision, Model},
-    light_dark::{self, Action, LightDark, ObservationCell},
-    macro_action::curve_headings,
-    task::execute_macro,
+    task::{execute_macro, PomdpTask},
     GAMMA,
 };
 
 /// The ξ of DESPOT's weighted excess uncertainty.
 pub const XI: f64 = 0.95;
-
-/// LightDark's DESPOT settings: scenarios and the primitive search horizon.
-pub const LIGHT_DARK_SCENARIOS: usize = 20;
-pub const LIGHT_DARK_SEARCH_DEPTH: usize = 60;
 
 /// DESPOT's tree depth and per-level discount for macro-actions of `length`
 /// (spec §6.1): `ceil(SEARCH_DEPTH / L)` levels, `γ^L` each.
@@ -26,23 +20,13 @@ pub fn levels(search_depth: usize, length: usize) -> (usize, f64) {
     (search_depth.div_ceil(length), GAMMA.powi(length as i32))
 }
 
-/// LightDark's macro-actions: the 8 curves' moves, then the single stop (index 8).
-pub fn light_dark_macros(parameters: &[f32], length: usize) -> opof_sdk::Result<Vec<Vec<Action>>> {
-    let mut macros: Vec<Vec<Action>> = curve_headings(parameters, length)?
-        .into_iter()
-        .map(|headings| headings.into_iter().map(Action::Move).collect())
-        .collect();
-    macros.push(vec![Action::Stop]);
-    Ok(macros)
-}
-
-/// LightDark behind DESPOT's interface: an action is a macro-action, and its randomness
+/// A task behind DESPOT's interface: an action is a macro-action, and its randomness
 /// comes from the scenario's number alone.
-pub struct LightDarkModel<'a> {
+pub struct MacroModel<'a, T: PomdpTask> {
     /// The task.
-    pub task: &'a LightDark,
+    pub task: &'a T,
     /// The macro-actions.
-    pub macros: &'a [Vec<Action>],
+    pub macros: &'a [Vec<T::Action>],
 }
 
 /// A seed from a scenario's number in `[0, 1]`: `⌊rnd · (2⁶⁴ − 1)⌋`.
@@ -50,9 +34,9 @@ fn scenario_seed(random: f64) -> u64 {
     (random * u64::MAX as f64) as u64
 }
 
-impl Model for LightDarkModel<'_> {
-    type State = light_dark::State;
-    type Key = Vec<ObservationCell>;
+impl<T: PomdpTask> Model for MacroModel<'_, T> {
+    type State = T::State;
+    type Key = Vec<T::Cell>;
 
     fn actions(&self) -> usize {
         self.macros.len()
@@ -64,41 +48,41 @@ impl Model for LightDarkModel<'_> {
         if let Some(last) = executed.states.last() {
             *state = *last;
         }
-        let key = executed.observations.iter().map(LightDark::cell).collect();
-        (executed.discounted, key, state.terminal)
+        let key = executed.observations.iter().map(T::cell).collect();
+        (executed.discounted, key, T::is_terminal(state))
     }
 
     fn upper_bound(&self, state: &Self::State) -> f64 {
-        self.task.upper_bound(state)
+        self.task.value_bound(state)
     }
 }
 
-/// Plans on a LightDark belief with the macro-actions of `parameters` (48 floats).
-/// The belief is bootstrapped first (every decoded particle is live; spec §2.4), then
-/// the scenarios are drawn from it.
-pub fn solve_light_dark(
-    task: &LightDark,
-    belief: &Belief<LightDark>,
+/// Plans on a belief with the macro-actions of `parameters` (48 floats). The belief is
+/// bootstrapped first (every decoded particle is live; spec §2.4), then the scenarios
+/// are drawn from it.
+pub fn solve<T: PomdpTask>(
+    task: &T,
+    belief: &Belief<T>,
     parameters: &[f32],
     length: usize,
     budget: Budget,
     seed: u64,
 ) -> opof_sdk::Result<Decision> {
-    let macros = light_dark_macros(parameters, length)?;
+    let macros = T::macros(parameters, length)?;
     let mut rng = SmallRng::seed_from_u64(seed);
     let mut belief = belief.clone();
     belief.resample_non_terminal(&mut rng);
-    let scenarios = (0..LIGHT_DARK_SCENARIOS)
+    let scenarios = (0..T::SCENARIOS)
         .map(|_| *belief.sample(&mut rng))
         .collect();
-    let (depth, discount) = levels(LIGHT_DARK_SEARCH_DEPTH, length);
+    let (depth, discount) = levels(T::SEARCH_DEPTH, length);
     let config = Config {
         depth,
         discount,
         xi: XI,
         budget,
     };
-    let model = LightDarkModel {
+    let model = MacroModel {
         task,
         macros: &macros,
     };
@@ -113,7 +97,10 @@ pub fn solve_light_dark(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::light_dark::State;
+    use crate::{
+        light_dark::{LightDark, State},
+        puck_push::PuckPush,
+    };
 
     fn parameters() -> Vec<f32> {
         // Eight straight curves, one per compass direction.
@@ -148,18 +135,19 @@ mod tests {
 
     #[test]
     fn depths_discounts_and_action_counts_of_the_spec() {
-        let (d, g) = levels(LIGHT_DARK_SEARCH_DEPTH, 8);
+        let (d, g) = levels(LightDark::SEARCH_DEPTH, 8);
         assert_eq!(d, 8);
         assert!((g - 0.8507630).abs() < 1e-7, "{g}");
-        let (d, g) = levels(100, 5);
+        let (d, g) = levels(PuckPush::SEARCH_DEPTH, 5);
         assert_eq!(d, 20);
         assert!((g - 0.9039208).abs() < 1e-7, "{g}");
-        assert_eq!(light_dark_macros(&parameters(), 8).unwrap().len(), 9);
+        assert_eq!(LightDark::macros(&parameters(), 8).unwrap().len(), 9);
+        assert_eq!(PuckPush::macros(&parameters(), 5).unwrap().len(), 8);
     }
 
     #[test]
     fn at_the_goal_it_stops_for_100() {
-        let decision = solve_light_dark(
+        let decision = solve(
             &task(),
             &belief_at(3.0, 0.0),
             &parameters(),
@@ -175,7 +163,7 @@ mod tests {
     #[test]
     fn a_known_position_walks_toward_the_goal() {
         // Four moves east then stop: 4 steps of −0.1, then +100 after 4 primitive steps.
-        let decision = solve_light_dark(
+        let decision = solve(
             &task(),
             &belief_at(1.0, 0.0),
             &parameters(),
@@ -197,9 +185,8 @@ mod tests {
     fn a_trial_budget_is_deterministic_given_the_seed() {
         let mut rng = SmallRng::seed_from_u64(5);
         let belief = Belief::initial(&task(), 1000, &mut rng);
-        let run = |seed| {
-            solve_light_dark(&task(), &belief, &parameters(), 8, Budget::Trials(40), seed).unwrap()
-        };
+        let run =
+            |seed| solve(&task(), &belief, &parameters(), 8, Budget::Trials(40), seed).unwrap();
         assert_eq!(run(11), run(11));
         let decision = run(11);
         assert!(decision.value <= decision.upper + 1e-9);

@@ -1,13 +1,13 @@
 //! The `PuckPush` task (spec §4): a disc robot pushes a puck across a walled board to a
 //! goal; the robot is always seen, the puck is hidden behind two vertical strips and
-//! flickers out of sight elsewhere. Not yet wired into `POMDPMacro` (the planner, the
-//! episodes and the domain are LightDark's for now).
+//! flickers out of sight elsewhere.
 
 use opof_sdk::rand::{rngs::SmallRng, Rng};
 use rand_distr::{Distribution, Normal};
 
 use crate::{
-    task::{Step, Task},
+    macro_action::curve_headings,
+    task::{PomdpTask, Step, Task},
     GAMMA,
 };
 
@@ -348,6 +348,10 @@ impl Task for PuckPush {
         state.terminal
     }
 
+    fn failed(state: &State) -> bool {
+        state.failure
+    }
+
     fn sample_prior(&self, rng: &mut SmallRng) -> State {
         let noise = Normal::new(0.0f32, START_NOISE).expect("a valid deviation");
         State {
@@ -363,6 +367,55 @@ impl Task for PuckPush {
             terminal: false,
             failure: false,
         }
+    }
+}
+
+impl PomdpTask for PuckPush {
+    const NAME: &'static str = "PuckPush";
+    const SCENARIOS: usize = 30;
+    const SEARCH_DEPTH: usize = 100;
+    const DEFAULT_LENGTH: usize = 5;
+    const PARTICLE_FLOATS: usize = 5;
+    const TASK_FLOATS: usize = 2;
+    const CONTEXT_FLOATS: usize = 2;
+    type Cell = ObservationCell;
+
+    fn random(rng: &mut SmallRng) -> Self {
+        PuckPush::random(rng)
+    }
+
+    fn encode_task(&self) -> Vec<f32> {
+        self.goal.to_vec()
+    }
+
+    fn decode_task(f: &[f32]) -> Self {
+        PuckPush { goal: [f[0], f[1]] }
+    }
+
+    fn encode_state(state: &State) -> Vec<f32> {
+        state.encode().to_vec()
+    }
+
+    fn decode_state(f: &[f32]) -> State {
+        State::decode([f[0], f[1], f[2], f[3], f[4]])
+    }
+
+    /// The 8 curves' headings; there is no stop action.
+    fn macros(parameters: &[f32], length: usize) -> opof_sdk::Result<Vec<Vec<f32>>> {
+        curve_headings(parameters, length)
+    }
+
+    fn cell(observation: &Observation) -> ObservationCell {
+        PuckPush::cell(observation)
+    }
+
+    fn value_bound(&self, state: &State) -> f64 {
+        self.upper_bound(state)
+    }
+
+    /// The mean of the robot's and the puck's distances.
+    fn particle_error(particle: &State, truth: &State) -> f64 {
+        ((distance(particle.bot, truth.bot) + distance(particle.puck, truth.puck)) / 2.0) as f64
     }
 }
 

@@ -38,6 +38,9 @@ pub trait Task {
     /// Whether the episode is over in `state`.
     fn is_terminal(state: &Self::State) -> bool;
 
+    /// Whether the episode failed in `state`.
+    fn failed(state: &Self::State) -> bool;
+
     /// Draws a state from the initial belief.
     fn sample_prior(&self, rng: &mut SmallRng) -> Self::State;
 }
@@ -85,4 +88,47 @@ pub fn execute_macro<T: Task>(
         executed.observations.push(step.observation);
     }
     executed
+}
+
+/// A task as `POMDPMacro` runs it: its DESPOT settings, its macro-actions, the encoding
+/// of its parameters and particles, and how a belief's error is measured.
+pub trait PomdpTask:
+    Task<State: Copy + PartialEq + std::fmt::Debug + Send, Action: Send> + Copy + Send + Sync
+{
+    /// The name in `POMDPMacro[name]`.
+    const NAME: &'static str;
+    /// DESPOT's scenarios K.
+    const SCENARIOS: usize;
+    /// The primitive search horizon (DESPOT's depth is `ceil(horizon / L)`).
+    const SEARCH_DEPTH: usize;
+    /// The default macro-action length `L`.
+    const DEFAULT_LENGTH: usize;
+    /// Floats of a particle's encoding.
+    const PARTICLE_FLOATS: usize;
+    /// Floats of the task parameters in a payload (the context first).
+    const TASK_FLOATS: usize;
+    /// Floats of the learner's context.
+    const CONTEXT_FLOATS: usize;
+
+    /// An observation's DESPOT branch key.
+    type Cell: Ord + Clone;
+
+    /// Random task parameters for a new episode.
+    fn random(rng: &mut SmallRng) -> Self;
+    /// The task parameters as floats (`TASK_FLOATS`, the context first).
+    fn encode_task(&self) -> Vec<f32>;
+    /// Task parameters from their floats.
+    fn decode_task(floats: &[f32]) -> Self;
+    /// A particle's encoding (`PARTICLE_FLOATS`).
+    fn encode_state(state: &Self::State) -> Vec<f32>;
+    /// A live particle from its encoding.
+    fn decode_state(floats: &[f32]) -> Self::State;
+    /// The macro-actions of a `Sphere(8, 6)` parameter.
+    fn macros(parameters: &[f32], length: usize) -> opof_sdk::Result<Vec<Vec<Self::Action>>>;
+    /// An observation's branch.
+    fn cell(observation: &Self::Observation) -> Self::Cell;
+    /// The upper bound of a particle's value.
+    fn value_bound(&self, state: &Self::State) -> f64;
+    /// The error of a particle against the true state.
+    fn particle_error(particle: &Self::State, truth: &Self::State) -> f64;
 }
