@@ -2,9 +2,9 @@
 //! POMDP spec): DESPOT plans over 8 macro-actions built from learned Bezier curves, on a
 //! particle belief, and the optimizer learns the curves per belief.
 //!
-//! Implemented: the LightDark task, the belief, the macro-actions, DESPOT, the planner
-//! call, the progressive problem set and the closed-loop episode evaluation. Not yet:
-//! PuckPush and rendering.
+//! Implemented: the LightDark and PuckPush tasks, the belief, the macro-actions, DESPOT,
+//! the planner call, the progressive problem set and the closed-loop episode
+//! evaluation. Not yet: rendering.
 
 pub mod belief;
 pub mod despot;
