@@ -17,7 +17,7 @@ use opof_sdk::{
 
 use crate::{
     belief::PARTICLES, despot::Budget, episode::Instance, light_dark::LightDark, planner::solve,
-    puck_push::PuckPush, task::PomdpTask,
+    puck_push::PuckPush, render::Render, task::PomdpTask,
 };
 
 /// The planning time of a call in the original.
@@ -190,6 +190,21 @@ impl Domain for PomdpMacro {
         })
     }
 
+    /// The world, 1000 of the belief's particles, the true state, and the 8 curve
+    /// macro-actions of `parameters` drawn from the robot.
+    fn render(
+        &self,
+        problem: &Problem,
+        parameters: Option<&Parameters>,
+        _outcome: Option<&Outcome>,
+    ) -> Result<Option<String>> {
+        let length = self.settings.length;
+        Ok(Some(match self.task {
+            TaskKind::LightDark => render_of::<LightDark>(problem, parameters, length)?,
+            TaskKind::PuckPush => render_of::<PuckPush>(problem, parameters, length)?,
+        }))
+    }
+
     /// Closed-loop episodes (spec §10): the generator is called at every macro step of
     /// every running episode (batched), DESPOT plans with its macro-actions and the
     /// chosen one is executed. All the episodes run to their end, so unlike the
@@ -210,6 +225,19 @@ impl Domain for PomdpMacro {
         };
         evaluated.map(Some)
     }
+}
+
+fn render_of<T: Render>(
+    problem: &Problem,
+    parameters: Option<&Parameters>,
+    length: usize,
+) -> Result<String> {
+    let instance = Instance::<T>::decode(&problem.payload)?;
+    let macros = match parameters.and_then(|p| p.0.first()) {
+        Some(curves) => Some(T::macros(&curves.data, length)?),
+        None => None,
+    };
+    Ok(T::render(&instance, macros.as_deref()))
 }
 
 /// The paper's figures (Table 2, closed-loop returns) at the task's default length.
@@ -581,6 +609,30 @@ mod tests {
                 .iter()
                 .map(|_| Parameters(vec![space.sample(&mut self.0)]))
                 .collect())
+        }
+    }
+
+    #[test]
+    fn both_tasks_render_the_belief_and_eight_macro_actions() {
+        let mut rng = SmallRng::seed_from_u64(9);
+        let space = ParameterSpace::Sphere { count: 8, dim: 6 };
+        for spec in [
+            "POMDPMacro[LightDark, particles=300]",
+            "POMDPMacro[PuckPush, particles=300]",
+        ] {
+            let d = domain(spec);
+            let problem = d.problem_set(Split::Test, 0).unwrap().next(None).unwrap();
+            let plain = d.render(&problem, None, None).unwrap().unwrap();
+            assert!(plain.starts_with("<svg") && plain.ends_with("</svg>"));
+            assert!(!plain.contains("<polyline"));
+            let parameters = Parameters(vec![space.sample(&mut rng)]);
+            let svg = d
+                .render(&problem, Some(&parameters), None)
+                .unwrap()
+                .unwrap();
+            assert_eq!(svg.matches("<polyline").count(), 8, "{spec}");
+            // The 300 particles are all drawn (fewer than 1000).
+            assert!(svg.matches("<path").count() >= 300, "{spec}");
         }
     }
 

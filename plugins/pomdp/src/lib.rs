@@ -4,7 +4,7 @@
 //!
 //! Implemented: the LightDark and PuckPush tasks, the belief, the macro-actions, DESPOT,
 //! the planner call, the progressive problem set and the closed-loop episode
-//! evaluation. Not yet: rendering.
+//! evaluation, and SVG pictures of a decision point.
 
 pub mod belief;
 pub mod despot;
@@ -14,6 +14,7 @@ pub mod light_dark;
 pub mod macro_action;
 pub mod planner;
 pub mod puck_push;
+pub mod render;
 pub mod task;
 
 /// The discount per primitive step of both tasks.
