@@ -29,6 +29,17 @@ fn fails(registry: &Path, plugins: &Path, args: &[&str]) -> String {
     one_error_line(args, host(registry, plugins, args))
 }
 
+/// Packs the example domain into `out`; returns the package's path.
+fn pack_example(registry: &Path, plugins: &Path, out: &Path) -> PathBuf {
+    let library = library("example_domain");
+    let packed = ok(
+        registry,
+        plugins,
+        &["plugin", "pack", arg(&library), "--out", arg(out)],
+    );
+    PathBuf::from(packed.trim())
+}
+
 /// The entries of a package: (name, bytes).
 fn unpack(archive: &Path) -> Vec<(String, Vec<u8>)> {
     let file = std::fs::File::open(archive).unwrap();
@@ -85,18 +96,7 @@ fn a_third_party_plugin_is_packed_installed_trained_on_by_name_and_removed() {
     let random = library("random");
     std::fs::copy(&random, plugins.join(random.file_name().unwrap())).unwrap();
 
-    let packed = ok(
-        &registry,
-        &plugins,
-        &[
-            "plugin",
-            "pack",
-            arg(&library("example_domain")),
-            "--out",
-            arg(&dir.path().join("packages")),
-        ],
-    );
-    let archive = PathBuf::from(packed.trim());
+    let archive = pack_example(&registry, &plugins, &dir.path().join("packages"));
     let names: Vec<String> = unpack(&archive).into_iter().map(|(n, _)| n).collect();
     assert_eq!(
         names,
@@ -208,18 +208,7 @@ fn bad_packages_are_refused_with_one_line_and_leave_nothing_behind() {
     let registry = dir.path().join("registry");
     let plugins = dir.path().join("plugins");
     std::fs::create_dir_all(&plugins).unwrap();
-    let packed = ok(
-        &registry,
-        &plugins,
-        &[
-            "plugin",
-            "pack",
-            arg(&library("example_domain")),
-            "--out",
-            arg(dir.path()),
-        ],
-    );
-    let archive = PathBuf::from(packed.trim());
+    let archive = pack_example(&registry, &plugins, dir.path());
     let edited = |name: &str, edit: &dyn Fn(&mut serde_json::Value, &mut Vec<u8>)| {
         repack(&archive, &dir.path().join(name), edit)
     };

@@ -7,8 +7,7 @@ use rand_distr::{Distribution, Normal};
 
 use crate::{
     macro_action::curve_headings,
-    task::{PomdpTask, Step, Task},
-    GAMMA,
+    task::{distance, log_normal, optimistic_value, PomdpTask, Step, Task},
 };
 
 /// Half the width of the light strip.
@@ -94,12 +93,6 @@ pub enum ObservationCell {
     Cell(i32, i32),
 }
 
-/// `ln N(v; μ, σ)`.
-fn log_normal(v: f32, mean: f32, sd: f32) -> f32 {
-    const HALF_LN_TAU: f32 = 0.918_938_5;
-    -HALF_LN_TAU - sd.ln() - (v - mean).powi(2) / (2.0 * sd * sd)
-}
-
 impl LightDark {
     /// Draws task parameters (spec §3.2): start mean, goal and light uniform in
     /// `[−4, 4]`, redrawn until the start is 4 from the goal and both are 4 from the
@@ -133,7 +126,7 @@ impl LightDark {
     }
 
     fn distance_to_goal(&self, position: [f32; 2]) -> f32 {
-        ((position[0] - self.goal[0]).powi(2) + (position[1] - self.goal[1]).powi(2)).sqrt()
+        distance(position, self.goal)
     }
 
     /// `log p(observation | state)` (spec §3.6).
@@ -176,12 +169,7 @@ impl LightDark {
             return 0.0;
         }
         let d = (self.distance_to_goal(state.position) - EGO_RADIUS).max(0.0) as f64;
-        let n = (d / MOVE as f64).ceil();
-        if n <= 1.0 {
-            return GOAL_REWARD;
-        }
-        let discount = GAMMA.powf(n - 1.0);
-        (1.0 - discount) / (1.0 - n) * STEP_REWARD + discount * GOAL_REWARD
+        optimistic_value((d / MOVE as f64).ceil(), STEP_REWARD, GOAL_REWARD)
     }
 }
 
@@ -315,8 +303,7 @@ impl PomdpTask for LightDark {
     }
 
     fn particle_error(particle: &State, truth: &State) -> f64 {
-        let [a, b] = [particle.position, truth.position];
-        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt() as f64
+        distance(particle.position, truth.position) as f64
     }
 }
 

@@ -15,6 +15,8 @@ use std::sync::OnceLock;
 
 use opof_sdk::{bail, Result};
 
+use crate::task::distance;
+
 /// The parameter step of the original's walk along a curve.
 pub const STEP: f32 = 1e-5;
 
@@ -183,10 +185,6 @@ impl Curve {
     pub fn headings(&self, n: usize) -> Vec<f32> {
         self.stretch(n).0.iter().map(|[x, y]| y.atan2(*x)).collect()
     }
-}
-
-fn distance(a: [f32; 2], b: [f32; 2]) -> f32 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
 /// The headings of the 8 curve macro-actions of one `Sphere(8, 6)` parameter, `length`

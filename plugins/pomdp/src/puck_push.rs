@@ -7,8 +7,7 @@ use rand_distr::{Distribution, Normal};
 
 use crate::{
     macro_action::curve_headings,
-    task::{PomdpTask, Step, Task},
-    GAMMA,
+    task::{distance, log_normal, optimistic_value, PomdpTask, Step, Task},
 };
 
 /// The robot's and the puck's radii, and the distance at which they touch.
@@ -116,15 +115,6 @@ pub struct ObservationCell {
 
 fn inside(p: [f32; 2], region: [[f32; 2]; 2]) -> bool {
     p[0] > region[0][0] && p[0] < region[0][1] && p[1] > region[1][0] && p[1] < region[1][1]
-}
-
-fn distance(a: [f32; 2], b: [f32; 2]) -> f32 {
-    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
-}
-
-fn log_normal(v: f32, mean: f32, sd: f32) -> f32 {
-    const HALF_LN_TAU: f32 = 0.918_938_5;
-    -HALF_LN_TAU - sd.ln() - (v - mean).powi(2) / (2.0 * sd * sd)
 }
 
 /// A normal draw, redrawn while `keep` refuses it.
@@ -246,11 +236,7 @@ impl PuckPush {
         }
         let d = (distance(self.goal, state.puck) - (GOAL_RADIUS - PUCK_RADIUS)) as f64;
         let n = (d / (BOT_SPEED * DELTA) as f64).ceil();
-        if n <= 1.0 {
-            return GOAL_REWARD;
-        }
-        let discount = GAMMA.powf(n - 1.0);
-        (1.0 - discount) / (1.0 - n) * STEP_REWARD + discount * GOAL_REWARD
+        optimistic_value(n, STEP_REWARD, GOAL_REWARD)
     }
 
     /// The move of spec §4.5 with given noise: heading `θ + η`, speed `v`, roll

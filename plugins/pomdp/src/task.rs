@@ -132,3 +132,25 @@ pub trait PomdpTask:
     /// The error of a particle against the true state.
     fn particle_error(particle: &Self::State, truth: &Self::State) -> f64;
 }
+
+/// The Euclidean distance between two points.
+pub fn distance(a: [f32; 2], b: [f32; 2]) -> f32 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
+}
+
+/// `ln N(v; μ, σ)`.
+pub fn log_normal(v: f32, mean: f32, sd: f32) -> f32 {
+    const HALF_LN_TAU: f32 = 0.918_938_5;
+    -HALF_LN_TAU - sd.ln() - (v - mean).powi(2) / (2.0 * sd * sd)
+}
+
+/// The tasks' upper-bound heuristic for a live particle that needs at least `steps`
+/// more primitive steps to succeed (spec §3.8, §4.9), with the original's `(1 − n)`
+/// denominator kept (a looser, still valid bound).
+pub fn optimistic_value(steps: f64, step_reward: f64, goal_reward: f64) -> f64 {
+    if steps <= 1.0 {
+        return goal_reward;
+    }
+    let discount = crate::GAMMA.powf(steps - 1.0);
+    (1.0 - discount) / (1.0 - steps) * step_reward + discount * goal_reward
+}
