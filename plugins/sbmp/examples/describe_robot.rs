@@ -1,0 +1,158 @@
+//! Writes a robot description whose collision geometry is one fitted primitive per
+//! mesh: how the crate's `robots/*.urdf` were made from the robots' public URDFs.
+//!
+//! ```text
+//! cargo run -p opof-sbmp --example describe_robot -- IN.urdf IN.srdf OUT_STEM
+//! ```
+//!
+//! Reads `IN.urdf` with its STL meshes (a `.dae` reference is read from its STL twin),
+//! fits the smallest box, cylinder or capsule around each mesh's convex hull, and writes
+//! `OUT_STEM.urdf` (kinematics as read, primitives instead of meshes, no visuals or
+//! inertias) and `OUT_STEM.srdf` (the `disable_collisions` pairs of links that exist).
+//! It prints each link's mesh bounds and the fitted volume against the hull's bounds.
+
+use std::{collections::HashSet, path::Path};
+
+use nalgebra::{Isometry3, Point3};
+use opof_sbmp::robot::{
+    fit::{fit, Primitive},
+    urdf::{pose, read_stl_points, resolve_mesh, MeshDir},
+};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [urdf_path, srdf_path, out] = &args[..] else {
+        eprintln!("usage: describe_robot IN.urdf IN.srdf OUT_STEM");
+        std::process::exit(2);
+    };
+    if let Err(e) = run(Path::new(urdf_path), Path::new(srdf_path), out) {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn run(urdf_path: &Path, srdf_path: &Path, out: &str) -> Result<(), String> {
+    let text = std::fs::read_to_string(urdf_path).map_err(|e| e.to_string())?;
+    let mut model = urdf_rs::read_from_string(&text).map_err(|e| e.to_string())?;
+    let meshes = MeshDir(urdf_path.parent().map(Path::to_path_buf));
+    for link in &mut model.links {
+        link.visual.clear();
+        link.inertial = Default::default();
+        for c in &mut link.collision {
+            let urdf_rs::Geometry::Mesh { filename, scale } = &c.geometry else {
+                continue;
+            };
+            let path = resolve_mesh(filename, &meshes).map_err(|e| e.to_string())?;
+            let scale = scale.as_ref().map(|s| **s).unwrap_or([1.0; 3]);
+            let raw = read_stl_points(&path, scale).map_err(|e| e.to_string())?;
+            let hull = parry3d::shape::ConvexPolyhedron::from_convex_hull(&raw)
+                .ok_or_else(|| format!("{}: no hull", path.display()))?;
+            let origin = pose(*c.origin.xyz, *c.origin.rpy);
+            let points: Vec<Point3<f64>> = hull.points().iter().map(|p| p.cast()).collect();
+            let f = fit(&points);
+            let placed: Isometry3<f64> = origin * f.pose;
+            let (lo, hi) = bounds(points.iter().map(|p| origin * p));
+            eprintln!(
+                "{:32} lo ({:+.3} {:+.3} {:+.3}) hi ({:+.3} {:+.3} {:+.3}) box volume {:.5} fitted {:?} {:.5}",
+                link.name,
+                lo.x, lo.y, lo.z, hi.x, hi.y, hi.z,
+                (hi - lo).iter().product::<f64>(),
+                kind(&f.primitive),
+                f.primitive.volume()
+            );
+            let (r, p, y) = placed.rotation.euler_angles();
+            let t = placed.translation.vector;
+            c.origin = urdf_rs::Pose {
+                xyz: urdf_rs::Vec3([t.x, t.y, t.z].map(round)),
+                rpy: urdf_rs::Vec3([r, p, y].map(round)),
+            };
+            // Sizes rounded up, so that the primitive still encloses the hull.
+            c.geometry = match f.primitive {
+                Primitive::Box { half } => urdf_rs::Geometry::Box {
+                    size: urdf_rs::Vec3([half.x, half.y, half.z].map(|h| round_up(2.0 * h))),
+                },
+                Primitive::Cylinder { radius, length } => urdf_rs::Geometry::Cylinder {
+                    radius: round_up(radius),
+                    length: round_up(length),
+                },
+                Primitive::Capsule { radius, length } => urdf_rs::Geometry::Capsule {
+                    radius: round_up(radius),
+                    length: round_up(length),
+                },
+            };
+            c.name = None;
+        }
+    }
+    let urdf = urdf_rs::write_to_string(&model).map_err(|e| e.to_string())?;
+    let header = format!(
+        "<!-- {}: kinematics of the robot's public description; each collision mesh replaced by the\n     smallest enclosing box, cylinder or capsule of its convex hull (examples/describe_robot.rs). -->\n",
+        model.name
+    );
+    let urdf = match urdf.split_once("?>") {
+        Some((decl, rest)) => format!("{decl}?>\n{header}{}", rest.trim_start()),
+        None => format!("{header}{urdf}"),
+    };
+    std::fs::write(format!("{out}.urdf"), urdf).map_err(|e| e.to_string())?;
+    let names: HashSet<&str> = model.links.iter().map(|l| l.name.as_str()).collect();
+    let srdf = std::fs::read_to_string(srdf_path).map_err(|e| e.to_string())?;
+    let doc = roxmltree::Document::parse(&srdf).map_err(|e| e.to_string())?;
+    let mut pairs = Vec::new();
+    for n in doc
+        .descendants()
+        .filter(|n| n.has_tag_name("disable_collisions"))
+    {
+        let (Some(a), Some(b)) = (n.attribute("link1"), n.attribute("link2")) else {
+            continue;
+        };
+        if names.contains(a) && names.contains(b) {
+            pairs.push(format!(
+                "  <disable_collisions link1=\"{a}\" link2=\"{b}\"/>\n"
+            ));
+        }
+    }
+    let srdf = format!(
+        "<?xml version=\"1.0\"?>\n<!-- {}: the self-collision pairs its public SRDF disables. -->\n<robot name=\"{}\">\n{}</robot>\n",
+        model.name,
+        model.name,
+        pairs.concat()
+    );
+    std::fs::write(format!("{out}.srdf"), srdf).map_err(|e| e.to_string())?;
+    eprintln!(
+        "wrote {out}.urdf and {out}.srdf ({} disabled pairs)",
+        pairs.len()
+    );
+    Ok(())
+}
+
+/// To the micrometre (the description's precision).
+fn round(v: f64) -> f64 {
+    let r = (v * 1e6).round() / 1e6;
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// Up to the next micrometre (plus the hull's float slack).
+fn round_up(v: f64) -> f64 {
+    ((v + 1e-7) * 1e6).ceil() / 1e6
+}
+
+fn kind(p: &Primitive) -> &'static str {
+    match p {
+        Primitive::Box { .. } => "box",
+        Primitive::Cylinder { .. } => "cylinder",
+        Primitive::Capsule { .. } => "capsule",
+    }
+}
+
+fn bounds(points: impl Iterator<Item = Point3<f64>>) -> (Point3<f64>, Point3<f64>) {
+    let mut lo = Point3::new(f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let mut hi = Point3::new(f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in points {
+        lo = lo.inf(&p);
+        hi = hi.sup(&p);
+    }
+    (lo, hi)
+}
