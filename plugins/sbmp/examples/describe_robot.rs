@@ -1,4 +1,4 @@
-//! Writes a robot description whose collision geometry is one fitted primitive per
+//! Writes a robot description whose collision geometry is a few fitted primitives per
 //! mesh: how the crate's `robots/*.urdf` were made from the robots' public URDFs.
 //!
 //! ```text
@@ -6,40 +6,71 @@
 //! ```
 //!
 //! Reads `IN.urdf` with its STL meshes (a `.dae` reference is read from its STL twin),
-//! fits the smallest box, cylinder or capsule around each mesh's convex hull, and writes
+//! fits one to three boxes, cylinders or capsules around each mesh's convex hull
+//! (`opof_sbmp::robot::fit::fit_hull`), and writes
 //! `OUT_STEM.urdf` (kinematics as read, primitives instead of meshes, no visuals or
 //! inertias) and `OUT_STEM.srdf` (the `disable_collisions` pairs of links that exist).
-//! It prints each link's mesh bounds and the fitted volume against the hull's bounds.
+//! It prints each link's mesh bounds and the pieces fitted. `--round=LINK,...` fits
+//! only cylinders and capsules to those links, `--boxes=LINK,...` only boxes.
+//!
+//! The shipped files were made with no option (UR5, Baxter) and
+//! `--boxes=torso_lift_link` (Fetch).
 
 use std::{collections::HashSet, path::Path};
 
 use nalgebra::{Isometry3, Point3};
 use opof_sbmp::robot::{
-    fit::{fit, Primitive},
+    fit::{fit_hull, Fit, Kinds, Primitive},
     urdf::{pose, read_stl_points, resolve_mesh, MeshDir},
 };
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    let (options, args): (Vec<&String>, Vec<&String>) =
+        args.iter().partition(|a| a.starts_with("--"));
+    let links = |flag: &str| -> HashSet<String> {
+        options
+            .iter()
+            .filter_map(|a| a.strip_prefix(flag))
+            .flat_map(|v| v.split(',').map(str::to_owned))
+            .collect()
+    };
+    let (round, boxes) = (links("--round="), links("--boxes="));
     let [urdf_path, srdf_path, out] = &args[..] else {
-        eprintln!("usage: describe_robot IN.urdf IN.srdf OUT_STEM");
+        eprintln!(
+            "usage: describe_robot IN.urdf IN.srdf OUT_STEM [--round=LINK,...] [--boxes=LINK,...]"
+        );
         std::process::exit(2);
     };
-    if let Err(e) = run(Path::new(urdf_path), Path::new(srdf_path), out) {
+    if let Err(e) = run(
+        Path::new(urdf_path),
+        Path::new(srdf_path),
+        out,
+        &round,
+        &boxes,
+    ) {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
 }
 
-fn run(urdf_path: &Path, srdf_path: &Path, out: &str) -> Result<(), String> {
+fn run(
+    urdf_path: &Path,
+    srdf_path: &Path,
+    out: &str,
+    round: &HashSet<String>,
+    boxes: &HashSet<String>,
+) -> Result<(), String> {
     let text = std::fs::read_to_string(urdf_path).map_err(|e| e.to_string())?;
     let mut model = urdf_rs::read_from_string(&text).map_err(|e| e.to_string())?;
     let meshes = MeshDir(urdf_path.parent().map(Path::to_path_buf));
     for link in &mut model.links {
         link.visual.clear();
         link.inertial = Default::default();
-        for c in &mut link.collision {
+        let mut collision = Vec::new();
+        for c in &link.collision {
             let urdf_rs::Geometry::Mesh { filename, scale } = &c.geometry else {
+                collision.push(c.clone());
                 continue;
             };
             let path = resolve_mesh(filename, &meshes).map_err(|e| e.to_string())?;
@@ -48,44 +79,41 @@ fn run(urdf_path: &Path, srdf_path: &Path, out: &str) -> Result<(), String> {
             let hull = parry3d::shape::ConvexPolyhedron::from_convex_hull(&raw)
                 .ok_or_else(|| format!("{}: no hull", path.display()))?;
             let origin = pose(*c.origin.xyz, *c.origin.rpy);
-            let points: Vec<Point3<f64>> = hull.points().iter().map(|p| p.cast()).collect();
-            let f = fit(&points);
-            let placed: Isometry3<f64> = origin * f.pose;
-            let (lo, hi) = bounds(points.iter().map(|p| origin * p));
+            let kinds = if round.contains(&link.name) {
+                Kinds::Round
+            } else if boxes.contains(&link.name) {
+                Kinds::Boxes
+            } else {
+                Kinds::Any
+            };
+            let pieces = fit_hull(&hull, 3, kinds);
+            let points: Vec<Point3<f64>> =
+                hull.points().iter().map(|p| origin * p.cast()).collect();
+            let (lo, hi) = bounds(points.iter().copied());
             eprintln!(
-                "{:32} lo ({:+.3} {:+.3} {:+.3}) hi ({:+.3} {:+.3} {:+.3}) box volume {:.5} fitted {:?} {:.5}",
+                "{:36} lo ({:+.3} {:+.3} {:+.3}) hi ({:+.3} {:+.3} {:+.3}): {}",
                 link.name,
-                lo.x, lo.y, lo.z, hi.x, hi.y, hi.z,
-                (hi - lo).iter().product::<f64>(),
-                kind(&f.primitive),
-                f.primitive.volume()
+                lo.x,
+                lo.y,
+                lo.z,
+                hi.x,
+                hi.y,
+                hi.z,
+                pieces
+                    .iter()
+                    .map(|f| kind(&f.primitive))
+                    .collect::<Vec<_>>()
+                    .join(" + ")
             );
-            let (r, p, y) = placed.rotation.euler_angles();
-            let t = placed.translation.vector;
-            c.origin = urdf_rs::Pose {
-                xyz: urdf_rs::Vec3([t.x, t.y, t.z].map(round)),
-                rpy: urdf_rs::Vec3([r, p, y].map(round)),
-            };
-            // Sizes rounded up, so that the primitive still encloses the hull.
-            c.geometry = match f.primitive {
-                Primitive::Box { half } => urdf_rs::Geometry::Box {
-                    size: urdf_rs::Vec3([half.x, half.y, half.z].map(|h| round_up(2.0 * h))),
-                },
-                Primitive::Cylinder { radius, length } => urdf_rs::Geometry::Cylinder {
-                    radius: round_up(radius),
-                    length: round_up(length),
-                },
-                Primitive::Capsule { radius, length } => urdf_rs::Geometry::Capsule {
-                    radius: round_up(radius),
-                    length: round_up(length),
-                },
-            };
-            c.name = None;
+            for f in pieces {
+                collision.push(element(&origin, &f));
+            }
         }
+        link.collision = collision;
     }
     let urdf = urdf_rs::write_to_string(&model).map_err(|e| e.to_string())?;
     let header = format!(
-        "<!-- {}: kinematics of the robot's public description; each collision mesh replaced by the\n     smallest enclosing box, cylinder or capsule of its convex hull (examples/describe_robot.rs). -->\n",
+        "<!-- {}: kinematics of the robot's public description; each collision mesh replaced by one to\n     three boxes, cylinders or capsules enclosing its convex hull (examples/describe_robot.rs). -->\n",
         model.name
     );
     let urdf = match urdf.split_once("?>") {
@@ -137,6 +165,34 @@ fn round(v: f64) -> f64 {
 /// Up to the next micrometre (plus the hull's float slack).
 fn round_up(v: f64) -> f64 {
     ((v + 1e-7) * 1e6).ceil() / 1e6
+}
+
+/// A URDF collision element for a fitted piece.
+fn element(origin: &Isometry3<f64>, f: &Fit) -> urdf_rs::Collision {
+    let placed: Isometry3<f64> = origin * f.pose;
+    let (r, p, y) = placed.rotation.euler_angles();
+    let t = placed.translation.vector;
+    urdf_rs::Collision {
+        name: None,
+        origin: urdf_rs::Pose {
+            xyz: urdf_rs::Vec3([t.x, t.y, t.z].map(round)),
+            rpy: urdf_rs::Vec3([r, p, y].map(round)),
+        },
+        // Sizes rounded up, so that the primitive still encloses the hull.
+        geometry: match f.primitive {
+            Primitive::Box { half } => urdf_rs::Geometry::Box {
+                size: urdf_rs::Vec3([half.x, half.y, half.z].map(|h| round_up(2.0 * h))),
+            },
+            Primitive::Cylinder { radius, length } => urdf_rs::Geometry::Cylinder {
+                radius: round_up(radius),
+                length: round_up(length),
+            },
+            Primitive::Capsule { radius, length } => urdf_rs::Geometry::Capsule {
+                radius: round_up(radius),
+                length: round_up(length),
+            },
+        },
+    }
 }
 
 fn kind(p: &Primitive) -> &'static str {

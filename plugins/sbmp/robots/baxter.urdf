@@ -1,5 +1,5 @@
-<!-- baxter: kinematics of the robot's public description; each collision mesh replaced by the
-     smallest enclosing box, cylinder or capsule of its convex hull (examples/describe_robot.rs). -->
+<!-- baxter: kinematics of the robot's public description; each collision mesh replaced by one to
+     three boxes, cylinders or capsules enclosing its convex hull (examples/describe_robot.rs). -->
 <robot name="baxter">
   <link name="base">
     <inertial>
@@ -15,9 +15,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.009512 0 0.406862" rpy="0 0 0"/>
+      <origin xyz="0.018601 -0.000586 0.763888" rpy="-1.570796 -1.570796 0"/>
       <geometry>
-        <box size="0.418975 0.671977 0.936776"/>
+        <capsule radius="0.15065" length="0.044225"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.021033 -0.000409 0.641109" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.208126" length="0.120427"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.009512 0.000017 0.24777" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.38353" length="0.418975"/>
       </geometry>
     </collision>
   </link>
@@ -54,9 +66,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.00001 -0.010732 -0.030238" rpy="-1.577268 -0.261277 1.598687"/>
+      <origin xyz="-0.089657 -0.013777 -0.018715" rpy="-0.626661 -1.242767 -0.92163"/>
       <geometry>
-        <box size="0.197791 0.058011 0.271229"/>
+        <box size="0.049812 0.090239 0.192198"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000016 -0.010699 -0.029733" rpy="-0.054236 1.297351 1.575128"/>
+      <geometry>
+        <box size="0.05897 0.107619 0.197902"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.089617 -0.013747 -0.01894" rpy="-2.516981 -1.244788 -2.221009"/>
+      <geometry>
+        <box size="0.049473 0.089973 0.192017"/>
       </geometry>
     </collision>
   </link>
@@ -147,9 +171,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.020196 0.000059 0.169076" rpy="0 0 0"/>
+      <origin xyz="0.003704 -0.000019 0.052391" rpy="0 0 -1.570796"/>
       <geometry>
-        <box size="0.224529 0.158614 0.313405"/>
+        <cylinder radius="0.091163" length="0.080035"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.020196 0.000059 0.202723" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.224529 0.158614 0.246113"/>
       </geometry>
     </collision>
   </link>
@@ -160,9 +190,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.011288 0 0" rpy="0 0 0"/>
+      <origin xyz="0.002698 0 -0.088663" rpy="0 0 -1.570796"/>
       <geometry>
-        <box size="0.16076 0.139417 0.189295"/>
+        <cylinder radius="0.071632" length="0.011968"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.011288 0 0.000005" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.16076 0.139417 0.166256"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002413 0 0.088668" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.071396" length="0.011958"/>
       </geometry>
     </collision>
   </link>
@@ -173,9 +215,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.006732 -0.000012 0.152781" rpy="0 0 -1.570796"/>
+      <origin xyz="0.007667 -0.00648 0.311908" rpy="0.254939 -1.48151 2.875819"/>
       <geometry>
-        <cylinder radius="0.079179" length="0.341834"/>
+        <box size="0.024 0.059024 0.083674"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.001347 -0.001915 0.258621" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.066418" length="0.091654"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.006732 -0.000012 0.100427" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.079179" length="0.237127"/>
       </geometry>
     </collision>
   </link>
@@ -186,9 +240,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.054598 -0.001604 0.0015" rpy="0 0 0"/>
+      <origin xyz="0.054598 -0.001604 -0.026656" rpy="0 0 0"/>
       <geometry>
-        <box size="0.227306 0.121435 0.168282"/>
+        <box size="0.227306 0.121435 0.11197"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.054598 -0.001352 0.053146" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.227306 0.120932 0.06499"/>
       </geometry>
     </collision>
   </link>
@@ -286,9 +346,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.020196 0.000059 0.169076" rpy="0 0 0"/>
+      <origin xyz="0.003704 -0.000019 0.052391" rpy="0 0 -1.570796"/>
       <geometry>
-        <box size="0.224529 0.158614 0.313405"/>
+        <cylinder radius="0.091163" length="0.080035"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.020196 0.000059 0.202723" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.224529 0.158614 0.246113"/>
       </geometry>
     </collision>
   </link>
@@ -299,9 +365,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.011288 0 0" rpy="0 0 0"/>
+      <origin xyz="0.002698 0 -0.088663" rpy="0 0 -1.570796"/>
       <geometry>
-        <box size="0.16076 0.139417 0.189295"/>
+        <cylinder radius="0.071632" length="0.011968"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.011288 0 0.000005" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.16076 0.139417 0.166256"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002413 0 0.088668" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.071396" length="0.011958"/>
       </geometry>
     </collision>
   </link>
@@ -312,9 +390,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.006732 -0.000012 0.152781" rpy="0 0 -1.570796"/>
+      <origin xyz="0.007667 -0.00648 0.311908" rpy="0.254939 -1.48151 2.875819"/>
       <geometry>
-        <cylinder radius="0.079179" length="0.341834"/>
+        <box size="0.024 0.059024 0.083674"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.001347 -0.001915 0.258621" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.066418" length="0.091654"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.006732 -0.000012 0.100427" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.079179" length="0.237127"/>
       </geometry>
     </collision>
   </link>
@@ -325,9 +415,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.054598 -0.001604 0.0015" rpy="0 0 0"/>
+      <origin xyz="0.054598 -0.001604 -0.026656" rpy="0 0 0"/>
       <geometry>
-        <box size="0.227306 0.121435 0.168282"/>
+        <box size="0.227306 0.121435 0.11197"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.054598 -0.001352 0.053146" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.227306 0.120932 0.06499"/>
       </geometry>
     </collision>
   </link>
@@ -392,9 +488,9 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.042197 -0.000004 -0.490853" rpy="0 0 0"/>
+      <origin xyz="-0.056957 -0.000004 -0.556096" rpy="-1.570796 -1.570796 0"/>
       <geometry>
-        <box size="0.914373 0.822802 0.866656"/>
+        <cylinder radius="0.549468" length="0.822802"/>
       </geometry>
     </collision>
   </link>
@@ -405,9 +501,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.005669 0 -0.000827" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.001865 -0.042863 -0.001071" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.06592 0.053379 0.105516"/>
+        <box size="0.058312 0.052891 0.01979"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.005669 -0.000007 -0.000827" rpy="1.570796 0 3.141593"/>
+      <geometry>
+        <box size="0.06592 0.053379 0.065972"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.001866 0.042856 -0.001071" rpy="1.570796 0 3.141593"/>
+      <geometry>
+        <box size="0.058314 0.052891 0.019804"/>
       </geometry>
     </collision>
   </link>
@@ -418,9 +526,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.002869 -0.002375 0.056003" rpy="0 0 -3.141593"/>
+      <origin xyz="-0.000548 0.015407 0.097744" rpy="-0.236707 0.022359 -0.02704"/>
       <geometry>
-        <box size="0.014729 0.051206 0.112015"/>
+        <box size="0.010882 0.021981 0.030766"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.002015 0.008502 0.065286" rpy="-2.94132 -0.026383 3.07879"/>
+      <geometry>
+        <box size="0.013517 0.035801 0.03812"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.002869 -0.002775 0.025125" rpy="0 0 -3.141593"/>
+      <geometry>
+        <box size="0.014729 0.050405 0.050259"/>
       </geometry>
     </collision>
   </link>
@@ -444,9 +564,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.002869 0.002375 0.056003" rpy="0 0 0"/>
+      <origin xyz="0.000548 -0.015407 0.097744" rpy="-0.236707 0.022359 3.114553"/>
       <geometry>
-        <box size="0.014729 0.051206 0.112015"/>
+        <box size="0.010882 0.021981 0.030766"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002015 -0.008502 0.065286" rpy="-2.94132 -0.026383 -0.062803"/>
+      <geometry>
+        <box size="0.013517 0.035801 0.03812"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002869 0.002775 0.025125" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.014729 0.050405 0.050259"/>
       </geometry>
     </collision>
   </link>
@@ -477,9 +609,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.005669 0 -0.000827" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.001865 -0.042863 -0.001071" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.06592 0.053379 0.105516"/>
+        <box size="0.058312 0.052891 0.01979"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.005669 -0.000007 -0.000827" rpy="1.570796 0 3.141593"/>
+      <geometry>
+        <box size="0.06592 0.053379 0.065972"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.001866 0.042856 -0.001071" rpy="1.570796 0 3.141593"/>
+      <geometry>
+        <box size="0.058314 0.052891 0.019804"/>
       </geometry>
     </collision>
   </link>
@@ -490,9 +634,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.002869 -0.002375 0.056003" rpy="0 0 -3.141593"/>
+      <origin xyz="-0.000548 0.015407 0.097744" rpy="-0.236707 0.022359 -0.02704"/>
       <geometry>
-        <box size="0.014729 0.051206 0.112015"/>
+        <box size="0.010882 0.021981 0.030766"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.002015 0.008502 0.065286" rpy="-2.94132 -0.026383 3.07879"/>
+      <geometry>
+        <box size="0.013517 0.035801 0.03812"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.002869 -0.002775 0.025125" rpy="0 0 -3.141593"/>
+      <geometry>
+        <box size="0.014729 0.050405 0.050259"/>
       </geometry>
     </collision>
   </link>
@@ -516,9 +672,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.002869 0.002375 0.056003" rpy="0 0 0"/>
+      <origin xyz="0.000548 -0.015407 0.097744" rpy="-0.236707 0.022359 3.114553"/>
       <geometry>
-        <box size="0.014729 0.051206 0.112015"/>
+        <box size="0.010882 0.021981 0.030766"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002015 -0.008502 0.065286" rpy="-2.94132 -0.026383 -0.062803"/>
+      <geometry>
+        <box size="0.013517 0.035801 0.03812"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002869 0.002775 0.025125" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.014729 0.050405 0.050259"/>
       </geometry>
     </collision>
   </link>

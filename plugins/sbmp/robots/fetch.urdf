@@ -1,5 +1,5 @@
-<!-- fetch: kinematics of the robot's public description; each collision mesh replaced by the
-     smallest enclosing box, cylinder or capsule of its convex hull (examples/describe_robot.rs). -->
+<!-- fetch: kinematics of the robot's public description; each collision mesh replaced by one to
+     three boxes, cylinders or capsules enclosing its convex hull (examples/describe_robot.rs). -->
 <robot name="fetch">
   <link name="base_link">
     <inertial>
@@ -47,9 +47,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.024893 0 0.315752" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.006809 0 0.351015" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.19649" length="0.574505"/>
+        <box size="0.35681 0.341677 0.50398"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.042541 0 0.064515" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.285347 0.341678 0.072031"/>
       </geometry>
     </collision>
   </link>
@@ -60,9 +66,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.062745 -0.01125 0.036247" rpy="0 0 0"/>
+      <origin xyz="-0.040159 0.015394 -0.002028" rpy="-3.120513 0.177093 2.806096"/>
       <geometry>
-        <box size="0.229492 0.126501 0.168494"/>
+        <box size="0.033776 0.097021 0.100965"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.019418 0.006935 -0.004753" rpy="2.817108 -1.328073 3.141593"/>
+      <geometry>
+        <cylinder radius="0.069606" length="0.019052"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.079236 -0.025436 0.042204" rpy="-1.334876 0.039615 -1.858415"/>
+      <geometry>
+        <box size="0.106953 0.161164 0.213528"/>
       </geometry>
     </collision>
   </link>
@@ -73,9 +91,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.056 0.00925 0" rpy="0 0 0"/>
+      <origin xyz="-0.049093 0.054965 0.000035" rpy="0 1.570796 0"/>
       <geometry>
-        <box size="0.232001 0.122501 0.119343"/>
+        <cylinder radius="0.041551" length="0.021815"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.023363 0.027625 0.000256" rpy="1.580697 0.006498 -1.809904"/>
+      <geometry>
+        <box size="0.106887 0.119707 0.155244"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.133841 0.001549 0.000138" rpy="2.894509 -1.56766 3.141593"/>
+      <geometry>
+        <cylinder radius="0.059239" length="0.097993"/>
       </geometry>
     </collision>
   </link>
@@ -86,9 +116,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.0685 -0.00925 0" rpy="0 0 0"/>
+      <origin xyz="-0.005029 -0.004636 0" rpy="0.142887 1.570796 0"/>
       <geometry>
-        <box size="0.233001 0.122501 0.104001"/>
+        <cylinder radius="0.057" length="0.101197"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.104765 -0.025075 0" rpy="-0.256272 -1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.060978" length="0.17192"/>
       </geometry>
     </collision>
   </link>
@@ -99,9 +135,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.057 0.00925 0" rpy="0 0 0"/>
+      <origin xyz="0.133598 -0.000344 0.000008" rpy="0.335101 1.570608 0"/>
       <geometry>
-        <box size="0.218001 0.122501 0.104001"/>
+        <cylinder radius="0.059267" length="0.092873"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.028053 0.029581 -0.000562" rpy="1.600231 0.023582 -1.86427"/>
+      <geometry>
+        <box size="0.107412 0.107439 0.1477"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.041019 0.058 -0.000002" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.037718" length="0.021963"/>
       </geometry>
     </collision>
   </link>
@@ -112,9 +160,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.061472 -0.042086 -0.000026" rpy="-0.989433 1.570181 -1.570796"/>
+      <origin xyz="0.07616 -0.045886 -0.00028" rpy="2.042017 1.564708 1.570796"/>
       <geometry>
-        <capsule radius="0.059769" length="0.15381"/>
+        <cylinder radius="0.055059" length="0.205766"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.017643 0.002513 -0.000006" rpy="-2.111498 -1.567738 1.570796"/>
+      <geometry>
+        <cylinder radius="0.055193" length="0.018166"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.013776 0.024044 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.036449 0.055913 0.103704"/>
       </geometry>
     </collision>
   </link>
@@ -128,6 +188,12 @@
       <origin xyz="0.03225 0.0065 0" rpy="0 0 0"/>
       <geometry>
         <box size="0.168501 0.121001 0.104001"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.039231 0.052199 -0.00086" rpy="-2.070015 -1.478571 1.570796"/>
+      <geometry>
+        <cylinder radius="0.048013" length="0.026259"/>
       </geometry>
     </collision>
   </link>
@@ -190,9 +256,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.002754 -0.004649 0.00993" rpy="-0.173232 0.419676 -1.570796"/>
+      <origin xyz="-0.008319 -0.000761 0.012433" rpy="2.811557 -0.380148 2.868886"/>
       <geometry>
-        <cylinder radius="0.017681" length="0.04306"/>
+        <box size="0.009101 0.028682 0.035917"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.004848 -0.005064 0.00936" rpy="2.827104 -0.303513 2.845841"/>
+      <geometry>
+        <box size="0.022091 0.03198 0.042991"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.01622 -0.008588 0.004218" rpy="-2.845757 0.322744 -0.287125"/>
+      <geometry>
+        <box size="0.004569 0.020016 0.039402"/>
       </geometry>
     </collision>
   </link>
@@ -203,9 +281,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.009253 -0.000386 0.050646" rpy="1.616713 -0.118236 3.126862"/>
+      <origin xyz="-0.026033 -0.000148 0.053157" rpy="0.290452 1.448035 -2.871675"/>
       <geometry>
-        <box size="0.077518 0.021337 0.038239"/>
+        <box size="0.01989 0.038117 0.043756"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000429 0.002935 0.046954" rpy="0.092076 1.508998 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.00885" length="0.026116"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.014937 0.009329 0.041496" rpy="2.046562 -0.633759 1.570796"/>
+      <geometry>
+        <cylinder radius="0.009448" length="0.029706"/>
       </geometry>
     </collision>
   </link>
@@ -216,9 +306,9 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.100176 0 0.212368" rpy="1.571425 -1.570796 -0.000629"/>
+      <origin xyz="-0.100176 0 0.212368" rpy="0 -0.000001 3.141592"/>
       <geometry>
-        <box size="0.461876 0.136223 0.310701"/>
+        <box size="0.136223 0.310701 0.461876"/>
       </geometry>
     </collision>
   </link>

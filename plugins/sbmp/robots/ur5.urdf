@@ -1,5 +1,5 @@
-<!-- ur5_robotiq85: kinematics of the robot's public description; each collision mesh replaced by the
-     smallest enclosing box, cylinder or capsule of its convex hull (examples/describe_robot.rs). -->
+<!-- ur5_robotiq85: kinematics of the robot's public description; each collision mesh replaced by one to
+     three boxes, cylinders or capsules enclosing its convex hull (examples/describe_robot.rs). -->
 <robot name="ur5_robotiq85">
   <link name="base_link">
     <inertial>
@@ -8,9 +8,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.000509 -0.018311 0.008999" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.000759 -0.00465 0.008999" rpy="0 0 -1.570796"/>
       <geometry>
-        <cylinder radius="0.091864" length="0.024003"/>
+        <cylinder radius="0.078332" length="0.024003"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000485 -0.086116 0.007152" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.01463" length="0.066452"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000599 -0.103646 0.006185" rpy="0 1.570796 0"/>
+      <geometry>
+        <capsule radius="0.008392" length="0.019426"/>
       </geometry>
     </collision>
   </link>
@@ -20,6 +32,12 @@
       <mass value="0"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
+    <collision>
+      <origin xyz="-0.002304 0.063294 -0.048233" rpy="-1.532601 0.535935 1.610515"/>
+      <geometry>
+        <box size="0.022388 0.055923 0.106122"/>
+      </geometry>
+    </collision>
     <collision>
       <origin xyz="0.000048 0.005377 0.00163" rpy="0 0 0"/>
       <geometry>
@@ -47,9 +65,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.000311 -0.001333 0.186647" rpy="0 0 0"/>
+      <origin xyz="0.000484 0.024018 0.048216" rpy="0.002165 0.104463 -1.570796"/>
       <geometry>
-        <box size="0.116447 0.111687 0.489266"/>
+        <cylinder radius="0.063383" length="0.216767"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000989 0.003134 0.216793" rpy="-0.074599 0.001664 -3.09723"/>
+      <geometry>
+        <box size="0.102182 0.106473 0.126211"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000018 -0.003455 0.352343" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.089182 0.107442 0.157874"/>
       </geometry>
     </collision>
   </link>
@@ -60,9 +90,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.000145 0.09 -0.004838" rpy="0 0 0"/>
+      <origin xyz="0.000145 0.09 -0.000746" rpy="0 0 0"/>
       <geometry>
-        <box size="0.07749 0.085001 0.104677"/>
+        <box size="0.07749 0.085001 0.096493"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000864 0.09242 -0.049614" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.038506" length="0.015124"/>
       </geometry>
     </collision>
   </link>
@@ -86,9 +122,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.000443 0.064575 0.002804" rpy="-1.570796 -1.570796 0"/>
+      <origin xyz="-0.001093 0.060289 0.0403" rpy="3.112275 -0.076844 1.570796"/>
       <geometry>
-        <cylinder radius="0.040401" length="0.034501"/>
+        <cylinder radius="0.013616" length="0.005532"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000207 0.064575 0.001128" rpy="-1.570796 -1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.038766" length="0.034501"/>
       </geometry>
     </collision>
   </link>
@@ -125,6 +167,12 @@
       <mass value="0"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
+    <collision>
+      <origin xyz="0.018747 -0.024032 0.030072" rpy="-0.554939 0.034803 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.022215" length="0.00486"/>
+      </geometry>
+    </collision>
     <collision>
       <origin xyz="0 -0.02075 0" rpy="-1.570796 -1.570796 0"/>
       <geometry>
@@ -166,9 +214,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.001389 -0.015646 0" rpy="0 0 0"/>
+      <origin xyz="0.000284 0.001435 0" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022936 0.046242 0.024001"/>
+        <box size="0.016329 0.01208 0.015929"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.001036 -0.009988 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.01977 0.012662 0.020858"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.001389 -0.026969 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.022936 0.023596 0.024001"/>
       </geometry>
     </collision>
   </link>
@@ -179,9 +239,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.001389 -0.015646 0" rpy="0 0 0"/>
+      <origin xyz="0.000284 0.001435 0" rpy="0 0 0"/>
       <geometry>
-        <box size="0.022936 0.046242 0.024001"/>
+        <box size="0.016329 0.01208 0.015929"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.001036 -0.009988 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.01977 0.012662 0.020858"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.001389 -0.026969 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.022936 0.023596 0.024001"/>
       </geometry>
     </collision>
   </link>
@@ -192,9 +264,9 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.023573 -0.003059 0" rpy="3.141593 0 -0.129264"/>
+      <origin xyz="0.023573 -0.003059 0" rpy="-1.570796 0 -1.700061"/>
       <geometry>
-        <box size="0.0595 0.012011 0.027001"/>
+        <box size="0.012011 0.027001 0.0595"/>
       </geometry>
     </collision>
   </link>
@@ -205,9 +277,9 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.023573 -0.003059 0" rpy="3.141593 0 -0.129264"/>
+      <origin xyz="0.023573 -0.003059 0" rpy="-1.570796 0 -1.700061"/>
       <geometry>
-        <box size="0.0595 0.012011 0.027001"/>
+        <box size="0.012011 0.027001 0.0595"/>
       </geometry>
     </collision>
   </link>
@@ -218,9 +290,9 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.021515 -0.018761 0.000191" rpy="3.134932 -0.007262 -0.716132"/>
+      <origin xyz="0.021332 -0.018595 0.001453" rpy="1.623837 -0.006057 -2.287312"/>
       <geometry>
-        <box size="0.069377 0.012316 0.03915"/>
+        <box size="0.012278 0.039684 0.070723"/>
       </geometry>
     </collision>
   </link>
@@ -231,9 +303,9 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.021515 -0.018761 0.000191" rpy="3.134932 -0.007262 -0.716132"/>
+      <origin xyz="0.021332 -0.018595 0.001453" rpy="1.623837 -0.006057 -2.287312"/>
       <geometry>
-        <box size="0.069377 0.012316 0.03915"/>
+        <box size="0.012278 0.039684 0.070723"/>
       </geometry>
     </collision>
   </link>
@@ -244,9 +316,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.014131 -0.001383 0" rpy="0 0 0.410509"/>
+      <origin xyz="-0.008611 -0.015903 0.000003" rpy="-0.009702 -0.005027 -2.901095"/>
       <geometry>
-        <box size="0.063023 0.025792 0.022001"/>
+        <box size="0.008925 0.016991 0.016936"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.008664 -0.00361 0.000445" rpy="-1.746298 1.495615 -1.329321"/>
+      <geometry>
+        <box size="0.022775 0.026629 0.035791"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.035319 0.003286 -0.000066" rpy="-3.106477 0.003078 1.922075"/>
+      <geometry>
+        <box size="0.017011 0.020753 0.02252"/>
       </geometry>
     </collision>
   </link>
@@ -257,9 +341,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.014131 -0.001383 0" rpy="0 0 0.410509"/>
+      <origin xyz="-0.008611 -0.015903 0.000003" rpy="-0.009702 -0.005027 -2.901095"/>
       <geometry>
-        <box size="0.063023 0.025792 0.022001"/>
+        <box size="0.008925 0.016991 0.016936"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.008664 -0.00361 0.000445" rpy="-1.746298 1.495615 -1.329321"/>
+      <geometry>
+        <box size="0.022775 0.026629 0.035791"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.035319 0.003286 -0.000066" rpy="-3.106477 0.003078 1.922075"/>
+      <geometry>
+        <box size="0.017011 0.020753 0.02252"/>
       </geometry>
     </collision>
   </link>

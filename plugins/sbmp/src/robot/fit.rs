@@ -1,14 +1,16 @@
-//! Fitting one primitive (box, cylinder or capsule) around a point set: how the
-//! project's robot models approximate each collision mesh with a shape parry tests fast.
+//! Fitting primitives (boxes, cylinders, capsules) around a convex hull: how the
+//! project's robot models approximate each collision mesh with shapes parry tests fast.
 //!
 //! Candidates are boxes in the link frame and in the principal-axes frame, and
 //! cylinders and capsules along each of those six axes (their cross-section the
-//! smallest enclosing circle of the projected points); the smallest volume wins. Every
-//! candidate encloses every point.
+//! smallest enclosing circle of the projected points). Every candidate encloses every
+//! point. [`fit_hull`] cuts a hull into a few slabs and keeps, per slab, the candidate
+//! that reaches least far beyond it.
 
 use nalgebra::{
     Isometry3, Matrix3, Point2, Point3, Rotation3, Translation3, UnitQuaternion, Vector3,
 };
+use parry3d::{query::PointQuery, shape::ConvexPolyhedron};
 
 /// A fitted primitive; cylinders and capsules run along the z axis of their pose.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,6 +50,18 @@ impl Primitive {
     }
 }
 
+/// Which candidates a fit may use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kinds {
+    /// Boxes, cylinders and capsules.
+    Any,
+    /// Cylinders and capsules (links whose ends turn about a joint, where a box's
+    /// corners sweep far beyond the mesh).
+    Round,
+    /// Boxes only (box-like links next to others, where a round shape bulges).
+    Boxes,
+}
+
 /// A primitive and its pose in the frame of the fitted points.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fit {
@@ -57,29 +71,196 @@ pub struct Fit {
     pub pose: Isometry3<f64>,
 }
 
-/// The smallest-volume candidate enclosing `points` (at least one point).
-pub fn fit(points: &[Point3<f64>]) -> Fit {
-    let frames = [Rotation3::identity(), principal_axes(points)];
-    let mut best: Option<Fit> = None;
-    let mut consider = |f: Fit| {
-        if best.is_none_or(|b| f.primitive.volume() < b.primitive.volume()) {
-            best = Some(f);
+/// Where [`fit_hull`] may cut: these fractions of the hull's length.
+const CUTS: usize = 16;
+
+/// The pieces fitting a convex hull: the hull is cut into 1 to `max_pieces` slabs
+/// across its principal axis (cuts at sixteenths of its length, every combination
+/// tried) and each slab (the hull clipped to it) gets its best candidate by
+/// [`fit_tight`] (of the `kinds` allowed). The cutting kept is the one of least total
+/// volume, each extra piece having to gain at least 2%.
+pub fn fit_hull(hull: &ConvexPolyhedron, max_pieces: usize, kinds: Kinds) -> Vec<Fit> {
+    let points: Vec<Point3<f64>> = hull.points().iter().map(|p| p.cast()).collect();
+    let axis = principal_axes(&points).matrix().column(2).into_owned();
+    let along: Vec<f64> = points.iter().map(|p| p.coords.dot(&axis)).collect();
+    let (t0, t1) = along
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &t| {
+            (a.min(t), b.max(t))
+        });
+    let at = |c: usize| t0 + (t1 - t0) * c as f64 / CUTS as f64;
+    // The best fit of every slab between two cut positions, computed once.
+    let mut slab_fits = std::collections::HashMap::new();
+    let mut slab = |a: usize, b: usize| -> (Fit, f64) {
+        *slab_fits
+            .entry((a, b))
+            .or_insert_with(|| fit_tight(&clip(hull, &points, &along, at(a), at(b)), kinds))
+    };
+    let mut best: Option<(f64, Vec<Fit>)> = None;
+    for cuts in cut_sets(max_pieces.max(1) - 1) {
+        let bounds: Vec<usize> = std::iter::once(0)
+            .chain(cuts.iter().copied())
+            .chain(std::iter::once(CUTS))
+            .collect();
+        let mut pieces = Vec::with_capacity(bounds.len() - 1);
+        let mut volume = 0.0f64;
+        for w in bounds.windows(2) {
+            let (f, _) = slab(w[0], w[1]);
+            volume += f.primitive.volume();
+            pieces.push(f);
+        }
+        let score = volume * (1.0 + 0.02 * cuts.len() as f64);
+        if best.as_ref().is_none_or(|(b, _)| score < *b) {
+            best = Some((score, pieces));
+        }
+    }
+    best.expect("at least the uncut hull").1
+}
+
+/// Every increasing list of at most `most` cut positions in 1..CUTS.
+fn cut_sets(most: usize) -> Vec<Vec<usize>> {
+    let mut sets = vec![Vec::new()];
+    let mut frontier = vec![Vec::new()];
+    for _ in 0..most {
+        let mut next = Vec::new();
+        for set in &frontier {
+            let from = set.last().map_or(1, |&c| c + 1);
+            for c in from..CUTS {
+                let mut s: Vec<usize> = set.clone();
+                s.push(c);
+                next.push(s);
+            }
+        }
+        sets.extend(next.iter().cloned());
+        frontier = next;
+    }
+    sets
+}
+
+/// The vertices of the hull clipped to the slab a ≤ p·axis ≤ b: the hull's vertices in
+/// the slab and the points where its edges cross the slab's planes.
+fn clip(
+    hull: &ConvexPolyhedron,
+    points: &[Point3<f64>],
+    along: &[f64],
+    a: f64,
+    b: f64,
+) -> Vec<Point3<f64>> {
+    let eps = 1e-12;
+    let mut out: Vec<Point3<f64>> = points
+        .iter()
+        .zip(along)
+        .filter(|(_, &t)| t >= a - eps && t <= b + eps)
+        .map(|(p, _)| *p)
+        .collect();
+    for e in hull.edges() {
+        let (i, j) = (e.vertices.x as usize, e.vertices.y as usize);
+        for plane in [a, b] {
+            let (ti, tj) = (along[i], along[j]);
+            if (ti - plane) * (tj - plane) < 0.0 {
+                let f = (plane - ti) / (tj - ti);
+                out.push(points[i] + (points[j] - points[i]) * f);
+            }
+        }
+    }
+    out
+}
+
+/// The candidate of [`fit`]'s family whose surface reaches least far beyond the hull
+/// of `points`, and that overreach (the largest distance from the candidate's surface
+/// to the hull, in the points' units), among the `kinds` allowed.
+pub fn fit_tight(points: &[Point3<f64>], kinds: Kinds) -> (Fit, f64) {
+    let hull_points: Vec<Point3<f32>> = points.iter().map(|p| p.cast()).collect();
+    let hull = ConvexPolyhedron::from_convex_hull(&hull_points);
+    let overreach = |f: &Fit| -> f64 {
+        let Some(hull) = &hull else {
+            return f.primitive.volume();
+        };
+        surface(f)
+            .iter()
+            .map(|p| hull.distance_to_local_point(&p.cast::<f32>(), true) as f64)
+            .fold(0.0, f64::max)
+    };
+    candidates(points)
+        .into_iter()
+        .filter(|f| match kinds {
+            Kinds::Any => true,
+            Kinds::Round => !matches!(f.primitive, Primitive::Box { .. }),
+            Kinds::Boxes => matches!(f.primitive, Primitive::Box { .. }),
+        })
+        .map(|f| {
+            let o = overreach(&f);
+            (f, o)
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .expect("at least one candidate")
+}
+
+/// Points on the candidate's surface where its distance to an enclosed convex set
+/// peaks: a box's corners, rings on a cylinder's rims and a capsule's caps.
+fn surface(f: &Fit) -> Vec<Point3<f64>> {
+    let ring = |r: f64, z: f64| -> Vec<Point3<f64>> {
+        (0..32)
+            .map(|k| {
+                let a = k as f64 / 32.0 * std::f64::consts::TAU;
+                Point3::new(r * a.cos(), r * a.sin(), z)
+            })
+            .collect()
+    };
+    let local: Vec<Point3<f64>> = match f.primitive {
+        Primitive::Box { half } => (0..8)
+            .map(|c| {
+                Point3::new(
+                    if c & 1 == 0 { -half.x } else { half.x },
+                    if c & 2 == 0 { -half.y } else { half.y },
+                    if c & 4 == 0 { -half.z } else { half.z },
+                )
+            })
+            .collect(),
+        Primitive::Cylinder { radius, length } => {
+            [ring(radius, -length / 2.0), ring(radius, length / 2.0)].concat()
+        }
+        Primitive::Capsule { radius, length } => {
+            let mut pts = Vec::new();
+            for step in 0..=4 {
+                let phi = step as f64 / 4.0 * std::f64::consts::FRAC_PI_2;
+                let (r, h) = (radius * phi.cos(), radius * phi.sin());
+                pts.extend(ring(r, length / 2.0 + h));
+                pts.extend(ring(r, -length / 2.0 - h));
+            }
+            pts
         }
     };
+    local.iter().map(|p| f.pose * p).collect()
+}
+
+/// The smallest-volume candidate enclosing `points` (at least one point).
+pub fn fit(points: &[Point3<f64>]) -> Fit {
+    candidates(points)
+        .into_iter()
+        .min_by(|a, b| a.primitive.volume().total_cmp(&b.primitive.volume()))
+        .expect("at least one candidate")
+}
+
+/// Boxes in the points' frame and their principal-axes frame, cylinders and capsules
+/// along each of those six axes; each encloses every point.
+fn candidates(points: &[Point3<f64>]) -> Vec<Fit> {
+    let frames = [Rotation3::identity(), principal_axes(points)];
+    let mut all = Vec::with_capacity(14);
     for frame in frames {
-        consider(fit_box(points, frame));
+        all.push(fit_box(points, frame));
         for axis in 0..3 {
             // A frame whose z axis is the frame's `axis`-th column.
             let z = frame.matrix().column(axis).into_owned();
-            let along = axis_frame(z);
-            let (cylinder, capsule) = fit_round(points, along);
-            consider(cylinder);
-            consider(capsule);
+            let (cylinder, capsule) = fit_round(points, axis_frame(z));
+            all.push(cylinder);
+            all.push(capsule);
         }
     }
-    best.expect("at least one candidate")
+    all
 }
 
+/// The principal axes of `points`, the one of largest spread as the third column.
 fn principal_axes(points: &[Point3<f64>]) -> Rotation3<f64> {
     let n = points.len() as f64;
     let mean = points.iter().fold(Vector3::zeros(), |a, p| a + p.coords) / n;
@@ -89,7 +270,9 @@ fn principal_axes(points: &[Point3<f64>]) -> Rotation3<f64> {
         cov += d * d.transpose();
     }
     let eig = (cov / n).symmetric_eigen();
-    let mut m = eig.eigenvectors;
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let mut m = Matrix3::from_columns(&order.map(|i| eig.eigenvectors.column(i).into_owned()));
     if m.determinant() < 0.0 {
         m.column_mut(2).neg_mut();
     }

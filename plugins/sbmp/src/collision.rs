@@ -1,0 +1,405 @@
+//! State validity (spec §5): joint limits, then robot–environment and robot self
+//! collisions with parry3d.
+//!
+//! Only pairs whose answer can change are tested: robot links that never move are not
+//! tested against the scene, and links rigidly attached to each other (no planning
+//! joint between them) are not tested against each other. Each test is culled first by
+//! the link shape's bounding sphere (against the obstacle's AABB or the other link's
+//! sphere), so exact tests are rare.
+
+use std::sync::Arc;
+
+use nalgebra::{Isometry3, Point3};
+use parry3d::{
+    bounding_volume::Aabb,
+    query::{self, PointQuery},
+    shape::SharedShape,
+};
+
+use crate::{env::Obstacle, robot::Robot};
+
+/// A robot collision shape in the check's tables.
+#[derive(Clone)]
+struct Part {
+    link: usize,
+    shape: SharedShape,
+    origin: Isometry3<f32>,
+    /// The bounding sphere, in the link frame.
+    centre: Point3<f32>,
+    radius: f32,
+    moves: bool,
+}
+
+/// The scene-independent part of a checker: the robot's shapes and its self pairs.
+pub struct RobotShapes {
+    robot: Arc<Robot>,
+    parts: Vec<Part>,
+    self_pairs: Vec<(u16, u16)>,
+    allowance: f32,
+    always: Vec<(String, String)>,
+}
+
+/// The default self-collision allowance (metres): the project's primitive robot models
+/// reach up to a few centimetres beyond the meshes they enclose, so two links count as
+/// colliding only when they overlap by more than this.
+pub const SELF_ALLOWANCE: f64 = 0.01;
+
+/// Self pairs in collision in at least this fraction of random configurations are
+/// structural overlaps of the model and are not checked (MoveIt's "always in
+/// collision" rule).
+pub const ALWAYS: f64 = 0.95;
+
+impl RobotShapes {
+    /// The shapes and active self-collision pairs of `robot`: every pair of links with
+    /// geometry, minus the SRDF's disabled pairs, rigidly attached pairs, and pairs
+    /// that overlap (by more than `allowance`) in at least 95% of 1000 random
+    /// configurations within the joint limits.
+    pub fn new(robot: Arc<Robot>, allowance: f64) -> Self {
+        let mut parts = Vec::new();
+        for (l, link) in robot.links.iter().enumerate() {
+            for c in &link.colliders {
+                let sphere = c.shape.compute_bounding_sphere(&c.origin);
+                parts.push(Part {
+                    link: l,
+                    shape: c.shape.clone(),
+                    origin: c.origin,
+                    centre: sphere.center,
+                    radius: sphere.radius,
+                    moves: robot.mover[l].is_some(),
+                });
+            }
+        }
+        let mut self_pairs = Vec::new();
+        for i in 0..parts.len() {
+            for j in i + 1..parts.len() {
+                let (a, b) = (parts[i].link, parts[j].link);
+                let pair = (a.min(b), a.max(b));
+                if a == b
+                    || robot.mover[a] == robot.mover[b]
+                    || robot.disabled.binary_search(&pair).is_ok()
+                {
+                    continue;
+                }
+                self_pairs.push((i as u16, j as u16));
+            }
+        }
+        let mut shapes = RobotShapes {
+            robot,
+            parts,
+            self_pairs,
+            allowance: allowance as f32,
+            always: Vec::new(),
+        };
+        shapes.drop_always_colliding();
+        shapes
+    }
+
+    fn drop_always_colliding(&mut self) {
+        use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+        const SAMPLES: usize = 1000;
+        let mut rng = SmallRng::seed_from_u64(0x5e1f);
+        let mut hits = vec![0usize; self.self_pairs.len()];
+        let shapes = Arc::new(RobotShapes {
+            robot: self.robot.clone(),
+            parts: self.parts.clone(),
+            self_pairs: self.self_pairs.clone(),
+            allowance: self.allowance,
+            always: Vec::new(),
+        });
+        let mut c = Checker::new(shapes, &[], 0.0);
+        for _ in 0..SAMPLES {
+            let q = self.robot.random_configuration(&mut rng);
+            c.place(&q);
+            for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+                if c.pair_hits(i as usize, j as usize) {
+                    hits[k] += 1;
+                }
+            }
+        }
+        let keep: Vec<bool> = hits
+            .iter()
+            .map(|&h| (h as f64) < ALWAYS * SAMPLES as f64)
+            .collect();
+        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+            if !keep[k] {
+                let name = |p: u16| self.robot.links[self.parts[p as usize].link].name.clone();
+                self.always.push((name(i), name(j)));
+            }
+        }
+        let mut k = 0;
+        self.self_pairs.retain(|_| {
+            k += 1;
+            keep[k - 1]
+        });
+    }
+
+    /// The link pairs found overlapping in nearly every configuration, and not checked.
+    pub fn always_colliding(&self) -> &[(String, String)] {
+        &self.always
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Arc<Robot> {
+        &self.robot
+    }
+
+    /// The number of active self-collision pairs.
+    pub fn self_pairs(&self) -> usize {
+        self.self_pairs.len()
+    }
+}
+
+/// An obstacle in the check's tables.
+struct Placed {
+    shape: SharedShape,
+    pose: Isometry3<f32>,
+    aabb: Aabb,
+}
+
+/// A state-validity checker for one robot in one scene.
+pub struct Checker {
+    shapes: Arc<RobotShapes>,
+    obstacles: Vec<Placed>,
+    margin: f32,
+    allowance: f32,
+    poses: Vec<Isometry3<f64>>,
+    world: Vec<Isometry3<f32>>,
+    centres: Vec<Point3<f32>>,
+    checks: u64,
+}
+
+impl Checker {
+    /// A checker of `shapes` among `obstacles`; states closer than `margin` (metres) to
+    /// a collision count as invalid (0: touching only).
+    pub fn new(shapes: Arc<RobotShapes>, obstacles: &[Obstacle], margin: f64) -> Self {
+        let obstacles = obstacles
+            .iter()
+            .map(|o| {
+                let pose = o.pose.cast::<f32>();
+                Placed {
+                    aabb: o.shape.compute_aabb(&pose),
+                    shape: o.shape.clone(),
+                    pose,
+                }
+            })
+            .collect();
+        let n = shapes.parts.len();
+        let allowance = shapes.allowance;
+        Checker {
+            shapes,
+            obstacles,
+            margin: margin as f32,
+            allowance,
+            poses: Vec::new(),
+            world: vec![Isometry3::identity(); n],
+            centres: vec![Point3::origin(); n],
+            checks: 0,
+        }
+    }
+
+    /// The robot.
+    pub fn robot(&self) -> &Robot {
+        &self.shapes.robot
+    }
+
+    /// How many states were checked.
+    pub fn checks(&self) -> u64 {
+        self.checks
+    }
+
+    /// Whether `q` is within the joint limits and collision-free.
+    pub fn valid(&mut self, q: &[f64]) -> bool {
+        self.checks += 1;
+        if !self.shapes.robot.within_limits(q) {
+            return false;
+        }
+        self.place(q);
+        !self.hits_scene() && !self.hits_itself()
+    }
+
+    /// Places every robot shape for configuration `q`.
+    fn place(&mut self, q: &[f64]) {
+        self.shapes.robot.link_poses(q, &mut self.poses);
+        for (k, part) in self.shapes.parts.iter().enumerate() {
+            let link = self.poses[part.link].cast::<f32>();
+            // The bounding sphere's centre is in the link frame.
+            self.centres[k] = link * part.centre;
+            self.world[k] = link * part.origin;
+        }
+    }
+
+    fn hits_scene(&self) -> bool {
+        for (k, part) in self.shapes.parts.iter().enumerate() {
+            if !part.moves {
+                continue;
+            }
+            let reach = part.radius + self.margin;
+            for o in &self.obstacles {
+                if o.aabb.distance_to_local_point(&self.centres[k], true) > reach {
+                    continue;
+                }
+                if self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    fn hits_itself(&self) -> bool {
+        self.shapes
+            .self_pairs
+            .iter()
+            .any(|&(i, j)| self.pair_hits(i as usize, j as usize))
+    }
+
+    /// Whether robot shapes `i` and `j`, as placed, collide.
+    fn pair_hits(&self, i: usize, j: usize) -> bool {
+        let parts = &self.shapes.parts;
+        let reach = parts[i].radius + parts[j].radius + self.margin;
+        if (self.centres[i] - self.centres[j]).norm_squared() > reach * reach {
+            return false;
+        }
+        self.overlap(
+            &self.world[i],
+            &*parts[i].shape,
+            &self.world[j],
+            &*parts[j].shape,
+        )
+    }
+
+    /// Whether two robot shapes overlap by more than the self-collision allowance.
+    fn overlap(
+        &self,
+        a: &Isometry3<f32>,
+        sa: &dyn parry3d::shape::Shape,
+        b: &Isometry3<f32>,
+        sb: &dyn parry3d::shape::Shape,
+    ) -> bool {
+        if self.allowance <= 0.0 {
+            return self.touch(a, sa, b, sb);
+        }
+        match query::contact(a, sa, b, sb, 0.0) {
+            Ok(Some(c)) => c.dist < -self.allowance,
+            Ok(None) => false,
+            Err(_) => true,
+        }
+    }
+
+    fn touch(
+        &self,
+        a: &Isometry3<f32>,
+        sa: &dyn parry3d::shape::Shape,
+        b: &Isometry3<f32>,
+        sb: &dyn parry3d::shape::Shape,
+    ) -> bool {
+        if self.margin > 0.0 {
+            query::distance(a, sa, b, sb).map_or(true, |d| d < self.margin)
+        } else {
+            query::intersection_test(a, sa, b, sb).unwrap_or(true)
+        }
+    }
+
+    /// The smallest distance from the robot's moving links to the scene, and between
+    /// the links of active self pairs, at `q` (for measuring a dataset's clearance).
+    pub fn clearance(&mut self, q: &[f64]) -> (f64, f64) {
+        self.valid(q);
+        let parts = &self.shapes.parts;
+        let mut scene = f64::INFINITY;
+        for (k, part) in parts.iter().enumerate().filter(|(_, p)| p.moves) {
+            for o in &self.obstacles {
+                if let Ok(d) = query::distance(&self.world[k], &*part.shape, &o.pose, &*o.shape) {
+                    scene = scene.min(d as f64);
+                }
+            }
+        }
+        let mut own = f64::INFINITY;
+        for &(i, j) in &self.shapes.self_pairs {
+            let (i, j) = (i as usize, j as usize);
+            if let Ok(d) = query::distance(
+                &self.world[i],
+                &*parts[i].shape,
+                &self.world[j],
+                &*parts[j].shape,
+            ) {
+                own = own.min(d as f64);
+            }
+        }
+        (scene, own)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::PI;
+
+    use nalgebra::Isometry3;
+    use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+
+    use super::*;
+    use crate::{
+        env::{Env, Geometry, Scene},
+        robot::builtin::Builtin,
+    };
+
+    fn checker(env: Env, scene: &Scene) -> Checker {
+        let robot = Arc::new(env.robot().robot().unwrap());
+        let obstacles = env.obstacles(scene, Geometry::Paper).unwrap();
+        Checker::new(
+            Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+            &obstacles,
+            0.0,
+        )
+    }
+
+    fn cage_at(r: f64) -> Scene {
+        Scene {
+            objects: vec![
+                ("cage".into(), Isometry3::translation(r, 0.0, 0.0)),
+                ("cube".into(), Isometry3::translation(r, 0.0, 0.0825)),
+            ],
+        }
+    }
+
+    #[test]
+    fn random_states_are_often_valid_in_an_empty_world() {
+        for b in [Builtin::Ur5, Builtin::Fetch, Builtin::Baxter] {
+            let robot = Arc::new(b.robot().unwrap());
+            let mut c = Checker::new(
+                Arc::new(RobotShapes::new(robot.clone(), SELF_ALLOWANCE)),
+                &[],
+                0.0,
+            );
+            let mut rng = SmallRng::seed_from_u64(1);
+            let valid = (0..2000)
+                .filter(|_| c.valid(&robot.random_configuration(&mut rng)))
+                .count();
+            println!(
+                "{b:?}: {valid}/2000 valid, {} self pairs, always colliding {:?}",
+                c.shapes.self_pairs(),
+                c.shapes.always_colliding()
+            );
+            assert!(
+                valid > 400,
+                "{b:?}: only {valid}/2000 random states are valid"
+            );
+        }
+    }
+
+    #[test]
+    fn the_arm_pushed_through_the_cage_collides_and_the_arm_held_up_does_not() {
+        let mut c = checker(Env::Cage, &cage_at(0.7));
+        // Shoulder lift 0: the arm lies along +x at z ≈ 0.5, through the cage's bars.
+        assert!(!c.valid(&[0.0; 6]));
+        // The same pose turned away from the cage is free.
+        assert!(c.valid(&[3.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+        // Arm straight up.
+        assert!(c.valid(&[0.0, -PI / 2.0, 0.0, 0.0, 0.0, 0.0]));
+    }
+
+    #[test]
+    fn joint_limits_make_states_invalid_before_geometry() {
+        let mut c = checker(Env::Cage, &cage_at(0.7));
+        assert!(!c.valid(&[0.0, -PI / 2.0, 3.2, 0.0, 0.0, 0.0]));
+    }
+}
