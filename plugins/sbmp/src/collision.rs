@@ -18,6 +18,24 @@ use parry3d::{
 
 use crate::{env::Obstacle, robot::Robot};
 
+/// A state-validity test, as the planners use it.
+pub trait Validity {
+    /// Whether configuration `q` is valid.
+    fn valid(&mut self, q: &[f64]) -> bool;
+}
+
+impl<F: FnMut(&[f64]) -> bool> Validity for F {
+    fn valid(&mut self, q: &[f64]) -> bool {
+        self(q)
+    }
+}
+
+impl Validity for Checker {
+    fn valid(&mut self, q: &[f64]) -> bool {
+        Checker::valid(self, q)
+    }
+}
+
 /// A robot collision shape in the check's tables.
 #[derive(Clone)]
 struct Part {

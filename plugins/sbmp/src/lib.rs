@@ -6,5 +6,7 @@
 
 pub mod collision;
 pub mod env;
+pub mod motion;
+pub mod planner;
 pub mod robot;
 pub mod space;

@@ -1,0 +1,59 @@
+//! The experience ("path basis") sampler of SBMPHyp's RRTConnect (spec §8.3): pick a
+//! stored path by the learned weights, a waypoint uniformly, and a Gaussian sample
+//! around it (σ passed to the compound sampler, i.e. σ/d per joint by default).
+
+use std::sync::Arc;
+
+use opof_sdk::{bail, rand::Rng, Result};
+use rand_distr::{weighted_alias::WeightedAliasIndex, Distribution};
+
+use crate::space::Space;
+
+/// A library of experience paths (each at least one waypoint).
+pub type Library = Arc<Vec<Vec<Vec<f64>>>>;
+
+/// Samples states near the waypoints of weighted experiences.
+pub struct ExperienceSampler {
+    library: Library,
+    pick: WeightedAliasIndex<f64>,
+    sigma: f64,
+    per_joint: bool,
+}
+
+impl ExperienceSampler {
+    /// A sampler over `library` with one weight per path (renormalized). `sigma` is
+    /// passed to the compound sampler (divided by d per joint) unless `per_joint`.
+    pub fn new(library: Library, weights: &[f64], sigma: f64, per_joint: bool) -> Result<Self> {
+        if weights.len() != library.len() {
+            bail!(
+                "{} experience weights for {} experiences",
+                weights.len(),
+                library.len()
+            );
+        }
+        let sum: f64 = weights.iter().sum();
+        if !(sum > 0.0) || weights.iter().any(|w| !(*w >= 0.0)) {
+            bail!("experience weights must be non-negative with a positive sum");
+        }
+        let pick = WeightedAliasIndex::new(weights.iter().map(|w| w / sum).collect())
+            .map_err(|e| opof_sdk::Error::new(format!("experience weights: {e}")))?;
+        Ok(ExperienceSampler {
+            library,
+            pick,
+            sigma,
+            per_joint,
+        })
+    }
+
+    /// Writes a sample into `out`.
+    pub fn sample<R: Rng + ?Sized>(&self, space: &Space, rng: &mut R, out: &mut [f64]) {
+        let path = &self.library[self.pick.sample(rng)];
+        let waypoint = &path[rng.gen_range(0..path.len())];
+        let sigma = if self.per_joint {
+            self.sigma * space.dim() as f64
+        } else {
+            self.sigma
+        };
+        space.sample_gaussian(rng, waypoint, sigma, out);
+    }
+}
