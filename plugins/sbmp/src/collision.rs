@@ -297,6 +297,9 @@ impl Checker {
         if self.allowance <= 0.0 {
             return self.touch(a, sa, b, sb);
         }
+        if !self.touch(a, sa, b, sb) {
+            return false;
+        }
         match query::contact(a, sa, b, sb, 0.0) {
             Ok(Some(c)) => c.dist < -self.allowance,
             Ok(None) => false,

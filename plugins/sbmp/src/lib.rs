@@ -5,8 +5,17 @@
 //! configuration among obstacles; the objective rewards fast success.
 
 pub mod collision;
+pub mod dataset;
+pub mod domain;
 pub mod env;
 pub mod motion;
 pub mod planner;
 pub mod robot;
 pub mod space;
+
+pub use domain::SbmpHyp;
+
+opof_sdk::export_plugin! {
+    domains: [SbmpHyp],
+    algorithms: [],
+}

@@ -32,7 +32,7 @@ impl ExperienceSampler {
             );
         }
         let sum: f64 = weights.iter().sum();
-        if !(sum > 0.0) || weights.iter().any(|w| !(*w >= 0.0)) {
+        if sum.is_nan() || sum <= 0.0 || weights.iter().any(|w| w.is_nan() || *w < 0.0) {
             bail!("experience weights must be non-negative with a positive sum");
         }
         let pick = WeightedAliasIndex::new(weights.iter().map(|w| w / sum).collect())

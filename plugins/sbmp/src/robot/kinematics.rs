@@ -39,7 +39,7 @@ impl Robot {
     pub fn chain(&self, link: usize) -> Vec<usize> {
         let mut chain = Vec::new();
         let mut at = link;
-        while let Some(j) = self.joints.iter().position(|j| j.child == at) {
+        while let Some(j) = self.parent_joint[at] {
             if let Some(k) = self.variable[j] {
                 chain.push(k);
             }
@@ -55,7 +55,7 @@ impl Robot {
         let mut jac = Matrix6xX::zeros(self.dof());
         let target = poses[link].translation.vector;
         let mut at = link;
-        while let Some(j) = self.joints.iter().position(|j| j.child == at) {
+        while let Some(j) = self.parent_joint[at] {
             let joint = &self.joints[j];
             if let Some(k) = self.variable[j] {
                 let frame = poses[joint.child];

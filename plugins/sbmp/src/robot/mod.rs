@@ -97,6 +97,8 @@ pub struct Robot {
     pub group: Vec<usize>,
     /// For each joint, its value when the group does not set it.
     pub rest: Vec<f64>,
+    /// For each link, the joint whose child it is (`None` for the root).
+    pub parent_joint: Vec<Option<usize>>,
     /// For each joint, its index in `group`, if it is a planning joint.
     pub variable: Vec<Option<usize>>,
     /// For each link, the index (into `group`) of the nearest planning joint above it,

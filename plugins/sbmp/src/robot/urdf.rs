@@ -157,6 +157,10 @@ impl Robot {
             }
             group.push(j);
         }
+        let mut parent_joint = vec![None; links.len()];
+        for (j, joint) in joints.iter().enumerate() {
+            parent_joint[joint.child] = Some(j);
+        }
         let mut variable = vec![None; joints.len()];
         for (k, &j) in group.iter().enumerate() {
             variable[j] = Some(k);
@@ -195,6 +199,7 @@ impl Robot {
             base: setup.base,
             group,
             rest,
+            parent_joint,
             variable,
             mover,
             disabled,

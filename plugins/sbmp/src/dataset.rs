@@ -1,0 +1,461 @@
+//! Problem instances: generated the way the original made its datasets (spec §3.4), one
+//! instance per (data seed, split, index) so that any instance can be made on its own,
+//! or read from a folder of the original's YAML files (spec §4).
+
+use std::{
+    collections::HashMap,
+    path::Path,
+    sync::{Arc, Mutex, OnceLock},
+};
+
+use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use opof_sdk::{
+    bail,
+    rand::{rngs::SmallRng, SeedableRng},
+    seed, Error, Result,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::{
+    collision::{Checker, RobotShapes},
+    env::{Env, Geometry, Scene},
+    planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
+    robot::{ik::IkSettings, Robot},
+    space::Space,
+};
+
+/// A motion-planning problem: a scene, a start and a goal configuration.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Instance {
+    /// Where the objects are.
+    pub scene: Scene,
+    /// Start configuration, planning-group order.
+    pub start: Vec<f64>,
+    /// Goal configuration.
+    pub goal: Vec<f64>,
+}
+
+/// An instance with the solution path that made it acceptable (its `basis`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solved {
+    /// The problem.
+    pub instance: Instance,
+    /// A solution path, start to goal.
+    pub basis: Vec<Vec<f64>>,
+    /// How many candidates were rejected on the way (zero for read problems).
+    pub rejected: Rejected,
+}
+
+/// Candidate problems rejected while making one (spec §3.4's rejection scheme).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Rejected {
+    /// Scenes without a valid start in 100 draws.
+    pub no_start: u32,
+    /// Scenes whose targets no IK attempt reached validly.
+    pub no_goal: u32,
+    /// Problems LBKPIECE1 did not solve in its budget.
+    pub unsolved: u32,
+}
+
+/// What generating a problem needs: the environment, its robot and checker tables.
+pub struct Maker {
+    /// The environment.
+    pub env: Env,
+    /// Its geometry release.
+    pub geometry: Geometry,
+    /// The robot's collision tables.
+    pub shapes: Arc<RobotShapes>,
+    /// The robot's configuration space.
+    pub space: Space,
+    /// LBKPIECE1 iterations allowed for the solve that accepts a problem.
+    pub solve_iterations: u64,
+    /// Whether bases are interpolated at the validity resolution (the package's Bookshelf).
+    pub interpolate: bool,
+}
+
+/// Start draws per scene, IK attempts per start (spec §3.4).
+const START_DRAWS: usize = 100;
+const IK_ATTEMPTS: usize = 100;
+
+impl Maker {
+    /// The robot.
+    pub fn robot(&self) -> &Arc<Robot> {
+        self.shapes.robot()
+    }
+
+    /// A checker for `scene`.
+    pub fn checker(&self, scene: &Scene) -> Result<Checker> {
+        Ok(Checker::new(
+            self.shapes.clone(),
+            &self.env.obstacles(scene, self.geometry)?,
+            0.0,
+        ))
+    }
+
+    /// Makes an accepted, solved problem from `seed`: scenes are drawn until one has a
+    /// valid start, a goal found by IK on its targets, and an LBKPIECE1 solution.
+    pub fn make(&self, seed: u64) -> Result<Solved> {
+        let mut rng = SmallRng::seed_from_u64(seed);
+        let robot = self.robot().clone();
+        let mut rejected = Rejected::default();
+        for _ in 0..10_000 {
+            let scene = self.env.random_scene(&mut rng, self.geometry);
+            let mut checker = self.checker(&scene)?;
+            let Some(start) = (0..START_DRAWS)
+                .map(|_| robot.random_configuration(&mut rng))
+                .find(|q| checker.valid(q))
+            else {
+                rejected.no_start += 1;
+                continue;
+            };
+            let targets = self.env.targets(&scene, &mut rng);
+            let Some(goal) = self.goal(&robot, &mut checker, &targets, &mut rng) else {
+                rejected.no_goal += 1;
+                continue;
+            };
+            let mut query = Query {
+                space: &self.space,
+                checker: &mut checker,
+                start: start.clone(),
+                goal: goal.clone(),
+            };
+            let settings = lbkpiece::Settings {
+                range: 0.0,
+                border_fraction: 0.9,
+                min_valid_path_fraction: 0.5,
+                projection: first_two_joints(self.space.dim()),
+            };
+            let mut stop = Termination::new(Budget::Iterations(self.solve_iterations));
+            let solution = lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng);
+            if !solution.success {
+                rejected.unsolved += 1;
+                continue;
+            }
+            let basis = if self.interpolate {
+                interpolate_path(&self.space, &solution.path)
+            } else {
+                solution.path
+            };
+            return Ok(Solved {
+                instance: Instance { scene, start, goal },
+                basis,
+                rejected,
+            });
+        }
+        bail!(
+            "no solvable {} problem in 10000 scenes: the environment or robot model is broken",
+            self.env.name()
+        )
+    }
+
+    /// Up to 100 IK attempts from random seeds and rest poses; the first accepted
+    /// configuration (within limits, every end effector within 0.1 m per axis and
+    /// 0.05 rad of its target, collision-free).
+    fn goal(
+        &self,
+        robot: &Robot,
+        checker: &mut Checker,
+        targets: &[Isometry3<f64>],
+        rng: &mut SmallRng,
+    ) -> Option<Vec<f64>> {
+        let settings = IkSettings::default();
+        for _ in 0..IK_ATTEMPTS {
+            let mut q = robot.random_configuration(rng);
+            for (&ee, target) in robot.end_effectors.iter().zip(targets) {
+                let mut seed_q = robot.random_configuration(rng);
+                let rest = robot.random_configuration(rng);
+                robot.solve_ik(ee, target, &mut seed_q, &rest, &settings);
+                for k in robot.chain(ee) {
+                    q[k] = seed_q[k];
+                }
+            }
+            if robot.within_limits(&q)
+                && reaches(robot, &q, targets, 0.1, 0.05)
+                && checker.valid(&q)
+            {
+                return Some(q);
+            }
+        }
+        None
+    }
+}
+
+/// The default LBKPIECE1 projection: the first two joints.
+pub fn first_two_joints(d: usize) -> [Vec<f64>; 2] {
+    let mut a = vec![0.0; d];
+    let mut b = vec![0.0; d];
+    a[0] = 1.0;
+    b[1] = 1.0;
+    [a, b]
+}
+
+/// The angle between two orientations, `arccos(2⟨q₁, q₂⟩² − 1)`.
+pub fn angle_between(a: &UnitQuaternion<f64>, b: &UnitQuaternion<f64>) -> f64 {
+    let dot = a.coords.dot(&b.coords);
+    (2.0 * dot * dot - 1.0).clamp(-1.0, 1.0).acos()
+}
+
+/// Whether every end effector at `q` is within `tolerance` metres per axis and
+/// `angle` radians of its target.
+pub fn reaches(
+    robot: &Robot,
+    q: &[f64],
+    targets: &[Isometry3<f64>],
+    tolerance: f64,
+    angle: f64,
+) -> bool {
+    let mut poses = Vec::new();
+    robot.link_poses(q, &mut poses);
+    robot.end_effectors.iter().zip(targets).all(|(&ee, t)| {
+        let p = poses[ee];
+        let dp = p.translation.vector - t.translation.vector;
+        dp.iter().all(|v| v.abs() <= tolerance) && angle_between(&p.rotation, &t.rotation) <= angle
+    })
+}
+
+/// Which list of problems.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum List {
+    /// Training problems.
+    Train,
+    /// Test problems.
+    Test,
+}
+
+/// Generated problems shared by every planner and problem set of the process: a
+/// problem is made once per (maker key, list, index).
+#[derive(Default)]
+pub struct Cache {
+    made: Mutex<HashMap<(String, List, usize), Arc<Slot>>>,
+}
+
+/// One problem, made once (or the error of making it).
+type Slot = OnceLock<Result<Arc<Solved>, String>>;
+
+impl Cache {
+    /// The process-wide cache.
+    pub fn global() -> &'static Cache {
+        static CACHE: OnceLock<Cache> = OnceLock::new();
+        CACHE.get_or_init(Cache::default)
+    }
+
+    /// Problem `index` of `list`, made by `maker` from `data_seed` if not yet made.
+    /// `key` names the maker's settings.
+    pub fn get(
+        &self,
+        key: &str,
+        maker: &Maker,
+        data_seed: u64,
+        list: List,
+        index: usize,
+    ) -> Result<Arc<Solved>> {
+        let slot = {
+            let mut made = self.made.lock().unwrap_or_else(|p| p.into_inner());
+            made.entry((key.to_owned(), list, index))
+                .or_default()
+                .clone()
+        };
+        let stream = match list {
+            List::Train => "sbmp/train",
+            List::Test => "sbmp/test",
+        };
+        slot.get_or_init(|| {
+            maker
+                .make(seed::derive(data_seed, stream, index as u64))
+                .map(Arc::new)
+                .map_err(|e| e.message().to_owned())
+        })
+        .clone()
+        .map_err(Error::new)
+    }
+}
+
+/// Problems read from a folder of the original's files.
+pub struct Folder {
+    /// Training problems with their bases, in file order.
+    pub train: Vec<Solved>,
+    /// Test problems.
+    pub test: Vec<Solved>,
+}
+
+impl Folder {
+    /// Reads `dir` in the paper's layout (`train/` and `test/`, the first 100 test
+    /// files) or the package's (one folder, files 000–899 train and 900–999 test).
+    pub fn read(dir: &Path, env: Env, d: usize) -> Result<Folder> {
+        if dir.join("train").is_dir() {
+            let train = read_list(&dir.join("train"), env, d, None)?;
+            let test = read_list(&dir.join("test"), env, d, Some(100))?;
+            Ok(Folder { train, test })
+        } else {
+            let mut all = read_list(dir, env, d, None)?;
+            if all.len() < 2 {
+                bail!(
+                    "{} holds {} problems: a package-layout folder needs at least 2",
+                    dir.display(),
+                    all.len()
+                );
+            }
+            let cut = (all.len() * 9 / 10).max(1);
+            let test = all.split_off(cut);
+            Ok(Folder { train: all, test })
+        }
+    }
+}
+
+fn read_list(dir: &Path, env: Env, d: usize, most: Option<usize>) -> Result<Vec<Solved>> {
+    let mut indices: Vec<String> = std::fs::read_dir(dir)
+        .map_err(|e| {
+            Error::new(format!(
+                "cannot read the dataset folder {}: {e}",
+                dir.display()
+            ))
+        })?
+        .filter_map(|e| e.ok())
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().into_owned();
+            name.strip_prefix("task")
+                .and_then(|n| n.strip_suffix(".yaml"))
+                .map(str::to_owned)
+        })
+        .collect();
+    indices.sort();
+    if let Some(most) = most {
+        indices.truncate(most);
+    }
+    if indices.is_empty() {
+        bail!("{} has no taskNNN.yaml files", dir.display());
+    }
+    indices
+        .iter()
+        .map(|n| read_problem(dir, n, env, d))
+        .collect()
+}
+
+fn yaml(path: &Path) -> Result<serde_norway::Value> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
+    serde_norway::from_str(&text)
+        .map_err(|e| Error::new(format!("{}: not YAML: {e}", path.display())))
+}
+
+fn floats(
+    v: &serde_norway::Value,
+    len: usize,
+    what: &str,
+) -> std::result::Result<Vec<f64>, String> {
+    let list = v
+        .as_sequence()
+        .ok_or_else(|| format!("{what} is not a list"))?;
+    let out: Vec<f64> = list
+        .iter()
+        .map(|x| {
+            x.as_f64()
+                .ok_or_else(|| format!("{what} holds a non-number"))
+        })
+        .collect::<std::result::Result<_, _>>()?;
+    if out.len() != len {
+        return Err(format!("{what} has {} numbers, expected {len}", out.len()));
+    }
+    Ok(out)
+}
+
+fn pose_of(v: &serde_norway::Value, what: &str) -> std::result::Result<Isometry3<f64>, String> {
+    let p = floats(&v["position"], 3, &format!("{what}.position"))?;
+    let q = floats(&v["orientation"], 4, &format!("{what}.orientation"))?;
+    let rotation = UnitQuaternion::from_quaternion(Quaternion::new(q[3], q[0], q[1], q[2]));
+    Ok(Isometry3::from_parts(
+        Translation3::new(p[0], p[1], p[2]),
+        rotation,
+    ))
+}
+
+fn read_problem(dir: &Path, n: &str, env: Env, d: usize) -> Result<Solved> {
+    let file = |kind: &str| dir.join(format!("{kind}{n}.yaml"));
+    let bad = |kind: &str, e: String| Error::new(format!("{}: {e}", file(kind).display()));
+    let task = yaml(&file("task"))?;
+    let start = floats(&task["start"], d, "start").map_err(|e| bad("task", e))?;
+    let goal = floats(&task["goal"], d, "goal").map_err(|e| bad("task", e))?;
+    let scene_yaml = yaml(&file("scene"))?;
+    let objects = match env {
+        Env::Bookshelf => {
+            let mut o = vec![(
+                "bookshelf".to_string(),
+                pose_of(&scene_yaml["bookshelf"], "bookshelf").map_err(|e| bad("scene", e))?,
+            )];
+            let cans = scene_yaml["cans"]
+                .as_sequence()
+                .filter(|c| c.len() == 9)
+                .ok_or_else(|| bad("scene", "cans must be a list of 9 poses".into()))?;
+            for (i, c) in cans.iter().enumerate() {
+                o.push((
+                    format!("can{i}"),
+                    pose_of(c, "can").map_err(|e| bad("scene", e))?,
+                ));
+            }
+            o
+        }
+        _ => env
+            .objects()
+            .into_iter()
+            .map(|name| {
+                pose_of(&scene_yaml[name.as_str()], &name)
+                    .map(|p| (name, p))
+                    .map_err(|e| bad("scene", e))
+            })
+            .collect::<Result<_>>()?,
+    };
+    let basis_yaml = yaml(&file("basis"))?;
+    let basis = basis_yaml
+        .as_sequence()
+        .ok_or_else(|| bad("basis", "not a list of waypoints".into()))?
+        .iter()
+        .map(|w| floats(w, d, "a waypoint").map_err(|e| bad("basis", e)))
+        .collect::<Result<Vec<_>>>()?;
+    if basis.is_empty() {
+        return Err(bad("basis", "no waypoints".into()));
+    }
+    Ok(Solved {
+        instance: Instance {
+            scene: Scene { objects },
+            start,
+            goal,
+        },
+        basis,
+        rejected: Rejected::default(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::SELF_ALLOWANCE;
+
+    pub(crate) fn maker(env: Env) -> Maker {
+        let robot = Arc::new(env.robot().robot().unwrap());
+        let space = robot.space();
+        Maker {
+            env,
+            geometry: Geometry::Paper,
+            shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+            space,
+            solve_iterations: 50_000,
+            interpolate: false,
+        }
+    }
+
+    #[test]
+    fn generated_problems_are_valid_and_reach_their_targets() {
+        for env in [Env::Cage, Env::Bookshelf] {
+            let m = maker(env);
+            for s in 0..2 {
+                let solved = m.make(s).unwrap();
+                let i = &solved.instance;
+                let mut c = m.checker(&i.scene).unwrap();
+                assert!(c.valid(&i.start) && c.valid(&i.goal), "{env:?}");
+                assert!(solved.basis.iter().all(|w| c.valid(w)), "{env:?}");
+                assert_eq!(solved.basis.first(), Some(&i.start));
+                assert_eq!(solved.basis.last(), Some(&i.goal));
+            }
+        }
+    }
+}

@@ -1,0 +1,540 @@
+//! `SBMPHyp[env, planner, ...]`: the domain the host loads. A planner call decodes the
+//! learned parameters (spec §9), plans from the problem's start to its goal in its
+//! scene, and scores the result (spec §11).
+
+use std::{
+    path::PathBuf,
+    sync::{Arc, OnceLock},
+    time::Duration,
+};
+
+use opof_sdk::{
+    bail,
+    rand::{rngs::SmallRng, seq::SliceRandom, SeedableRng},
+    Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
+    ParameterSpace, Parameters, Planner, Problem, ProblemList, ProblemSet, Record, Result,
+    Signature, Split, Value,
+};
+
+use crate::{
+    collision::{RobotShapes, SELF_ALLOWANCE},
+    dataset::{Cache, Folder, Instance, List, Maker, Solved},
+    env::{Env, Geometry},
+    planner::{
+        experience::{ExperienceSampler, Library},
+        lbkpiece, rrt_connect, Budget, Query, Termination,
+    },
+};
+
+/// Which planner the parameters drive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PlannerKind {
+    /// RRTConnect with the experience sampler.
+    RrtConnect,
+    /// LBKPIECE1 with a learned projection.
+    Lbkpiece1,
+}
+
+/// Which release of the original the domain follows (spec §0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Profile {
+    /// v0.2.0: the paper's. RRTConnect learns its range too; time budgets.
+    Paper,
+    /// v0.3.0: RRTConnect's range fixed per robot; iteration budgets.
+    Package,
+}
+
+/// The time budget of an environment in the paper profile.
+fn seconds(env: Env) -> f64 {
+    match env {
+        Env::Cage => 1.0,
+        Env::Bookshelf => 2.0,
+        Env::Table => 3.0,
+    }
+}
+
+/// The iteration budget of the package profile.
+fn iterations(env: Env, planner: PlannerKind) -> u64 {
+    let base = match env {
+        Env::Cage => 1000,
+        Env::Bookshelf => 3000,
+        Env::Table => 5000,
+    };
+    match planner {
+        PlannerKind::RrtConnect => base,
+        PlannerKind::Lbkpiece1 => 2 * base,
+    }
+}
+
+/// What every problem set and planner of a domain shares.
+struct Shared {
+    env: Env,
+    planner: PlannerKind,
+    profile: Profile,
+    budget: Budget,
+    maker: Maker,
+    key: String,
+    data_seed: u64,
+    train: usize,
+    test: usize,
+    experiences: usize,
+    sigma: f64,
+    folder: Option<Folder>,
+    library: OnceLock<std::result::Result<Library, String>>,
+}
+
+impl Shared {
+    fn problem(&self, list: List, index: usize) -> Result<Arc<Solved>> {
+        match &self.folder {
+            Some(folder) => {
+                let solved = match list {
+                    List::Train => &folder.train,
+                    List::Test => &folder.test,
+                };
+                Ok(Arc::new(solved[index].clone()))
+            }
+            None => Cache::global().get(&self.key, &self.maker, self.data_seed, list, index),
+        }
+    }
+
+    /// Makes problems `0..n` of `list` on all cores (each once per process).
+    fn prepare(&self, list: List, n: usize) -> Result<()> {
+        if self.folder.is_some() {
+            return Ok(());
+        }
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        let next = std::sync::atomic::AtomicUsize::new(0);
+        std::thread::scope(|s| {
+            let workers: Vec<_> = (0..threads.min(n.max(1)))
+                .map(|_| {
+                    s.spawn(|| -> Result<()> {
+                        loop {
+                            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                            if i >= n {
+                                return Ok(());
+                            }
+                            self.problem(list, i)?;
+                        }
+                    })
+                })
+                .collect();
+            workers.into_iter().try_for_each(|w| {
+                w.join()
+                    .map_err(|_| Error::new("problem generation panicked"))?
+            })
+        })
+    }
+
+    /// The experience library: the bases of the first training problems.
+    fn library(&self) -> Result<Library> {
+        self.library
+            .get_or_init(|| {
+                self.prepare(List::Train, self.experiences)
+                    .and_then(|()| {
+                        (0..self.experiences)
+                            .map(|i| self.problem(List::Train, i).map(|s| s.basis.clone()))
+                            .collect::<Result<Vec<_>>>()
+                    })
+                    .map(Arc::new)
+                    .map_err(|e| e.message().to_owned())
+            })
+            .clone()
+            .map_err(Error::new)
+    }
+
+    fn to_problem(&self, index: usize, solved: &Solved) -> Result<Problem> {
+        let i = &solved.instance;
+        let mut features = self.maker.env.scene_features(&i.scene, false);
+        features.extend(i.start.iter().map(|&v| v as f32));
+        features.extend(i.goal.iter().map(|&v| v as f32));
+        Ok(Problem {
+            id: index as u64,
+            features: vec![opof_sdk::Tensor::vector(features)],
+            payload: serde_json::to_vec(i).map_err(|e| Error::new(e.to_string()))?,
+        })
+    }
+
+    fn spaces(&self) -> Vec<ParameterSpace> {
+        let d = self.maker.space.dim();
+        match (self.planner, self.profile) {
+            (PlannerKind::RrtConnect, Profile::Paper) => vec![
+                ParameterSpace::Interval { count: 1 },
+                ParameterSpace::Simplex {
+                    count: 1,
+                    dim: self.experiences,
+                },
+            ],
+            (PlannerKind::RrtConnect, Profile::Package) => vec![ParameterSpace::Simplex {
+                count: 1,
+                dim: self.experiences,
+            }],
+            (PlannerKind::Lbkpiece1, _) => vec![
+                ParameterSpace::Interval { count: 3 },
+                ParameterSpace::Interval { count: 2 * d },
+            ],
+        }
+    }
+}
+
+/// `SBMPHyp[env, planner]`.
+pub struct SbmpHyp {
+    spec: String,
+    shared: Arc<Shared>,
+}
+
+impl DomainFactory for SbmpHyp {
+    fn signature() -> Signature {
+        Signature::new(
+            "SBMPHyp",
+            "learned parameters of a sampling-based motion planner (UR5 in a cage, Fetch at a bookshelf)",
+        )
+        .required("env", "Cage or Bookshelf (Table: with data=DIR only)")
+        .required("planner", "RRTConnect or LBKPIECE1")
+        .optional("profile", Value::Str("paper".into()), "paper (v0.2.0) or package (v0.3.0)")
+        .optional(
+            "budget",
+            Value::Str("default".into()),
+            "time (1/2/3 s, objective -seconds), iterations (objective -iterations/budget), or the profile's default",
+        )
+        .optional("train", Value::Int(1000), "generated training problems")
+        .optional("test", Value::Int(100), "generated test problems")
+        .optional("experiences", Value::Int(50), "paths in RRTConnect's experience library")
+        .optional("data_seed", Value::Int(0), "seed of the generated problems")
+        .optional(
+            "data",
+            Value::None,
+            "a folder of the original's scene/task/basis YAML files instead of generated problems",
+        )
+        .optional(
+            "sigma",
+            Value::Float(0.2),
+            "σ of the experience sampler, divided by the number of joints as in the original",
+        )
+    }
+
+    fn create(args: &Args) -> Result<Self> {
+        let env = Env::parse(&args.get::<String>("env")?)?;
+        let planner = match args.get::<String>("planner")?.as_str() {
+            "RRTConnect" => PlannerKind::RrtConnect,
+            "LBKPIECE1" => PlannerKind::Lbkpiece1,
+            other => bail!("SBMPHyp has no planner '{other}': use RRTConnect or LBKPIECE1"),
+        };
+        let profile = match args.get::<String>("profile")?.as_str() {
+            "paper" => Profile::Paper,
+            "package" => Profile::Package,
+            other => bail!("unknown profile '{other}': use paper or package"),
+        };
+        let budget = match (args.get::<String>("budget")?.as_str(), profile) {
+            ("time", _) | ("default", Profile::Paper) => {
+                Budget::Time(Duration::from_secs_f64(seconds(env)))
+            }
+            ("iterations", _) | ("default", Profile::Package) => {
+                Budget::Iterations(iterations(env, planner))
+            }
+            (other, _) => bail!("unknown budget '{other}': use time, iterations or default"),
+        };
+        let positive = |name: &str| -> Result<usize> {
+            let v: i64 = args.get(name)?;
+            if v < 1 {
+                bail!("{name} must be at least 1, got {v}");
+            }
+            Ok(v as usize)
+        };
+        let (train, test, experiences) = (
+            positive("train")?,
+            positive("test")?,
+            positive("experiences")?,
+        );
+        let geometry = match profile {
+            Profile::Paper => Geometry::Paper,
+            Profile::Package => Geometry::Package,
+        };
+        let robot = Arc::new(env.robot().robot()?);
+        let space = robot.space();
+        let d = space.dim();
+        let folder = args
+            .get::<Option<String>>("data")?
+            .map(|dir| Folder::read(&PathBuf::from(dir), env, d))
+            .transpose()?;
+        if folder.is_none() && env == Env::Table {
+            bail!(
+                "generating Table problems is not supported yet (the project's Baxter model finds the crossed-arm goals in collision): pass data=DIR with the original's Table files"
+            );
+        }
+        let (train, test) = match &folder {
+            Some(f) => (f.train.len(), f.test.len()),
+            None => (train, test),
+        };
+        if experiences > train {
+            bail!("experiences ({experiences}) cannot exceed the training problems ({train})");
+        }
+        let data_seed = args.get::<i64>("data_seed")? as u64;
+        let sigma: f64 = args.get("sigma")?;
+        let key = format!("{env:?}/{geometry:?}/{data_seed}");
+        Ok(SbmpHyp {
+            spec: args.canonical(),
+            shared: Arc::new(Shared {
+                env,
+                planner,
+                profile,
+                budget,
+                maker: Maker {
+                    env,
+                    geometry,
+                    shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+                    space,
+                    solve_iterations: 50_000,
+                    interpolate: profile == Profile::Package && env == Env::Bookshelf,
+                },
+                key,
+                data_seed,
+                train,
+                test,
+                experiences,
+                sigma,
+                folder,
+                library: OnceLock::new(),
+            }),
+        })
+    }
+
+    fn default_spec() -> String {
+        "SBMPHyp[Cage, RRTConnect, budget=iterations]".into()
+    }
+}
+
+impl Domain for SbmpHyp {
+    fn info(&self) -> DomainInfo {
+        let s = &self.shared;
+        let dim = s.env.scene_feature_len() + 2 * s.maker.space.dim();
+        DomainInfo {
+            spec: self.spec.clone(),
+            description: Self::signature().doc,
+            parameters: s.spaces(),
+            features: vec![FeatureSpec {
+                name: "scene features, start, goal".into(),
+                kind: FeatureKind::Flat { len: dim },
+            }],
+            objective_range: match s.budget {
+                Budget::Time(t) => [-t.as_secs_f64(), 0.0],
+                Budget::Iterations(_) => [-1.0, 0.0],
+            },
+            references: Vec::new(),
+        }
+    }
+
+    fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>> {
+        let s = &self.shared;
+        let (list, n) = match split {
+            Split::Train => (List::Train, s.train),
+            Split::Test => (List::Test, s.test),
+        };
+        if list == List::Test || s.folder.is_some() {
+            // Made up front (in parallel): evaluation visits them all.
+            s.prepare(list, n)?;
+            let problems = (0..n)
+                .map(|i| s.problem(list, i).and_then(|p| s.to_problem(i, &p)))
+                .collect::<Result<Vec<_>>>()?;
+            return Ok(Box::new(ProblemList::new(problems, split, seed)));
+        }
+        let mut order: Vec<usize> = (0..n).collect();
+        let mut rng = SmallRng::seed_from_u64(seed);
+        order.shuffle(&mut rng);
+        Ok(Box::new(Generated {
+            shared: self.shared.clone(),
+            order,
+            cursor: 0,
+            rng,
+        }))
+    }
+
+    fn planner(&self) -> Result<Box<dyn Planner>> {
+        Ok(Box::new(SbmpPlanner {
+            shared: self.shared.clone(),
+        }))
+    }
+}
+
+/// Training problems made when first visited, in an order reshuffled every pass.
+struct Generated {
+    shared: Arc<Shared>,
+    order: Vec<usize>,
+    cursor: usize,
+    rng: SmallRng,
+}
+
+impl ProblemSet for Generated {
+    fn next(&mut self, _previous: Option<&Record>) -> Result<Problem> {
+        if self.cursor == self.order.len() {
+            self.cursor = 0;
+            self.order.shuffle(&mut self.rng);
+        }
+        let index = self.order[self.cursor];
+        self.cursor += 1;
+        let solved = self.shared.problem(List::Train, index)?;
+        self.shared.to_problem(index, &solved)
+    }
+
+    fn len(&self) -> Option<usize> {
+        Some(self.order.len())
+    }
+
+    fn get(&self, index: usize) -> Option<Problem> {
+        let solved = self.shared.problem(List::Train, index).ok()?;
+        self.shared.to_problem(index, &solved).ok()
+    }
+}
+
+/// One planner call per problem.
+struct SbmpPlanner {
+    shared: Arc<Shared>,
+}
+
+impl Planner for SbmpPlanner {
+    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+        let s = &self.shared;
+        let spaces = s.spaces();
+        parameters.validate(&spaces)?;
+        let instance: Instance = serde_json::from_slice(&problem.payload)
+            .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
+        let d = s.maker.space.dim();
+        if instance.start.len() != d || instance.goal.len() != d {
+            bail!("the problem's start and goal need {d} joints");
+        }
+        let mut rng = SmallRng::seed_from_u64(seed);
+        let mut checker = s.maker.checker(&instance.scene)?;
+        let mut start = instance.start.clone();
+        let mut goal = instance.goal.clone();
+        s.maker.space.wrap(&mut start);
+        s.maker.space.wrap(&mut goal);
+        let mut stop = Termination::new(s.budget);
+        let mut query = Query {
+            space: &s.maker.space,
+            checker: &mut checker,
+            start,
+            goal,
+        };
+        let p = &parameters.0;
+        let solution = match s.planner {
+            PlannerKind::RrtConnect => {
+                let (range, weights) = match s.profile {
+                    Profile::Paper => (0.01 + 4.99 * p[0].data[0] as f64, &p[1]),
+                    Profile::Package => (package_range(s.env), &p[0]),
+                };
+                let weights: Vec<f64> = weights.row(0).iter().map(|&w| w as f64).collect();
+                let sampler = ExperienceSampler::new(s.library()?, &weights, s.sigma, false)?;
+                rrt_connect::solve(&mut query, range, &mut stop, &mut rng, |space, r, out| {
+                    sampler.sample(space, r, out)
+                })
+            }
+            PlannerKind::Lbkpiece1 => {
+                let h = &p[0].data;
+                let w: Vec<f64> = p[1].data.iter().map(|&v| v as f64).collect();
+                let settings = lbkpiece::Settings {
+                    range: 0.01 + 4.99 * h[0] as f64,
+                    border_fraction: 0.001 + 0.999 * h[1] as f64,
+                    min_valid_path_fraction: 0.001 + 0.999 * h[2] as f64,
+                    projection: [w[..d].to_vec(), w[d..].to_vec()],
+                };
+                lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng)
+            }
+        };
+        let seconds = (stop.elapsed() * 1000.0).round() / 1000.0;
+        let objective = match (s.budget, solution.success) {
+            (Budget::Time(_), true) => -seconds,
+            (Budget::Time(t), false) => -t.as_secs_f64(),
+            (Budget::Iterations(b), true) => -(solution.iterations as f64) / b as f64,
+            (Budget::Iterations(_), false) => -1.0,
+        };
+        let length = solution.length(&s.maker.space);
+        let mut outcome = Outcome::new(objective)
+            .with_metric("success", if solution.success { 1.0 } else { 0.0 })
+            .with_metric("iterations", solution.iterations as f64)
+            .with_metric("checks", checker.checks() as f64);
+        if solution.success {
+            outcome = outcome
+                .with_metric("time", seconds)
+                .with_metric("length", length);
+        }
+        outcome.artifact =
+            Some(serde_json::to_vec(&solution.path).map_err(|e| Error::new(e.to_string()))?);
+        Ok(outcome)
+    }
+}
+
+/// The package profile's fixed RRTConnect range (0 means OMPL's automatic range).
+fn package_range(env: Env) -> f64 {
+    match env {
+        Env::Cage => 0.0,
+        Env::Bookshelf => 0.7611,
+        Env::Table => 0.5,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn domain(spec: &str) -> Result<SbmpHyp> {
+        SbmpHyp::create(&SbmpHyp::signature().parse(spec)?)
+    }
+
+    fn widths(d: &SbmpHyp) -> (usize, usize) {
+        let info = d.info();
+        let x = info.parameters.iter().map(|p| p.size()).sum();
+        let c = match info.features[0].kind {
+            FeatureKind::Flat { len } => len,
+            _ => unreachable!("one flat feature"),
+        };
+        (x, c)
+    }
+
+    #[test]
+    fn parameter_and_feature_widths_follow_the_spec() {
+        for (spec, x, c) in [
+            ("SBMPHyp[Cage, RRTConnect]", 51, 26),
+            ("SBMPHyp[Cage, RRTConnect, profile=package]", 50, 26),
+            ("SBMPHyp[Cage, LBKPIECE1]", 15, 26),
+            ("SBMPHyp[Bookshelf, LBKPIECE1]", 19, 86),
+            ("SBMPHyp[Bookshelf, RRTConnect]", 51, 86),
+        ] {
+            assert_eq!(widths(&domain(spec).unwrap()), (x, c), "{spec}");
+        }
+    }
+
+    #[test]
+    fn budgets_follow_the_profiles() {
+        let paper = domain("SBMPHyp[Bookshelf, RRTConnect]").unwrap();
+        assert_eq!(paper.shared.budget, Budget::Time(Duration::from_secs(2)));
+        let package = domain("SBMPHyp[Cage, LBKPIECE1, profile=package]").unwrap();
+        assert_eq!(package.shared.budget, Budget::Iterations(2000));
+        assert_eq!(package.info().objective_range, [-1.0, 0.0]);
+    }
+
+    #[test]
+    fn lbkpiece_parameters_decode_row_major() {
+        // 2 × d projection: the first d values are row 0.
+        let d =
+            domain("SBMPHyp[Cage, LBKPIECE1, budget=iterations, train=2, test=1, experiences=1]")
+                .unwrap();
+        let set = d.problem_set(Split::Test, 0).unwrap();
+        let problem = set.get(0).unwrap();
+        let mut planner = d.planner().unwrap();
+        let params = Parameters(vec![
+            opof_sdk::Tensor::new(vec![3, 1], vec![0.5, 0.9, 0.5]).unwrap(),
+            opof_sdk::Tensor::new(
+                vec![12, 1],
+                (0..12).map(|i| (i as f32 + 1.0) / 13.0).collect(),
+            )
+            .unwrap(),
+        ]);
+        let a = planner.plan(&problem, &params, 3).unwrap();
+        let b = planner.plan(&problem, &params, 3).unwrap();
+        // An iteration budget is deterministic (the wall time is not).
+        assert_eq!(a.objective, b.objective);
+        assert_eq!(a.artifact, b.artifact);
+        assert!(planner
+            .plan(&problem, &Parameters(vec![params.0[0].clone()]), 3)
+            .is_err());
+    }
+}

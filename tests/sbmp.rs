@@ -1,0 +1,106 @@
+//! `SBMPHyp` through the host: generated Cage and Bookshelf problems, planner calls of
+//! both planners with deterministic iteration budgets, training and evaluation, and the
+//! errors of bad specs.
+
+mod support;
+
+use support::{arg, fails, json, objectives, ok};
+
+/// Small generated sets so the test makes few problems (each needs IK and a solve).
+const CAGE: &str = "SBMPHyp[Cage, RRTConnect, budget=iterations, train=6, test=3, experiences=3]";
+
+#[test]
+fn probe_plans_cage_problems_with_both_planners() {
+    for (domain, planner) in [
+        (CAGE, "RRTConnect"),
+        (
+            "SBMPHyp[Cage, LBKPIECE1, budget=iterations, train=6, test=3, experiences=3]",
+            "LBKPIECE1",
+        ),
+    ] {
+        let report: serde_json::Value = serde_json::from_str(&ok(&[
+            "probe",
+            "--domain",
+            domain,
+            "--calls",
+            "12",
+            "--workers",
+            "1",
+            "--json",
+        ]))
+        .unwrap();
+        assert_eq!(report["calls"], 12, "{planner}");
+        assert_eq!(report["failures"], 0, "{planner}");
+        let mean = report["objective_mean"].as_f64().unwrap();
+        assert!((-1.0..0.0).contains(&mean), "{planner}: {mean}");
+        let success = report["metrics"]["success"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&success), "{planner}: {report}");
+    }
+}
+
+#[test]
+fn training_on_cage_is_reproducible_with_one_worker() {
+    let tmp = tempfile::tempdir().unwrap();
+    let run = |name: &str| {
+        let dir = tmp.path().join(name);
+        ok(&[
+            "train",
+            "--domain",
+            CAGE,
+            "--algo",
+            "random[batch=4]",
+            "--calls",
+            "16",
+            "--eval-every",
+            "8",
+            "--workers",
+            "1",
+            "--out",
+            arg(&dir),
+        ]);
+        json(&dir.join("summary.json"))
+    };
+    let (a, b) = (run("a"), run("b"));
+    assert_eq!(a["status"], "finished");
+    assert_eq!(a["calls"], 16);
+    assert_eq!(a["failed_calls"], 0);
+    assert_eq!(objectives(&a), objectives(&b));
+    let success = a["final"]["metrics"]["success"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&success), "{a}");
+}
+
+#[test]
+fn bookshelf_problems_are_generated_and_planned() {
+    let report: serde_json::Value = serde_json::from_str(&ok(&[
+        "probe",
+        "--domain",
+        "SBMPHyp[Bookshelf, RRTConnect, budget=iterations, train=2, test=2, experiences=2]",
+        "--calls",
+        "4",
+        "--workers",
+        "1",
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(report["failures"], 0);
+}
+
+#[test]
+fn bad_specs_get_one_line_each() {
+    for (domain, says) in [
+        ("SBMPHyp[Kitchen, RRTConnect]", "no environment 'Kitchen'"),
+        ("SBMPHyp[Cage, PRM]", "no planner 'PRM'"),
+        ("SBMPHyp[Table, RRTConnect]", "data=DIR"),
+        (
+            "SBMPHyp[Cage, RRTConnect, train=2, experiences=5]",
+            "cannot exceed",
+        ),
+        (
+            "SBMPHyp[Cage, RRTConnect, data=/nonexistent]",
+            "cannot read",
+        ),
+    ] {
+        let err = fails(&["probe", "--domain", domain, "--calls", "1"]);
+        assert!(err.contains(says), "{domain}: {err}");
+    }
+}
