@@ -104,3 +104,14 @@ fn bad_specs_get_one_line_each() {
         assert!(err.contains(says), "{domain}: {err}");
     }
 }
+
+#[test]
+fn render_draws_both_views_of_a_problem() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("cage.svg");
+    ok(&["render", "--domain", CAGE, "--out", arg(&out)]);
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(svg.contains("top (x, y)") && svg.contains("side (x, z)"));
+    // Cage boxes, the cube, and the robot's pieces at start and goal.
+    assert!(svg.matches("<polygon").count() > 40, "{svg}");
+}

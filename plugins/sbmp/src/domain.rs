@@ -24,6 +24,7 @@ use crate::{
         experience::{ExperienceSampler, Library},
         lbkpiece, rrt_connect, Budget, Query, Termination,
     },
+    render,
 };
 
 /// Which planner the parameters drive.
@@ -352,6 +353,34 @@ impl Domain for SbmpHyp {
         Ok(Box::new(SbmpPlanner {
             shared: self.shared.clone(),
         }))
+    }
+
+    /// Top and side views of the scene, the robot at start (grey) and goal (blue), and
+    /// the end-effector trace of the outcome's path (red).
+    fn render(
+        &self,
+        problem: &Problem,
+        _parameters: Option<&Parameters>,
+        outcome: Option<&Outcome>,
+    ) -> Result<Option<String>> {
+        let s = &self.shared;
+        let instance: Instance = serde_json::from_slice(&problem.payload)
+            .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
+        let path: Vec<Vec<f64>> = outcome
+            .and_then(|o| o.artifact.as_deref())
+            .map(serde_json::from_slice)
+            .transpose()
+            .map_err(|e| Error::new(format!("not an SBMPHyp path: {e}")))?
+            .unwrap_or_default();
+        let obstacles = s.env.obstacles(&instance.scene, s.maker.geometry)?;
+        Ok(Some(render::scene_svg(
+            &format!("{} problem {}", self.spec, problem.id),
+            s.maker.robot(),
+            &obstacles,
+            &instance.start,
+            &instance.goal,
+            &path,
+        )))
     }
 }
 

@@ -10,6 +10,7 @@ pub mod domain;
 pub mod env;
 pub mod motion;
 pub mod planner;
+pub mod render;
 pub mod robot;
 pub mod space;
 
