@@ -50,7 +50,8 @@ pub fn command(args: &[&str]) -> Command {
 }
 
 /// The command `opof-host ARGS --plugin-dir DIR --quiet`, in a clean environment whose
-/// registry (`OPOF_REGISTRY`) is empty, so that what the user installed is not seen.
+/// registry (`OPOF_REGISTRY`) is empty, so that what the user installed is not seen,
+/// and whose SBMP problem cache (`OPOF_SBMP_CACHE`) is under the build directory.
 pub fn command_in(dir: &Path, args: &[&str]) -> Command {
     let mut command = Command::new(env!("CARGO_BIN_EXE_opof-host"));
     command
@@ -61,6 +62,8 @@ pub fn command_in(dir: &Path, args: &[&str]) -> Command {
         .env_remove("OPOF_PLUGIN_PATH")
         .env_remove("OPOF_CONCURRENCY")
         .env("OPOF_REGISTRY", plugin_dir().join("no-registry"))
+        // Generated motion-planning problems are cached beside the build, not in $HOME.
+        .env("OPOF_SBMP_CACHE", env!("CARGO_TARGET_TMPDIR"))
         // cargo test puts libtorch's directory there; the plugins must not need it.
         .env_remove("LD_LIBRARY_PATH");
     command

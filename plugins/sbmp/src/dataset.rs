@@ -83,6 +83,27 @@ impl Maker {
         self.shapes.robot()
     }
 
+    /// A name for everything that decides what [`Maker::make`] makes: the generator's
+    /// version, the environment, geometry, robot model, budget and the data seed.
+    pub fn fingerprint(&self, data_seed: u64) -> String {
+        // FNV-1a over the robot's description and the settings.
+        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+        let robot = self.env.robot();
+        let text = format!(
+            "{}{}{:?}{}{}{}",
+            robot.urdf(),
+            robot.srdf(),
+            self.geometry,
+            self.solve_iterations,
+            self.interpolate,
+            crate::collision::SELF_ALLOWANCE
+        );
+        for b in text.bytes() {
+            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+        format!("v1-{}-{data_seed}-{h:016x}", self.env.name())
+    }
+
     /// A checker for `scene`.
     pub fn checker(&self, scene: &Scene) -> Result<Checker> {
         Ok(Checker::new(
@@ -260,13 +281,67 @@ impl Cache {
             List::Test => "sbmp/test",
         };
         slot.get_or_init(|| {
-            maker
+            let file = disk_dir().map(|d| {
+                d.join(maker.fingerprint(data_seed))
+                    .join(format!("{stream}-{index}.json").replace('/', "-"))
+            });
+            if let Some(solved) = file.as_deref().and_then(read_cached) {
+                return Ok(Arc::new(solved));
+            }
+            let solved = maker
                 .make(seed::derive(data_seed, stream, index as u64))
-                .map(Arc::new)
-                .map_err(|e| e.message().to_owned())
+                .map_err(|e| e.message().to_owned())?;
+            if let Some(file) = &file {
+                write_cached(file, &solved);
+            }
+            Ok(Arc::new(solved))
         })
         .clone()
         .map_err(Error::new)
+    }
+}
+
+/// Where generated problems are kept between processes: `OPOF_SBMP_CACHE`, else the
+/// user's cache folder (`~/.cache/opof-rs/sbmp`); `OPOF_SBMP_CACHE=` (empty) turns it off.
+pub fn disk_dir() -> Option<std::path::PathBuf> {
+    match std::env::var_os("OPOF_SBMP_CACHE") {
+        Some(v) if v.is_empty() => None,
+        Some(v) => Some(v.into()),
+        None => dirs::cache_dir().map(|d| d.join("opof-rs").join("sbmp")),
+    }
+}
+
+/// A problem as the disk cache stores it.
+#[derive(Serialize, Deserialize)]
+struct Stored {
+    instance: Instance,
+    basis: Vec<Vec<f64>>,
+}
+
+/// A cached problem, or `None` when the file is missing or unreadable (it is then made
+/// again and rewritten).
+fn read_cached(file: &Path) -> Option<Solved> {
+    let stored: Stored = serde_json::from_slice(&std::fs::read(file).ok()?).ok()?;
+    Some(Solved {
+        instance: stored.instance,
+        basis: stored.basis,
+        rejected: Rejected::default(),
+    })
+}
+
+/// Writes a problem to the cache (atomically: a temporary file renamed); a cache that
+/// cannot be written is skipped.
+fn write_cached(file: &Path, solved: &Solved) {
+    let stored = Stored {
+        instance: solved.instance.clone(),
+        basis: solved.basis.clone(),
+    };
+    let (Some(dir), Ok(bytes)) = (file.parent(), serde_json::to_vec(&stored)) else {
+        return;
+    };
+    let tmp = file.with_extension(format!("tmp{}", std::process::id()));
+    if std::fs::create_dir_all(dir).is_ok() && std::fs::write(&tmp, bytes).is_ok() {
+        let _ = std::fs::rename(&tmp, file);
     }
 }
 
@@ -441,6 +516,21 @@ mod tests {
             solve_iterations: 50_000,
             interpolate: false,
         }
+    }
+
+    #[test]
+    fn the_disk_cache_gives_back_what_was_made() {
+        let dir = tempfile::tempdir().unwrap();
+        let m = maker(Env::Cage);
+        let solved = m.make(7).unwrap();
+        let file = dir.path().join(m.fingerprint(0)).join("p.json");
+        write_cached(&file, &solved);
+        let back = read_cached(&file).unwrap();
+        assert_eq!(back.instance, solved.instance);
+        assert_eq!(back.basis, solved.basis);
+        std::fs::write(&file, b"{ not json").unwrap();
+        assert!(read_cached(&file).is_none(), "a corrupt file is made again");
+        assert_ne!(m.fingerprint(0), m.fingerprint(1));
     }
 
     #[test]
