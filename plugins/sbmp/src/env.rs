@@ -39,26 +39,6 @@ pub struct Obstacle {
     pub shape: SharedShape,
     /// Its world pose.
     pub pose: Isometry3<f64>,
-    /// What it is, for pictures.
-    pub form: Form,
-}
-
-/// The primitive an obstacle was built from, for rendering.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Form {
-    /// A box of these half extents.
-    Box([f64; 3]),
-    /// A z cylinder (radius, half height).
-    Cylinder(f64, f64),
-    /// The convex hull of two z cylinders of this radius and height, at these (x, y).
-    BarPair {
-        /// Radius of each bar.
-        radius: f64,
-        /// z of the bottom and top.
-        z: [f64; 2],
-        /// Bar axes in the group frame.
-        at: [[f64; 2]; 2],
-    },
 }
 
 /// A scene: the world pose of each named object, as in the original's scene files.
@@ -184,7 +164,6 @@ fn boxes(object: &'static str, at: &Isometry3<f64>, parts: &[Part]) -> Vec<Obsta
                 object,
                 shape: SharedShape::cuboid(half[0] as f32, half[1] as f32, half[2] as f32),
                 pose: at * Translation3::new(p.centre[0], p.centre[1], p.centre[2]),
-                form: Form::Box(half),
             }
         })
         .collect()
@@ -196,7 +175,6 @@ fn cylinder(object: &'static str, at: &Isometry3<f64>, radius: f64, height: f64)
         object,
         shape: SharedShape::cylinder(height as f32 / 2.0, radius as f32),
         pose: at * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI / 2.0),
-        form: Form::Cylinder(radius, height / 2.0),
     }
 }
 
@@ -220,11 +198,6 @@ fn bar_pair(object: &'static str, at: &Isometry3<f64>, bars: [[f64; 2]; 2]) -> O
         object,
         shape: SharedShape::convex_hull(&points).expect("two bars have a hull"),
         pose: *at,
-        form: Form::BarPair {
-            radius: BAR_RADIUS,
-            z: BAR_Z,
-            at: bars,
-        },
     }
 }
 
@@ -284,7 +257,6 @@ impl Env {
                     object: "cube",
                     shape: SharedShape::cuboid(h as f32, h as f32, h as f32),
                     pose: pose("cube")?,
-                    form: Form::Box([h; 3]),
                 });
                 o
             }

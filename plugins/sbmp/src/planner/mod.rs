@@ -54,15 +54,12 @@ impl Termination {
         self.started.elapsed().as_secs_f64()
     }
 
-    /// Records a wait for an invalid goal: OMPL polls until the budget fires; the
-    /// count is that of a full budget (without the sleeping).
+    /// Records the wait for an invalid goal: OMPL polls until the budget fires, so an
+    /// iteration budget counts as spent; under a time budget the call returns at once
+    /// (its objective is the whole budget either way).
     pub fn exhaust(&mut self) {
         if let Budget::Iterations(b) = self.budget {
             self.evaluations = self.evaluations.max(b);
-        } else {
-            while !self.fired() {
-                std::thread::sleep(Duration::from_millis(1));
-            }
         }
     }
 }
@@ -110,7 +107,7 @@ impl Solution {
 }
 
 /// Checks start and goal as OMPL does before planning: an invalid start fails at once,
-/// an invalid goal fails after the whole budget. `None` when both are valid.
+/// an invalid goal fails as if the whole budget were spent. `None` when both are valid.
 pub fn check_ends(query: &mut Query, stop: &mut Termination) -> Option<Solution> {
     if !query.space.within_bounds(&query.start) || !query.checker.valid(&query.start) {
         return Some(Solution::failure(stop.evaluations()));
