@@ -101,54 +101,51 @@ impl RobotShapes {
                 self_pairs.push((i as u16, j as u16));
             }
         }
-        let mut shapes = RobotShapes {
+        RobotShapes {
             robot,
             parts,
             self_pairs,
             allowance: allowance as f32,
             always: Vec::new(),
-        };
-        shapes.drop_always_colliding();
-        shapes
+        }
+        .without_always_colliding()
     }
 
-    fn drop_always_colliding(&mut self) {
+    /// These shapes without the self pairs that collide in at least [`ALWAYS`] of 1000
+    /// random configurations (recorded in `always`).
+    fn without_always_colliding(self) -> Self {
         use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
         const SAMPLES: usize = 1000;
         let mut rng = SmallRng::seed_from_u64(0x5e1f);
-        let mut hits = vec![0usize; self.self_pairs.len()];
-        let shapes = Arc::new(RobotShapes {
-            robot: self.robot.clone(),
-            parts: self.parts.clone(),
-            self_pairs: self.self_pairs.clone(),
-            allowance: self.allowance,
-            always: Vec::new(),
-        });
-        let mut c = Checker::new(shapes, &[], 0.0);
+        let shapes = Arc::new(self);
+        let mut hits = vec![0usize; shapes.self_pairs.len()];
+        let mut c = Checker::new(shapes.clone(), &[], 0.0);
         for _ in 0..SAMPLES {
-            let q = self.robot.random_configuration(&mut rng);
-            c.place(&q);
-            for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
+            c.place(&shapes.robot.random_configuration(&mut rng));
+            for (k, &(i, j)) in shapes.self_pairs.iter().enumerate() {
                 if c.pair_hits(i as usize, j as usize) {
                     hits[k] += 1;
                 }
             }
         }
-        let keep: Vec<bool> = hits
-            .iter()
-            .map(|&h| (h as f64) < ALWAYS * SAMPLES as f64)
-            .collect();
-        for (k, &(i, j)) in self.self_pairs.iter().enumerate() {
-            if !keep[k] {
-                let name = |p: u16| self.robot.links[self.parts[p as usize].link].name.clone();
-                self.always.push((name(i), name(j)));
+        drop(c);
+        let mut shapes = Arc::try_unwrap(shapes)
+            .unwrap_or_else(|_| unreachable!("the sampling checker is dropped"));
+        let pairs = std::mem::take(&mut shapes.self_pairs);
+        for (&(i, j), &h) in pairs.iter().zip(&hits) {
+            if (h as f64) < ALWAYS * SAMPLES as f64 {
+                shapes.self_pairs.push((i, j));
+            } else {
+                let name = |p: u16| {
+                    shapes.robot.links[shapes.parts[p as usize].link]
+                        .name
+                        .clone()
+                };
+                let pair = (name(i), name(j));
+                shapes.always.push(pair);
             }
         }
-        let mut k = 0;
-        self.self_pairs.retain(|_| {
-            k += 1;
-            keep[k - 1]
-        });
+        shapes
     }
 
     /// The link pairs found overlapping in nearly every configuration, and not checked.
@@ -294,11 +291,11 @@ impl Checker {
         b: &Isometry3<f32>,
         sb: &dyn parry3d::shape::Shape,
     ) -> bool {
-        if self.allowance <= 0.0 {
-            return self.touch(a, sa, b, sb);
-        }
         if !self.touch(a, sa, b, sb) {
             return false;
+        }
+        if self.allowance <= 0.0 {
+            return true;
         }
         match query::contact(a, sa, b, sb, 0.0) {
             Ok(Some(c)) => c.dist < -self.allowance,
@@ -324,7 +321,7 @@ impl Checker {
     /// The smallest distance from the robot's moving links to the scene, and between
     /// the links of active self pairs, at `q` (for measuring a dataset's clearance).
     pub fn clearance(&mut self, q: &[f64]) -> (f64, f64) {
-        self.valid(q);
+        self.place(q);
         let parts = &self.shapes.parts;
         let mut scene = f64::INFINITY;
         for (k, part) in parts.iter().enumerate().filter(|(_, p)| p.moves) {

@@ -3,7 +3,7 @@
 
 use opof_sbmp::{
     motion::check_motion,
-    planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
+    planner::{lbkpiece, rrt_connect, Budget, Query, Solution, Termination},
     space::{Component, Space},
 };
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
@@ -16,6 +16,23 @@ fn free(q: &[f64]) -> bool {
 
 fn space() -> Space {
     Space::new(vec![Component::So2; 2])
+}
+
+/// RRTConnect with uniform sampling on the toy space.
+fn rrt(start: &[f64], goal: &[f64], range: f64, budget: u64, seed: u64) -> Solution {
+    let space = space();
+    let mut valid = free;
+    let mut query = Query {
+        space: &space,
+        checker: &mut valid,
+        start: start.to_vec(),
+        goal: goal.to_vec(),
+    };
+    let mut rng = SmallRng::seed_from_u64(seed);
+    let mut stop = Termination::new(Budget::Iterations(budget));
+    rrt_connect::solve(&mut query, range, &mut stop, &mut rng, |sp, r, out| {
+        sp.sample_uniform(r, out)
+    })
 }
 
 fn assert_path(space: &Space, path: &[Vec<f64>], start: &[f64], goal: &[f64]) {
@@ -34,18 +51,7 @@ fn rrt_connect_goes_round_the_wall() {
     let mut solved = 0;
     let mut iterations = Vec::new();
     for seed in 0..50 {
-        let mut valid = free;
-        let mut query = Query {
-            space: &space,
-            checker: &mut valid,
-            start: start.clone(),
-            goal: goal.clone(),
-        };
-        let mut rng = SmallRng::seed_from_u64(seed);
-        let mut stop = Termination::new(Budget::Iterations(1000));
-        let s = rrt_connect::solve(&mut query, 0.5, &mut stop, &mut rng, |sp, r, out| {
-            sp.sample_uniform(r, out)
-        });
+        let s = rrt(&start, &goal, 0.5, 1000, seed);
         if s.success {
             solved += 1;
             iterations.push(s.iterations);
@@ -89,23 +95,11 @@ fn lbkpiece_goes_round_the_wall() {
 
 #[test]
 fn invalid_ends_fail_as_ompl_does() {
-    let space = space();
     for (start, goal, iterations) in [
         (vec![0.0, 0.0], vec![1.5, 0.0], 0),
         (vec![-1.5, 0.0], vec![0.0, 0.0], 100),
     ] {
-        let mut valid = free;
-        let mut query = Query {
-            space: &space,
-            checker: &mut valid,
-            start,
-            goal,
-        };
-        let mut rng = SmallRng::seed_from_u64(1);
-        let mut stop = Termination::new(Budget::Iterations(100));
-        let s = rrt_connect::solve(&mut query, 0.5, &mut stop, &mut rng, |sp, r, out| {
-            sp.sample_uniform(r, out)
-        });
+        let s = rrt(&start, &goal, 0.5, 100, 1);
         assert!(!s.success);
         assert_eq!(s.iterations, iterations);
     }
@@ -113,20 +107,6 @@ fn invalid_ends_fail_as_ompl_does() {
 
 #[test]
 fn an_iteration_budget_is_deterministic() {
-    let space = space();
-    let run = || {
-        let mut valid = free;
-        let mut query = Query {
-            space: &space,
-            checker: &mut valid,
-            start: vec![-1.5, 0.0],
-            goal: vec![1.5, 0.3],
-        };
-        let mut rng = SmallRng::seed_from_u64(7);
-        let mut stop = Termination::new(Budget::Iterations(1000));
-        rrt_connect::solve(&mut query, 0.3, &mut stop, &mut rng, |sp, r, out| {
-            sp.sample_uniform(r, out)
-        })
-    };
+    let run = || rrt(&[-1.5, 0.0], &[1.5, 0.3], 0.3, 1000, 7);
     assert_eq!(run(), run());
 }
