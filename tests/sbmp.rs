@@ -1,6 +1,6 @@
 //! `SBMPHyp` through the host: generated Cage and Bookshelf problems, planner calls of
 //! both planners with deterministic iteration budgets, training and evaluation, and the
-//! errors of bad specs.
+//! errors of bad specs; the pictures (SVG, and the Foxglove scene in MCAP files).
 
 mod support;
 
@@ -58,6 +58,9 @@ fn training_on_cage_is_reproducible_with_one_worker() {
             "--out",
             arg(&dir),
         ]);
+        // The record holds the 3-D scene of each of the 3 test problems.
+        let scenes = scene_messages(&dir.join("run.mcap"));
+        assert_eq!(scenes.len(), 3);
         json(&dir.join("summary.json"))
     };
     let (a, b) = (run("a"), run("b"));
@@ -114,4 +117,51 @@ fn render_draws_both_views_of_a_problem() {
     assert!(svg.contains("top (x, y)") && svg.contains("side (x, z)"));
     // Cage boxes, the cube, and the robot's pieces at start and goal.
     assert!(svg.matches("<polygon").count() > 40, "{svg}");
+}
+
+/// The messages of the `/scene` channel of an MCAP file, checking their schema.
+fn scene_messages(path: &std::path::Path) -> Vec<serde_json::Value> {
+    let bytes = std::fs::read(path).unwrap();
+    mcap::MessageStream::new(&bytes)
+        .unwrap()
+        .map(Result::unwrap)
+        .filter(|m| m.channel.topic == "/scene")
+        .map(|m| {
+            let schema = m.channel.schema.as_ref().unwrap();
+            assert_eq!(schema.name, "foxglove.SceneUpdate");
+            assert_eq!(m.channel.message_encoding, "json");
+            serde_json::from_slice(&m.data).unwrap()
+        })
+        .collect()
+}
+
+#[test]
+fn render_to_mcap_writes_a_foxglove_scene_and_the_svg() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("cage.mcap");
+    let report = ok(&["render", "--domain", CAGE, "--out", arg(&out)]);
+    assert!(report.contains("a 3-D scene and an SVG"), "{report}");
+    let scenes = scene_messages(&out);
+    assert_eq!(scenes.len(), 1);
+    let entities = scenes[0]["entities"].as_array().unwrap();
+    let entity = |id: &str| {
+        entities
+            .iter()
+            .find(|e| e["id"] == id)
+            .unwrap_or_else(|| panic!("no entity {id}: {entities:?}"))
+    };
+    // The cage: its boxes and the cube.
+    assert!(entity("obstacles")["cubes"].as_array().unwrap().len() >= 5);
+    for robot in ["robot/start", "robot/goal"] {
+        let e = entity(robot);
+        let pieces = ["cubes", "cylinders", "spheres", "triangles"]
+            .iter()
+            .map(|k| e[k].as_array().unwrap().len())
+            .sum::<usize>();
+        assert!(pieces >= 6, "{robot}: {e}");
+        assert_eq!(e["frame_id"], "world");
+    }
+    let bytes = std::fs::read(&out).unwrap();
+    let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+    assert_eq!(summary.attachment_indexes[0].name, "render/test-0.svg");
 }

@@ -101,7 +101,8 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Draw one problem as SVG, planned with random parameters or a run's generator.
+    /// Draw one problem, planned with random parameters or a run's generator: as SVG, or
+    /// as an MCAP file with its 3-D scene for Foxglove.
     Render {
         /// The domain [default: the run's, with --run].
         #[arg(long)]
@@ -118,7 +119,8 @@ enum Command {
         /// Seed.
         #[arg(long, default_value_t = 0)]
         seed: u64,
-        /// The SVG file to write.
+        /// The file to write: an SVG, or an MCAP (`.mcap`) with the domain's 3-D scene
+        /// for Foxglove and the SVG attached.
         #[arg(long)]
         out: PathBuf,
     },

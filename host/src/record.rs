@@ -8,7 +8,11 @@
 //!   flattened values), `objective` (null if the call failed), `metrics`, `duration_s`,
 //!   `error` (null unless it failed);
 //! - `/evaluations`: `calls`, `wall_s`, `objective`, `metrics`;
-//! - `/diagnostics`: `calls`, then one number per diagnostic the algorithm reports.
+//! - `/diagnostics`: `calls`, then one number per diagnostic the algorithm reports;
+//! - `/scene`: a `foxglove.SceneUpdate` per rendered test problem, one second of log
+//!   time apart, for domains with a 3-D scene ([`foxglove`]).
+//!
+//! A channel is written into the file when its first message is.
 //!
 //! Messages are written in chunks; the current chunk is closed after every evaluation, so
 //! a run that dies keeps a readable record up to its last evaluation. A resumed run writes
@@ -28,12 +32,16 @@ use serde_json::{json, Value};
 
 use crate::state::Evaluation;
 
+pub mod foxglove;
+
 /// The channel of every planner call.
 pub const CALLS: &str = "/calls";
 /// The channel of every evaluation.
 pub const EVALUATIONS: &str = "/evaluations";
 /// The channel of the algorithm's diagnostics.
 pub const DIAGNOSTICS: &str = "/diagnostics";
+/// The channel of the domain's 3-D scenes.
+pub const SCENE: &str = "/scene";
 
 /// A finished training call with where and how long it ran.
 pub struct Call<'a> {
@@ -49,9 +57,8 @@ pub struct Call<'a> {
 pub struct Recorder {
     writer: Writer<BufWriter<File>>,
     path: PathBuf,
-    calls: u16,
-    evaluations: u16,
-    diagnostics: u16,
+    /// The channel id of each topic written so far.
+    channels: BTreeMap<&'static str, u16>,
     sequence: u32,
 }
 
@@ -66,6 +73,54 @@ fn schema(title: &str, properties: Value, extra: Option<Value>) -> Vec<u8> {
         schema["additionalProperties"] = extra;
     }
     serde_json::to_vec(&schema).expect("a JSON value serializes")
+}
+
+/// The schema name and JSON Schema of a topic's messages.
+fn topic_schema(topic: &str) -> (&'static str, Vec<u8>) {
+    let number = json!({"type": "number"});
+    let metrics = json!({"type": "object", "additionalProperties": {"type": "number"}});
+    match topic {
+        CALLS => (
+            "opof.Call",
+            schema(
+                "opof.Call",
+                json!({
+                    "call": {"type": "integer"},
+                    "worker": {"type": "integer"},
+                    "problem": {"type": "integer"},
+                    "parameters": {"type": "array", "items": {"type": "number"}},
+                    "objective": {"type": ["number", "null"]},
+                    "metrics": metrics,
+                    "duration_s": number,
+                    "error": {"type": ["string", "null"]},
+                }),
+                None,
+            ),
+        ),
+        EVALUATIONS => (
+            "opof.Evaluation",
+            schema(
+                "opof.Evaluation",
+                json!({
+                    "calls": {"type": "integer"},
+                    "wall_s": number,
+                    "objective": number,
+                    "metrics": metrics,
+                }),
+                None,
+            ),
+        ),
+        DIAGNOSTICS => (
+            "opof.Diagnostics",
+            schema(
+                "opof.Diagnostics",
+                json!({"calls": {"type": "integer"}}),
+                Some(number),
+            ),
+        ),
+        SCENE => (foxglove::SCENE_UPDATE, foxglove::scene_update_schema()),
+        other => unreachable!("no schema for topic {other}"),
+    }
 }
 
 fn now_ns() -> u64 {
@@ -88,7 +143,7 @@ impl Recorder {
             .expect("an unused name")
     }
 
-    /// Creates the record file at `path` with its channels.
+    /// Creates the record file at `path`; each channel is added with its first message.
     pub fn create(path: &Path) -> Result<Self> {
         let failed = |e: &dyn std::fmt::Display| {
             Error::new(format!(
@@ -97,65 +152,43 @@ impl Recorder {
             ))
         };
         let file = File::create(path).map_err(|e| failed(&e))?;
-        let options = WriteOptions::new().compression(Some(Compression::Lz4));
-        let mut writer = options
+        let writer = WriteOptions::new()
+            .compression(Some(Compression::Lz4))
             .create(BufWriter::new(file))
             .map_err(|e| failed(&e))?;
-        let number = json!({"type": "number"});
-        let metrics = json!({"type": "object", "additionalProperties": {"type": "number"}});
-        let call_schema = schema(
-            "opof.Call",
-            json!({
-                "call": {"type": "integer"},
-                "worker": {"type": "integer"},
-                "problem": {"type": "integer"},
-                "parameters": {"type": "array", "items": {"type": "number"}},
-                "objective": {"type": ["number", "null"]},
-                "metrics": metrics,
-                "duration_s": number,
-                "error": {"type": ["string", "null"]},
-            }),
-            None,
-        );
-        let evaluation_schema = schema(
-            "opof.Evaluation",
-            json!({
-                "calls": {"type": "integer"},
-                "wall_s": number,
-                "objective": number,
-                "metrics": metrics,
-            }),
-            None,
-        );
-        let diagnostics_schema = schema(
-            "opof.Diagnostics",
-            json!({"calls": {"type": "integer"}}),
-            Some(number),
-        );
-        let mut channel = |name: &str, topic: &str, data: &[u8]| -> Result<u16> {
-            let id = writer
-                .add_schema(name, "jsonschema", data)
-                .map_err(|e| failed(&e))?;
-            writer
-                .add_channel(id, topic, "json", &BTreeMap::new())
-                .map_err(|e| failed(&e))
-        };
-        let calls = channel("opof.Call", CALLS, &call_schema)?;
-        let evaluations = channel("opof.Evaluation", EVALUATIONS, &evaluation_schema)?;
-        let diagnostics = channel("opof.Diagnostics", DIAGNOSTICS, &diagnostics_schema)?;
         Ok(Recorder {
             writer,
             path: path.to_path_buf(),
-            calls,
-            evaluations,
-            diagnostics,
+            channels: BTreeMap::new(),
             sequence: 0,
         })
     }
 
-    fn write(&mut self, channel_id: u16, message: &Value) -> Result<()> {
+    /// The channel of `topic`, written into the file on first use.
+    fn channel(&mut self, topic: &'static str) -> Result<u16> {
+        if let Some(&id) = self.channels.get(topic) {
+            return Ok(id);
+        }
+        let (name, data) = topic_schema(topic);
+        let schema = self
+            .writer
+            .add_schema(name, "jsonschema", &data)
+            .map_err(|e| self.failed(&e))?;
+        let id = self
+            .writer
+            .add_channel(schema, topic, "json", &BTreeMap::new())
+            .map_err(|e| self.failed(&e))?;
+        self.channels.insert(topic, id);
+        Ok(id)
+    }
+
+    fn write(&mut self, topic: &'static str, message: &Value) -> Result<()> {
+        self.write_at(topic, message, now_ns())
+    }
+
+    fn write_at(&mut self, topic: &'static str, message: &Value, time: u64) -> Result<()> {
+        let channel_id = self.channel(topic)?;
         let data = serde_json::to_vec(message).expect("a JSON value serializes");
-        let time = now_ns();
         self.sequence = self.sequence.wrapping_add(1);
         let header = MessageHeader {
             channel_id,
@@ -203,7 +236,7 @@ impl Recorder {
                 "duration_s": call.duration_s,
                 "error": error,
             });
-            self.write(self.calls, &message)?;
+            self.write(CALLS, &message)?;
         }
         Ok(())
     }
@@ -217,7 +250,7 @@ impl Recorder {
             "objective": evaluation.objective,
             "metrics": evaluation.metrics,
         });
-        self.write(self.evaluations, &message)?;
+        self.write(EVALUATIONS, &message)?;
         self.writer.flush().map_err(|e| self.failed(&e))
     }
 
@@ -230,7 +263,18 @@ impl Recorder {
                 message.insert(name.clone(), json!(value));
             }
         }
-        self.write(self.diagnostics, &Value::Object(message))
+        self.write(DIAGNOSTICS, &Value::Object(message))
+    }
+
+    /// Records a 3-D scene at log time `time_ns` (nanoseconds since the Unix epoch); it
+    /// replaces whatever scene came before it in a viewer.
+    pub fn scene(&mut self, scene: &opof_sdk::scene::Scene, time_ns: u64) -> Result<()> {
+        self.write_at(SCENE, &foxglove::scene_update(scene, time_ns), time_ns)
+    }
+
+    /// The current time in nanoseconds since the Unix epoch, as log times are.
+    pub fn now_ns() -> u64 {
+        now_ns()
     }
 
     /// Attaches an SVG picture.

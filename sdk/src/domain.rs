@@ -33,6 +33,19 @@ pub trait Domain: Send + Sync {
         Ok(None)
     }
 
+    /// A 3-D picture of a problem, optionally with parameters and the outcome of
+    /// planning with them; the host writes it to the run record (and `render --out
+    /// FILE.mcap`) as a Foxglove scene. `Ok(None)`, the default, if the domain has none.
+    fn scene(
+        &self,
+        problem: &Problem,
+        parameters: Option<&Parameters>,
+        outcome: Option<&Outcome>,
+    ) -> Result<Option<crate::scene::Scene>> {
+        let _ = (problem, parameters, outcome);
+        Ok(None)
+    }
+
     /// The domain's own evaluation of a generator, for domains where it is not "one
     /// planner call per test problem" (POMDP episodes call the generator at every
     /// step): the mean objective and metrics of whatever the domain measures, using up

@@ -87,6 +87,7 @@ mod info;
 mod problem;
 mod problem_list;
 pub mod saved;
+pub mod scene;
 pub mod seed;
 pub mod space;
 pub mod spec;

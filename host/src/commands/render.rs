@@ -1,5 +1,5 @@
 //! `opof-host render`: one problem as SVG, planned with random parameters or with a
-//! run's generator.
+//! run's generator; to an `.mcap` file, its 3-D scene (for Foxglove) and the SVG.
 
 use std::path::Path;
 
@@ -8,7 +8,7 @@ use opof_sdk::{
     seed, Error, Parameters, Result, Split,
 };
 
-use crate::{discovery::Plugins, engine::checked, run_dir::RunDir};
+use crate::{discovery::Plugins, engine::checked, record::Recorder, run_dir::RunDir};
 
 /// What to render.
 pub struct RenderArgs<'a> {
@@ -71,13 +71,35 @@ pub fn run(plugins: &Plugins, args: RenderArgs<'_>) -> Result<String> {
         seed::derive(args.seed, "render/call", 0),
     ))
     .map_err(|e| Error::new(format!("the planner failed on that problem: {e}")))?;
-    let svg = domain
-        .render(&problem, Some(&parameters), Some(&outcome))?
-        .ok_or_else(|| Error::new(format!("domain {} does not render", info.spec)))?;
-    std::fs::write(args.out, svg)
-        .map_err(|e| Error::new(format!("cannot write {}: {e}", args.out.display())))?;
+    let svg = domain.render(&problem, Some(&parameters), Some(&outcome))?;
+    let wrote = if args.out.extension().is_some_and(|e| e == "mcap") {
+        let scene = domain.scene(&problem, Some(&parameters), Some(&outcome))?;
+        if svg.is_none() && scene.is_none() {
+            return Err(Error::new(format!("domain {} does not render", info.spec)));
+        }
+        let mut record = Recorder::create(args.out)?;
+        if let Some(scene) = &scene {
+            record.scene(scene, Recorder::now_ns())?;
+        }
+        if let Some(svg) = &svg {
+            let name = format!("render/{}-{}.svg", args.split.as_str(), args.index);
+            record.attach_svg(&name, svg)?;
+        }
+        record.finish()?;
+        match (scene.is_some(), svg.is_some()) {
+            (true, true) => "a 3-D scene and an SVG",
+            (true, false) => "a 3-D scene",
+            _ => "an SVG",
+        }
+    } else {
+        let svg =
+            svg.ok_or_else(|| Error::new(format!("domain {} does not render to SVG", info.spec)))?;
+        std::fs::write(args.out, svg)
+            .map_err(|e| Error::new(format!("cannot write {}: {e}", args.out.display())))?;
+        "an SVG"
+    };
     Ok(format!(
-        "{} problem {} ({}): objective {:.4}; wrote {}\n",
+        "{} problem {} ({}): objective {:.4}; wrote {wrote} to {}\n",
         info.spec,
         args.index,
         args.split.as_str(),

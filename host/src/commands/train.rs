@@ -2,12 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
-use opof_sdk::{Algorithm, Diagnostics, Domain, Error, Result, Split};
+use opof_sdk::{seed, Algorithm, Diagnostics, Domain, Error, Result, Split};
 
 use crate::{
     checkpoint::{Checkpoint, Header},
     discovery::Plugins,
-    engine::{Engine, RunSink, TrainSettings},
+    engine::{checked, Engine, RunSink, TrainSettings},
     progress,
     record::{Call, Recorder},
     run_dir::{path_safe, RunConfig, RunDir, Status, Versions},
@@ -240,8 +240,10 @@ struct DirSink<'a> {
 }
 
 impl DirSink<'_> {
-    /// Attaches the domain's pictures of the first test problems with the generator's
-    /// parameters. A domain that does not render, or fails to, leaves them out: the
+    /// Attaches the domain's pictures of the first test problems, each planned once
+    /// with the generator's parameters: the SVG renders as attachments and the 3-D
+    /// scenes on the `/scene` channel, one second of log time apart. A domain that does
+    /// not draw, or fails to (or a planner that fails on them), leaves them out: the
     /// pictures are an illustration, not worth a finished run; failing to write the
     /// record is an error.
     fn attach_renders(&mut self, algorithm: &dyn Algorithm) -> Result<()> {
@@ -258,10 +260,26 @@ impl DirSink<'_> {
         let Ok(parameters) = algorithm.generate(&problems, self.config.seed) else {
             return Ok(());
         };
+        let mut planner = self.domain.planner().ok();
+        let info = self.domain.info();
+        let start = Recorder::now_ns();
         for (i, (problem, params)) in problems.iter().zip(&parameters).enumerate() {
-            if let Ok(Some(svg)) = self.domain.render(problem, Some(params), None) {
+            let outcome = match (&mut planner, params.validate(&info.parameters)) {
+                (Some(planner), Ok(())) => checked(planner.plan(
+                    problem,
+                    params,
+                    seed::derive(self.config.seed, "render/call", i as u64),
+                ))
+                .ok(),
+                _ => None,
+            };
+            if let Ok(Some(svg)) = self.domain.render(problem, Some(params), outcome.as_ref()) {
                 self.recorder
                     .attach_svg(&format!("render/test-{i}.svg"), &svg)?;
+            }
+            if let Ok(Some(scene)) = self.domain.scene(problem, Some(params), outcome.as_ref()) {
+                self.recorder
+                    .scene(&scene, start + i as u64 * 1_000_000_000)?;
             }
         }
         Ok(())

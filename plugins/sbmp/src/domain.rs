@@ -304,6 +304,34 @@ impl DomainFactory for SbmpHyp {
     }
 }
 
+impl SbmpHyp {
+    /// Draws `problem` with the path of `outcome` (if any) through `draw`.
+    fn picture<T>(
+        &self,
+        problem: &Problem,
+        outcome: Option<&Outcome>,
+        draw: impl FnOnce(&render::Picture<'_>) -> T,
+    ) -> Result<T> {
+        let s = &self.shared;
+        let instance: Instance = serde_json::from_slice(&problem.payload)
+            .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
+        let path: Vec<Vec<f64>> = outcome
+            .and_then(|o| o.artifact.as_deref())
+            .map(serde_json::from_slice)
+            .transpose()
+            .map_err(|e| Error::new(format!("not an SBMPHyp path: {e}")))?
+            .unwrap_or_default();
+        let obstacles = s.env.obstacles(&instance.scene, s.maker.geometry)?;
+        Ok(draw(&render::Picture {
+            robot: s.maker.robot(),
+            obstacles: &obstacles,
+            start: &instance.start,
+            goal: &instance.goal,
+            path: &path,
+        }))
+    }
+}
+
 impl Domain for SbmpHyp {
     fn info(&self) -> DomainInfo {
         let s = &self.shared;
@@ -363,24 +391,22 @@ impl Domain for SbmpHyp {
         _parameters: Option<&Parameters>,
         outcome: Option<&Outcome>,
     ) -> Result<Option<String>> {
-        let s = &self.shared;
-        let instance: Instance = serde_json::from_slice(&problem.payload)
-            .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
-        let path: Vec<Vec<f64>> = outcome
-            .and_then(|o| o.artifact.as_deref())
-            .map(serde_json::from_slice)
-            .transpose()
-            .map_err(|e| Error::new(format!("not an SBMPHyp path: {e}")))?
-            .unwrap_or_default();
-        let obstacles = s.env.obstacles(&instance.scene, s.maker.geometry)?;
-        Ok(Some(render::scene_svg(
-            &format!("{} problem {}", self.spec, problem.id),
-            s.maker.robot(),
-            &obstacles,
-            &instance.start,
-            &instance.goal,
-            &path,
-        )))
+        let title = format!("{} problem {}", self.spec, problem.id);
+        self.picture(problem, outcome, |picture| {
+            render::svg::scene_svg(&title, picture)
+        })
+        .map(Some)
+    }
+
+    /// The same in 3-D, with the robot also at a few waypoints of the path.
+    fn scene(
+        &self,
+        problem: &Problem,
+        _parameters: Option<&Parameters>,
+        outcome: Option<&Outcome>,
+    ) -> Result<Option<opof_sdk::scene::Scene>> {
+        self.picture(problem, outcome, render::scene::scene)
+            .map(Some)
     }
 }
 

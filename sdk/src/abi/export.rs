@@ -300,18 +300,29 @@ impl FfiDomain for DomainAdapter {
         outcome: ROption<ROutcome>,
     ) -> RResult<ROption<RString>, RString> {
         guard("rendering", || {
-            let parameters = parameters
-                .as_ref()
-                .map(parameters_from_ffi)
-                .into_option()
-                .transpose()?;
-            let outcome = outcome.as_ref().map(Outcome::from).into_option();
-            let svg = self.0.render(
-                &Problem::try_from(problem)?,
-                parameters.as_ref(),
-                outcome.as_ref(),
-            )?;
+            let (problem, parameters, outcome) = picture_inputs(problem, &parameters, &outcome)?;
+            let svg = self
+                .0
+                .render(&problem, parameters.as_ref(), outcome.as_ref())?;
             Ok(svg.map(RString::from).into())
+        })
+    }
+
+    fn scene(
+        &self,
+        problem: &RProblem,
+        parameters: ROption<RVec<RTensor>>,
+        outcome: ROption<ROutcome>,
+    ) -> RResult<ROption<RString>, RString> {
+        guard("building a 3-D scene", || {
+            let (problem, parameters, outcome) = picture_inputs(problem, &parameters, &outcome)?;
+            match self
+                .0
+                .scene(&problem, parameters.as_ref(), outcome.as_ref())?
+            {
+                Some(scene) => Ok(ROption::RSome(json(&scene)?)),
+                None => Ok(ROption::RNone),
+            }
         })
     }
 
@@ -329,6 +340,21 @@ impl FfiDomain for DomainAdapter {
             }
         })
     }
+}
+
+/// The inputs of [`Domain::render`] and [`Domain::scene`] from their FFI forms.
+fn picture_inputs(
+    problem: &RProblem,
+    parameters: &ROption<RVec<RTensor>>,
+    outcome: &ROption<ROutcome>,
+) -> Result<(Problem, Option<crate::Parameters>, Option<Outcome>)> {
+    let parameters = parameters
+        .as_ref()
+        .map(parameters_from_ffi)
+        .into_option()
+        .transpose()?;
+    let outcome = outcome.as_ref().map(Outcome::from).into_option();
+    Ok((Problem::try_from(problem)?, parameters, outcome))
 }
 
 /// The host's generator, lent to the domain's evaluation.

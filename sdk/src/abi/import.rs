@@ -183,6 +183,29 @@ impl Domain for RemoteDomain {
         Ok(svg.into_option().map(RString::into_string))
     }
 
+    fn scene(
+        &self,
+        problem: &Problem,
+        parameters: Option<&Parameters>,
+        outcome: Option<&Outcome>,
+    ) -> Result<Option<crate::scene::Scene>> {
+        let json = from_ffi(self.ffi.scene(
+            &RProblem::from(problem),
+            parameters.map(parameters_to_ffi).into(),
+            outcome.map(ROutcome::from).into(),
+        ))?;
+        json.into_option()
+            .map(|j| {
+                serde_json::from_str(&j).map_err(|e| {
+                    Error::new(format!(
+                        "domain {} sent a malformed 3-D scene ({e}); rebuild it against this SDK",
+                        self.info.spec
+                    ))
+                })
+            })
+            .transpose()
+    }
+
     fn evaluate(
         &self,
         generator: &mut dyn crate::Generator,

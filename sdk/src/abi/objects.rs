@@ -45,6 +45,18 @@ pub trait FfiDomain: Send + Sync {
         let _ = (generator, workers, seed);
         RResult::ROk(ROption::RNone)
     }
+
+    /// See [`crate::Domain::scene`]; the scene as JSON. Appended after `evaluate`, with
+    /// a default answering "no scene".
+    fn scene(
+        &self,
+        problem: &RProblem,
+        parameters: ROption<RVec<RTensor>>,
+        outcome: ROption<ROutcome>,
+    ) -> RResult<ROption<RString>, RString> {
+        let _ = (problem, parameters, outcome);
+        RResult::ROk(ROption::RNone)
+    }
 }
 
 /// A [`crate::Generator`] lent across the boundary for one evaluation.

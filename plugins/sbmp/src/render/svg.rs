@@ -1,13 +1,11 @@
-//! SVG pictures of a problem (spec §11 of the domain's renders): two orthographic views
-//! (top: x–y, side: x–z) of the obstacles, the robot at its start (grey) and goal (blue),
-//! and the end-effector trace of a planned path (red).
+//! The SVG of a problem: two orthographic views (top: x–y, side: x–z).
 
 use std::fmt::Write;
 
 use nalgebra::{Isometry3, Point3};
 use parry3d::shape::Shape;
 
-use crate::{env::Obstacle, robot::Robot};
+use super::{end_effector_traces, obstacle_color, palette, robot_shapes, Picture};
 
 /// The outline points of a shape in its frame (box corners, rings on round shapes,
 /// hull vertices).
@@ -96,69 +94,41 @@ fn hull(mut pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
 /// One placed shape to draw.
 struct Piece {
     points: Vec<Point3<f64>>,
-    fill: &'static str,
+    fill: String,
 }
 
-fn placed(shape: &dyn Shape, pose: &Isometry3<f64>, fill: &'static str) -> Piece {
+fn hex([r, g, b]: [f64; 3]) -> String {
+    let byte = |c: f64| (c * 255.0).round() as u8;
+    format!("#{:02x}{:02x}{:02x}", byte(r), byte(g), byte(b))
+}
+
+fn placed(shape: &dyn Shape, pose: &Isometry3<f64>, fill: [f64; 3]) -> Piece {
     Piece {
         points: outline(shape)
             .iter()
             .map(|p| pose * p.cast::<f64>())
             .collect(),
-        fill,
+        fill: hex(fill),
     }
 }
 
-fn robot_pieces(robot: &Robot, q: &[f64], fill: &'static str, out: &mut Vec<Piece>) {
-    let mut poses = Vec::new();
-    robot.link_poses(q, &mut poses);
-    for (l, link) in robot.links.iter().enumerate() {
-        for c in &link.colliders {
-            out.push(placed(
-                &*c.shape,
-                &(poses[l] * c.origin.cast::<f64>()),
-                fill,
-            ));
+/// The SVG of `picture`, headed by `title`.
+pub fn scene_svg(title: &str, picture: &Picture<'_>) -> String {
+    let mut pieces: Vec<Piece> = picture
+        .obstacles
+        .iter()
+        .map(|o| placed(&*o.shape, &o.pose, obstacle_color(o)))
+        .collect();
+    for (q, fill) in [
+        (picture.start, palette::START),
+        (picture.goal, palette::GOAL),
+    ] {
+        for (shape, pose) in robot_shapes(picture.robot, q) {
+            pieces.push(placed(shape, &pose, fill));
         }
     }
-}
-
-/// The SVG of `obstacles`, the robot at `start` and `goal`, and the end-effector trace
-/// of `path` (if any).
-pub fn scene_svg(
-    title: &str,
-    robot: &Robot,
-    obstacles: &[Obstacle],
-    start: &[f64],
-    goal: &[f64],
-    path: &[Vec<f64>],
-) -> String {
-    let mut pieces: Vec<Piece> = obstacles
-        .iter()
-        .map(|o| {
-            let fill = if matches!(o.object, "cube" | "bars_left" | "bars_right") {
-                "#4caf50"
-            } else {
-                "#c8b89a"
-            };
-            placed(&*o.shape, &o.pose, fill)
-        })
-        .collect();
-    robot_pieces(robot, start, "#9e9e9e", &mut pieces);
-    robot_pieces(robot, goal, "#5c8fd6", &mut pieces);
-    let mut poses = Vec::new();
-    let trace: Vec<Vec<Point3<f64>>> = robot
-        .end_effectors
-        .iter()
-        .map(|&ee| {
-            path.iter()
-                .map(|q| {
-                    robot.link_poses(q, &mut poses);
-                    poses[ee].translation.vector.into()
-                })
-                .collect()
-        })
-        .collect();
+    let trace = end_effector_traces(picture.robot, picture.path);
+    let trace_color = hex(palette::TRACE);
     let (w, h, pad) = (420.0, 420.0, 20.0);
     let views: [(&str, usize, usize); 2] = [("top (x, y)", 0, 1), ("side (x, z)", 0, 2)];
     let all = pieces.iter().flat_map(|p| p.points.iter());
@@ -212,7 +182,7 @@ pub fn scene_svg(
                 .collect();
             let _ = writeln!(
                 svg,
-                r##"<polyline points="{}" fill="none" stroke="#d32f2f" stroke-width="1.5"/>"##,
+                r##"<polyline points="{}" fill="none" stroke="{trace_color}" stroke-width="1.5"/>"##,
                 pts.join(" ")
             );
         }
