@@ -70,6 +70,9 @@ fn training_on_cage_is_reproducible_with_one_worker() {
     assert_eq!(objectives(&a), objectives(&b));
     let success = a["final"]["metrics"]["success"].as_f64().unwrap();
     assert!((0.0..=1.0).contains(&success), "{a}");
+    // OMPL's default settings, evaluated on the same test problems as a second baseline.
+    let defaults = a["defaults"]["objective"].as_f64().unwrap();
+    assert!((-1.0..=0.0).contains(&defaults), "{a}");
 }
 
 #[test]

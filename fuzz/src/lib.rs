@@ -20,6 +20,7 @@ pub fn domain() -> DomainInfo {
             kind: FeatureKind::Flat { len: 1 },
         }],
         objective_range: [-1.0, 0.0],
+        defaults: None,
         references: Vec::new(),
     }
 }

@@ -297,6 +297,8 @@ pub struct RunLine<'a> {
     pub evals: &'a [Evaluation],
     /// Uniform random parameters on the same test problems.
     pub baseline: Option<f64>,
+    /// The domain's default parameters on the same test problems.
+    pub defaults: Option<f64>,
     /// The domain's published figures.
     pub references: &'a [Reference],
 }
@@ -313,29 +315,31 @@ pub fn runs_figure(runs: &[RunLine<'_>]) -> Figure {
         },
         ..Figure::default()
     };
-    let baselines: Vec<(&str, f64)> = runs
-        .iter()
-        .filter_map(|r| {
-            r.baseline
-                .filter(|b| b.is_finite())
-                .map(|b| (r.label.as_str(), b))
-        })
-        .collect();
-    let distinct = |values: &[(&str, f64)], b: f64| values.iter().all(|v| (v.1 - b).abs() > 1e-9);
-    let mut shown: Vec<(&str, f64)> = Vec::new();
-    for &(label, b) in &baselines {
-        if distinct(&shown, b) {
-            shown.push((label, b));
+    for (name, level) in [
+        (
+            "uniform random",
+            (|r| r.baseline) as fn(&RunLine<'_>) -> Option<f64>,
+        ),
+        ("defaults", |r| r.defaults),
+    ] {
+        // Each distinct value once, labelled with its run if the runs differ.
+        let mut shown: Vec<(&str, f64)> = Vec::new();
+        for run in runs {
+            if let Some(b) = level(run).filter(|b| b.is_finite()) {
+                if shown.iter().all(|v| (v.1 - b).abs() > 1e-9) {
+                    shown.push((run.label.as_str(), b));
+                }
+            }
         }
-    }
-    for &(label, b) in &shown {
-        figure.levels.push(Level {
-            label: match shown.len() {
-                1 => format!("uniform random {b:.3}"),
-                _ => format!("uniform random {b:.3} ({label})"),
-            },
-            objective: b,
-        });
+        for &(label, b) in &shown {
+            figure.levels.push(Level {
+                label: match shown.len() {
+                    1 => format!("{name} {b:.3}"),
+                    _ => format!("{name} {b:.3} ({label})"),
+                },
+                objective: b,
+            });
+        }
     }
     for reference in runs.iter().flat_map(|r| r.references) {
         let level = Level::from_reference(reference);
@@ -398,6 +402,7 @@ mod tests {
                 domain: "RandomWalk2D[5]",
                 evals: &a,
                 baseline: Some(-0.893),
+                defaults: Some(-0.7),
                 references: &references,
             },
             RunLine {
@@ -405,6 +410,7 @@ mod tests {
                 domain: "RandomWalk2D[5]",
                 evals: &b,
                 baseline: Some(-0.893),
+                defaults: Some(-0.7),
                 references: &references,
             },
         ]);
@@ -412,7 +418,11 @@ mod tests {
         let labels: Vec<&str> = figure.levels.iter().map(|l| l.label.as_str()).collect();
         assert_eq!(
             labels,
-            ["uniform random -0.893", "paper gc -0.518 (200K calls)"]
+            [
+                "uniform random -0.893",
+                "defaults -0.700",
+                "paper gc -0.518 (200K calls)"
+            ]
         );
         assert_eq!(figure.curves[1].points[1], (1000.0, 1.0, -0.8));
         let (lo, hi) = figure.y_range();
@@ -428,6 +438,7 @@ mod tests {
             domain: "Maze2D[5]",
             evals: &a,
             baseline: Some(-0.88),
+            defaults: None,
             references: &[],
         }]);
         let stem = dir.path().join("plots/training");

@@ -104,6 +104,9 @@ pub struct Summary {
     pub last: Option<Score>,
     /// Uniform random parameters on the same test problems.
     pub baseline: Option<Score>,
+    /// The domain's default parameters on the same test problems, if it has them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defaults: Option<Score>,
     /// The algorithm's last diagnostics.
     pub diagnostics: Vec<(String, f64)>,
 }
@@ -145,6 +148,7 @@ impl Summary {
             evals: state.evals.clone(),
             last: state.evals.last().map(Score::from),
             baseline: state.baseline.as_ref().map(Score::from),
+            defaults: state.defaults.as_ref().map(Score::from),
             diagnostics: state.diagnostics.clone(),
         }
     }
@@ -297,6 +301,7 @@ impl RunDir {
             domain: &config.domain,
             evals: &state.evals,
             baseline: state.baseline.as_ref().map(|b| b.objective),
+            defaults: state.defaults.as_ref().map(|b| b.objective),
             references: &config.references,
         }])
         .write(&self.path.join("plots").join("training"))

@@ -33,6 +33,9 @@ pub struct HostState {
     pub evals: Vec<Evaluation>,
     /// Uniform random parameters on the same test problems.
     pub baseline: Option<Evaluation>,
+    /// The domain's default parameters on the same test problems, if it declares them.
+    #[serde(default)]
+    pub defaults: Option<Evaluation>,
     /// The algorithm's last diagnostics.
     pub diagnostics: Vec<(String, f64)>,
     /// The first [`FAILURES_KEPT`] failed training calls: proposal number and message.

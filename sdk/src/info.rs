@@ -21,6 +21,12 @@ pub struct DomainInfo {
     /// compared against by `opof-host bench`; empty when none are known.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub references: Vec<Reference>,
+    /// The planner's own default parameters, if it has such (its authors' settings, as
+    /// OMPL's for a motion planner), as a point of [`parameters`](Self::parameters):
+    /// the host evaluates them beside uniform random parameters, as the baseline a
+    /// learned generator must beat to be worth it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub defaults: Option<crate::Parameters>,
 }
 
 /// A published result of an algorithm on a domain instance, with the budget it had.

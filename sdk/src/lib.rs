@@ -38,6 +38,7 @@
 //!             parameters: vec![ParameterSpace::Interval { count: 1 }],
 //!             features: vec![FeatureSpec { name: "target".into(), kind: FeatureKind::Flat { len: 1 } }],
 //!             objective_range: [-1.0, 0.0],
+//!             defaults: None,
 //!             references: Vec::new(),
 //!         }
 //!     }

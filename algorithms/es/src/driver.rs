@@ -345,6 +345,7 @@ mod algorithm_tests {
                 kind: FeatureKind::Flat { len: 1 },
             }],
             objective_range: [-5.0, 0.0],
+            defaults: None,
             references: Vec::new(),
         }
     }

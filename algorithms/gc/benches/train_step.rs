@@ -19,6 +19,7 @@ fn domain() -> DomainInfo {
             kind: FeatureKind::Flat { len: 29 },
         }],
         objective_range: [-1.0, -0.01],
+        defaults: None,
         references: Vec::new(),
     }
 }

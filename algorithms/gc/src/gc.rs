@@ -572,6 +572,7 @@ mod tests {
                 kind: FeatureKind::Flat { len: 1 },
             }],
             objective_range: [-1.0, 0.0],
+            defaults: None,
             references: Vec::new(),
         }
     }

@@ -292,6 +292,7 @@ mod tests {
                 kind: FeatureKind::Flat { len: 1 },
             }],
             objective_range: [-3.0, 0.0],
+            defaults: None,
             references: Vec::new(),
         }
     }

@@ -57,6 +57,7 @@ impl Domain for Knapsack {
                 },
             }],
             objective_range: [0.0, 1.0],
+            defaults: None,
             references: Vec::new(),
         }
     }

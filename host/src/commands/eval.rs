@@ -22,6 +22,8 @@ struct Report {
     #[serde(flatten)]
     score: Score,
     baseline: Score,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    defaults: Option<Score>,
 }
 
 /// Where the generator comes from.
@@ -88,6 +90,8 @@ pub fn run(
     )?;
     let baseline =
         evaluator.baseline(domain.as_ref(), opof_sdk::seed::derive(seed, "baseline", 0))?;
+    let defaults =
+        evaluator.defaults(domain.as_ref(), opof_sdk::seed::derive(seed, "defaults", 0))?;
     let report = Report {
         domain: domain.info().spec,
         algorithm: algorithm.info().spec,
@@ -96,12 +100,17 @@ pub fn run(
         problems: evaluator.problems().len(),
         score: Score::from(&score),
         baseline: Score::from(&baseline),
+        defaults: defaults.as_ref().map(Score::from),
     };
     if json {
         return Ok(serde_json::to_string(&report).expect("plain data") + "\n");
     }
+    let defaults = report
+        .defaults
+        .as_ref()
+        .map_or(String::new(), |d| format!(", defaults {:.4}", d.objective));
     Ok(format!(
-        "{} with {} (after {} calls): objective {:.4} (uniform random {:.4}) on {} test problems\n",
+        "{} with {} (after {} calls): objective {:.4} (uniform random {:.4}{defaults}) on {} test problems\n",
         report.domain,
         report.algorithm,
         report.calls,

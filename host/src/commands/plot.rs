@@ -58,6 +58,7 @@ pub fn run(dirs: &[PathBuf], stem: &Path) -> Result<String> {
             domain: &config.domain,
             evals: &summary.evals,
             baseline: summary.baseline.as_ref().map(|b| b.objective),
+            defaults: summary.defaults.as_ref().map(|b| b.objective),
             references: &config.references,
         })
         .collect();

@@ -372,8 +372,12 @@ fn execute(
             run.write_results(config, &state, &Status::Finished)?;
             let last = state.evals.last().map_or(f64::NAN, |e| e.objective);
             let baseline = state.baseline.as_ref().map_or(f64::NAN, |e| e.objective);
+            let defaults = state
+                .defaults
+                .as_ref()
+                .map_or(String::new(), |e| format!(", defaults {:.4}", e.objective));
             Ok(format!(
-                "{} with {}: objective {last:.4} (uniform random {baseline:.4}) after {} calls in {:.1} s; results in {}\n",
+                "{} with {}: objective {last:.4} (uniform random {baseline:.4}{defaults}) after {} calls in {:.1} s; results in {}\n",
                 config.domain,
                 config.algorithm,
                 state.calls,

@@ -1,4 +1,5 @@
-//! Evaluation: a generator, or uniform random parameters, on the fixed test problems.
+//! Evaluation: a generator, uniform random parameters or the domain's default parameters,
+//! on the fixed test problems.
 
 use std::collections::BTreeMap;
 
@@ -83,6 +84,26 @@ impl Evaluator {
             })
             .collect();
         Ok(self.run(&params, seed))
+    }
+
+    /// Evaluates the domain's default parameters ([`DomainInfo::defaults`]), the same
+    /// on every test problem; `None` if the domain declares none.
+    pub fn defaults(&mut self, domain: &dyn Domain, seed: u64) -> Result<Option<Evaluation>> {
+        let Some(defaults) = self.info.defaults.clone() else {
+            return Ok(None);
+        };
+        defaults.validate(&self.info.parameters).map_err(|e| {
+            Error::new(format!(
+                "domain {} declares default parameters that do not fit its space: {e}: fix the domain",
+                self.info.spec
+            ))
+        })?;
+        let mut fixed = FixedGenerator(&defaults);
+        if let Some(own) = self.own(domain, &mut fixed, seed)? {
+            return Ok(Some(own));
+        }
+        let params = vec![defaults; self.problems.len()];
+        Ok(Some(self.run(&params, seed)))
     }
 
     /// The domain's own evaluation of `generator`, if it has one.
@@ -180,6 +201,15 @@ impl Generator for UniformGenerator<'_> {
             .iter()
             .map(|_| Parameters::sample(self.spaces, &mut self.rng))
             .collect())
+    }
+}
+
+/// The same parameters for every problem, for a domain's own evaluation.
+struct FixedGenerator<'a>(&'a Parameters);
+
+impl Generator for FixedGenerator<'_> {
+    fn generate(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        Ok(vec![self.0.clone(); problems.len()])
     }
 }
 

@@ -147,6 +147,8 @@ impl<'a> Engine<'a> {
         if state.baseline.is_none() {
             let seed = seed::derive(settings.seed, "baseline", 0);
             state.baseline = Some(self.evaluator.baseline(self.domain, seed)?);
+            let seed = seed::derive(settings.seed, "defaults", 0);
+            state.defaults = self.evaluator.defaults(self.domain, seed)?;
         }
         if state.evals.is_empty() {
             self.evaluate(algorithm, state, settings.seed)?;

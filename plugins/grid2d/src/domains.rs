@@ -149,6 +149,7 @@ impl Domain for RandomWalk2D {
             features: grid_features(self.size),
             objective_range: [-1.0, -1.0 / (4 * self.size * self.size) as f64],
             // The paper ran the as-coded absorbing walk (spec §5.1).
+            defaults: None,
             references: match self.rule {
                 IllegalMove::Absorb => paper::random_walk(self.size),
                 IllegalMove::Bounce => Vec::new(),
@@ -226,6 +227,7 @@ impl Domain for Maze2D {
             }],
             features: grid_features(self.size),
             objective_range: [-1.0, 0.0],
+            defaults: None,
             references: paper::maze(self.size),
         }
     }

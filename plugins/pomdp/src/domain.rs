@@ -159,6 +159,7 @@ impl PomdpMacro {
                 TaskKind::LightDark => [-106.0, 100.0],
                 TaskKind::PuckPush => [-110.0, 100.0],
             },
+            defaults: None,
             references: paper_references(self.task, self.settings.length),
         }
     }

@@ -67,6 +67,9 @@ fn iterations(env: Env, planner: PlannerKind) -> u64 {
     }
 }
 
+/// OMPL's LBKPIECE1 defaults (border fraction, minimum valid path fraction).
+const LBKPIECE1_DEFAULTS: [f64; 2] = [0.9, 0.5];
+
 /// What every problem set and planner of a domain shares.
 struct Shared {
     env: Env,
@@ -174,6 +177,39 @@ impl Shared {
                 ParameterSpace::Interval { count: 2 * d },
             ],
         }
+    }
+
+    /// The planner's default settings as a point of [`spaces`](Self::spaces): OMPL's
+    /// automatic range (a fifth of the space's extent, 3.77 for the UR5) and LBKPIECE1
+    /// fractions; every experience weighted alike; and, for LBKPIECE1's projection, the
+    /// first two planning joints' angles (OMPL's default projection of a compound space
+    /// of SO(2) joints projects onto its first component; the parameter space needs two
+    /// rows, so the second joint is the second).
+    fn defaults(&self) -> Parameters {
+        let d = self.maker.space.dim();
+        // A setting `lo + (hi − lo) · p` as its p.
+        let unit = |value: f64, lo: f64, hi: f64| ((value - lo) / (hi - lo)).clamp(0.0, 1.0) as f32;
+        let auto_range = unit(0.2 * self.maker.space.max_extent(), 0.01, 5.0);
+        let weights = || {
+            let k = self.experiences;
+            opof_sdk::Tensor::new(vec![1, k], vec![1.0 / k as f32; k])
+                .expect("a 1 × k tensor of k values")
+        };
+        let column = |values: Vec<f32>| {
+            let n = values.len();
+            opof_sdk::Tensor::new(vec![n, 1], values).expect("an n × 1 tensor of n values")
+        };
+        Parameters(match (self.planner, self.profile) {
+            (PlannerKind::RrtConnect, Profile::Paper) => vec![column(vec![auto_range]), weights()],
+            (PlannerKind::RrtConnect, Profile::Package) => vec![weights()],
+            (PlannerKind::Lbkpiece1, _) => {
+                let [border, valid] = LBKPIECE1_DEFAULTS.map(|v| unit(v, 0.001, 1.0));
+                let mut projection = vec![0.0; 2 * d];
+                projection[0] = 1.0;
+                projection[d + 1] = 1.0;
+                vec![column(vec![auto_range, border, valid]), column(projection)]
+            }
+        })
     }
 }
 
@@ -349,6 +385,7 @@ impl Domain for SbmpHyp {
                 Budget::Iterations(_) => [-1.0, 0.0],
             },
             references: Vec::new(),
+            defaults: Some(s.defaults()),
         }
     }
 
@@ -555,6 +592,28 @@ mod tests {
         ] {
             assert_eq!(widths(&domain(spec).unwrap()), (x, c), "{spec}");
         }
+    }
+
+    #[test]
+    fn the_defaults_are_ompls_settings_inside_the_space() {
+        for spec in [
+            "SBMPHyp[Cage, RRTConnect]",
+            "SBMPHyp[Cage, RRTConnect, profile=package]",
+            "SBMPHyp[Cage, LBKPIECE1]",
+            "SBMPHyp[Bookshelf, LBKPIECE1]",
+        ] {
+            let info = domain(spec).unwrap().info();
+            info.defaults.unwrap().validate(&info.parameters).unwrap();
+        }
+        let paper = domain("SBMPHyp[Cage, RRTConnect]").unwrap().info();
+        let p = paper.defaults.unwrap();
+        // OMPL's automatic range for the UR5: a fifth of 6π.
+        assert!((0.01 + 4.99 * p.0[0].data[0] as f64 - 3.7699).abs() < 1e-4);
+        assert!(p.0[1].data.iter().all(|&w| (w - 0.02).abs() < 1e-7));
+        let lbkpiece = domain("SBMPHyp[Cage, LBKPIECE1]").unwrap().info();
+        let h = &lbkpiece.defaults.unwrap().0[0].data;
+        assert!((0.001 + 0.999 * h[1] as f64 - 0.9).abs() < 1e-6);
+        assert!((0.001 + 0.999 * h[2] as f64 - 0.5).abs() < 1e-6);
     }
 
     #[test]
