@@ -24,6 +24,9 @@ pub const STEP: f32 = 1e-5;
 pub const CURVES: usize = 8;
 pub const CURVE_FLOATS: usize = 6;
 
+/// Below this many steps, a safe jump is replaced by stepping.
+const SCAN: usize = 16;
+
 /// The tolerance of the stretch factor's bisection.
 const SCALE_TOLERANCE: f32 = 1e-4;
 
@@ -95,6 +98,7 @@ impl Curve {
         let (taus, widest) = walk();
         let last = taus.len() - 1;
         let at = |k: usize| curve.point(taus[k]);
+        let global = curve.global_speed_bound();
         let mut segments = Vec::with_capacity(n);
         let mut start = 0usize;
         while segments.len() < n {
@@ -103,15 +107,26 @@ impl Curve {
             // ‖P(τₖ₊₁) − P(t)‖ ≥ 1. From k, with d = ‖P(τₖ₊₁) − P(t)‖ < 1, the curve
             // cannot reach distance 1 within a parameter span s whose speed bound times s
             // stays under 1 − d, so the walk jumps over the steps inside that span.
+            // A jump of fewer than SCAN steps is cheaper taken one step at a time, as the
+            // original does.
             let mut k = start;
-            while k < last {
+            'chord: while k < last {
                 let d = distance(at(k + 1), origin);
                 if d >= 1.0 {
                     break;
                 }
-                let span = curve.safe_span(taus[k + 1], 1.0 - d);
+                let span = curve.safe_span(taus[k + 1], 1.0 - d, global);
                 let steps = (span / widest) as usize;
-                k = (k + steps.max(1)).min(last);
+                if steps >= SCAN {
+                    k = (k + steps).min(last);
+                    continue;
+                }
+                for _ in 0..SCAN {
+                    k += 1;
+                    if k >= last || distance(at(k + 1), origin) >= 1.0 {
+                        break 'chord;
+                    }
+                }
             }
             if k >= last {
                 break;
@@ -127,6 +142,11 @@ impl Curve {
     /// of the differences `Dᵢ = Cᵢ₊₁ − Cᵢ`; on `[a, b]` that quadratic is the Bezier of
     /// `D(a)`, the blossom `D(a, b)` and `D(b)`, and lies in their convex hull.
     fn speed_bound(&self, a: f32, b: f32) -> f32 {
+        3.0 * self.squared_blossom_bound(a, b).sqrt()
+    }
+
+    /// The largest squared norm of `D(a)`, `D(a, b)` and `D(b)`.
+    fn squared_blossom_bound(&self, a: f32, b: f32) -> f32 {
         let [c1, c2, c3] = self.controls;
         let d = [
             c1,
@@ -137,18 +157,23 @@ impl Curve {
             let w = [(1.0 - s) * (1.0 - t), (1.0 - s) * t + s * (1.0 - t), s * t];
             let x = w[0] * d[0][0] + w[1] * d[1][0] + w[2] * d[2][0];
             let y = w[0] * d[0][1] + w[1] * d[1][1] + w[2] * d[2][1];
-            (x * x + y * y).sqrt()
+            x * x + y * y
         };
-        3.0 * blossom(a, a).max(blossom(a, b)).max(blossom(b, b))
+        blossom(a, a).max(blossom(a, b)).max(blossom(b, b))
+    }
+
+    /// The speed bound over the whole curve, with a margin for the rounding of f32
+    /// evaluations.
+    fn global_speed_bound(&self) -> f32 {
+        1.001 * self.speed_bound(0.0, 1.0)
     }
 
     /// A parameter span `s` from `a` over which the curve moves less than `room`:
-    /// `speed_bound(a, a + s)·s < room`, found by doubling from the bound over the
-    /// whole curve.
-    fn safe_span(&self, a: f32, room: f32) -> f32 {
+    /// `speed_bound(a, a + s)·s < room`, found by doubling from `global`, the bound over
+    /// the whole curve.
+    fn safe_span(&self, a: f32, room: f32, global: f32) -> f32 {
         // A margin for the rounding of f32 evaluations.
         let fits = |span: f32| 1.001 * self.speed_bound(a, (a + span).min(1.0)) * span < room;
-        let global = 1.001 * self.speed_bound(0.0, 1.0);
         if global <= 0.0 {
             return 1.0;
         }
@@ -161,24 +186,27 @@ impl Curve {
 
     /// The curve cut into exactly `n` chords (spec §5.4), and the stretch factor used.
     pub fn stretch(&self, n: usize) -> (Vec<[f32; 2]>, f32) {
-        let reaches = |scale: f32| self.discretize(scale, n).len() >= n;
+        // The chords at the current `hi`, which always reaches `n` chords.
+        let reaching = |scale: f32| Some(self.discretize(scale, n)).filter(|c| c.len() >= n);
         let mut hi = 2.0f32;
-        while !reaches(hi) {
-            hi *= 2.0;
-        }
+        let mut chords = loop {
+            match reaching(hi) {
+                Some(chords) => break chords,
+                None => hi *= 2.0,
+            }
+        };
         let mut lo = 1.0f32;
-        while reaches(lo) {
+        while reaching(lo).is_some() {
             lo /= 2.0;
         }
         while hi - lo > SCALE_TOLERANCE {
             let mid = (lo + hi) / 2.0;
-            if reaches(mid) {
-                hi = mid;
-            } else {
-                lo = mid;
+            match reaching(mid) {
+                Some(at_mid) => (hi, chords) = (mid, at_mid),
+                None => lo = mid,
             }
         }
-        (self.discretize(hi, n), hi)
+        (chords, hi)
     }
 
     /// The `n` headings of the curve's macro-action (spec §5.5).
