@@ -86,7 +86,7 @@ fn probe_reports_throughput_and_objective_statistics() {
         "1",
     ]);
     assert!(
-        text.starts_with("Maze2D[5]: 100 calls on 1 worker(s)"),
+        text.starts_with("Maze2D[5]: 100 calls with uniform parameters on 1 worker(s)"),
         "{text}"
     );
 }

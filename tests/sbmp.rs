@@ -76,6 +76,33 @@ fn training_on_cage_is_reproducible_with_one_worker() {
 }
 
 #[test]
+fn probe_plans_with_the_defaults_and_a_domain_without_them_says_so() {
+    let report: serde_json::Value = serde_json::from_str(&ok(&[
+        "probe",
+        "--domain",
+        CAGE,
+        "--defaults",
+        "--calls",
+        "6",
+        "--workers",
+        "1",
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(report["parameters"], "defaults");
+    assert_eq!(report["failures"], 0);
+    let err = fails(&[
+        "probe",
+        "--domain",
+        "Maze2D[5]",
+        "--defaults",
+        "--calls",
+        "1",
+    ]);
+    assert!(err.contains("declares no default parameters"), "{err}");
+}
+
+#[test]
 fn bookshelf_problems_are_generated_and_planned() {
     let report: serde_json::Value = serde_json::from_str(&ok(&[
         "probe",

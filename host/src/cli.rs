@@ -51,11 +51,15 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Plan with uniform random parameters: throughput and objective statistics.
+    /// Plan with uniform random (or the domain's default) parameters: throughput and
+    /// objective statistics.
     Probe {
         /// The domain: Name[args], a library path, or path:Name[args].
         #[arg(long)]
         domain: String,
+        /// Plan with the domain's default parameters instead of uniform random ones.
+        #[arg(long)]
+        defaults: bool,
         /// Planner calls.
         #[arg(long, default_value_t = 10_000)]
         calls: u64,
@@ -292,6 +296,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
         Some(Command::List { json }) => Ok(commands::list::run(&plugins(), json)),
         Some(Command::Probe {
             domain,
+            defaults,
             calls,
             workers: w,
             seed,
@@ -301,6 +306,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
             &plugins(),
             commands::probe::ProbeArgs {
                 domain: &domain,
+                defaults,
                 calls,
                 workers: workers(w),
                 seed,

@@ -1,4 +1,4 @@
-//! `opof-host probe`: uniform random parameters on a domain.
+//! `opof-host probe`: uniform random (or default) parameters on a domain.
 
 use opof_sdk::Result;
 
@@ -9,6 +9,8 @@ use crate::{discovery::Plugins, engine, progress};
 pub struct ProbeArgs<'a> {
     /// `--domain`.
     pub domain: &'a str,
+    /// `--defaults`: the domain's default parameters instead of uniform random ones.
+    pub defaults: bool,
     /// `--calls`.
     pub calls: u64,
     /// `--workers`.
@@ -25,6 +27,7 @@ pub struct ProbeArgs<'a> {
 pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String> {
     let ProbeArgs {
         domain,
+        defaults,
         calls,
         workers,
         seed,
@@ -41,6 +44,7 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
     let bar = progress::calls_bar(quiet, "probe");
     let report = engine::probe(
         domain.as_ref(),
+        defaults,
         calls,
         workers,
         seed,
@@ -51,9 +55,10 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
         return Ok(serde_json::to_string(&report).expect("plain data") + "\n");
     }
     let mut out = format!(
-        "{}: {} calls on {} worker(s) in {:.3} s ({:.3} CPU s)\n  {:.0} calls/s, {:.0} calls/CPU-s\n  objective {:.4} ± {:.4}",
+        "{}: {} calls with {} parameters on {} worker(s) in {:.3} s ({:.3} CPU s)\n  {:.0} calls/s, {:.0} calls/CPU-s\n  objective {:.4} ± {:.4}",
         report.domain,
         report.calls,
+        report.parameters,
         report.workers,
         report.wall_s,
         report.cpu_s,

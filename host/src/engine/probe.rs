@@ -1,5 +1,5 @@
-//! Probing a domain with uniform random parameters: throughput and objective
-//! statistics (OPOF's usage example).
+//! Probing a domain with uniform random parameters (or its default ones): throughput
+//! and objective statistics (OPOF's usage example).
 
 use std::{collections::BTreeMap, time::Instant};
 
@@ -18,6 +18,9 @@ use crate::isolate::Isolation;
 pub struct ProbeReport {
     /// Canonical spec of the domain.
     pub domain: String,
+    /// What the calls planned with: `uniform` random parameters or the domain's
+    /// `defaults`.
+    pub parameters: &'static str,
     /// Planner calls made.
     pub calls: u64,
     /// Worker threads.
@@ -48,11 +51,13 @@ struct Tally {
     metrics: BTreeMap<String, (f64, u64)>,
 }
 
-/// Makes `calls` planner calls with uniform random parameters on `train` problems,
-/// spread over `workers` threads, each with its own planner (in a worker process with
-/// `isolation`) and problem set.
+/// Makes `calls` planner calls with uniform random parameters (or, with `defaults`,
+/// the domain's default parameters) on `train` problems, spread over `workers`
+/// threads, each with its own planner (in a worker process with `isolation`) and
+/// problem set.
 pub fn probe(
     domain: &dyn Domain,
+    defaults: bool,
     calls: u64,
     workers: usize,
     run_seed: u64,
@@ -60,6 +65,24 @@ pub fn probe(
     progress: &ProgressBar,
 ) -> Result<ProbeReport> {
     let info = domain.info();
+    let fixed = match (&info.defaults, defaults) {
+        (_, false) => None,
+        (Some(d), true) => {
+            d.validate(&info.parameters).map_err(|e| {
+                opof_sdk::Error::new(format!(
+                    "domain {} declares default parameters that do not fit its space: {e}: fix the domain",
+                    info.spec
+                ))
+            })?;
+            Some(d.clone())
+        }
+        (None, true) => {
+            return Err(opof_sdk::Error::new(format!(
+                "domain {} declares no default parameters: probe it without --defaults",
+                info.spec
+            )))
+        }
+    };
     let mut pool = Pool::new(domain, workers, "probe", isolation)?;
     let mut sets = (0..workers)
         .map(|w| {
@@ -79,11 +102,12 @@ pub fn probe(
         })
         .collect::<Result<_>>()?;
     let params: Vec<Parameters> = (0..calls)
-        .map(|i| {
-            Parameters::sample(
+        .map(|i| match &fixed {
+            Some(d) => d.clone(),
+            None => Parameters::sample(
                 &info.parameters,
                 &mut SmallRng::seed_from_u64(seed::derive(run_seed, "probe/params", i)),
-            )
+            ),
         })
         .collect();
     progress.set_length(calls);
@@ -154,6 +178,11 @@ pub fn probe(
     };
     Ok(ProbeReport {
         domain: info.spec,
+        parameters: if fixed.is_some() {
+            "defaults"
+        } else {
+            "uniform"
+        },
         calls,
         workers,
         wall_s,
