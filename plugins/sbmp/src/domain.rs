@@ -12,8 +12,8 @@ use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, seq::SliceRandom, SeedableRng},
     Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
-    ParameterSpace, Parameters, Planner, Problem, ProblemList, ProblemSet, Record, Result,
-    Signature, Split, Value,
+    ParameterSpace, Parameters, Planner, Problem, ProblemList, ProblemSet, Record, Reference,
+    Result, Signature, Split, Value,
 };
 
 use crate::{
@@ -66,6 +66,32 @@ fn iterations(env: Env, planner: PlannerKind) -> u64 {
         PlannerKind::Lbkpiece1 => 2 * base,
     }
 }
+
+/// The OPOF paper's Table 2 for the paper profile under its time budgets (spec §13):
+/// (env, planner, GC objective, GC hours, SMAC objective, SMAC hours), 100K calls on 16
+/// workers.
+const PAPER_TABLE: [(Env, PlannerKind, f64, f64, f64, f64); 6] = [
+    (Env::Cage, PlannerKind::RrtConnect, -0.473, 1.1, -0.604, 3.0),
+    (Env::Cage, PlannerKind::Lbkpiece1, -0.695, 1.5, -0.619, 2.3),
+    (
+        Env::Bookshelf,
+        PlannerKind::RrtConnect,
+        -1.21,
+        2.4,
+        -1.31,
+        4.9,
+    ),
+    (
+        Env::Bookshelf,
+        PlannerKind::Lbkpiece1,
+        -1.09,
+        2.2,
+        -1.04,
+        3.6,
+    ),
+    (Env::Table, PlannerKind::RrtConnect, -1.24, 2.7, -2.05, 6.4),
+    (Env::Table, PlannerKind::Lbkpiece1, -2.88, 6.1, -2.92, 8.1),
+];
 
 /// OMPL's LBKPIECE1 defaults (border fraction, minimum valid path fraction).
 const LBKPIECE1_DEFAULTS: [f64; 2] = [0.9, 0.5];
@@ -185,6 +211,29 @@ impl Shared {
     /// first two planning joints' angles (OMPL's default projection of a compound space
     /// of SO(2) joints projects onto its first component; the parameter space needs two
     /// rows, so the second joint is the second).
+    /// The paper's figures, for the paper profile under its time budget (the only
+    /// setting they were measured in).
+    fn paper_references(&self) -> Vec<Reference> {
+        if self.profile != Profile::Paper || !matches!(self.budget, Budget::Time(_)) {
+            return Vec::new();
+        }
+        PAPER_TABLE
+            .iter()
+            .filter(|row| row.0 == self.env && row.1 == self.planner)
+            .flat_map(|&(_, _, gc, gc_hours, smac, smac_hours)| {
+                [("gc", gc, gc_hours), ("smac", smac, smac_hours)]
+            })
+            .map(|(algorithm, objective, hours)| Reference {
+                source: "OPOF paper, Table 2".into(),
+                algorithm: algorithm.into(),
+                objective,
+                calls: 100_000,
+                workers: 16,
+                hours: Some(hours),
+            })
+            .collect()
+    }
+
     fn defaults(&self) -> Parameters {
         let d = self.maker.space.dim();
         // A setting `lo + (hi − lo) · p` as its p.
@@ -384,7 +433,7 @@ impl Domain for SbmpHyp {
                 Budget::Time(t) => [-t.as_secs_f64(), 0.0],
                 Budget::Iterations(_) => [-1.0, 0.0],
             },
-            references: Vec::new(),
+            references: s.paper_references(),
             defaults: Some(s.defaults()),
         }
     }
@@ -614,6 +663,23 @@ mod tests {
         let h = &lbkpiece.defaults.unwrap().0[0].data;
         assert!((0.001 + 0.999 * h[1] as f64 - 0.9).abs() < 1e-6);
         assert!((0.001 + 0.999 * h[2] as f64 - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_paper_figures_come_with_the_paper_setting_only() {
+        let paper = domain("SBMPHyp[Cage, LBKPIECE1]").unwrap().info();
+        let figures: Vec<(&str, f64)> = paper
+            .references
+            .iter()
+            .map(|r| (r.algorithm.as_str(), r.objective))
+            .collect();
+        assert_eq!(figures, [("gc", -0.695), ("smac", -0.619)]);
+        for other in [
+            "SBMPHyp[Cage, LBKPIECE1, budget=iterations]",
+            "SBMPHyp[Cage, LBKPIECE1, profile=package]",
+        ] {
+            assert!(domain(other).unwrap().info().references.is_empty(), "{other}");
+        }
     }
 
     #[test]
