@@ -678,7 +678,10 @@ mod tests {
             "SBMPHyp[Cage, LBKPIECE1, budget=iterations]",
             "SBMPHyp[Cage, LBKPIECE1, profile=package]",
         ] {
-            assert!(domain(other).unwrap().info().references.is_empty(), "{other}");
+            assert!(
+                domain(other).unwrap().info().references.is_empty(),
+                "{other}"
+            );
         }
     }
 
