@@ -56,18 +56,37 @@ where
     /// Redraws all the particles uniformly, with replacement, from the live ones; a
     /// belief with none stays as it is.
     pub fn resample_non_terminal(&mut self, rng: &mut SmallRng) {
+        if let Some(resampled) = self.resampled_live(rng) {
+            self.particles = resampled;
+        }
+    }
+
+    /// The belief [`resample_non_terminal`](Self::resample_non_terminal) makes, built
+    /// without first copying this one (the same random draws).
+    pub fn non_terminal_resampled(&self, rng: &mut SmallRng) -> Belief<T> {
+        match self.resampled_live(rng) {
+            Some(particles) => Belief { particles },
+            None => Belief {
+                particles: self.particles.clone(),
+            },
+        }
+    }
+
+    /// As many particles as now, drawn uniformly from the live ones; `None` if none is.
+    fn resampled_live(&self, rng: &mut SmallRng) -> Option<Vec<T::State>> {
         let live: Vec<&T::State> = self
             .particles
             .iter()
             .filter(|p| !T::is_terminal(p))
             .collect();
         if live.is_empty() {
-            return;
+            return None;
         }
-        let resampled = (0..self.particles.len())
-            .map(|_| live[rng.gen_range(0..live.len())].clone())
-            .collect();
-        self.particles = resampled;
+        Some(
+            (0..self.particles.len())
+                .map(|_| live[rng.gen_range(0..live.len())].clone())
+                .collect(),
+        )
     }
 
     /// The update after `action` and `observation` (one primitive step). Terminal

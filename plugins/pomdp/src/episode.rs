@@ -83,27 +83,31 @@ impl<T: PomdpTask> Instance<T> {
                 payload.len()
             );
         }
-        let floats: Vec<f32> = payload
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
+        let floats = payload.len() / 4;
         let (width, head) = (T::PARTICLE_FLOATS, T::TASK_FLOATS + T::PARTICLE_FLOATS);
-        let rows = floats.len().saturating_sub(head);
-        if floats.len() < head + width || !rows.is_multiple_of(width) {
+        let rows = floats.saturating_sub(head);
+        if floats < head + width || !rows.is_multiple_of(width) {
             bail!(
-                "a {name} payload needs task parameters, a state and a belief; got {} floats",
-                floats.len()
+                "a {name} payload needs task parameters, a state and a belief; got {floats} floats"
             );
         }
-        if floats.iter().any(|v| !v.is_finite()) {
-            bail!("a {name} payload holds a non-finite number");
-        }
+        // Decoded a row at a time, without a copy of the whole payload as floats.
+        let mut row = Vec::with_capacity(head);
+        read_floats(&payload[..4 * T::TASK_FLOATS], &mut row, name)?;
+        let task = T::decode_task(&row);
+        read_floats(&payload[4 * T::TASK_FLOATS..4 * head], &mut row, name)?;
+        let state = T::decode_state(&row);
+        let particles = payload[4 * head..]
+            .chunks_exact(4 * width)
+            .map(|bytes| {
+                read_floats(bytes, &mut row, name)?;
+                Ok(T::decode_state(&row))
+            })
+            .collect::<Result<_>>()?;
         Ok(Instance {
-            task: T::decode_task(&floats[..T::TASK_FLOATS]),
-            state: T::decode_state(&floats[T::TASK_FLOATS..head]),
-            belief: Belief::from_particles(
-                floats[head..].chunks(width).map(T::decode_state).collect(),
-            ),
+            task,
+            state,
+            belief: Belief::from_particles(particles),
         })
     }
 
@@ -138,6 +142,19 @@ impl<T: PomdpTask> Instance<T> {
             min_belief_error,
         }
     }
+}
+
+/// The little-endian `f32`s of `bytes` into `row` (cleared first), each finite.
+fn read_floats(bytes: &[u8], row: &mut Vec<f32>, name: &str) -> Result<()> {
+    row.clear();
+    for b in bytes.chunks_exact(4) {
+        let v = f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
+        if !v.is_finite() {
+            bail!("a {name} payload holds a non-finite number");
+        }
+        row.push(v);
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -70,8 +70,7 @@ pub fn solve<T: PomdpTask>(
 ) -> opof_sdk::Result<Decision> {
     let macros = T::macros(parameters, length)?;
     let mut rng = SmallRng::seed_from_u64(seed);
-    let mut belief = belief.clone();
-    belief.resample_non_terminal(&mut rng);
+    let belief = belief.non_terminal_resampled(&mut rng);
     let scenarios = (0..T::SCENARIOS)
         .map(|_| *belief.sample(&mut rng))
         .collect();
