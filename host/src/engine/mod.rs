@@ -6,10 +6,10 @@ mod pool;
 mod probe;
 mod train;
 
-pub use evaluate::Evaluator;
+pub use evaluate::{Evaluator, DYNAMIC_TEST_PROBLEMS};
 pub use pool::Pool;
 pub use probe::{probe, ProbeReport};
-pub use train::{Engine, RunSink, TrainSettings};
+pub use train::{Engine, RunSink, TrainSettings, DIAGNOSTICS_PER_SECOND};
 
 use opof_sdk::{Outcome, Result};
 
