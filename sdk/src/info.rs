@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{FeatureSpec, ParameterSpace, Signature};
+use crate::{Error, FeatureSpec, ParameterSpace, Parameters, Result, Signature};
 
 /// Everything the host and the algorithms need to know about a domain instance.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -27,6 +27,23 @@ pub struct DomainInfo {
     /// learned generator must beat to be worth it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub defaults: Option<crate::Parameters>,
+}
+
+impl DomainInfo {
+    /// The [`defaults`](Self::defaults), checked against the parameter space: an error
+    /// naming the domain if they do not fit it.
+    pub fn checked_defaults(&self) -> Result<Option<&Parameters>> {
+        let Some(defaults) = &self.defaults else {
+            return Ok(None);
+        };
+        defaults.validate(&self.parameters).map_err(|e| {
+            Error::new(format!(
+                "domain {} declares default parameters that do not fit its space: {e}: fix the domain",
+                self.spec
+            ))
+        })?;
+        Ok(Some(defaults))
+    }
 }
 
 /// A published result of an algorithm on a domain instance, with the budget it had.
@@ -81,4 +98,42 @@ pub struct ManifestEntry {
     pub signature: Signature,
     /// The spec used when only the library is named (`RandomWalk2D[11]`).
     pub default_spec: String,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{FeatureKind, Tensor};
+
+    fn info(defaults: Option<Parameters>) -> DomainInfo {
+        DomainInfo {
+            spec: "Line[2]".into(),
+            description: "a test domain".into(),
+            parameters: vec![ParameterSpace::Interval { count: 2 }],
+            features: vec![FeatureSpec {
+                name: "x".into(),
+                kind: FeatureKind::Flat { len: 1 },
+            }],
+            objective_range: [-1.0, 0.0],
+            references: Vec::new(),
+            defaults,
+        }
+    }
+
+    #[test]
+    fn defaults_are_checked_against_the_space() {
+        assert_eq!(info(None).checked_defaults().unwrap(), None);
+        let fits = Parameters(vec![Tensor::new(vec![2, 1], vec![0.5, 0.25]).unwrap()]);
+        let good = info(Some(fits.clone()));
+        assert_eq!(good.checked_defaults().unwrap(), Some(&fits));
+        let outside = Parameters(vec![Tensor::new(vec![2, 1], vec![0.5, 1.5]).unwrap()]);
+        let err = info(Some(outside))
+            .checked_defaults()
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("domain Line[2] declares default parameters"),
+            "{err}"
+        );
+    }
 }

@@ -89,15 +89,9 @@ impl Evaluator {
     /// Evaluates the domain's default parameters ([`DomainInfo::defaults`]), the same
     /// on every test problem; `None` if the domain declares none.
     pub fn defaults(&mut self, domain: &dyn Domain, seed: u64) -> Result<Option<Evaluation>> {
-        let Some(defaults) = self.info.defaults.clone() else {
+        let Some(defaults) = self.info.checked_defaults()?.cloned() else {
             return Ok(None);
         };
-        defaults.validate(&self.info.parameters).map_err(|e| {
-            Error::new(format!(
-                "domain {} declares default parameters that do not fit its space: {e}: fix the domain",
-                self.info.spec
-            ))
-        })?;
         let mut fixed = FixedGenerator(&defaults);
         if let Some(own) = self.own(domain, &mut fixed, seed)? {
             return Ok(Some(own));

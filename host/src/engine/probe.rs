@@ -65,23 +65,16 @@ pub fn probe(
     progress: &ProgressBar,
 ) -> Result<ProbeReport> {
     let info = domain.info();
-    let fixed = match (&info.defaults, defaults) {
-        (_, false) => None,
-        (Some(d), true) => {
-            d.validate(&info.parameters).map_err(|e| {
-                opof_sdk::Error::new(format!(
-                    "domain {} declares default parameters that do not fit its space: {e}: fix the domain",
-                    info.spec
-                ))
-            })?;
-            Some(d.clone())
-        }
-        (None, true) => {
-            return Err(opof_sdk::Error::new(format!(
+    let fixed = if defaults {
+        let checked = info.checked_defaults()?.cloned();
+        Some(checked.ok_or_else(|| {
+            opof_sdk::Error::new(format!(
                 "domain {} declares no default parameters: probe it without --defaults",
                 info.spec
-            )))
-        }
+            ))
+        })?)
+    } else {
+        None
     };
     let mut pool = Pool::new(domain, workers, "probe", isolation)?;
     let mut sets = (0..workers)
