@@ -37,6 +37,22 @@ fn points(points: &[[f64; 3]]) -> Value {
     Value::Array(points.iter().copied().map(vector).collect())
 }
 
+/// A box, sphere or cylinder: its pose, size and colour.
+fn sized(p: &Pose, size: &[f64; 3], c: &Color) -> Value {
+    json!({"pose": pose(p), "size": vector(*size), "color": color(c)})
+}
+
+/// A line or triangle list: points in the scene's frame, one colour.
+fn in_scene_frame(pts: &[[f64; 3]], c: &Color) -> Value {
+    json!({
+        "pose": pose(&Pose::at([0.0; 3])),
+        "points": points(pts),
+        "color": color(c),
+        "colors": [],
+        "indices": [],
+    })
+}
+
 /// The `foxglove.SceneUpdate` message of `scene` at `time_ns`.
 pub fn scene_update(scene: &Scene, time_ns: u64) -> Value {
     let stamp = time(time_ns);
@@ -48,52 +64,32 @@ pub fn scene_update(scene: &Scene, time_ns: u64) -> Value {
                 (vec![], vec![], vec![], vec![], vec![]);
             for primitive in &entity.primitives {
                 match primitive {
-                    Primitive::Box {
-                        pose: p,
-                        size,
-                        color: c,
-                    } => cubes.push(json!({
-                        "pose": pose(p), "size": vector(*size), "color": color(c),
-                    })),
-                    Primitive::Sphere {
-                        pose: p,
-                        size,
-                        color: c,
-                    } => spheres.push(json!({
-                        "pose": pose(p), "size": vector(*size), "color": color(c),
-                    })),
-                    Primitive::Cylinder {
-                        pose: p,
-                        size,
-                        color: c,
-                    } => cylinders.push(json!({
-                        "pose": pose(p), "size": vector(*size),
-                        "bottom_scale": 1.0, "top_scale": 1.0, "color": color(c),
-                    })),
+                    Primitive::Box { pose, size, color } => {
+                        cubes.push(sized(pose, size, color));
+                    }
+                    Primitive::Sphere { pose, size, color } => {
+                        spheres.push(sized(pose, size, color));
+                    }
+                    Primitive::Cylinder { pose, size, color } => {
+                        let mut cylinder = sized(pose, size, color);
+                        cylinder["bottom_scale"] = json!(1.0);
+                        cylinder["top_scale"] = json!(1.0);
+                        cylinders.push(cylinder);
+                    }
                     Primitive::Line {
-                        points: pts,
+                        points,
                         thickness,
-                        color: c,
-                    } => lines.push(json!({
-                        "type": LINE_STRIP,
-                        "pose": pose(&Pose::at([0.0; 3])),
-                        "thickness": thickness,
-                        "scale_invariant": false,
-                        "points": points(pts),
-                        "color": color(c),
-                        "colors": [],
-                        "indices": [],
-                    })),
-                    Primitive::Triangles {
-                        points: pts,
-                        color: c,
-                    } => triangles.push(json!({
-                        "pose": pose(&Pose::at([0.0; 3])),
-                        "points": points(pts),
-                        "color": color(c),
-                        "colors": [],
-                        "indices": [],
-                    })),
+                        color,
+                    } => {
+                        let mut line = in_scene_frame(points, color);
+                        line["type"] = json!(LINE_STRIP);
+                        line["thickness"] = json!(thickness);
+                        line["scale_invariant"] = json!(false);
+                        lines.push(line);
+                    }
+                    Primitive::Triangles { points, color } => {
+                        triangles.push(in_scene_frame(points, color));
+                    }
                     _ => {}
                 }
             }

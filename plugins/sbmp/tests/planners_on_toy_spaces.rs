@@ -18,8 +18,15 @@ fn space() -> Space {
     Space::new(vec![Component::So2; 2])
 }
 
-/// RRTConnect with uniform sampling on the toy space.
-fn rrt(start: &[f64], goal: &[f64], range: f64, budget: u64, seed: u64) -> Solution {
+/// The query from `start` to `goal` on the toy space, planned by `plan` under an
+/// iteration budget with randomness from `seed`.
+fn plan_toy(
+    start: &[f64],
+    goal: &[f64],
+    budget: u64,
+    seed: u64,
+    plan: impl FnOnce(&mut Query<'_>, &mut Termination, &mut SmallRng) -> Solution,
+) -> Solution {
     let space = space();
     let mut valid = free;
     let mut query = Query {
@@ -30,8 +37,15 @@ fn rrt(start: &[f64], goal: &[f64], range: f64, budget: u64, seed: u64) -> Solut
     };
     let mut rng = SmallRng::seed_from_u64(seed);
     let mut stop = Termination::new(Budget::Iterations(budget));
-    rrt_connect::solve(&mut query, range, &mut stop, &mut rng, |sp, r, out| {
-        sp.sample_uniform(r, out)
+    plan(&mut query, &mut stop, &mut rng)
+}
+
+/// RRTConnect with uniform sampling on the toy space.
+fn rrt(start: &[f64], goal: &[f64], range: f64, budget: u64, seed: u64) -> Solution {
+    plan_toy(start, goal, budget, seed, |query, stop, rng| {
+        rrt_connect::solve(query, range, stop, rng, |sp, r, out| {
+            sp.sample_uniform(r, out)
+        })
     })
 }
 
@@ -75,16 +89,9 @@ fn lbkpiece_goes_round_the_wall() {
     };
     let mut solved = 0;
     for seed in 0..50 {
-        let mut valid = free;
-        let mut query = Query {
-            space: &space,
-            checker: &mut valid,
-            start: start.clone(),
-            goal: goal.clone(),
-        };
-        let mut rng = SmallRng::seed_from_u64(seed);
-        let mut stop = Termination::new(Budget::Iterations(5000));
-        let s = lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng);
+        let s = plan_toy(&start, &goal, 5000, seed, |query, stop, rng| {
+            lbkpiece::solve(query, &settings, stop, rng)
+        });
         if s.success {
             solved += 1;
             assert_path(&space, &s.path, &start, &goal);

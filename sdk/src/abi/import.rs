@@ -175,11 +175,8 @@ impl Domain for RemoteDomain {
         parameters: Option<&Parameters>,
         outcome: Option<&Outcome>,
     ) -> Result<Option<String>> {
-        let svg = from_ffi(self.ffi.render(
-            &RProblem::from(problem),
-            parameters.map(parameters_to_ffi).into(),
-            outcome.map(ROutcome::from).into(),
-        ))?;
+        let (problem, parameters, outcome) = picture_args(problem, parameters, outcome);
+        let svg = from_ffi(self.ffi.render(&problem, parameters, outcome))?;
         Ok(svg.into_option().map(RString::into_string))
     }
 
@@ -189,21 +186,9 @@ impl Domain for RemoteDomain {
         parameters: Option<&Parameters>,
         outcome: Option<&Outcome>,
     ) -> Result<Option<crate::scene::Scene>> {
-        let json = from_ffi(self.ffi.scene(
-            &RProblem::from(problem),
-            parameters.map(parameters_to_ffi).into(),
-            outcome.map(ROutcome::from).into(),
-        ))?;
-        json.into_option()
-            .map(|j| {
-                serde_json::from_str(&j).map_err(|e| {
-                    Error::new(format!(
-                        "domain {} sent a malformed 3-D scene ({e}); rebuild it against this SDK",
-                        self.info.spec
-                    ))
-                })
-            })
-            .transpose()
+        let (problem, parameters, outcome) = picture_args(problem, parameters, outcome);
+        let json = from_ffi(self.ffi.scene(&problem, parameters, outcome))?;
+        self.optional_json(json, "3-D scene")
     }
 
     fn evaluate(
@@ -215,17 +200,41 @@ impl Domain for RemoteDomain {
         let mut adapter = GeneratorAdapter(generator);
         let lent = FfiGenerator_TO::from_ptr(&mut adapter, abi_stable::sabi_trait::TD_Opaque);
         let json = from_ffi(self.ffi.evaluate(lent, workers as u64, seed))?;
+        self.optional_json(json, "evaluation")
+    }
+}
+
+impl RemoteDomain {
+    /// An optional answer sent as JSON, read back as `T`.
+    fn optional_json<T: serde::de::DeserializeOwned>(
+        &self,
+        json: ROption<RString>,
+        what: &str,
+    ) -> Result<Option<T>> {
         json.into_option()
             .map(|j| {
                 serde_json::from_str(&j).map_err(|e| {
                     Error::new(format!(
-                        "domain {} sent an unreadable evaluation: {e}",
+                        "domain {} sent an unreadable {what} ({e}); rebuild it against this SDK",
                         self.info.spec
                     ))
                 })
             })
             .transpose()
     }
+}
+
+/// The FFI forms of the inputs of [`Domain::render`] and [`Domain::scene`].
+fn picture_args(
+    problem: &Problem,
+    parameters: Option<&Parameters>,
+    outcome: Option<&Outcome>,
+) -> (RProblem, ROption<RVec<RTensor>>, ROption<ROutcome>) {
+    (
+        RProblem::from(problem),
+        parameters.map(parameters_to_ffi).into(),
+        outcome.map(ROutcome::from).into(),
+    )
 }
 
 /// A host-side [`crate::Generator`] lent to a plugin's evaluation; a panic in it is
