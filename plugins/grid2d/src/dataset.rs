@@ -52,6 +52,43 @@ pub fn generated(
     }
 }
 
+/// `count` instances per split as the original's dataset script made them on a pool
+/// of `workers` processes (spec §3.2): worker `w` of a split makes every `workers`-th
+/// instance, starting at `w`, with its own instance stream `(data_seed, split, w)`,
+/// while every worker of both splits draws from one shared candidate stream
+/// `(data_seed, "points")`. That replay is what makes the shipped splits repeat
+/// their start/goal pairs within and across splits.
+pub fn pooled(
+    count: usize,
+    data_seed: u64,
+    workers: usize,
+    stream: &str,
+    generate: impl Fn(&mut SmallRng, &mut SmallRng) -> Grid,
+) -> Lists {
+    assert!(workers >= 1, "a pool has at least one worker");
+    let points_seed = seed::derive(data_seed, &format!("{stream}/points"), 0);
+    let list = |split: Split| -> Vec<Problem> {
+        let label = format!("{stream}/{}/pool", split.as_str());
+        let mut slots: Vec<Option<Grid>> = (0..count).map(|_| None).collect();
+        for w in 0..workers.min(count) {
+            let mut own = SmallRng::seed_from_u64(seed::derive(data_seed, &label, w as u64));
+            let mut points = SmallRng::seed_from_u64(points_seed);
+            for slot in slots.iter_mut().skip(w).step_by(workers) {
+                *slot = Some(generate(&mut own, &mut points));
+            }
+        }
+        slots
+            .into_iter()
+            .enumerate()
+            .map(|(i, grid)| grid.expect("every slot has a worker").to_problem(i as u64))
+            .collect()
+    };
+    Lists {
+        train: list(Split::Train),
+        test: list(Split::Test),
+    }
+}
+
 /// Instances from a JSON Lines file, one per line (blank lines skipped). A line's
 /// optional `"split"` puts it in `train` or `test`; without it, it is in both. Every
 /// instance must have the domain's `size`.

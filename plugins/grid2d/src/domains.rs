@@ -194,7 +194,12 @@ impl DomainFactory for Maze2D {
                 "Maze2D",
                 "A* through a perfect maze with a learned heuristic",
             )
-            .required("size", "side of the maze (odd, at least 5)"),
+            .required("size", "side of the maze (odd, at least 5)")
+            .optional(
+                "pool",
+                Value::Int(0),
+                "generate as the original's script on N processes did, every worker replaying one start/goal stream (the shipped data: 16); 0 draws each instance independently",
+            ),
         )
     }
 
@@ -204,7 +209,18 @@ impl DomainFactory for Maze2D {
             bail!("Maze2D needs an odd size between 5 and 255, got {size}");
         }
         let source = Source::from_args(args)?;
-        let lists = source.lists(size, "maze2d", |rng| generate::maze(size, rng))?;
+        let pool: usize = args.get("pool")?;
+        let lists = match (pool, &source.data) {
+            (0, _) => source.lists(size, "maze2d", |rng| generate::maze(size, rng))?,
+            (_, Some(_)) => bail!("pool shapes generated instances: drop it when reading data="),
+            (workers, None) => dataset::pooled(
+                source.count,
+                source.data_seed,
+                workers,
+                "maze2d",
+                |mazes, points| generate::maze_with_points(size, mazes, points),
+            ),
+        };
         Ok(Maze2D {
             spec: args.canonical(),
             size,
@@ -258,7 +274,9 @@ impl Domain for Maze2D {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::Cell;
     use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+    use std::collections::HashSet;
 
     fn rw(spec: &str) -> RandomWalk2D {
         RandomWalk2D::create(&RandomWalk2D::signature().parse(spec).unwrap()).unwrap()
@@ -359,6 +377,43 @@ mod tests {
                 "size {size}: {mean} vs {reference}"
             );
         }
+    }
+
+    /// The start/goal pairs of a list.
+    fn pairs(list: &[Problem]) -> HashSet<(Cell, Cell)> {
+        list.iter()
+            .map(|p| Grid::from_payload(&p.payload).unwrap())
+            .map(|g| (g.start, g.goal))
+            .collect()
+    }
+
+    #[test]
+    fn pooled_mazes_repeat_their_pairs_within_and_across_splits() {
+        // The shipped splits of 1000 hold 115–178 distinct pairs, most in both splits
+        // (spec §3.2); drawn independently, a size-11 split has nearly 1000.
+        let pooled = maze("Maze2D[11, pool=16]");
+        let (train, test) = (pairs(&pooled.lists.train), pairs(&pooled.lists.test));
+        assert!((100..=200).contains(&train.len()), "{}", train.len());
+        assert!(train.intersection(&test).count() * 10 >= train.len() * 9);
+        let independent = maze("Maze2D[11]");
+        assert!(pairs(&independent.lists.train).len() > 900);
+        // The mazes stay perfect, and differ between the splits.
+        for problem in pooled.lists.train.iter().chain(&pooled.lists.test) {
+            let grid = Grid::from_payload(&problem.payload).unwrap();
+            assert_eq!(grid.free_cells(), 2 * 6 * 6 - 1);
+        }
+        assert_ne!(pooled.lists.train[0], pooled.lists.test[0]);
+        let again = maze("Maze2D[11, pool=16]");
+        assert_eq!(again.lists.test, pooled.lists.test);
+    }
+
+    #[test]
+    fn pool_is_refused_with_a_data_file() {
+        let args = Maze2D::signature()
+            .parse("Maze2D[5, pool=16, data=mine.jsonl]")
+            .unwrap();
+        let message = Maze2D::create(&args).err().unwrap().to_string();
+        assert!(message.contains("drop it"), "{message}");
     }
 
     #[test]

@@ -42,27 +42,58 @@ pub fn random_obstacles<R: Rng>(size: usize, obstacles: usize, rng: &mut R) -> G
 /// cells and distinct; the maze is regenerated whenever a draw fails, as in the
 /// original. `size` must be odd and at least 5.
 pub fn maze<R: Rng>(size: usize, rng: &mut R) -> Grid {
-    assert!(size % 2 == 1 && size >= 5, "maze size must be odd and >= 5");
     loop {
-        let padded = wilson_maze(size.div_ceil(2), rng);
-        let side = size + 2;
-        let mut draw = || (rng.gen_range(1..=size), rng.gen_range(1..=size));
-        let (start, goal) = (draw(), draw());
-        let wall = |(r, c): Cell| padded[r * side + c] == 1;
-        if start == goal || wall(start) || wall(goal) {
-            continue;
+        let padded = wilson_maze(maze_rooms(size), rng);
+        let points = (interior_cell(size, rng), interior_cell(size, rng));
+        if let Some(grid) = place_points(size, &padded, points) {
+            return grid;
         }
-        let blocked = (1..=size)
-            .flat_map(|r| (1..=size).map(move |c| (r, c)))
-            .map(|(r, c)| padded[r * side + c])
-            .collect();
-        return Grid {
-            size,
-            blocked,
-            start: (start.0 - 1, start.1 - 1),
-            goal: (goal.0 - 1, goal.1 - 1),
-        };
     }
+}
+
+/// [`maze`] with the mazes drawn from `mazes` and the start/goal candidates from
+/// `points`: the original dataset script's worker process, whose maze library was
+/// reseeded at fork while its start/goal generator was not (spec §3.2), so every worker
+/// replays one candidate stream, passed here as the same `points` seed.
+pub fn maze_with_points<R: Rng, P: Rng>(size: usize, mazes: &mut R, points: &mut P) -> Grid {
+    loop {
+        let padded = wilson_maze(maze_rooms(size), mazes);
+        let candidate = (interior_cell(size, points), interior_cell(size, points));
+        if let Some(grid) = place_points(size, &padded, candidate) {
+            return grid;
+        }
+    }
+}
+
+/// Rooms per side of a maze of `size` cells, which must be odd and at least 5.
+fn maze_rooms(size: usize) -> usize {
+    assert!(size % 2 == 1 && size >= 5, "maze size must be odd and >= 5");
+    size.div_ceil(2)
+}
+
+/// A cell of the padded maze's interior, each coordinate uniform in `[1, size]`.
+fn interior_cell<R: Rng>(size: usize, rng: &mut R) -> Cell {
+    (rng.gen_range(1..=size), rng.gen_range(1..=size))
+}
+
+/// The cropped instance, if `start` and `goal` (padded coordinates) are distinct free
+/// cells of `padded`.
+fn place_points(size: usize, padded: &[u8], (start, goal): (Cell, Cell)) -> Option<Grid> {
+    let side = size + 2;
+    let wall = |(r, c): Cell| padded[r * side + c] == 1;
+    if start == goal || wall(start) || wall(goal) {
+        return None;
+    }
+    let blocked = (1..=size)
+        .flat_map(|r| (1..=size).map(move |c| (r, c)))
+        .map(|(r, c)| padded[r * side + c])
+        .collect();
+    Some(Grid {
+        size,
+        blocked,
+        start: (start.0 - 1, start.1 - 1),
+        goal: (goal.0 - 1, goal.1 - 1),
+    })
 }
 
 /// Wilson's algorithm on a `k × k` room lattice, drawn into a padded
