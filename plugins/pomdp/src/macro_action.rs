@@ -184,10 +184,65 @@ impl Curve {
         span
     }
 
+    /// An upper bound on the curve's arc length: the control polygons of 16 equal
+    /// pieces (each piece's Bezier lies in its polygon's hull and is no longer than it),
+    /// in f64, with a margin for the f32 evaluations of the walk.
+    fn arc_length_bound(&self) -> f32 {
+        const PIECES: usize = 16;
+        let [c1, c2, c3] = self.controls.map(|[x, y]| [x as f64, y as f64]);
+        let control = [[0.0, 0.0], c1, c2, c3];
+        // The polar form P(a, b, c) of the cubic: its control points on a piece.
+        let blossom = |t: [f64; 3]| {
+            let mut points = control;
+            for (level, &ti) in t.iter().enumerate() {
+                for i in 0..3 - level {
+                    for axis in 0..2 {
+                        points[i][axis] = (1.0 - ti) * points[i][axis] + ti * points[i + 1][axis];
+                    }
+                }
+            }
+            points[0]
+        };
+        let length =
+            |p: [f64; 2], q: [f64; 2]| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
+        let mut total = 0.0;
+        for piece in 0..PIECES {
+            let (a, b) = (
+                piece as f64 / PIECES as f64,
+                (piece + 1) as f64 / PIECES as f64,
+            );
+            let polygon = [
+                blossom([a, a, a]),
+                blossom([a, a, b]),
+                blossom([a, b, b]),
+                blossom([b, b, b]),
+            ];
+            total += polygon.windows(2).map(|w| length(w[0], w[1])).sum::<f64>();
+        }
+        (1.001 * total) as f32
+    }
+
+    /// Whether the walk at `scale` provably cuts fewer than `n` chords: each chord is at
+    /// least `1 − scale·speed·step` long (the next point of the walk is at distance 1),
+    /// and the chords together are no longer than the arc.
+    fn too_short_for(&self, scale: f32, n: usize, arc: f32, speed: f32) -> bool {
+        let (_, widest) = walk();
+        let shortest_chord = 1.0 - scale * speed * widest;
+        n as f32 * shortest_chord > scale * arc
+    }
+
     /// The curve cut into exactly `n` chords (spec §5.4), and the stretch factor used.
+    /// The bisection visits the original's scales; a scale whose curve is provably too
+    /// short for `n` chords is decided without walking it.
     pub fn stretch(&self, n: usize) -> (Vec<[f32; 2]>, f32) {
+        let (arc, speed) = (self.arc_length_bound(), self.global_speed_bound());
         // The chords at the current `hi`, which always reaches `n` chords.
-        let reaching = |scale: f32| Some(self.discretize(scale, n)).filter(|c| c.len() >= n);
+        let reaching = |scale: f32| {
+            if self.too_short_for(scale, n, arc, speed) {
+                return None;
+            }
+            Some(self.discretize(scale, n)).filter(|c| c.len() >= n)
+        };
         let mut hi = 2.0f32;
         let mut chords = loop {
             match reaching(hi) {
@@ -352,6 +407,46 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn scales_decided_without_walking_are_those_the_walk_rejects() {
+        use opof_sdk::{
+            rand::{rngs::SmallRng, SeedableRng},
+            ParameterSpace,
+        };
+        let space = ParameterSpace::Sphere { count: 1, dim: 6 };
+        let mut rng = SmallRng::seed_from_u64(5);
+        let mut decided = 0;
+        for _ in 0..40 {
+            let curve = Curve::from_row(&space.sample(&mut rng).data).unwrap();
+            let (arc, speed) = (curve.arc_length_bound(), curve.global_speed_bound());
+            // The bound is above the length of a fine polyline on the curve.
+            let polyline: f32 = (0..1000)
+                .map(|i| {
+                    distance(
+                        curve.point(i as f32 / 1000.0),
+                        curve.point((i + 1) as f32 / 1000.0),
+                    )
+                })
+                .sum();
+            assert!(
+                arc >= polyline && arc <= 1.01 * polyline,
+                "{arc} vs {polyline}"
+            );
+            for n in [1, 5, 8] {
+                for scale in [0.5f32, 1.0, 2.0, 3.1, 4.0, 6.2, 8.0, 11.5, 16.0] {
+                    if curve.too_short_for(scale, n, arc, speed) {
+                        decided += 1;
+                        assert!(
+                            curve.discretize(scale, n).len() < n,
+                            "{curve:?} {scale} {n}"
+                        );
+                    }
+                }
+            }
+        }
+        assert!(decided > 200, "only {decided} scales decided");
     }
 
     #[test]
