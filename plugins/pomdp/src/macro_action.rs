@@ -196,8 +196,9 @@ impl Curve {
             let mut points = control;
             for (level, &ti) in t.iter().enumerate() {
                 for i in 0..3 - level {
-                    for axis in 0..2 {
-                        points[i][axis] = (1.0 - ti) * points[i][axis] + ti * points[i + 1][axis];
+                    let next = points[i + 1];
+                    for (value, later) in points[i].iter_mut().zip(next) {
+                        *value = (1.0 - ti) * *value + ti * later;
                     }
                 }
             }
