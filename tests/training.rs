@@ -6,7 +6,7 @@ mod support;
 use std::path::Path;
 
 use opof_host::checkpoint::Checkpoint;
-use support::{arg, json, objectives, ok};
+use support::{arg, fails, json, objectives, ok};
 
 fn train(dir: &Path, domain: &str, calls: &str, workers: &str, seed: &str) -> String {
     ok(&[
@@ -168,6 +168,71 @@ fn a_resumed_run_continues_exactly_as_an_uninterrupted_one() {
     );
     assert_eq!(objectives(&w), objectives(&s));
     assert_eq!(w["diagnostics"], s["diagnostics"]);
+}
+
+#[test]
+fn a_time_budget_stops_the_run_and_resume_extends_it() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let budget = "1000000000";
+    ok(&[
+        "train",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--algo",
+        "random[batch=20]",
+        "--calls",
+        budget,
+        "--minutes",
+        "0.01",
+        "--eval-every",
+        "1000",
+        "--workers",
+        "2",
+        "--out",
+        arg(&dir),
+    ]);
+    let config = json(&dir.join("config.json"));
+    assert_eq!(config["time_limit_s"].as_f64(), Some(0.6));
+    let first = json(&dir.join("summary.json"));
+    assert_eq!(first["status"], "finished");
+    let calls = first["calls"].as_u64().unwrap();
+    assert!(calls > 0 && calls < 1_000_000_000, "{calls}");
+    assert!(first["wall_s"].as_f64().unwrap() >= 0.6, "{first}");
+    // The last evaluation is of the generator the run stopped with.
+    assert_eq!(
+        first["evals"].as_array().unwrap().last().unwrap()["calls"],
+        calls
+    );
+
+    // A finished run resumed with a longer budget of time goes on to it.
+    ok(&["resume", arg(&dir), "--minutes", "0.02"]);
+    let second = json(&dir.join("summary.json"));
+    assert_eq!(second["status"], "finished");
+    assert!(second["calls"].as_u64().unwrap() > calls, "{second}");
+    assert!(second["wall_s"].as_f64().unwrap() >= 1.2, "{second}");
+    assert_eq!(
+        json(&dir.join("config.json"))["time_limit_s"].as_f64(),
+        Some(1.2)
+    );
+}
+
+#[test]
+fn a_time_budget_must_be_positive() {
+    for minutes in ["--minutes=0", "--minutes=-1", "--minutes=inf"] {
+        let message = fails(&[
+            "train",
+            "--domain",
+            "RandomWalk2D[5]",
+            "--algo",
+            "random",
+            minutes,
+        ]);
+        assert!(
+            message.contains("--minutes must be a positive number"),
+            "{message}"
+        );
+    }
 }
 
 #[test]

@@ -84,6 +84,10 @@ enum Command {
         /// Total planner calls to reach [default: the run's budget].
         #[arg(long)]
         calls: Option<u64>,
+        /// Total minutes of wall time over every session of the run [default: the
+        /// run's limit, if it has one].
+        #[arg(long)]
+        minutes: Option<f64>,
     },
     /// Evaluate a saved generator on the domain's test problems.
     Eval {
@@ -229,6 +233,10 @@ struct TrainArgs {
     /// Training calls between evaluations on the test problems.
     #[arg(long, default_value_t = 1_000)]
     eval_every: u64,
+    /// Also stop after this many minutes of wall time (evaluations included); the
+    /// calls in flight finish and a last evaluation follows.
+    #[arg(long)]
+    minutes: Option<f64>,
     /// The run directory [default: runs/<domain>-<algo>-s<seed>-<time>].
     #[arg(long)]
     out: Option<PathBuf>,
@@ -317,8 +325,16 @@ pub fn run(args: Vec<String>) -> Result<String> {
         ),
         Some(Command::Train(train)) => train_command(&plugins(), train, args, cli.quiet),
         None => train_command(&plugins(), cli.train, args, cli.quiet),
-        Some(Command::Resume { dir, calls }) => {
-            commands::train::resume(&plugins(), &dir, calls, cli.quiet)
+        Some(Command::Resume {
+            dir,
+            calls,
+            minutes,
+        }) => {
+            let extension = commands::train::Extension {
+                calls,
+                time_limit_s: minutes.map(minutes_to_seconds).transpose()?,
+            };
+            commands::train::resume(&plugins(), &dir, extension, cli.quiet)
         }
         Some(Command::Eval {
             dir,
@@ -426,10 +442,21 @@ fn train_command(
             workers: args.workers.unwrap_or_else(default_workers),
             seed: args.seed,
             eval_every: args.eval_every,
+            time_limit_s: args.minutes.map(minutes_to_seconds).transpose()?,
             out: args.out,
             command,
             isolate: args.isolate.into(),
         },
         quiet,
     )
+}
+
+/// `--minutes` in seconds, refused unless positive and finite.
+fn minutes_to_seconds(minutes: f64) -> Result<f64> {
+    if !(minutes.is_finite() && minutes > 0.0) {
+        return Err(Error::new(format!(
+            "--minutes must be a positive number of minutes, got {minutes}"
+        )));
+    }
+    Ok(minutes * 60.0)
 }

@@ -35,6 +35,10 @@ pub struct RunConfig {
     pub calls: u64,
     /// Training calls between evaluations.
     pub eval_every: u64,
+    /// The budget in wall-clock seconds over every session of the run, if any
+    /// (`--minutes`): the run also finishes once it has trained that long.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time_limit_s: Option<f64>,
     /// Versions of the host, the SDK and both plugins.
     pub versions: Versions,
     /// The command line that started the run.
@@ -48,6 +52,13 @@ pub struct RunConfig {
     /// The domain's published figures, drawn in the plots.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub references: Vec<Reference>,
+}
+
+impl RunConfig {
+    /// Whether a run in `state` has spent its budget of calls or of time.
+    pub fn finished(&self, state: &HostState) -> bool {
+        state.calls >= self.calls || self.time_limit_s.is_some_and(|l| state.wall_s >= l)
+    }
 }
 
 /// Versions recorded in `config.json` and in checkpoints.

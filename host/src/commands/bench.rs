@@ -148,11 +148,15 @@ fn bench_pair(
         error: None,
     };
     let done = RunDir::open(&dir).and_then(|run| run.read_summary());
+    let to_calls = super::train::Extension {
+        calls: Some(calls),
+        time_limit_s: None,
+    };
     let result = match done {
         Ok(summary) if summary.status == "finished" && summary.calls >= calls => Ok(()),
-        Ok(_) => super::train::resume(plugins, &dir, Some(calls), quiet).map(drop),
+        Ok(_) => super::train::resume(plugins, &dir, to_calls, quiet).map(drop),
         Err(_) if dir.join("config.json").is_file() => {
-            super::train::resume(plugins, &dir, Some(calls), quiet).map(drop)
+            super::train::resume(plugins, &dir, to_calls, quiet).map(drop)
         }
         Err(_) => super::train::train(
             plugins,
@@ -163,6 +167,7 @@ fn bench_pair(
                 workers,
                 seed: args.seed,
                 eval_every: eval_every(calls),
+                time_limit_s: None,
                 out: Some(dir.clone()),
                 command: vec![
                     "opof-host".into(),

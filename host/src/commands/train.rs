@@ -28,6 +28,8 @@ pub struct NewRun<'a> {
     pub seed: u64,
     /// `--eval-every`.
     pub eval_every: u64,
+    /// `--minutes`, in seconds.
+    pub time_limit_s: Option<f64>,
     /// `--out`, or a fresh folder under `runs/`.
     pub out: Option<PathBuf>,
     /// The command line, for `config.json`.
@@ -50,6 +52,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         workers: args.workers,
         calls: args.calls,
         eval_every: args.eval_every,
+        time_limit_s: args.time_limit_s,
         versions: Versions::current(domain_version, algorithm_version),
         command: args.command,
         isolate: args.isolate.isolate,
@@ -69,11 +72,26 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
     )
 }
 
-/// Continues the run in `dir` from its newest checkpoint, to `calls` total calls if given.
-/// A run that stopped before its first checkpoint starts again from its config.
-pub fn resume(plugins: &Plugins, dir: &Path, calls: Option<u64>, quiet: bool) -> Result<String> {
+/// A new budget for a resumed run: `resume --calls` and `--minutes`.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Extension {
+    /// Total training calls to reach.
+    pub calls: Option<u64>,
+    /// Total wall-clock seconds over every session of the run.
+    pub time_limit_s: Option<f64>,
+}
+
+/// Continues the run in `dir` from its newest checkpoint, to the budget of `extension`
+/// where it gives one. A run that stopped before its first checkpoint starts again
+/// from its config.
+pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) -> Result<String> {
     let run = RunDir::open(dir)?;
     let mut config = run.read_config()?;
+    if let Some(limit) = extension.time_limit_s {
+        config.time_limit_s = Some(limit);
+        run.write_config(&config)?;
+    }
+    let calls = extension.calls;
     if run.checkpoints().is_empty() {
         if let Some(calls) = calls {
             config.calls = calls;
@@ -316,7 +334,7 @@ impl RunSink for DirSink<'_> {
         };
         checkpoint.write(&self.run.checkpoint_path(state.calls))?;
         self.run.prune_checkpoints();
-        let done = state.calls >= self.config.calls;
+        let done = self.config.finished(state);
         if done {
             self.attach_renders(algorithm)?;
         }
@@ -343,6 +361,7 @@ fn execute(
     let settings = TrainSettings {
         calls: config.calls,
         eval_every: config.eval_every,
+        time_limit_s: config.time_limit_s,
         seed: config.seed,
     };
     let bar = progress::calls_bar(quiet, "train");

@@ -11,7 +11,7 @@
 
 use std::{
     sync::mpsc::{channel, Receiver, Sender},
-    time::Instant,
+    time::{Duration, Instant},
 };
 
 use indicatif::ProgressBar;
@@ -34,8 +34,20 @@ pub struct TrainSettings {
     pub calls: u64,
     /// Training calls between evaluations.
     pub eval_every: u64,
+    /// Wall-clock seconds of the whole run (every session) after which no call is
+    /// granted; the calls in flight finish and the last evaluation follows.
+    pub time_limit_s: Option<f64>,
     /// The run seed.
     pub seed: u64,
+}
+
+/// Where a segment of training stops granting calls.
+#[derive(Clone, Copy, Debug)]
+struct Stop {
+    /// The training calls to reach.
+    calls: u64,
+    /// The moment after which no call is granted, if the run has a time limit.
+    deadline: Option<Instant>,
 }
 
 /// Where the engine hands what happens, so the caller can record and checkpoint it.
@@ -125,8 +137,9 @@ impl<'a> Engine<'a> {
         })
     }
 
-    /// Trains `algorithm` until `settings.calls` calls are done, evaluating every
-    /// `eval_every` calls (and once before the first call), updating `state`.
+    /// Trains `algorithm` until `settings.calls` calls are done or its time is up,
+    /// evaluating every `eval_every` calls (and once before the first call and once at
+    /// the end), updating `state`.
     pub fn train(
         &mut self,
         algorithm: &mut dyn Algorithm,
@@ -142,6 +155,11 @@ impl<'a> Engine<'a> {
         let wall_before = state.wall_s;
         let clock =
             |state: &mut HostState| state.wall_s = wall_before + started.elapsed().as_secs_f64();
+        // The moment the run's time is up, from what earlier sessions spent.
+        let deadline = settings
+            .time_limit_s
+            .map(|limit| started + Duration::from_secs_f64((limit - wall_before).max(0.0)));
+        let time_is_up = || deadline.is_some_and(|d| Instant::now() >= d);
         progress.set_length(settings.calls);
         progress.set_position(state.calls);
         if state.baseline.is_none() {
@@ -155,12 +173,15 @@ impl<'a> Engine<'a> {
             clock(state);
             sink.evaluated(state, algorithm)?;
         }
-        while state.calls < settings.calls {
+        while state.calls < settings.calls && !time_is_up() {
             let next = (state.calls / settings.eval_every + 1) * settings.eval_every;
             let outcome = self.segment(
                 algorithm,
                 state,
-                next.min(settings.calls),
+                Stop {
+                    calls: next.min(settings.calls),
+                    deadline,
+                },
                 settings.seed,
                 progress,
                 sink,
@@ -198,12 +219,12 @@ impl<'a> Engine<'a> {
         Ok(())
     }
 
-    /// Runs training calls until `state.calls == end`, then stops every worker.
+    /// Runs training calls until `stop`, then stops every worker.
     fn segment(
         &mut self,
         algorithm: &mut dyn Algorithm,
         state: &mut HostState,
-        end: u64,
+        stop: Stop,
         run_seed: u64,
         progress: &ProgressBar,
         sink: &mut dyn RunSink,
@@ -238,7 +259,7 @@ impl<'a> Engine<'a> {
                 scope.spawn(move |_| work(w, planner.as_mut(), set, inbox, to_learner));
             }
             drop(to_learner);
-            learner.learn(algorithm, state, end, sink)
+            learner.learn(algorithm, state, stop, sink)
         })
     }
 }
@@ -364,13 +385,13 @@ struct Learner<'a> {
 }
 
 impl Learner<'_> {
-    /// Answers asks in batches until `end` calls are granted, observes every record,
-    /// and returns once every worker has stopped.
+    /// Answers asks in batches until `stop.calls` calls are granted or its deadline
+    /// has passed, observes every record, and returns once every worker has stopped.
     fn learn(
         &mut self,
         algorithm: &mut dyn Algorithm,
         state: &mut HostState,
-        end: u64,
+        stop: Stop,
         sink: &mut dyn RunSink,
     ) -> Result<()> {
         let mut issued = state.calls;
@@ -419,10 +440,10 @@ impl Learner<'_> {
             if asks.is_empty() {
                 continue;
             }
-            let grant = if error.is_some() {
+            let grant = if error.is_some() || stop.deadline.is_some_and(|d| Instant::now() >= d) {
                 0
             } else {
-                (end - issued).min(asks.len() as u64) as usize
+                (stop.calls - issued).min(asks.len() as u64) as usize
             };
             for (worker, _) in asks.drain(grant..) {
                 let _ = self.replies[worker].send(ToWorker::Stop);
