@@ -233,7 +233,7 @@ fn render_of<T: Render>(
     parameters: Option<&Parameters>,
     length: usize,
 ) -> Result<String> {
-    let instance = Instance::<T>::decode(&problem.payload)?;
+    let instance = Instance::<T>::from_problem(problem)?;
     let macros = match parameters.and_then(|p| p.0.first()) {
         Some(curves) => Some(T::macros(&curves.data, length)?),
         None => None,
@@ -286,7 +286,7 @@ fn evaluate_episodes<T: PomdpTask>(
         }
         let problems = running
             .iter()
-            .map(|&i| problem(&episodes[i].instance, i as u64))
+            .map(|&i| episodes[i].instance.to_problem(i as u64))
             .collect::<Result<Vec<_>>>()?;
         let parameters = generator.generate(&problems)?;
         if parameters.len() != problems.len() {
@@ -445,20 +445,6 @@ fn summarize<T: PomdpTask>(episodes: &[Episode<T>]) -> Evaluated {
     }
 }
 
-/// The problem of an instance: the context and belief as features, the whole instance
-/// as the payload.
-fn problem<T: PomdpTask>(instance: &Instance<T>, id: u64) -> Result<Problem> {
-    let rows = instance.belief.particles().len();
-    Ok(Problem {
-        id,
-        features: vec![
-            opof_sdk::Tensor::vector(instance.context()),
-            opof_sdk::Tensor::new(vec![rows, T::PARTICLE_FLOATS], instance.belief_rows())?,
-        ],
-        payload: instance.encode(),
-    })
-}
-
 /// The progressive problem set (spec §9): a fresh episode, then the same episode
 /// stepped with each planner call's chosen macro-action until it ends.
 struct Episodes<T: PomdpTask> {
@@ -484,7 +470,7 @@ impl<T: PomdpTask> Episodes<T> {
         self.episode += 1;
         self.step = 0;
         let instance = Instance::<T>::start(self.settings.particles, &mut self.rng);
-        problem(&instance, self.episode << 16)
+        instance.to_problem(self.episode << 16)
     }
 
     /// The next instance of the episode `record` planned, or `None` when it ended.
@@ -493,13 +479,13 @@ impl<T: PomdpTask> Episodes<T> {
             return Ok(None);
         };
         let chosen = chosen_macro::<T>(&record.parameters, outcome, self.settings.length)?;
-        let mut instance = Instance::<T>::decode(&record.problem.payload)?;
+        let mut instance = Instance::<T>::from_problem(&record.problem)?;
         let stepped = instance.step(&chosen, &mut self.rng);
         if stepped.terminal {
             return Ok(None);
         }
         self.step += 1;
-        Ok(Some(problem(&instance, (self.episode << 16) | self.step)?))
+        Ok(Some(instance.to_problem((self.episode << 16) | self.step)?))
     }
 }
 
@@ -546,7 +532,7 @@ impl<T: PomdpTask> DespotPlanner<T> {
 
 impl<T: PomdpTask> Planner for DespotPlanner<T> {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
-        let instance = Instance::<T>::decode(&problem.payload)?;
+        let instance = Instance::<T>::from_problem(problem)?;
         let curves = parameters
             .0
             .first()

@@ -2,7 +2,7 @@
 //! state, belief) and its encoding, its start (spec §7.3), and one environment step with
 //! the planner's chosen macro-action (spec §7.2).
 
-use opof_sdk::{bail, rand::rngs::SmallRng, Result};
+use opof_sdk::{bail, rand::rngs::SmallRng, Problem, Result, Tensor};
 
 use crate::{
     belief::Belief,
@@ -63,47 +63,56 @@ impl<T: PomdpTask> Instance<T> {
             .collect()
     }
 
-    /// The payload: task parameters, true state, belief, as little-endian `f32`.
-    pub fn encode(&self) -> Vec<u8> {
-        self.task
-            .encode_task()
-            .into_iter()
-            .chain(T::encode_state(&self.state))
-            .chain(self.belief_rows())
-            .flat_map(f32::to_le_bytes)
-            .collect()
+    /// The problem of this instance, numbered `id`: the context and the belief as
+    /// features, the task parameters and the true state as the payload (little-endian
+    /// `f32`). The belief crosses the plugin boundary once, as the feature the learners
+    /// read; the planner decodes it from there.
+    pub fn to_problem(&self, id: u64) -> Result<Problem> {
+        let rows = self.belief.particles().len();
+        Ok(Problem {
+            id,
+            features: vec![
+                Tensor::vector(self.context()),
+                Tensor::new(vec![rows, T::PARTICLE_FLOATS], self.belief_rows())?,
+            ],
+            payload: self
+                .task
+                .encode_task()
+                .into_iter()
+                .chain(T::encode_state(&self.state))
+                .flat_map(f32::to_le_bytes)
+                .collect(),
+        })
     }
 
-    /// An instance from its payload; every state decodes live (spec §2.4).
-    pub fn decode(payload: &[u8]) -> Result<Self> {
+    /// An instance from its problem; every state decodes live (spec §2.4).
+    pub fn from_problem(problem: &Problem) -> Result<Self> {
         let name = T::NAME;
-        if !payload.len().is_multiple_of(4) {
+        let (payload, width) = (&problem.payload, T::PARTICLE_FLOATS);
+        if payload.len() != 4 * (T::TASK_FLOATS + width) {
             bail!(
-                "a {name} payload is a list of f32, got {} bytes",
+                "a {name} payload holds {} task parameters and a state of {width} floats, got {} bytes",
+                T::TASK_FLOATS,
                 payload.len()
             );
         }
-        let floats = payload.len() / 4;
-        let (width, head) = (T::PARTICLE_FLOATS, T::TASK_FLOATS + T::PARTICLE_FLOATS);
-        let rows = floats.saturating_sub(head);
-        if floats < head + width || !rows.is_multiple_of(width) {
-            bail!(
-                "a {name} payload needs task parameters, a state and a belief; got {floats} floats"
-            );
+        let belief = match problem.features.get(1) {
+            Some(t) if t.shape.len() == 2 && t.shape[1] == width && t.shape[0] > 0 => t,
+            _ => bail!("a {name} problem's second feature is its belief: rows of {width} floats"),
+        };
+        if belief.data.iter().any(|v| !v.is_finite()) {
+            bail!("a {name} belief holds a non-finite number");
         }
-        // Decoded a row at a time, without a copy of the whole payload as floats.
-        let mut row = Vec::with_capacity(head);
+        let mut row = Vec::with_capacity(T::TASK_FLOATS + width);
         read_floats(&payload[..4 * T::TASK_FLOATS], &mut row, name)?;
         let task = T::decode_task(&row);
-        read_floats(&payload[4 * T::TASK_FLOATS..4 * head], &mut row, name)?;
+        read_floats(&payload[4 * T::TASK_FLOATS..], &mut row, name)?;
         let state = T::decode_state(&row);
-        let particles = payload[4 * head..]
-            .chunks_exact(4 * width)
-            .map(|bytes| {
-                read_floats(bytes, &mut row, name)?;
-                Ok(T::decode_state(&row))
-            })
-            .collect::<Result<_>>()?;
+        let particles = belief
+            .data
+            .chunks_exact(width)
+            .map(T::decode_state)
+            .collect();
         Ok(Instance {
             task,
             state,
@@ -168,13 +177,46 @@ mod tests {
         let mut rng = SmallRng::seed_from_u64(1);
         let mut instance = Instance::<LightDark>::start(200, &mut rng);
         instance.state.terminal = true;
-        let back = Instance::<LightDark>::decode(&instance.encode()).unwrap();
+        let problem = instance.to_problem(7).unwrap();
+        let back = Instance::<LightDark>::from_problem(&problem).unwrap();
         assert_eq!(back.task, instance.task);
         assert_eq!(back.state.position, instance.state.position);
         assert!(!back.state.terminal, "flags are not encoded (spec §2.4)");
         assert_eq!(back.belief.particles().len(), 200);
-        assert!(Instance::<LightDark>::decode(&[0u8; 7]).is_err());
-        assert!(Instance::<LightDark>::decode(&[0u8; 16]).is_err());
+        for (b, p) in back
+            .belief
+            .particles()
+            .iter()
+            .zip(instance.belief.particles())
+        {
+            assert_eq!(b.position, p.position);
+            assert!(!b.terminal);
+        }
+        // The belief is carried once: the payload is the task and the true state.
+        assert_eq!(
+            problem.payload.len(),
+            4 * (LightDark::TASK_FLOATS + LightDark::PARTICLE_FLOATS)
+        );
+        assert_eq!(
+            problem.features[1].shape,
+            vec![200, LightDark::PARTICLE_FLOATS]
+        );
+
+        let broken = |edit: &dyn Fn(&mut Problem)| {
+            let mut p = problem.clone();
+            edit(&mut p);
+            Instance::<LightDark>::from_problem(&p)
+                .unwrap_err()
+                .to_string()
+        };
+        assert!(broken(&|p| p.payload.truncate(7)).contains("payload"));
+        assert!(broken(&|p| p.features.truncate(1)).contains("belief"));
+        assert!(broken(&|p| p.features[1].shape = vec![100, 6]).contains("belief"));
+        assert!(broken(&|p| p.features[1].data[4] = f32::NAN).contains("non-finite"));
+        assert!(
+            broken(&|p| p.payload[0..4].copy_from_slice(&f32::INFINITY.to_le_bytes()))
+                .contains("non-finite")
+        );
     }
 
     #[test]
