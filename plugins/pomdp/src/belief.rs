@@ -74,6 +74,16 @@ where
 
     /// As many particles as now, drawn uniformly from the live ones; `None` if none is.
     fn resampled_live(&self, rng: &mut SmallRng) -> Option<Vec<T::State>> {
+        let n = self.particles.len();
+        if !self.particles.iter().any(T::is_terminal) {
+            // Every particle is live (a decoded belief always is): the same draws
+            // without the list of live ones.
+            return Some(
+                (0..n)
+                    .map(|_| self.particles[rng.gen_range(0..n)].clone())
+                    .collect(),
+            );
+        }
         let live: Vec<&T::State> = self
             .particles
             .iter()
@@ -83,7 +93,7 @@ where
             return None;
         }
         Some(
-            (0..self.particles.len())
+            (0..n)
                 .map(|_| live[rng.gen_range(0..live.len())].clone())
                 .collect(),
         )

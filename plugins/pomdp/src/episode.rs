@@ -56,11 +56,12 @@ impl<T: PomdpTask> Instance<T> {
 
     /// The belief's particles, row by row.
     pub fn belief_rows(&self) -> Vec<f32> {
-        self.belief
-            .particles()
-            .iter()
-            .flat_map(T::encode_state)
-            .collect()
+        let particles = self.belief.particles();
+        let mut rows = Vec::with_capacity(particles.len() * T::PARTICLE_FLOATS);
+        for particle in particles {
+            T::encode_state(particle, &mut rows);
+        }
+        rows
     }
 
     /// The problem of this instance, numbered `id`: the context and the belief as
@@ -75,13 +76,11 @@ impl<T: PomdpTask> Instance<T> {
                 Tensor::vector(self.context()),
                 Tensor::new(vec![rows, T::PARTICLE_FLOATS], self.belief_rows())?,
             ],
-            payload: self
-                .task
-                .encode_task()
-                .into_iter()
-                .chain(T::encode_state(&self.state))
-                .flat_map(f32::to_le_bytes)
-                .collect(),
+            payload: {
+                let mut floats = self.task.encode_task();
+                T::encode_state(&self.state, &mut floats);
+                floats.into_iter().flat_map(f32::to_le_bytes).collect()
+            },
         })
     }
 

@@ -7,7 +7,7 @@ use rand_distr::{Distribution, Normal};
 
 use crate::{
     macro_action::curve_headings,
-    task::{distance, log_normal, optimistic_value, PomdpTask, Step, Task},
+    task::{decode_step, distance, log_normal, optimistic_value, PomdpTask, Step, Task},
 };
 
 /// Half the width of the light strip.
@@ -64,7 +64,7 @@ impl State {
     /// A state from `[step, x, y]`: always live (spec §2.4, the lost-flags quirk).
     pub fn decode(encoded: [f32; 3]) -> State {
         State {
-            step: encoded[0].round().max(0.0) as u32,
+            step: decode_step(encoded[0]),
             position: [encoded[1], encoded[2]],
             terminal: false,
             failure: false,
@@ -276,8 +276,8 @@ impl PomdpTask for LightDark {
         }
     }
 
-    fn encode_state(state: &State) -> Vec<f32> {
-        state.encode().to_vec()
+    fn encode_state(state: &State, out: &mut Vec<f32>) {
+        out.extend(state.encode());
     }
 
     fn decode_state(f: &[f32]) -> State {

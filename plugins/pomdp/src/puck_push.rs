@@ -7,7 +7,7 @@ use rand_distr::{Distribution, Normal};
 
 use crate::{
     macro_action::curve_headings,
-    task::{distance, log_normal, optimistic_value, PomdpTask, Step, Task},
+    task::{decode_step, distance, log_normal, optimistic_value, PomdpTask, Step, Task},
 };
 
 /// The robot's and the puck's radii, and the distance at which they touch.
@@ -86,7 +86,7 @@ impl State {
     /// A state from its encoding: always live (spec §2.4).
     pub fn decode(e: [f32; 5]) -> State {
         State {
-            step: e[0].round().max(0.0) as u32,
+            step: decode_step(e[0]),
             bot: [e[1], e[2]],
             puck: [e[3], e[4]],
             terminal: false,
@@ -378,8 +378,8 @@ impl PomdpTask for PuckPush {
         PuckPush { goal: [f[0], f[1]] }
     }
 
-    fn encode_state(state: &State) -> Vec<f32> {
-        state.encode().to_vec()
+    fn encode_state(state: &State, out: &mut Vec<f32>) {
+        out.extend(state.encode());
     }
 
     fn decode_state(f: &[f32]) -> State {

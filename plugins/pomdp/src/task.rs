@@ -119,8 +119,9 @@ pub trait PomdpTask:
     fn encode_task(&self) -> Vec<f32>;
     /// Task parameters from their floats.
     fn decode_task(floats: &[f32]) -> Self;
-    /// A particle's encoding (`PARTICLE_FLOATS`).
-    fn encode_state(state: &Self::State) -> Vec<f32>;
+    /// Appends a particle's encoding (`PARTICLE_FLOATS` floats) to `out`: a belief of
+    /// 10,000 particles is encoded into one buffer, with no allocation per particle.
+    fn encode_state(state: &Self::State, out: &mut Vec<f32>);
     /// A live particle from its encoding.
     fn decode_state(floats: &[f32]) -> Self::State;
     /// The macro-actions of a `Sphere(8, 6)` parameter.
@@ -131,6 +132,13 @@ pub trait PomdpTask:
     fn value_bound(&self, state: &Self::State) -> f64;
     /// The error of a particle against the true state.
     fn particle_error(particle: &Self::State, truth: &Self::State) -> f64;
+}
+
+/// A particle's step count from its encoded float: the nearest non-negative integer.
+/// Computed as `(x + 0.5)` truncated, which on baseline x86-64 is two instructions where
+/// `f32::round` is a library call, once per particle of every decoded belief.
+pub fn decode_step(encoded: f32) -> u32 {
+    (encoded + 0.5) as u32
 }
 
 /// The Euclidean distance between two points.
@@ -153,4 +161,25 @@ pub fn optimistic_value(steps: f64, step_reward: f64, goal_reward: f64) -> f64 {
     }
     let discount = crate::GAMMA.powf(steps - 1.0);
     (1.0 - discount) / (1.0 - steps) * step_reward + discount * goal_reward
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn step_counts_decode_to_the_nearest_non_negative_integer() {
+        for (x, step) in [
+            (0.0, 0),
+            (3.0, 3),
+            (2.6, 3),
+            (2.4, 2),
+            (-0.7, 0),
+            (-3.0, 0),
+            (f32::NAN, 0),
+        ] {
+            assert_eq!(decode_step(x), step, "{x}");
+        }
+        assert_eq!(decode_step(16_777_216.0), 16_777_216);
+    }
 }
