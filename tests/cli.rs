@@ -12,7 +12,7 @@ fn list_shows_both_domains_and_random_search_with_their_libraries() {
         "{text}"
     );
     assert!(
-        text.contains("Maze2D[size, count=1000, data_seed=0, data=none]"),
+        text.contains("Maze2D[size, pool=0, count=1000, data_seed=0, data=none]"),
         "{text}"
     );
     assert!(text.contains("random[batch=50]"), "{text}");
