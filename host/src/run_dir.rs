@@ -54,13 +54,6 @@ pub struct RunConfig {
     pub references: Vec<Reference>,
 }
 
-impl RunConfig {
-    /// Whether a run in `state` has spent its budget of calls or of time.
-    pub fn finished(&self, state: &HostState) -> bool {
-        state.calls >= self.calls || self.time_limit_s.is_some_and(|l| state.wall_s >= l)
-    }
-}
-
 /// Versions recorded in `config.json` and in checkpoints.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Versions {

@@ -313,7 +313,12 @@ impl RunSink for DirSink<'_> {
         self.recorder.diagnostics(calls, diagnostics)
     }
 
-    fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm) -> Result<()> {
+    fn evaluated(
+        &mut self,
+        state: &HostState,
+        algorithm: &dyn Algorithm,
+        last: bool,
+    ) -> Result<()> {
         for evaluation in &state.evals[self.recorded.min(state.evals.len())..] {
             self.recorder.evaluation(evaluation)?;
         }
@@ -334,14 +339,13 @@ impl RunSink for DirSink<'_> {
         };
         checkpoint.write(&self.run.checkpoint_path(state.calls))?;
         self.run.prune_checkpoints();
-        let done = self.config.finished(state);
-        if done {
+        if last {
             self.attach_renders(algorithm)?;
         }
         self.run.write_results(
             self.config,
             state,
-            if done {
+            if last {
                 &Status::Finished
             } else {
                 &Status::Running

@@ -52,8 +52,10 @@ struct Stop {
 
 /// Where the engine hands what happens, so the caller can record and checkpoint it.
 pub trait RunSink {
-    /// Called after every evaluation, with no call in flight.
-    fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm) -> Result<()>;
+    /// Called after every evaluation, with no call in flight; `last` when the run's
+    /// budget of calls or of time is spent and no training follows.
+    fn evaluated(&mut self, state: &HostState, algorithm: &dyn Algorithm, last: bool)
+        -> Result<()>;
 
     /// Called with training calls as the algorithm learns from them.
     fn called(&mut self, calls: &[Call<'_>]) -> Result<()> {
@@ -168,12 +170,16 @@ impl<'a> Engine<'a> {
             let seed = seed::derive(settings.seed, "defaults", 0);
             state.defaults = self.evaluator.defaults(self.domain, seed)?;
         }
+        let spent = |state: &HostState| state.calls >= settings.calls || time_is_up();
+        let mut last = spent(state);
         if state.evals.is_empty() {
             self.evaluate(algorithm, state, settings.seed)?;
             clock(state);
-            sink.evaluated(state, algorithm)?;
+            last = spent(state);
+            sink.evaluated(state, algorithm, last)?;
+            clock(state);
         }
-        while state.calls < settings.calls && !time_is_up() {
+        while !last {
             let next = (state.calls / settings.eval_every + 1) * settings.eval_every;
             let outcome = self.segment(
                 algorithm,
@@ -191,10 +197,13 @@ impl<'a> Engine<'a> {
             state.segment += 1;
             self.evaluate(algorithm, state, settings.seed)?;
             clock(state);
-            if let Some(last) = state.evals.last() {
-                progress.set_message(format!("objective {:.4}", last.objective));
+            if let Some(newest) = state.evals.last() {
+                progress.set_message(format!("objective {:.4}", newest.objective));
             }
-            sink.evaluated(state, algorithm)?;
+            // Decided once, before the sink writes, so that its last call is the run's.
+            last = spent(state);
+            sink.evaluated(state, algorithm, last)?;
+            clock(state);
         }
         Ok(())
     }
