@@ -50,6 +50,11 @@ struct Stop {
     deadline: Option<Instant>,
 }
 
+/// Whether `deadline`, if there is one, has passed.
+fn past(deadline: Option<Instant>) -> bool {
+    deadline.is_some_and(|d| Instant::now() >= d)
+}
+
 /// Where the engine hands what happens, so the caller can record and checkpoint it.
 pub trait RunSink {
     /// Called after every evaluation, with no call in flight; `last` when the run's
@@ -161,7 +166,6 @@ impl<'a> Engine<'a> {
         let deadline = settings
             .time_limit_s
             .map(|limit| started + Duration::from_secs_f64((limit - wall_before).max(0.0)));
-        let time_is_up = || deadline.is_some_and(|d| Instant::now() >= d);
         progress.set_length(settings.calls);
         progress.set_position(state.calls);
         if state.baseline.is_none() {
@@ -170,7 +174,7 @@ impl<'a> Engine<'a> {
             let seed = seed::derive(settings.seed, "defaults", 0);
             state.defaults = self.evaluator.defaults(self.domain, seed)?;
         }
-        let spent = |state: &HostState| state.calls >= settings.calls || time_is_up();
+        let spent = |state: &HostState| state.calls >= settings.calls || past(deadline);
         let mut last = spent(state);
         if state.evals.is_empty() {
             self.evaluate(algorithm, state, settings.seed)?;
@@ -449,7 +453,7 @@ impl Learner<'_> {
             if asks.is_empty() {
                 continue;
             }
-            let grant = if error.is_some() || stop.deadline.is_some_and(|d| Instant::now() >= d) {
+            let grant = if error.is_some() || past(stop.deadline) {
                 0
             } else {
                 (stop.calls - issued).min(asks.len() as u64) as usize
