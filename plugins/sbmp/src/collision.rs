@@ -166,6 +166,7 @@ impl RobotShapes {
 
 /// An obstacle in the check's tables.
 struct Placed {
+    object: &'static str,
     shape: SharedShape,
     pose: Isometry3<f32>,
     aabb: Aabb,
@@ -192,6 +193,7 @@ impl Checker {
             .map(|o| {
                 let pose = o.pose.cast::<f32>();
                 Placed {
+                    object: o.object,
                     aabb: o.shape.compute_aabb(&pose),
                     shape: o.shape.clone(),
                     pose,
@@ -318,6 +320,30 @@ impl Checker {
         }
     }
 
+    /// What makes `q` invalid: each colliding (robot link, scene object) and (link,
+    /// link) pair, by name, as the validity check sees them (empty for a valid state
+    /// or one outside the joint limits only).
+    pub fn collisions(&mut self, q: &[f64]) -> Vec<(String, String)> {
+        self.place(q);
+        let parts = &self.shapes.parts;
+        let link = |k: usize| self.shapes.robot.links[parts[k].link].name.clone();
+        let mut found = Vec::new();
+        for (k, part) in parts.iter().enumerate().filter(|(_, p)| p.moves) {
+            for o in &self.obstacles {
+                if self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape) {
+                    found.push((link(k), o.object.to_string()));
+                }
+            }
+        }
+        for &(i, j) in &self.shapes.self_pairs {
+            if self.pair_hits(i as usize, j as usize) {
+                found.push((link(i as usize), link(j as usize)));
+            }
+        }
+        found.dedup();
+        found
+    }
+
     /// The smallest distance from the robot's moving links to the scene, and between
     /// the links of active self pairs, at `q` (for measuring a dataset's clearance).
     pub fn clearance(&mut self, q: &[f64]) -> (f64, f64) {
@@ -409,8 +435,14 @@ mod tests {
         let mut c = checker(Env::Cage, &cage_at(0.7));
         // Shoulder lift 0: the arm lies along +x at z ≈ 0.5, through the cage's bars.
         assert!(!c.valid(&[0.0; 6]));
+        let hits = c.collisions(&[0.0; 6]);
+        assert!(
+            !hits.is_empty() && hits.iter().all(|(_, object)| object == "cage"),
+            "{hits:?}"
+        );
         // The same pose turned away from the cage is free.
         assert!(c.valid(&[3.0, 0.0, 0.0, 0.0, 0.0, 0.0]));
+        assert!(c.collisions(&[3.0, 0.0, 0.0, 0.0, 0.0, 0.0]).is_empty());
         // Arm straight up.
         assert!(c.valid(&[0.0, -PI / 2.0, 0.0, 0.0, 0.0, 0.0]));
     }
