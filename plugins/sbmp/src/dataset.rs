@@ -101,7 +101,7 @@ impl Maker {
         for b in text.bytes() {
             h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
         }
-        format!("v1-{}-{data_seed}-{h:016x}", self.env.name())
+        format!("v2-{}-{data_seed}-{h:016x}", self.env.name())
     }
 
     /// A checker for `scene`.

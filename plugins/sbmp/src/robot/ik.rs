@@ -22,6 +22,9 @@ pub struct IkSettings {
     pub patience: usize,
     /// Keep the joints within their limits while iterating.
     pub clamp: bool,
+    /// When an unclamped solve ends outside the joint limits, clamp it into them and
+    /// solve again from there with clamping (a second chance within the limits).
+    pub refine: bool,
 }
 
 impl Default for IkSettings {
@@ -33,6 +36,7 @@ impl Default for IkSettings {
             rest_gain: 0.05,
             patience: 20,
             clamp: false,
+            refine: true,
         }
     }
 }
@@ -46,10 +50,45 @@ pub fn pose_error(current: &Isometry3<f64>, target: &Isometry3<f64>) -> Vector6<
 
 impl Robot {
     /// Moves the joints of `link`'s chain in `q` towards placing `link` at `target`,
-    /// starting from `q` and pulling towards `rest` in the null space; stops at the residual, after 20 iterations without a 1% gain, or at the
-    /// iteration limit. Revolute joints are wrapped into [−π, π) at the end; the caller
+    /// starting from `q` and pulling towards `rest` in the null space; stops at the
+    /// residual, after 20 iterations without a 1% gain, or at the iteration limit. A
+    /// result outside the joint limits is refined within them when `settings.refine`
+    /// asks for it. Revolute joints are wrapped into [−π, π) at the end; the caller
     /// checks accuracy.
     pub fn solve_ik(
+        &self,
+        link: usize,
+        target: &Isometry3<f64>,
+        q: &mut [f64],
+        rest: &[f64],
+        settings: &IkSettings,
+    ) {
+        self.descend(link, target, q, rest, settings);
+        self.wrap_revolute(q);
+        if settings.refine && !settings.clamp && !self.within_limits(q) {
+            let within = IkSettings {
+                clamp: true,
+                ..*settings
+            };
+            for (k, joint) in self.group_joints().enumerate() {
+                q[k] = q[k].clamp(joint.limits.0, joint.limits.1);
+            }
+            self.descend(link, target, q, rest, &within);
+            self.wrap_revolute(q);
+        }
+    }
+
+    /// Wraps the revolute joints of `q` into [−π, π).
+    fn wrap_revolute(&self, q: &mut [f64]) {
+        for (v, joint) in q.iter_mut().zip(self.group_joints()) {
+            if joint.kind == JointKind::Revolute {
+                *v = crate::space::Component::So2.wrap(*v);
+            }
+        }
+    }
+
+    /// The damped-least-squares iterations of [`Robot::solve_ik`].
+    fn descend(
         &self,
         link: usize,
         target: &Isometry3<f64>,
@@ -99,11 +138,52 @@ impl Robot {
                 }
             }
         }
-        for (k, v) in q.iter_mut().enumerate() {
-            let joint = &self.joints[self.group[k]];
-            if joint.kind == JointKind::Revolute {
-                *v = crate::space::Component::So2.wrap(*v);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+
+    use super::*;
+    use crate::{
+        dataset::reaches,
+        env::{Env, Geometry},
+        robot::builtin::Builtin,
+    };
+
+    /// Baxter's crossed-arm Table targets (spec §3.3): how many of 60 solves from
+    /// random seeds end within the joint limits and on their target, with and without
+    /// the refinement within the limits.
+    fn within_and_on_target(refine: bool) -> usize {
+        let robot = Builtin::Baxter.robot().unwrap();
+        let settings = IkSettings {
+            refine,
+            ..IkSettings::default()
+        };
+        let mut rng = SmallRng::seed_from_u64(11);
+        let scene = Env::Table.random_scene(&mut rng, Geometry::Paper);
+        let mut hits = 0;
+        for _ in 0..60 {
+            let targets = Env::Table.targets(&scene, &mut rng);
+            let mut q = robot.random_configuration(&mut rng);
+            for (&ee, target) in robot.end_effectors.iter().zip(&targets) {
+                let rest = robot.random_configuration(&mut rng);
+                robot.solve_ik(ee, target, &mut q, &rest, &settings);
+            }
+            if robot.within_limits(&q) && reaches(&robot, &q, &targets, 0.1, 0.05) {
+                hits += 1;
             }
         }
+        hits
+    }
+
+    #[test]
+    fn refining_within_the_limits_reaches_crossed_arm_targets() {
+        let (plain, refined) = (within_and_on_target(false), within_and_on_target(true));
+        assert!(
+            refined >= 3 && refined > 2 * plain,
+            "plain {plain}, refined {refined}"
+        );
     }
 }
