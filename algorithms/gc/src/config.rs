@@ -25,6 +25,9 @@ pub struct Config {
     pub threads: usize,
     /// Width of the embedding of a `Set` feature.
     pub set_width: usize,
+    /// Items of each `Set` feature a training step encodes, drawn afresh per step
+    /// (`None`: all of them, the original's).
+    pub set_items: Option<usize>,
     /// How `generate` draws parameters.
     pub draw: Draw,
     /// Whether checkpoints hold the replay buffer (needed for an exact resume).
@@ -79,6 +82,11 @@ pub fn signature() -> Signature {
         "embedding width of a set feature",
     )
     .optional(
+        "set_items",
+        Value::Int(0),
+        "items of each set feature a training step encodes (0: all)",
+    )
+    .optional(
         "draw",
         Value::Str("sample".into()),
         "what generate returns: sample or mean",
@@ -119,6 +127,10 @@ impl Config {
             updates: args.get("updates")?,
             threads: positive("threads", args.get("threads")?)?,
             set_width: positive("set_width", args.get("set_width")?)?,
+            set_items: match args.get::<usize>("set_items")? {
+                0 => None,
+                k => Some(k),
+            },
             draw: match args.get::<String>("draw")?.as_str() {
                 "sample" => Draw::Sample,
                 "mean" => Draw::Mean,

@@ -174,12 +174,13 @@ impl Gc {
         Ok(Tensor::from_slice(&data).view([rows, self.feature_len as i64]))
     }
 
-    /// Parameters per space `(B, count, width)` and entropies `(B, K)`.
-    fn sample(&self, features: &Tensor, draw: Draw) -> (Vec<Tensor>, Tensor) {
+    /// Parameters per space `(B, count, width)` and entropies `(B, K)`; `items` as in
+    /// [`Encoder::forward`].
+    fn sample(&self, features: &Tensor, items: Option<usize>, draw: Draw) -> (Vec<Tensor>, Tensor) {
         let g = &self.generator;
         let raw = g
             .trunk
-            .forward(&g.params, &g.encoder.forward(&g.params, features));
+            .forward(&g.params, &g.encoder.forward(&g.params, features, items));
         let mut offset = 0;
         let (mut values, mut entropies) = (Vec::new(), Vec::new());
         for head in &self.heads {
@@ -192,12 +193,18 @@ impl Gc {
         (values, Tensor::cat(&entropies, 1))
     }
 
-    /// The critic's `(loc, scale)` for flattened parameters `(B, P)`.
-    fn criticise(&self, features: &Tensor, params: &Tensor) -> (Tensor, Tensor) {
+    /// The critic's `(loc, scale)` for flattened parameters `(B, P)`; `items` as in
+    /// [`Encoder::forward`].
+    fn criticise(
+        &self,
+        features: &Tensor,
+        items: Option<usize>,
+        params: &Tensor,
+    ) -> (Tensor, Tensor) {
         let c = &self.critic;
         let input = Tensor::cat(
             &[
-                c.encoder.forward(&c.params, features),
+                c.encoder.forward(&c.params, features, items),
                 params.shallow_clone(),
             ],
             1,
@@ -242,11 +249,17 @@ impl Gc {
             .view([batch as i64, (self.feature_len + self.param_len + 1) as i64]);
         let features = rows.narrow(1, 0, self.feature_len as i64);
         let params = rows.narrow(1, self.feature_len as i64, self.param_len as i64);
+        // Both networks encode the same items of each set this step.
+        let items = self.config.set_items;
+        let features = match items {
+            Some(k) => self.generator.encoder.thin(&features, k, &mut rng),
+            None => features,
+        };
         let y = rows.select(1, (self.feature_len + self.param_len) as i64);
 
         // Critic: maximum likelihood of the objectives (§3.5).
         self.critic.params.zero_grad();
-        let (loc, scale) = self.criticise(&features, &params);
+        let (loc, scale) = self.criticise(&features, items, &params);
         let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
             - scale.log()
             - 0.5 * (2.0 * std::f64::consts::PI).ln();
@@ -264,10 +277,10 @@ impl Gc {
         // Generator: the critic's predicted mean plus the entropy bonus (§3.6). The
         // critic's weights are constants here: no gradient is computed for them.
         self.generator.params.zero_grad();
-        let (values, entropy) = self.sample(&features, Draw::Sample);
+        let (values, entropy) = self.sample(&features, items, Draw::Sample);
         let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
         self.critic.params.set_requires_grad(false);
-        let (perf, _) = self.criticise(&features, &Tensor::cat(&flat, 1));
+        let (perf, _) = self.criticise(&features, items, &Tensor::cat(&flat, 1));
         let alpha = self.log_alpha.exp().detach();
         let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
         let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
@@ -419,7 +432,7 @@ impl Algorithm for Gc {
         ));
         self.counters.proposals += problems.len() as u64;
         let features = self.features(problems.iter())?;
-        let (values, _) = self.sample(&features, Draw::Sample);
+        let (values, _) = self.sample(&features, None, Draw::Sample);
         self.to_parameters(&values, problems.len())
     }
 
@@ -466,7 +479,7 @@ impl Algorithm for Gc {
         let mut out = Vec::with_capacity(problems.len());
         for chunk in problems.chunks(GENERATE_CHUNK) {
             let features = self.features(chunk.iter())?;
-            let (values, _) = self.sample(&features, self.config.draw);
+            let (values, _) = self.sample(&features, None, self.config.draw);
             out.extend(self.to_parameters(&values, chunk.len())?);
         }
         Ok(out)

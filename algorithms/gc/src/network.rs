@@ -259,8 +259,53 @@ impl Encoder {
         self.width
     }
 
-    /// Encodes `(B, Σ feature sizes)` into `(B, width)`.
-    pub fn forward(&self, params: &Params, features: &Tensor) -> Tensor {
+    /// The same features with every set cut to `keep` of its items (the same items for
+    /// the whole batch, drawn by `rng`); sets of at most `keep` items stay whole. The
+    /// mean over items makes the encoding of the subset an estimate of the whole's.
+    pub fn thin<R: opof_sdk::rand::Rng + ?Sized>(
+        &self,
+        features: &Tensor,
+        keep: usize,
+        rng: &mut R,
+    ) -> Tensor {
+        let batch = features.size()[0];
+        let mut offset = 0;
+        let mut kept = Vec::with_capacity(self.parts.len());
+        for part in &self.parts {
+            match part {
+                Part::Flat { len } => {
+                    kept.push(features.narrow(1, offset, *len as i64));
+                    offset += *len as i64;
+                }
+                Part::Set { n, d, .. } => {
+                    let items = features.narrow(1, offset, (n * d) as i64);
+                    offset += (n * d) as i64;
+                    if keep >= *n {
+                        kept.push(items);
+                        continue;
+                    }
+                    let mut chosen: Vec<i64> = opof_sdk::rand::seq::index::sample(rng, *n, keep)
+                        .into_iter()
+                        .map(|i| i as i64)
+                        .collect();
+                    chosen.sort_unstable();
+                    let index = Tensor::from_slice(&chosen);
+                    kept.push(
+                        items
+                            .view([batch, *n as i64, *d as i64])
+                            .index_select(1, &index)
+                            .view([batch, (keep * d) as i64]),
+                    );
+                }
+            }
+        }
+        Tensor::cat(&kept, 1)
+    }
+
+    /// Encodes `(B, Σ feature sizes)` into `(B, width)`; `items` is the number of
+    /// items per set when the features were [thinned](Encoder::thin) (`None`: as
+    /// declared).
+    pub fn forward(&self, params: &Params, features: &Tensor, items: Option<usize>) -> Tensor {
         let batch = features.size()[0];
         let mut offset = 0;
         let mut encoded = Vec::with_capacity(self.parts.len());
@@ -276,9 +321,10 @@ impl Encoder {
                     first,
                     second,
                 } => {
+                    let n = items.map_or(*n, |k| k.min(*n));
                     let items = features
                         .narrow(1, offset, (n * d) as i64)
-                        .view([batch, *n as i64, *d as i64]);
+                        .view([batch, n as i64, *d as i64]);
                     let h = gelu(&second.forward(params, &gelu(&first.forward(params, &items))));
                     encoded.push(h.mean_dim([1].as_slice(), false, Kind::Float));
                     offset += (n * d) as i64;
@@ -384,11 +430,74 @@ mod tests {
         assert_eq!((enc.width(), feature_len(&spec)), (10, 8));
         let a = Tensor::from_slice(&[9.0f32, 9.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]).view([1, 8]);
         let b = Tensor::from_slice(&[9.0f32, 9.0, 5.0, 6.0, 1.0, 2.0, 3.0, 4.0]).view([1, 8]);
-        let diff = (enc.forward(&p, &a) - enc.forward(&p, &b))
+        let diff = (enc.forward(&p, &a, None) - enc.forward(&p, &b, None))
             .abs()
             .max()
             .double_value(&[]);
         assert!(diff < 1e-6);
-        assert_eq!(net.forward(&p, &enc.forward(&p, &a)).size(), vec![1, 3]);
+        assert_eq!(
+            net.forward(&p, &enc.forward(&p, &a, None)).size(),
+            vec![1, 3]
+        );
+    }
+
+    #[test]
+    fn thinned_sets_keep_whole_items_and_the_flat_part() {
+        use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+        let _rng = crate::rng::seeded(0);
+        let mut p = Params::default();
+        let spec = [
+            FeatureSpec {
+                name: "s".into(),
+                kind: FeatureKind::Set { n: 4, d: 2 },
+            },
+            FeatureSpec {
+                name: "x".into(),
+                kind: FeatureKind::Flat { len: 1 },
+            },
+        ];
+        let enc = Encoder::new(&mut p, &spec, 8).unwrap();
+        p.finish();
+        // Items (10k, 10k + 1) for k = 1..4, then the flat value 7, for two problems
+        // (the second's items offset by 100).
+        let rows: Vec<f32> = (0..2)
+            .flat_map(|b| {
+                (1..=4)
+                    .flat_map(move |k| [(100 * b + 10 * k) as f32, (100 * b + 10 * k + 1) as f32])
+                    .chain([7.0])
+            })
+            .collect();
+        let features = Tensor::from_slice(&rows).view([2, 9]);
+        let mut rng = SmallRng::seed_from_u64(3);
+        let thin = enc.thin(&features, 2, &mut rng);
+        assert_eq!(thin.size(), vec![2, 5]);
+        let v = Vec::<f32>::try_from(thin.contiguous().view([-1])).unwrap();
+        for b in 0..2 {
+            let row = &v[b * 5..(b + 1) * 5];
+            assert_eq!(row[4], 7.0, "the flat part follows the set");
+            let base = (100 * b) as f32;
+            let (k1, k2) = ((row[0] - base) / 10.0, (row[2] - base) / 10.0);
+            assert!(k1 < k2, "two distinct items in their order: {row:?}");
+            assert_eq!(
+                (row[1], row[3]),
+                (row[0] + 1.0, row[2] + 1.0),
+                "whole items"
+            );
+            if b == 1 {
+                assert_eq!((row[0] - 100.0, row[2] - 100.0), (v[0], v[2]), "same items");
+            }
+        }
+        assert_eq!(enc.forward(&p, &thin, Some(2)).size(), vec![2, 9]);
+        // A set no larger than the cut stays whole.
+        assert_eq!(enc.thin(&features, 4, &mut rng).size(), vec![2, 9]);
+        // Identical items encode alike whether thinned or not.
+        let same =
+            Tensor::from_slice(&[1.0f32, 2.0, 1.0, 2.0, 1.0, 2.0, 1.0, 2.0, 7.0]).view([1, 9]);
+        let thin_same = enc.thin(&same, 1, &mut rng);
+        let diff = (enc.forward(&p, &same, None) - enc.forward(&p, &thin_same, Some(1)))
+            .abs()
+            .max()
+            .double_value(&[]);
+        assert!(diff < 1e-6, "{diff}");
     }
 }
