@@ -6,21 +6,25 @@
 //! ```
 //!
 //! Reads `IN.urdf` with its STL meshes (a `.dae` reference is read from its STL twin),
-//! fits one to three boxes, cylinders or capsules around each mesh's convex hull
-//! (`opof_sbmp::robot::fit::fit_hull`), and writes
+//! fits one to three (`--pieces=N`: up to N) boxes, cylinders or capsules around each
+//! mesh's convex hull (`opof_sbmp::robot::fit::fit_hull`), and writes
 //! `OUT_STEM.urdf` (kinematics as read, primitives instead of meshes, no visuals or
 //! inertias) and `OUT_STEM.srdf` (the `disable_collisions` pairs of links that exist).
 //! It prints each link's mesh bounds and the pieces fitted. `--round=LINK,...` fits
-//! only cylinders and capsules to those links, `--boxes=LINK,...` only boxes.
+//! only cylinders and capsules to those links, `--boxes=LINK,...` only boxes;
+//! `--axes=any` cuts meshes across whichever of six axes fits best instead of their
+//! principal axis only.
 //!
-//! The shipped files were made with no option (UR5, Baxter) and
-//! `--boxes=torso_lift_link` (Fetch).
+//! The shipped files were made with no option (UR5), `--boxes=torso_lift_link`
+//! (Fetch) and `--axes=any --boxes=torso,pedestal` (Baxter: its torso is wide only at
+//! the shoulders and its pedestal only at the floor, which boxes stacked along z
+//! follow where one cylinder enclosed the arms' workspace in front of the body).
 
 use std::{collections::HashSet, path::Path};
 
 use nalgebra::{Isometry3, Point3};
 use opof_sbmp::robot::{
-    fit::{fit_hull, Fit, Kinds, Primitive},
+    fit::{fit_hull, CutAxes, Fit, Kinds, Primitive},
     urdf::{pose, read_stl_points, resolve_mesh, MeshDir},
 };
 
@@ -36,9 +40,27 @@ fn main() {
             .collect()
     };
     let (round, boxes) = (links("--round="), links("--boxes="));
+    let axes = match options.iter().find_map(|a| a.strip_prefix("--axes=")) {
+        None | Some("principal") => CutAxes::Principal,
+        Some("any") => CutAxes::Any,
+        Some(other) => {
+            eprintln!("--axes takes principal or any, not '{other}'");
+            std::process::exit(2);
+        }
+    };
+    let pieces = match options.iter().find_map(|a| a.strip_prefix("--pieces=")) {
+        None => 3,
+        Some(n) => match n.parse::<usize>() {
+            Ok(n) if (1..=6).contains(&n) => n,
+            _ => {
+                eprintln!("--pieces takes a whole number from 1 to 6, not '{n}'");
+                std::process::exit(2);
+            }
+        },
+    };
     let [urdf_path, srdf_path, out] = &args[..] else {
         eprintln!(
-            "usage: describe_robot IN.urdf IN.srdf OUT_STEM [--round=LINK,...] [--boxes=LINK,...]"
+            "usage: describe_robot IN.urdf IN.srdf OUT_STEM [--round=LINK,...] [--boxes=LINK,...] [--pieces=N] [--axes=principal|any]"
         );
         std::process::exit(2);
     };
@@ -48,6 +70,8 @@ fn main() {
         out,
         &round,
         &boxes,
+        pieces,
+        axes,
     ) {
         eprintln!("error: {e}");
         std::process::exit(1);
@@ -60,6 +84,8 @@ fn run(
     out: &str,
     round: &HashSet<String>,
     boxes: &HashSet<String>,
+    most: usize,
+    axes: CutAxes,
 ) -> Result<(), String> {
     let text = std::fs::read_to_string(urdf_path).map_err(|e| e.to_string())?;
     let mut model = urdf_rs::read_from_string(&text).map_err(|e| e.to_string())?;
@@ -86,7 +112,7 @@ fn run(
             } else {
                 Kinds::Any
             };
-            let pieces = fit_hull(&hull, 3, kinds);
+            let pieces = fit_hull(&hull, most, kinds, axes);
             let points: Vec<Point3<f64>> =
                 hull.points().iter().map(|p| origin * p.cast()).collect();
             let (lo, hi) = bounds(points.iter().copied());

@@ -15,21 +15,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.018601 -0.000586 0.763888" rpy="-1.570796 -1.570796 0"/>
+      <origin xyz="-0.008332 0 0.172669" rpy="0 0 0"/>
       <geometry>
-        <capsule radius="0.15065" length="0.044225"/>
+        <box size="0.416615 0.671977 0.468388"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.021033 -0.000409 0.641109" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.01935 0 0.523959" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.208126" length="0.120427"/>
+        <box size="0.399301 0.499182 0.234194"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.009512 0.000017 0.24777" rpy="0 1.570796 0"/>
+      <origin xyz="0.000913 0 0.758153" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.38353" length="0.418975"/>
+        <box size="0.317071 0.323417 0.234194"/>
       </geometry>
     </collision>
   </link>
@@ -40,9 +40,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.002119 0 -0.013595" rpy="0 0 -1.570796"/>
+      <origin xyz="0 0 -0.058985" rpy="-3.141587 0 1.570796"/>
       <geometry>
-        <cylinder radius="0.076818" length="0.103751"/>
+        <cylinder radius="0.052523" length="0.01297"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000868 -0.000032 -0.042775" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.066075" length="0.019454"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.002119 0 0.002616" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.076818" length="0.071329"/>
       </geometry>
     </collision>
   </link>
@@ -66,21 +78,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.089657 -0.013777 -0.018715" rpy="-0.626661 -1.242767 -0.92163"/>
+      <origin xyz="-0.000002 -0.013543 -0.019729" rpy="1.54621 1.309552 1.573959"/>
       <geometry>
-        <box size="0.049812 0.090239 0.192198"/>
+        <box size="0.036291 0.197939 0.271323"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.000016 -0.010699 -0.029733" rpy="-0.054236 1.297351 1.575128"/>
+      <origin xyz="-0.000366 -0.007361 -0.042467" rpy="1.543038 1.309494 1.574458"/>
       <geometry>
-        <box size="0.05897 0.107619 0.197902"/>
+        <box size="0.010916 0.142715 0.204529"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.089617 -0.013747 -0.01894" rpy="-2.516981 -1.244788 -2.221009"/>
+      <origin xyz="-0.000219 -0.004555 -0.052963" rpy="1.546622 1.309233 1.572324"/>
       <geometry>
-        <box size="0.049473 0.089973 0.192017"/>
+        <box size="0.010897 0.075292 0.124389"/>
       </geometry>
     </collision>
   </link>
@@ -145,9 +157,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.023258 0 0.200248" rpy="0 0 0"/>
+      <origin xyz="-0.057745 -0.000514 0.175029" rpy="0.001445 -0.022199 0.021656"/>
       <geometry>
-        <box size="0.223379 0.281717 0.337836"/>
+        <box size="0.059497 0.185044 0.288446"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.037219 0 0.200163" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.139612 0.281717 0.337665"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.120986 -0.000022 0.29969" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.143886" length="0.027923"/>
       </geometry>
     </collision>
   </link>
@@ -158,9 +182,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.023884 0 0" rpy="0 0 0"/>
+      <origin xyz="-0.06089 0 0" rpy="0 0 0"/>
       <geometry>
-        <box size="0.193768 0.152362 0.195001"/>
+        <box size="0.024222 0.105998 0.195001"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.035994 0 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.169548 0.152362 0.195001"/>
       </geometry>
     </collision>
   </link>
@@ -171,15 +201,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.003704 -0.000019 0.052391" rpy="0 0 -1.570796"/>
+      <origin xyz="0.005226 -0.064377 0.161274" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.091163" length="0.080035"/>
+        <box size="0.173916 0.029741 0.297801"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.020196 0.000059 0.202723" rpy="0 0 0"/>
+      <origin xyz="0.01885 -0.000021 0.1688" rpy="0.014926 -0.000966 1.563829"/>
       <geometry>
-        <box size="0.224529 0.158614 0.246113"/>
+        <box size="0.100415 0.224462 0.315546"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.005103 0.064496 0.161219" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.173523 0.029741 0.29769"/>
       </geometry>
     </collision>
   </link>
@@ -190,21 +226,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.002698 0 -0.088663" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.059044 0.000007 0" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.071632" length="0.011968"/>
+        <box size="0.020095 0.097325 0.186773"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.011288 0 0.000005" rpy="0 0 0"/>
+      <origin xyz="0.011288 0 0" rpy="0 0 0"/>
       <geometry>
-        <box size="0.16076 0.139417 0.166256"/>
+        <box size="0.12057 0.139162 0.189295"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.002413 0 0.088668" rpy="0 0 -1.570796"/>
+      <origin xyz="0.08162 0 0" rpy="0 1.570796 0"/>
       <geometry>
-        <cylinder radius="0.071396" length="0.011958"/>
+        <cylinder radius="0.08476" length="0.020095"/>
       </geometry>
     </collision>
   </link>
@@ -215,21 +251,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.007667 -0.00648 0.311908" rpy="0.254939 -1.48151 2.875819"/>
+      <origin xyz="-0.006732 -0.000012 0.09937" rpy="0 0 -1.570796"/>
       <geometry>
-        <box size="0.024 0.059024 0.083674"/>
+        <cylinder radius="0.079179" length="0.235011"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.001347 -0.001915 0.258621" rpy="0 0 -1.570796"/>
+      <origin xyz="0.001949 -0.00192 0.259604" rpy="0 0 -1.570796"/>
       <geometry>
-        <cylinder radius="0.066418" length="0.091654"/>
+        <cylinder radius="0.06589" length="0.085459"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.006732 -0.000012 0.100427" rpy="0 0 -1.570796"/>
+      <origin xyz="0.009831 -0.006566 0.313016" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.079179" length="0.237127"/>
+        <box size="0.083702 0.059105 0.021365"/>
       </geometry>
     </collision>
   </link>
@@ -240,15 +276,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.054598 -0.001604 -0.026656" rpy="0 0 0"/>
+      <origin xyz="0.026184 -0.001604 0.0015" rpy="0 0 0"/>
       <geometry>
-        <box size="0.227306 0.121435 0.11197"/>
+        <box size="0.170479 0.121435 0.168282"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.054598 -0.001352 0.053146" rpy="0 0 0"/>
+      <origin xyz="0.132734 -0.002455 0.000583" rpy="0 1.570796 0"/>
       <geometry>
-        <box size="0.227306 0.120932 0.06499"/>
+        <cylinder radius="0.072753" length="0.04262"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.161147 -0.002055 0.000094" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.06176" length="0.014207"/>
       </geometry>
     </collision>
   </link>
@@ -259,9 +301,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.000004 0 0.096405" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.000004 0 0.069798" rpy="0 0 -1.570796"/>
       <geometry>
-        <cylinder radius="0.056492" length="0.085144"/>
+        <cylinder radius="0.056492" length="0.031929"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.004405 0.000013 0.104388" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.052053" length="0.037251"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.019664 0.000004 0.130995" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.039607" length="0.015965"/>
       </geometry>
     </collision>
   </link>
@@ -320,9 +374,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.023258 0 0.200248" rpy="0 0 0"/>
+      <origin xyz="-0.057745 -0.000514 0.175029" rpy="0.001445 -0.022199 0.021656"/>
       <geometry>
-        <box size="0.223379 0.281717 0.337836"/>
+        <box size="0.059497 0.185044 0.288446"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.037219 0 0.200163" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.139612 0.281717 0.337665"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.120986 -0.000022 0.29969" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.143886" length="0.027923"/>
       </geometry>
     </collision>
   </link>
@@ -333,9 +399,15 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.023884 0 0" rpy="0 0 0"/>
+      <origin xyz="-0.06089 0 0" rpy="0 0 0"/>
       <geometry>
-        <box size="0.193768 0.152362 0.195001"/>
+        <box size="0.024222 0.105998 0.195001"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.035994 0 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.169548 0.152362 0.195001"/>
       </geometry>
     </collision>
   </link>
@@ -346,15 +418,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.003704 -0.000019 0.052391" rpy="0 0 -1.570796"/>
+      <origin xyz="0.005226 -0.064377 0.161274" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.091163" length="0.080035"/>
+        <box size="0.173916 0.029741 0.297801"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.020196 0.000059 0.202723" rpy="0 0 0"/>
+      <origin xyz="0.01885 -0.000021 0.1688" rpy="0.014926 -0.000966 1.563829"/>
       <geometry>
-        <box size="0.224529 0.158614 0.246113"/>
+        <box size="0.100415 0.224462 0.315546"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.005103 0.064496 0.161219" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.173523 0.029741 0.29769"/>
       </geometry>
     </collision>
   </link>
@@ -365,21 +443,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.002698 0 -0.088663" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.059044 0.000007 0" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.071632" length="0.011968"/>
+        <box size="0.020095 0.097325 0.186773"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.011288 0 0.000005" rpy="0 0 0"/>
+      <origin xyz="0.011288 0 0" rpy="0 0 0"/>
       <geometry>
-        <box size="0.16076 0.139417 0.166256"/>
+        <box size="0.12057 0.139162 0.189295"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.002413 0 0.088668" rpy="0 0 -1.570796"/>
+      <origin xyz="0.08162 0 0" rpy="0 1.570796 0"/>
       <geometry>
-        <cylinder radius="0.071396" length="0.011958"/>
+        <cylinder radius="0.08476" length="0.020095"/>
       </geometry>
     </collision>
   </link>
@@ -390,21 +468,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.007667 -0.00648 0.311908" rpy="0.254939 -1.48151 2.875819"/>
+      <origin xyz="-0.006732 -0.000012 0.09937" rpy="0 0 -1.570796"/>
       <geometry>
-        <box size="0.024 0.059024 0.083674"/>
+        <cylinder radius="0.079179" length="0.235011"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.001347 -0.001915 0.258621" rpy="0 0 -1.570796"/>
+      <origin xyz="0.001949 -0.00192 0.259604" rpy="0 0 -1.570796"/>
       <geometry>
-        <cylinder radius="0.066418" length="0.091654"/>
+        <cylinder radius="0.06589" length="0.085459"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.006732 -0.000012 0.100427" rpy="0 0 -1.570796"/>
+      <origin xyz="0.009831 -0.006566 0.313016" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.079179" length="0.237127"/>
+        <box size="0.083702 0.059105 0.021365"/>
       </geometry>
     </collision>
   </link>
@@ -415,15 +493,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.054598 -0.001604 -0.026656" rpy="0 0 0"/>
+      <origin xyz="0.026184 -0.001604 0.0015" rpy="0 0 0"/>
       <geometry>
-        <box size="0.227306 0.121435 0.11197"/>
+        <box size="0.170479 0.121435 0.168282"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.054598 -0.001352 0.053146" rpy="0 0 0"/>
+      <origin xyz="0.132734 -0.002455 0.000583" rpy="0 1.570796 0"/>
       <geometry>
-        <box size="0.227306 0.120932 0.06499"/>
+        <cylinder radius="0.072753" length="0.04262"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.161147 -0.002055 0.000094" rpy="0 1.570796 0"/>
+      <geometry>
+        <cylinder radius="0.06176" length="0.014207"/>
       </geometry>
     </collision>
   </link>
@@ -434,9 +518,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.000004 0 0.096405" rpy="0 0 -1.570796"/>
+      <origin xyz="-0.000004 0 0.069798" rpy="0 0 -1.570796"/>
       <geometry>
-        <cylinder radius="0.056492" length="0.085144"/>
+        <cylinder radius="0.056492" length="0.031929"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.004405 0.000013 0.104388" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.052053" length="0.037251"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.019664 0.000004 0.130995" rpy="0 0 -1.570796"/>
+      <geometry>
+        <cylinder radius="0.039607" length="0.015965"/>
       </geometry>
     </collision>
   </link>
@@ -488,9 +584,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.056957 -0.000004 -0.556096" rpy="-1.570796 -1.570796 0"/>
+      <origin xyz="-0.042197 -0.000004 -0.707516" rpy="0 0 0"/>
       <geometry>
-        <cylinder radius="0.549468" length="0.822802"/>
+        <box size="0.914373 0.822802 0.433328"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.033588 0 -0.382521" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.738446 0.702771 0.216664"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.018206 0 -0.165857" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.553068 0.53226 0.216664"/>
       </geometry>
     </collision>
   </link>
@@ -501,21 +609,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.001865 -0.042863 -0.001071" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.005788 0 -0.015839" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.058312 0.052891 0.01979"/>
+        <box size="0.065682 0.023354 0.105516"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.005669 -0.000007 -0.000827" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.002701 0 0.004177" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.06592 0.053379 0.065972"/>
+        <box size="0.059985 0.016681 0.103221"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.001866 0.042856 -0.001071" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.001425 0 0.01919" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.058314 0.052891 0.019804"/>
+        <box size="0.051589 0.013345 0.100122"/>
       </geometry>
     </collision>
   </link>
@@ -526,21 +634,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.000548 0.015407 0.097744" rpy="-0.236707 0.022359 -0.02704"/>
+      <origin xyz="-0.002869 -0.00279 0.020999" rpy="0 0 -3.141593"/>
       <geometry>
-        <box size="0.010882 0.021981 0.030766"/>
+        <box size="0.014729 0.050376 0.042006"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.002015 0.008502 0.065286" rpy="-2.94132 -0.026383 3.07879"/>
+      <origin xyz="-0.002097 0.003419 0.059504" rpy="0 0 -3.141593"/>
       <geometry>
-        <box size="0.013517 0.035801 0.03812"/>
+        <box size="0.013185 0.038821 0.035005"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.002869 -0.002775 0.025125" rpy="0 0 -3.141593"/>
+      <origin xyz="-0.001006 0.010527 0.094509" rpy="0 0 -3.141593"/>
       <geometry>
-        <box size="0.014729 0.050405 0.050259"/>
+        <box size="0.011001 0.025402 0.035005"/>
       </geometry>
     </collision>
   </link>
@@ -551,9 +659,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.0001 -0.003602 -0.014863" rpy="0 0 3.141593"/>
+      <origin xyz="0.000077 0.000052 -0.014894" rpy="0 0 3.141593"/>
       <geometry>
-        <box size="0.040406 0.008995 0.036012"/>
+        <box size="0.020495 0.001687 0.03595"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000051 -0.001915 -0.014863" rpy="0 0 3.141593"/>
+      <geometry>
+        <box size="0.030694 0.002249 0.036012"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0001 -0.00557 -0.014863" rpy="0 0 3.141593"/>
+      <geometry>
+        <box size="0.040406 0.00506 0.036011"/>
       </geometry>
     </collision>
   </link>
@@ -564,21 +684,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.000548 -0.015407 0.097744" rpy="-0.236707 0.022359 3.114553"/>
+      <origin xyz="0.002869 0.00279 0.020999" rpy="0 0 0"/>
       <geometry>
-        <box size="0.010882 0.021981 0.030766"/>
+        <box size="0.014729 0.050376 0.042006"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.002015 -0.008502 0.065286" rpy="-2.94132 -0.026383 -0.062803"/>
+      <origin xyz="0.002097 -0.003419 0.059504" rpy="0 0 0"/>
       <geometry>
-        <box size="0.013517 0.035801 0.03812"/>
+        <box size="0.013185 0.038821 0.035005"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.002869 0.002775 0.025125" rpy="0 0 0"/>
+      <origin xyz="0.001006 -0.010527 0.094509" rpy="0 0 0"/>
       <geometry>
-        <box size="0.014729 0.050405 0.050259"/>
+        <box size="0.011001 0.025402 0.035005"/>
       </geometry>
     </collision>
   </link>
@@ -589,9 +709,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.0001 0.003602 -0.014863" rpy="0 0 0"/>
+      <origin xyz="-0.000077 -0.000052 -0.014894" rpy="0 0 0"/>
       <geometry>
-        <box size="0.040406 0.008995 0.036012"/>
+        <box size="0.020495 0.001687 0.03595"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000051 0.001915 -0.014863" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.030694 0.002249 0.036012"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0001 0.00557 -0.014863" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.040406 0.00506 0.036011"/>
       </geometry>
     </collision>
   </link>
@@ -609,21 +741,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.001865 -0.042863 -0.001071" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.005788 0 -0.015839" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.058312 0.052891 0.01979"/>
+        <box size="0.065682 0.023354 0.105516"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.005669 -0.000007 -0.000827" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.002701 0 0.004177" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.06592 0.053379 0.065972"/>
+        <box size="0.059985 0.016681 0.103221"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.001866 0.042856 -0.001071" rpy="1.570796 0 3.141593"/>
+      <origin xyz="-0.001425 0 0.01919" rpy="1.570796 0 3.141593"/>
       <geometry>
-        <box size="0.058314 0.052891 0.019804"/>
+        <box size="0.051589 0.013345 0.100122"/>
       </geometry>
     </collision>
   </link>
@@ -634,21 +766,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.000548 0.015407 0.097744" rpy="-0.236707 0.022359 -0.02704"/>
+      <origin xyz="-0.002869 -0.00279 0.020999" rpy="0 0 -3.141593"/>
       <geometry>
-        <box size="0.010882 0.021981 0.030766"/>
+        <box size="0.014729 0.050376 0.042006"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.002015 0.008502 0.065286" rpy="-2.94132 -0.026383 3.07879"/>
+      <origin xyz="-0.002097 0.003419 0.059504" rpy="0 0 -3.141593"/>
       <geometry>
-        <box size="0.013517 0.035801 0.03812"/>
+        <box size="0.013185 0.038821 0.035005"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="-0.002869 -0.002775 0.025125" rpy="0 0 -3.141593"/>
+      <origin xyz="-0.001006 0.010527 0.094509" rpy="0 0 -3.141593"/>
       <geometry>
-        <box size="0.014729 0.050405 0.050259"/>
+        <box size="0.011001 0.025402 0.035005"/>
       </geometry>
     </collision>
   </link>
@@ -659,9 +791,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="-0.000243 -0.00467 -0.01486" rpy="0 0 3.141593"/>
+      <origin xyz="-0.000243 -0.003279 -0.01486" rpy="0 0 3.141593"/>
       <geometry>
-        <box size="0.014166 0.011129 0.036037"/>
+        <box size="0.014166 0.008347 0.036037"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000242 -0.008495 -0.01451" rpy="0 0 3.141593"/>
+      <geometry>
+        <box size="0.011473 0.002087 0.034301"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.000243 -0.009886 -0.014438" rpy="0 0 3.141593"/>
+      <geometry>
+        <box size="0.006227 0.000696 0.030272"/>
       </geometry>
     </collision>
   </link>
@@ -672,21 +816,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.000548 -0.015407 0.097744" rpy="-0.236707 0.022359 3.114553"/>
+      <origin xyz="0.002869 0.00279 0.020999" rpy="0 0 0"/>
       <geometry>
-        <box size="0.010882 0.021981 0.030766"/>
+        <box size="0.014729 0.050376 0.042006"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.002015 -0.008502 0.065286" rpy="-2.94132 -0.026383 -0.062803"/>
+      <origin xyz="0.002097 -0.003419 0.059504" rpy="0 0 0"/>
       <geometry>
-        <box size="0.013517 0.035801 0.03812"/>
+        <box size="0.013185 0.038821 0.035005"/>
       </geometry>
     </collision>
     <collision>
-      <origin xyz="0.002869 0.002775 0.025125" rpy="0 0 0"/>
+      <origin xyz="0.001006 -0.010527 0.094509" rpy="0 0 0"/>
       <geometry>
-        <box size="0.014729 0.050405 0.050259"/>
+        <box size="0.011001 0.025402 0.035005"/>
       </geometry>
     </collision>
   </link>
@@ -697,9 +841,21 @@
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
     <collision>
-      <origin xyz="0.000243 0.00467 -0.01486" rpy="0 0 0"/>
+      <origin xyz="0.000243 0.003279 -0.01486" rpy="0 0 0"/>
       <geometry>
-        <box size="0.014166 0.011129 0.036037"/>
+        <box size="0.014166 0.008347 0.036037"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000242 0.008495 -0.01451" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.011473 0.002087 0.034301"/>
+      </geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.000243 0.009886 -0.014438" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.006227 0.000696 0.030272"/>
       </geometry>
     </collision>
   </link>

@@ -74,15 +74,60 @@ pub struct Fit {
 /// Where [`fit_hull`] may cut: these fractions of the hull's length.
 const CUTS: usize = 16;
 
+/// Which axes [`fit_hull`] cuts across.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CutAxes {
+    /// The hull's principal axis (of largest spread) only.
+    Principal,
+    /// Its three principal axes and the three axes of its frame, keeping the best
+    /// (for bulky links, such as a torso wide at the shoulders, whose principal axis
+    /// is not the one along which their width changes).
+    Any,
+}
+
 /// The pieces fitting a convex hull: the hull is cut into 1 to `max_pieces` slabs
-/// across its principal axis (cuts at sixteenths of its length, every combination
+/// across an axis of `axes` (cuts at sixteenths of its length, every combination
 /// tried) and each slab (the hull clipped to it) gets its best candidate by
 /// [`fit_tight`] (of the `kinds` allowed). The cutting kept is the one of least total
 /// volume, each extra piece having to gain at least 2%.
-pub fn fit_hull(hull: &ConvexPolyhedron, max_pieces: usize, kinds: Kinds) -> Vec<Fit> {
+pub fn fit_hull(
+    hull: &ConvexPolyhedron,
+    max_pieces: usize,
+    kinds: Kinds,
+    axes: CutAxes,
+) -> Vec<Fit> {
     let points: Vec<Point3<f64>> = hull.points().iter().map(|p| p.cast()).collect();
-    let axis = principal_axes(&points).matrix().column(2).into_owned();
-    let along: Vec<f64> = points.iter().map(|p| p.coords.dot(&axis)).collect();
+    let principal = principal_axes(&points);
+    let column = |k: usize| principal.matrix().column(k).into_owned();
+    let candidates: Vec<Vector3<f64>> = match axes {
+        CutAxes::Principal => vec![column(2)],
+        CutAxes::Any => vec![
+            column(2),
+            column(1),
+            column(0),
+            Vector3::x(),
+            Vector3::y(),
+            Vector3::z(),
+        ],
+    };
+    candidates
+        .iter()
+        .map(|axis| fit_across(hull, &points, axis, max_pieces, kinds))
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .expect("at least one axis")
+        .1
+}
+
+/// [`fit_hull`]'s best cutting across `axis`, with its score (total volume, raised 2%
+/// per cut).
+fn fit_across(
+    hull: &ConvexPolyhedron,
+    points: &[Point3<f64>],
+    axis: &Vector3<f64>,
+    max_pieces: usize,
+    kinds: Kinds,
+) -> (f64, Vec<Fit>) {
+    let along: Vec<f64> = points.iter().map(|p| p.coords.dot(axis)).collect();
     let (t0, t1) = along
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &t| {
@@ -94,7 +139,7 @@ pub fn fit_hull(hull: &ConvexPolyhedron, max_pieces: usize, kinds: Kinds) -> Vec
     let mut slab = |a: usize, b: usize| -> (Fit, f64) {
         *slab_fits
             .entry((a, b))
-            .or_insert_with(|| fit_tight(&clip(hull, &points, &along, at(a), at(b)), kinds))
+            .or_insert_with(|| fit_tight(&clip(hull, points, &along, at(a), at(b)), kinds))
     };
     let mut best: Option<(f64, Vec<Fit>)> = None;
     for cuts in cut_sets(max_pieces.max(1) - 1) {
@@ -114,7 +159,7 @@ pub fn fit_hull(hull: &ConvexPolyhedron, max_pieces: usize, kinds: Kinds) -> Vec
             best = Some((score, pieces));
         }
     }
-    best.expect("at least the uncut hull").1
+    best.expect("at least the uncut hull")
 }
 
 /// Every increasing list of at most `most` cut positions in 1..CUTS.
