@@ -344,7 +344,7 @@ impl DomainFactory for SbmpHyp {
             .transpose()?;
         if folder.is_none() && env == Env::Table {
             bail!(
-                "generating Table problems is not supported yet (the project's Baxter model finds the crossed-arm goals in collision): pass data=DIR with the original's Table files"
+                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1 rarely solves the crossed-arm goals: over 10 CPU-minutes per problem): pass data=DIR with the original's Table files"
             );
         }
         let (train, test) = match &folder {
