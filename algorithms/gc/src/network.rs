@@ -259,6 +259,24 @@ impl Encoder {
         self.width
     }
 
+    /// Each part's slice of `(B, Σ feature sizes)`, in order; `items` as in
+    /// [`Encoder::forward`].
+    fn split(&self, features: &Tensor, items: Option<usize>) -> Vec<(&Part, Tensor)> {
+        let mut offset = 0;
+        self.parts
+            .iter()
+            .map(|part| {
+                let len = match part {
+                    Part::Flat { len } => *len,
+                    Part::Set { n, d, .. } => items.map_or(*n, |k| k.min(*n)) * d,
+                } as i64;
+                let slice = features.narrow(1, offset, len);
+                offset += len;
+                (part, slice)
+            })
+            .collect()
+    }
+
     /// The same features with every set cut to `keep` of its items (the same items for
     /// the whole batch, drawn by `rng`); sets of at most `keep` items stay whole. The
     /// mean over items makes the encoding of the subset an estimate of the whole's.
@@ -269,36 +287,24 @@ impl Encoder {
         rng: &mut R,
     ) -> Tensor {
         let batch = features.size()[0];
-        let mut offset = 0;
-        let mut kept = Vec::with_capacity(self.parts.len());
-        for part in &self.parts {
-            match part {
-                Part::Flat { len } => {
-                    kept.push(features.narrow(1, offset, *len as i64));
-                    offset += *len as i64;
-                }
-                Part::Set { n, d, .. } => {
-                    let items = features.narrow(1, offset, (n * d) as i64);
-                    offset += (n * d) as i64;
-                    if keep >= *n {
-                        kept.push(items);
-                        continue;
-                    }
+        let kept: Vec<Tensor> = self
+            .split(features, None)
+            .into_iter()
+            .map(|(part, slice)| match part {
+                Part::Set { n, d, .. } if keep < *n => {
                     let mut chosen: Vec<i64> = opof_sdk::rand::seq::index::sample(rng, *n, keep)
                         .into_iter()
                         .map(|i| i as i64)
                         .collect();
                     chosen.sort_unstable();
-                    let index = Tensor::from_slice(&chosen);
-                    kept.push(
-                        items
-                            .view([batch, *n as i64, *d as i64])
-                            .index_select(1, &index)
-                            .view([batch, (keep * d) as i64]),
-                    );
+                    slice
+                        .view([batch, *n as i64, *d as i64])
+                        .index_select(1, &Tensor::from_slice(&chosen))
+                        .view([batch, (keep * d) as i64])
                 }
-            }
-        }
+                _ => slice,
+            })
+            .collect();
         Tensor::cat(&kept, 1)
     }
 
@@ -307,30 +313,20 @@ impl Encoder {
     /// declared).
     pub fn forward(&self, params: &Params, features: &Tensor, items: Option<usize>) -> Tensor {
         let batch = features.size()[0];
-        let mut offset = 0;
-        let mut encoded = Vec::with_capacity(self.parts.len());
-        for part in &self.parts {
-            match part {
-                Part::Flat { len } => {
-                    encoded.push(features.narrow(1, offset, *len as i64));
-                    offset += *len as i64;
-                }
+        let mut encoded: Vec<Tensor> = self
+            .split(features, items)
+            .into_iter()
+            .map(|(part, slice)| match part {
+                Part::Flat { .. } => slice,
                 Part::Set {
-                    n,
-                    d,
-                    first,
-                    second,
+                    d, first, second, ..
                 } => {
-                    let n = items.map_or(*n, |k| k.min(*n));
-                    let items = features
-                        .narrow(1, offset, (n * d) as i64)
-                        .view([batch, n as i64, *d as i64]);
+                    let items = slice.view([batch, -1, *d as i64]);
                     let h = gelu(&second.forward(params, &gelu(&first.forward(params, &items))));
-                    encoded.push(h.mean_dim([1].as_slice(), false, Kind::Float));
-                    offset += (n * d) as i64;
+                    h.mean_dim([1].as_slice(), false, Kind::Float)
                 }
-            }
-        }
+            })
+            .collect();
         if encoded.len() == 1 {
             encoded.pop().expect("one part")
         } else {
