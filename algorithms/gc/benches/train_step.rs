@@ -1,6 +1,8 @@
-//! GC training steps per second on RandomWalk2D[5]'s shapes (29 features, one
-//! Simplex(1, 4)): `cargo bench -p opof-gc`. One iteration is one `observe` of one
-//! record once the buffer is warm, i.e. one critic, generator and temperature update.
+//! GC training steps per second: `cargo bench -p opof-gc`. One iteration is one
+//! `observe` of one record once the buffer is warm, i.e. one critic, generator and
+//! temperature update. Two shapes: RandomWalk2D[5]'s (29 flat features, one
+//! Simplex(1, 4)) across widths, and POMDPMacro[LightDark, 8]'s (3 flat features and a
+//! set of 10,000 particles of 3 values, Sphere(8, 6)) across `set_items`.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use opof_gc::Gc;
@@ -9,29 +11,67 @@ use opof_sdk::{
     Problem, Record, Tensor,
 };
 
-fn domain() -> DomainInfo {
+fn domain(spec: &str, parameters: ParameterSpace, features: Vec<FeatureKind>) -> DomainInfo {
     DomainInfo {
-        spec: "RandomWalk2D[5]".into(),
+        spec: spec.into(),
         description: String::new(),
-        parameters: vec![ParameterSpace::Simplex { count: 1, dim: 4 }],
-        features: vec![FeatureSpec {
-            name: "board".into(),
-            kind: FeatureKind::Flat { len: 29 },
-        }],
+        parameters: vec![parameters],
+        features: features
+            .into_iter()
+            .enumerate()
+            .map(|(i, kind)| FeatureSpec {
+                name: format!("feature {i}"),
+                kind,
+            })
+            .collect(),
         objective_range: [-1.0, -0.01],
         defaults: None,
         references: Vec::new(),
     }
 }
 
-fn record(gc: &mut Gc, i: u64) -> Record {
-    let problem = Problem {
+fn grid() -> DomainInfo {
+    domain(
+        "RandomWalk2D[5]",
+        ParameterSpace::Simplex { count: 1, dim: 4 },
+        vec![FeatureKind::Flat { len: 29 }],
+    )
+}
+
+fn light_dark() -> DomainInfo {
+    domain(
+        "POMDPMacro[LightDark, 8]",
+        ParameterSpace::Sphere { count: 8, dim: 6 },
+        vec![
+            FeatureKind::Flat { len: 3 },
+            FeatureKind::Set { n: 10_000, d: 3 },
+        ],
+    )
+}
+
+/// A problem of `domain`'s shapes whose values depend on `i`.
+fn problem(domain: &DomainInfo, i: u64) -> Problem {
+    let features = domain
+        .features
+        .iter()
+        .map(|f| {
+            let shape = f.kind.shape();
+            let len: usize = shape.iter().product();
+            let data = (0..len as u64)
+                .map(|k| ((k * 7 + i) % 11) as f32 / 11.0)
+                .collect();
+            Tensor::new(shape.to_vec(), data).unwrap()
+        })
+        .collect();
+    Problem {
         id: i,
-        features: vec![Tensor::vector(
-            (0..29).map(|k| ((k + i) % 5) as f32).collect(),
-        )],
+        features,
         payload: vec![],
-    };
+    }
+}
+
+fn record(gc: &mut Gc, domain: &DomainInfo, i: u64) -> Record {
+    let problem = problem(domain, i);
     let parameters = gc
         .propose(std::slice::from_ref(&problem))
         .unwrap()
@@ -44,20 +84,26 @@ fn record(gc: &mut Gc, i: u64) -> Record {
     }
 }
 
-fn steps(c: &mut Criterion) {
+/// A GC of `spec` on `domain` whose buffer holds 100 records, ready to train.
+fn warm(spec: &str, domain: &DomainInfo) -> Gc {
+    let mut gc = Gc::create(&Gc::signature().parse(spec).unwrap(), domain, 0).unwrap();
+    let warm: Vec<Record> = (0..100).map(|i| record(&mut gc, domain, i)).collect();
+    gc.observe(&warm).unwrap();
+    gc
+}
+
+fn grid_steps(c: &mut Criterion) {
     let mut g = c.benchmark_group("gc_train_step");
     g.throughput(Throughput::Elements(1));
     g.sample_size(20);
+    let domain = grid();
     for latent in [64, 128, 256, 512] {
-        let spec = format!("gc[latent={latent}, min_buffer=100]");
-        let mut gc = Gc::create(&Gc::signature().parse(&spec).unwrap(), &domain(), 0).unwrap();
-        let warm: Vec<Record> = (0..100).map(|i| record(&mut gc, i)).collect();
-        gc.observe(&warm).unwrap();
+        let mut gc = warm(&format!("gc[latent={latent}, min_buffer=100]"), &domain);
         let mut i = 100;
         g.bench_with_input(BenchmarkId::from_parameter(latent), &latent, |b, _| {
             b.iter(|| {
                 i += 1;
-                let r = record(&mut gc, i);
+                let r = record(&mut gc, &domain, i);
                 gc.observe(std::slice::from_ref(&r)).unwrap()
             })
         });
@@ -65,5 +111,40 @@ fn steps(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, steps);
+/// The same step on a belief of 10,000 particles, encoding `set_items` of them.
+fn set_steps(c: &mut Criterion) {
+    let mut g = c.benchmark_group("gc_train_step_light_dark");
+    g.throughput(Throughput::Elements(1));
+    g.sample_size(10);
+    let domain = light_dark();
+    for items in [32, 256] {
+        let spec = format!("gc[latent=64, min_buffer=100, set_items={items}]");
+        let mut gc = warm(&spec, &domain);
+        let mut i = 100;
+        g.bench_with_input(BenchmarkId::new("set_items", items), &items, |b, _| {
+            b.iter(|| {
+                i += 1;
+                let r = record(&mut gc, &domain, i);
+                gc.observe(std::slice::from_ref(&r)).unwrap()
+            })
+        });
+    }
+    g.finish();
+}
+
+/// One proposal for one LightDark problem: the encoder over all 10,000 particles.
+fn set_proposals(c: &mut Criterion) {
+    let mut g = c.benchmark_group("gc_propose_light_dark");
+    g.throughput(Throughput::Elements(1));
+    g.sample_size(10);
+    let domain = light_dark();
+    let mut gc = Gc::create(&Gc::signature().parse("gc[latent=64]").unwrap(), &domain, 0).unwrap();
+    let problem = problem(&domain, 0);
+    g.bench_function("one", |b| {
+        b.iter(|| gc.propose(std::slice::from_ref(&problem)).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, grid_steps, set_steps, set_proposals);
 criterion_main!(benches);

@@ -245,17 +245,18 @@ impl Gc {
         let _rng = rng::seeded(seed::derive(self.seed, "gc/step", step));
         let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/batch", step));
         let batch = self.config.batch;
-        let rows = Tensor::from_slice(&self.buffer.sample(batch, &mut rng))
-            .view([batch as i64, (self.feature_len + self.param_len + 1) as i64]);
-        let features = rows.narrow(1, 0, self.feature_len as i64);
-        let params = rows.narrow(1, self.feature_len as i64, self.param_len as i64);
-        // Both networks encode the same items of each set this step.
+        // Both networks encode the same items of each set this step; only those are
+        // read from the buffer.
         let items = self.config.set_items;
-        let features = match items {
-            Some(k) => self.generator.encoder.thin(&features, k, &mut rng),
-            None => features,
-        };
-        let y = rows.select(1, (self.feature_len + self.param_len) as i64);
+        let mut columns = self.generator.encoder.kept_columns(items, &mut rng);
+        let features_len: usize = columns.iter().map(|c| c.len()).sum();
+        // Then the parameters and the objective.
+        columns.push(self.feature_len..self.buffer.all_columns().end);
+        let rows = Tensor::from_slice(&self.buffer.sample(batch, &columns, &mut rng))
+            .view([batch as i64, (features_len + self.param_len + 1) as i64]);
+        let features = rows.narrow(1, 0, features_len as i64);
+        let params = rows.narrow(1, features_len as i64, self.param_len as i64);
+        let y = rows.select(1, (features_len + self.param_len) as i64);
 
         // Critic: maximum likelihood of the objectives (§3.5).
         self.critic.params.zero_grad();

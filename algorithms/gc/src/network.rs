@@ -2,6 +2,7 @@
 //! trunk (§3.10) and the feature encoder built from a domain's `FeatureSpec`s.
 
 use opof_sdk::{bail, FeatureKind, FeatureSpec, Result};
+use std::ops::Range;
 use tch::{Kind, Tensor};
 
 /// The trainable parameters of one network: one leaf tensor per weight and bias, and
@@ -145,10 +146,11 @@ impl Linear {
     }
 }
 
-/// The exact GELU, `x·Φ(x)`, from elementary operations: libtorch's own `gelu` goes
-/// through oneDNN, whose per-call set-up costs more than the arithmetic at these sizes.
+/// The exact GELU, `x·Φ(x)`, libtorch's fused kernel (one pass forward and one
+/// backward; measured faster than the five elementary operations at every width of
+/// the benches, most of all on a set encoder's many items).
 fn gelu(x: &Tensor) -> Tensor {
-    x * ((x * std::f64::consts::FRAC_1_SQRT_2).erf() + 1.0) * 0.5
+    x.gelu("none")
 }
 
 /// The sizes of an FCResNet.
@@ -224,6 +226,16 @@ enum Part {
     },
 }
 
+impl Part {
+    /// The number of feature values of the part, as declared.
+    fn len(&self) -> usize {
+        match self {
+            Part::Flat { len } => *len,
+            Part::Set { n, d, .. } => n * d,
+        }
+    }
+}
+
 impl Encoder {
     /// Declares an encoder for `features` in `params`; sets are embedded in
     /// `set_width` values.
@@ -266,9 +278,9 @@ impl Encoder {
         self.parts
             .iter()
             .map(|part| {
-                let len = match part {
-                    Part::Flat { len } => *len,
-                    Part::Set { n, d, .. } => items.map_or(*n, |k| k.min(*n)) * d,
+                let len = match (part, items) {
+                    (Part::Set { n, d, .. }, Some(k)) => k.min(*n) * d,
+                    _ => part.len(),
                 } as i64;
                 let slice = features.narrow(1, offset, len);
                 offset += len;
@@ -277,35 +289,38 @@ impl Encoder {
             .collect()
     }
 
-    /// The same features with every set cut to `keep` of its items (the same items for
-    /// the whole batch, drawn by `rng`); sets of at most `keep` items stay whole. The
-    /// mean over items makes the encoding of the subset an estimate of the whole's.
-    pub fn thin<R: opof_sdk::rand::Rng + ?Sized>(
+    /// The feature columns to keep when every set is cut to `items` of its items (the
+    /// same items for the whole batch, drawn by `rng`, in their order): column ranges
+    /// of a problem's features, in order, covering each `Flat` part whole and each
+    /// kept item whole. Sets of at most `items` items, and all sets when `items` is
+    /// `None`, stay whole. Gathering these columns gives the features
+    /// [`Encoder::forward`] takes with the same `items`; the mean over items makes the
+    /// encoding of the subset an estimate of the whole's.
+    pub fn kept_columns<R: opof_sdk::rand::Rng + ?Sized>(
         &self,
-        features: &Tensor,
-        keep: usize,
+        items: Option<usize>,
         rng: &mut R,
-    ) -> Tensor {
-        let batch = features.size()[0];
-        let kept: Vec<Tensor> = self
-            .split(features, None)
-            .into_iter()
-            .map(|(part, slice)| match part {
-                Part::Set { n, d, .. } if keep < *n => {
-                    let mut chosen: Vec<i64> = opof_sdk::rand::seq::index::sample(rng, *n, keep)
-                        .into_iter()
-                        .map(|i| i as i64)
-                        .collect();
+    ) -> Vec<Range<usize>> {
+        let mut columns: Vec<Range<usize>> = Vec::new();
+        let mut push = |range: Range<usize>| match columns.last_mut() {
+            Some(last) if last.end == range.start => last.end = range.end,
+            _ => columns.push(range),
+        };
+        let mut offset = 0;
+        for part in &self.parts {
+            match (part, items) {
+                (Part::Set { n, d, .. }, Some(keep)) if keep < *n => {
+                    let mut chosen = opof_sdk::rand::seq::index::sample(rng, *n, keep).into_vec();
                     chosen.sort_unstable();
-                    slice
-                        .view([batch, *n as i64, *d as i64])
-                        .index_select(1, &Tensor::from_slice(&chosen))
-                        .view([batch, (keep * d) as i64])
+                    for i in chosen {
+                        push(offset + i * d..offset + (i + 1) * d);
+                    }
                 }
-                _ => slice,
-            })
-            .collect();
-        Tensor::cat(&kept, 1)
+                _ => push(offset..offset + part.len()),
+            }
+            offset += part.len();
+        }
+        columns
     }
 
     /// Encodes `(B, Σ feature sizes)` into `(B, width)`; `items` is the number of
@@ -361,9 +376,10 @@ mod tests {
     }
 
     #[test]
-    fn gelu_is_libtorchs_exact_gelu() {
+    fn gelu_is_the_exact_gelu() {
         let x = Tensor::linspace(-6.0, 6.0, 101, (Kind::Float, tch::Device::Cpu));
-        let diff = (gelu(&x) - x.gelu("none")).abs().max().double_value(&[]);
+        let exact = &x * ((&x * std::f64::consts::FRAC_1_SQRT_2).erf() + 1.0) * 0.5;
+        let diff = (gelu(&x) - exact).abs().max().double_value(&[]);
         assert!(diff < 1e-6, "{diff}");
     }
 
@@ -438,7 +454,7 @@ mod tests {
     }
 
     #[test]
-    fn thinned_sets_keep_whole_items_and_the_flat_part() {
+    fn kept_columns_keep_whole_items_and_the_flat_part() {
         use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
         let _rng = crate::rng::seeded(0);
         let mut p = Params::default();
@@ -454,46 +470,50 @@ mod tests {
         ];
         let enc = Encoder::new(&mut p, &spec, 8).unwrap();
         p.finish();
-        // Items (10k, 10k + 1) for k = 1..4, then the flat value 7, for two problems
-        // (the second's items offset by 100).
-        let rows: Vec<f32> = (0..2)
-            .flat_map(|b| {
-                (1..=4)
-                    .flat_map(move |k| [(100 * b + 10 * k) as f32, (100 * b + 10 * k + 1) as f32])
-                    .chain([7.0])
-            })
+        let gather = |row: &[f32], columns: &[Range<usize>]| -> Vec<f32> {
+            columns
+                .iter()
+                .flat_map(|c| row[c.clone()].to_vec())
+                .collect()
+        };
+        // Items (10k, 10k + 1) for k = 1..4, then the flat value 7.
+        let row: Vec<f32> = (1..=4)
+            .flat_map(|k| [(10 * k) as f32, (10 * k + 1) as f32])
+            .chain([7.0])
             .collect();
-        let features = Tensor::from_slice(&rows).view([2, 9]);
         let mut rng = SmallRng::seed_from_u64(3);
-        let thin = enc.thin(&features, 2, &mut rng);
-        assert_eq!(thin.size(), vec![2, 5]);
-        let v = Vec::<f32>::try_from(thin.contiguous().view([-1])).unwrap();
-        for b in 0..2 {
-            let row = &v[b * 5..(b + 1) * 5];
-            assert_eq!(row[4], 7.0, "the flat part follows the set");
-            let base = (100 * b) as f32;
-            let (k1, k2) = ((row[0] - base) / 10.0, (row[2] - base) / 10.0);
-            assert!(k1 < k2, "two distinct items in their order: {row:?}");
+        for _ in 0..20 {
+            let columns = enc.kept_columns(Some(2), &mut rng);
+            let kept = gather(&row, &columns);
+            assert_eq!(kept.len(), 5);
+            assert_eq!(kept[4], 7.0, "the flat part follows the set");
+            assert!(
+                kept[0] < kept[2],
+                "two distinct items in their order: {kept:?}"
+            );
             assert_eq!(
-                (row[1], row[3]),
-                (row[0] + 1.0, row[2] + 1.0),
+                (kept[1], kept[3]),
+                (kept[0] + 1.0, kept[2] + 1.0),
                 "whole items"
             );
-            if b == 1 {
-                assert_eq!((row[0] - 100.0, row[2] - 100.0), (v[0], v[2]), "same items");
-            }
+            assert!(
+                columns.windows(2).all(|w| w[0].end < w[1].start),
+                "{columns:?}"
+            );
         }
-        assert_eq!(enc.forward(&p, &thin, Some(2)).size(), vec![2, 9]);
-        // A set no larger than the cut stays whole.
-        assert_eq!(enc.thin(&features, 4, &mut rng).size(), vec![2, 9]);
-        // Identical items encode alike whether thinned or not.
-        let same =
-            Tensor::from_slice(&[1.0f32, 2.0, 1.0, 2.0, 1.0, 2.0, 1.0, 2.0, 7.0]).view([1, 9]);
-        let thin_same = enc.thin(&same, 1, &mut rng);
-        let diff = (enc.forward(&p, &same, None) - enc.forward(&p, &thin_same, Some(1)))
-            .abs()
-            .max()
-            .double_value(&[]);
+        // A set no larger than the cut, or not cut, stays whole, in one range.
+        for items in [Some(4), Some(5), None] {
+            let columns = enc.kept_columns(items, &mut rng);
+            assert_eq!((columns.len(), columns[0].clone()), (1, 0..9));
+        }
+        // Encoded with its item count, a thinned batch has the declared width, and
+        // identical items encode alike whether thinned or not.
+        let same = [1.0f32, 2.0, 1.0, 2.0, 1.0, 2.0, 1.0, 2.0, 7.0];
+        let thin = gather(&same, &enc.kept_columns(Some(1), &mut rng));
+        let whole = enc.forward(&p, &Tensor::from_slice(&same).view([1, 9]), None);
+        let thinned = enc.forward(&p, &Tensor::from_slice(&thin).view([1, 3]), Some(1));
+        assert_eq!(thinned.size(), vec![1, 9]);
+        let diff = (whole - thinned).abs().max().double_value(&[]);
         assert!(diff < 1e-6, "{diff}");
     }
 }

@@ -2,6 +2,7 @@
 //! sampled uniformly with replacement.
 
 use opof_sdk::rand::Rng;
+use std::ops::Range;
 
 /// A ring buffer of fixed-width rows of `f32`.
 #[derive(Clone, Debug, PartialEq)]
@@ -57,13 +58,23 @@ impl Replay {
         self.written += 1;
     }
 
-    /// `batch` rows drawn uniformly with replacement, concatenated.
-    pub fn sample<R: Rng>(&self, batch: usize, rng: &mut R) -> Vec<f32> {
+    /// The column range of a whole row.
+    pub fn all_columns(&self) -> Range<usize> {
+        0..self.width
+    }
+
+    /// `batch` rows drawn uniformly with replacement, each cut to `columns` (ranges
+    /// within a row, in the order given), concatenated. Only those values are copied,
+    /// so a step that encodes a few items of a large set reads only them.
+    pub fn sample<R: Rng>(&self, batch: usize, columns: &[Range<usize>], rng: &mut R) -> Vec<f32> {
         let n = self.len();
-        let mut out = Vec::with_capacity(batch * self.width);
+        let width: usize = columns.iter().map(|c| c.len()).sum();
+        let mut out = Vec::with_capacity(batch * width);
         for _ in 0..batch {
-            let i = rng.gen_range(0..n);
-            out.extend_from_slice(&self.rows[i * self.width..(i + 1) * self.width]);
+            let row = &self.rows[rng.gen_range(0..n) * self.width..][..self.width];
+            for c in columns {
+                out.extend_from_slice(&row[c.clone()]);
+            }
         }
         out
     }
@@ -125,11 +136,15 @@ mod tests {
         }
         assert_eq!(r.len(), 3);
         let rows: Vec<f32> = r
-            .sample(200, &mut SmallRng::seed_from_u64(0))
+            .sample(200, &[r.all_columns()], &mut SmallRng::seed_from_u64(0))
             .chunks(3)
             .map(|c| c[0])
             .collect();
         assert!(rows.iter().all(|&v| (2.0..=4.0).contains(&v)));
+        // Cut to the objective then the feature: the same rows, those columns.
+        let cut = r.sample(200, &[2..3, 0..1], &mut SmallRng::seed_from_u64(0));
+        assert_eq!(cut.len(), 400);
+        assert!(cut.chunks(2).zip(&rows).all(|(c, &f)| c == [f, f]));
         assert_eq!(r.recent_mean(2), 3.5);
         let mut back = Replay::new(1, 1, 3);
         back.load_bytes(&r.to_bytes()).unwrap();
