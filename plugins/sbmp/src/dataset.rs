@@ -20,7 +20,7 @@ use crate::{
     collision::{Checker, RobotShapes},
     env::{Env, Geometry, Scene},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
-    robot::{ik::IkSettings, Robot},
+    robot::{ik::IkSettings, source::fnv1a, Robot},
     space::Space,
 };
 
@@ -65,6 +65,8 @@ pub struct Maker {
     pub geometry: Geometry,
     /// The robot's collision tables.
     pub shapes: Arc<RobotShapes>,
+    /// Everything that decides the robot model ([`RobotSource::description`](crate::robot::source::RobotSource::description)).
+    pub robot_description: String,
     /// The robot's configuration space.
     pub space: Space,
     /// LBKPIECE1 iterations allowed for the solve that accepts a problem.
@@ -86,22 +88,19 @@ impl Maker {
     /// A name for everything that decides what [`Maker::make`] makes: the generator's
     /// version, the environment, geometry, robot model, budget and the data seed.
     pub fn fingerprint(&self, data_seed: u64) -> String {
-        // FNV-1a over the robot's description and the settings.
-        let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-        let robot = self.env.robot();
         let text = format!(
-            "{}{}{:?}{}{}{}",
-            robot.urdf(),
-            robot.srdf(),
+            "{}{:?}{}{}{}",
+            self.robot_description,
             self.geometry,
             self.solve_iterations,
             self.interpolate,
             crate::collision::SELF_ALLOWANCE
         );
-        for b in text.bytes() {
-            h = (h ^ b as u64).wrapping_mul(0x0100_0000_01b3);
-        }
-        format!("v2-{}-{data_seed}-{h:016x}", self.env.name())
+        format!(
+            "v2-{}-{data_seed}-{:016x}",
+            self.env.name(),
+            fnv1a(text.as_bytes())
+        )
     }
 
     /// A checker for `scene`.
@@ -261,7 +260,8 @@ impl Cache {
     }
 
     /// Problem `index` of `list`, made by `maker` from `data_seed` if not yet made.
-    /// `key` names the maker's settings.
+    /// `key` is the maker's [fingerprint](Maker::fingerprint) for `data_seed`: it names
+    /// the problems in memory and their folder on disk.
     pub fn get(
         &self,
         key: &str,
@@ -282,7 +282,7 @@ impl Cache {
         };
         slot.get_or_init(|| {
             let file = disk_dir().map(|d| {
-                d.join(maker.fingerprint(data_seed))
+                d.join(key)
                     .join(format!("{stream}-{index}.json").replace('/', "-"))
             });
             if let Some(solved) = file.as_deref().and_then(read_cached) {
@@ -506,12 +506,14 @@ mod tests {
     use crate::collision::SELF_ALLOWANCE;
 
     pub(crate) fn maker(env: Env) -> Maker {
-        let robot = Arc::new(env.robot().robot().unwrap());
+        let source = crate::robot::source::RobotSource::Builtin(env.robot());
+        let robot = Arc::new(source.load().unwrap());
         let space = robot.space();
         Maker {
             env,
             geometry: Geometry::Paper,
             shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+            robot_description: source.description().unwrap(),
             space,
             solve_iterations: 50_000,
             interpolate: false,

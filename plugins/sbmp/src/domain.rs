@@ -2,6 +2,7 @@
 //! learned parameters (spec §9), plans from the problem's start to its goal in its
 //! scene, and scores the result (spec §11).
 
+use nalgebra::Isometry3;
 use std::{
     path::PathBuf,
     sync::{Arc, OnceLock},
@@ -25,6 +26,7 @@ use crate::{
         lbkpiece, rrt_connect, Budget, Query, Termination,
     },
     render,
+    robot::{source::RobotSource, Setup},
 };
 
 /// Which planner the parameters drive.
@@ -274,7 +276,7 @@ impl DomainFactory for SbmpHyp {
             "SBMPHyp",
             "learned parameters of a sampling-based motion planner (UR5 in a cage, Fetch at a bookshelf)",
         )
-        .required("env", "Cage or Bookshelf (Table: with data=DIR only)")
+        .required("env", "Cage or Bookshelf (Table: with data=DIR or robot=FILE only)")
         .required("planner", "RRTConnect or LBKPIECE1")
         .optional("profile", Value::Str("paper".into()), "paper (v0.2.0) or package (v0.3.0)")
         .optional(
@@ -295,6 +297,31 @@ impl DomainFactory for SbmpHyp {
             "sigma",
             Value::Float(0.2),
             "σ of the experience sampler, divided by the number of joints as in the original",
+        )
+        .optional(
+            "robot",
+            Value::None,
+            "a URDF file (primitives, or STL meshes beside it as convex hulls) instead of the environment's robot",
+        )
+        .optional(
+            "srdf",
+            Value::None,
+            "with robot=: an SRDF file whose disable_collisions pairs skip self-collision",
+        )
+        .optional(
+            "group",
+            Value::None,
+            "with robot=: the planning joints, [j1, j2, ...] (default: the environment robot's; joints outside it stay at 0)",
+        )
+        .optional(
+            "tips",
+            Value::None,
+            "with robot=: the links the environment's IK targets are for (default: the environment robot's)",
+        )
+        .optional(
+            "base",
+            Value::None,
+            "with robot=: the root link's world pose, [x, y, z] or [x, y, z, roll, pitch, yaw] (default: the environment robot's)",
         )
     }
 
@@ -335,16 +362,24 @@ impl DomainFactory for SbmpHyp {
             Profile::Paper => Geometry::Paper,
             Profile::Package => Geometry::Package,
         };
-        let robot = Arc::new(env.robot().robot()?);
+        let source = robot_source(args, env)?;
+        let robot = Arc::new(source.load().map_err(|e| match &source {
+            RobotSource::Builtin(_) => e,
+            RobotSource::File { .. } => e.context(format!(
+                "cannot set the robot up for {} (group=[...], tips=[...] and base=[...] name its planning joints, IK links and placement; they default to the {:?}'s)",
+                env.name(),
+                env.robot()
+            )),
+        })?);
         let space = robot.space();
         let d = space.dim();
         let folder = args
             .get::<Option<String>>("data")?
             .map(|dir| Folder::read(&PathBuf::from(dir), env, d))
             .transpose()?;
-        if folder.is_none() && env == Env::Table {
+        if folder.is_none() && env == Env::Table && matches!(source, RobotSource::Builtin(_)) {
             bail!(
-                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1 rarely solves the crossed-arm goals: over 10 CPU-minutes per problem): pass data=DIR with the original's Table files"
+                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1 rarely solves the crossed-arm goals: over 10 CPU-minutes per problem): pass data=DIR with the original's Table files, or robot=FILE.urdf with a Baxter of your own"
             );
         }
         let (train, test) = match &folder {
@@ -356,7 +391,15 @@ impl DomainFactory for SbmpHyp {
         }
         let data_seed = args.get::<i64>("data_seed")? as u64;
         let sigma: f64 = args.get("sigma")?;
-        let key = format!("{env:?}/{geometry:?}/{data_seed}");
+        let maker = Maker {
+            env,
+            geometry,
+            shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+            robot_description: source.description()?,
+            space,
+            solve_iterations: 50_000,
+            interpolate: profile == Profile::Package && env == Env::Bookshelf,
+        };
         Ok(SbmpHyp {
             spec: args.canonical(),
             shared: Arc::new(Shared {
@@ -364,15 +407,8 @@ impl DomainFactory for SbmpHyp {
                 planner,
                 profile,
                 budget,
-                maker: Maker {
-                    env,
-                    geometry,
-                    shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
-                    space,
-                    solve_iterations: 50_000,
-                    interpolate: profile == Profile::Package && env == Env::Bookshelf,
-                },
-                key,
+                key: maker.fingerprint(data_seed),
+                maker,
                 data_seed,
                 train,
                 test,
@@ -387,6 +423,58 @@ impl DomainFactory for SbmpHyp {
     fn default_spec() -> String {
         "SBMPHyp[Cage, RRTConnect, budget=iterations]".into()
     }
+}
+
+/// The robot of `SBMPHyp[env, ..., robot=FILE, srdf=, group=, tips=, base=]`: the
+/// environment's own without `robot=`; else the file, set up as the environment's robot
+/// except where the arguments say otherwise (a given `group` holds no other joint).
+fn robot_source(args: &Args, env: Env) -> Result<RobotSource> {
+    let srdf: Option<String> = args.get("srdf")?;
+    let group: Option<Vec<String>> = args.get("group")?;
+    let tips: Option<Vec<String>> = args.get("tips")?;
+    let base: Option<Vec<f64>> = args.get("base")?;
+    let Some(urdf) = args.get::<Option<String>>("robot")? else {
+        if srdf.is_some() || group.is_some() || tips.is_some() || base.is_some() {
+            bail!("srdf, group, tips and base describe a robot file: pass robot=FILE.urdf too");
+        }
+        return Ok(RobotSource::Builtin(env.robot()));
+    };
+    let own = env.robot().setup();
+    let base = match base.as_deref() {
+        None => own.base,
+        Some(&[x, y, z]) => Isometry3::translation(x, y, z),
+        Some(&[x, y, z, roll, pitch, yaw]) => {
+            crate::robot::urdf::pose([x, y, z], [roll, pitch, yaw])
+        }
+        Some(other) => bail!(
+            "base takes [x, y, z] or [x, y, z, roll, pitch, yaw], got {} numbers",
+            other.len()
+        ),
+    };
+    let end_effectors = tips.unwrap_or(own.end_effectors.clone());
+    if end_effectors.len() != own.end_effectors.len() {
+        bail!(
+            "{} has IK targets for {} link(s), but tips names {}",
+            env.name(),
+            own.end_effectors.len(),
+            end_effectors.len()
+        );
+    }
+    let setup = Setup {
+        held: if group.is_some() {
+            Vec::new()
+        } else {
+            own.held
+        },
+        group: group.unwrap_or(own.group),
+        base,
+        end_effectors,
+    };
+    Ok(RobotSource::File {
+        urdf: urdf.into(),
+        srdf: srdf.map(Into::into),
+        setup,
+    })
 }
 
 impl SbmpHyp {
@@ -719,5 +807,79 @@ mod tests {
         assert!(planner
             .plan(&problem, &Parameters(vec![params.0[0].clone()]), 3)
             .is_err());
+    }
+
+    #[test]
+    fn a_robot_file_replaces_the_environments_robot() {
+        use crate::robot::{builtin::Builtin, source::tests::write_box_stl};
+        let dir = tempfile::tempdir().unwrap();
+        // The UR5 with its base plate as an STL mesh of about the same size.
+        let urdf = Builtin::Ur5.urdf().replacen(
+            r#"<cylinder radius="0.078332" length="0.024003"/>"#,
+            r#"<mesh filename="meshes/base.stl"/>"#,
+            1,
+        );
+        std::fs::create_dir(dir.path().join("meshes")).unwrap();
+        write_box_stl(
+            &dir.path().join("meshes/base.stl"),
+            [-0.07, -0.07, -0.012],
+            [0.07, 0.07, 0.012],
+        );
+        let file = dir.path().join("ur5.urdf");
+        std::fs::write(&file, urdf).unwrap();
+        std::fs::write(dir.path().join("ur5.srdf"), Builtin::Ur5.srdf()).unwrap();
+        let spec = |extra: &str| {
+            format!(
+                "SBMPHyp[Cage, RRTConnect, budget=iterations, train=2, test=1, experiences=1, robot=\"{}\"{extra}]",
+                file.display()
+            )
+        };
+        let srdf = format!(", srdf=\"{}\"", dir.path().join("ur5.srdf").display());
+        let d = domain(&spec(&srdf)).unwrap();
+        let robot = d.shared.maker.robot();
+        let base = &robot.links[robot.link("base_link").unwrap()];
+        assert!(base.colliders[0].shape.as_convex_polyhedron().is_some());
+        assert!(!robot.disabled.is_empty(), "the SRDF's pairs");
+        let own =
+            domain("SBMPHyp[Cage, RRTConnect, budget=iterations, train=2, test=1, experiences=1]")
+                .unwrap();
+        assert_eq!(d.info().parameters, own.info().parameters);
+        assert_eq!(d.info().features, own.info().features);
+        assert_ne!(d.shared.key, own.shared.key, "its own generated problems");
+        // Its problems are generated with it, and it plans.
+        let set = d.problem_set(Split::Test, 0).unwrap();
+        let problem = set.get(0).unwrap();
+        let outcome = d
+            .planner()
+            .unwrap()
+            .plan(&problem, &d.shared.defaults(), 0)
+            .unwrap();
+        assert!(
+            (-1.0..0.0).contains(&outcome.objective),
+            "{}",
+            outcome.objective
+        );
+
+        // Mistakes, each with its own message.
+        let error = |spec: &str| domain(spec).err().expect("refused").to_string();
+        let no_joint = error(&spec(", group=[shoulder_pan_joint, nope]"));
+        assert!(
+            no_joint.contains("no joint nope") && no_joint.contains("group=["),
+            "{no_joint}"
+        );
+        let tips = error(&spec(", tips=[ee_link, ee_link]"));
+        assert!(
+            tips.contains("IK targets for 1 link(s), but tips names 2"),
+            "{tips}"
+        );
+        let base = error(&spec(", base=[0, 0, 0, 1]"));
+        assert!(base.contains("got 4 numbers"), "{base}");
+        let alone = error("SBMPHyp[Cage, RRTConnect, group=[a]]");
+        assert!(alone.contains("pass robot=FILE.urdf too"), "{alone}");
+        let missing = error("SBMPHyp[Cage, RRTConnect, robot=/no/such/robot.urdf]");
+        assert!(
+            missing.contains("cannot read /no/such/robot.urdf"),
+            "{missing}"
+        );
     }
 }

@@ -4,12 +4,14 @@
 //! The three robots of the paper (UR5, Fetch, Baxter) ship with this crate as the
 //! project's own URDFs, whose collision geometry is a few primitives per link measured
 //! from the original meshes ([`builtin`]); users load their own URDF, with primitives or
-//! STL meshes (one convex hull per mesh), with [`Robot::from_urdf`].
+//! STL meshes (one convex hull per mesh), with [`Robot::from_urdf`]; a domain names
+//! either in a [`source::RobotSource`].
 
 pub mod builtin;
 pub mod fit;
 pub mod ik;
 pub mod kinematics;
+pub mod source;
 pub mod urdf;
 
 use nalgebra::{Isometry3, Unit, Vector3};
