@@ -4,7 +4,10 @@
 //! Simplex(1, 4)) across widths, and POMDPMacro[LightDark, 8]'s (3 flat features and a
 //! set of 10,000 particles of 3 values, Sphere(8, 6)) across `set_items`.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{
+    criterion_group, criterion_main, measurement::WallTime, BenchmarkGroup, BenchmarkId, Criterion,
+    Throughput,
+};
 use opof_gc::Gc;
 use opof_sdk::{
     Algorithm, AlgorithmFactory, DomainInfo, FeatureKind, FeatureSpec, Outcome, ParameterSpace,
@@ -92,21 +95,33 @@ fn warm(spec: &str, domain: &DomainInfo) -> Gc {
     gc
 }
 
+/// Benchmarks one training step (a proposal and the `observe` of its record) of a GC
+/// of `spec` on `domain`, warmed up as [`warm`] does.
+fn bench_step(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+    id: BenchmarkId,
+    spec: &str,
+    domain: &DomainInfo,
+) {
+    let mut gc = warm(spec, domain);
+    let mut i = 100;
+    g.bench_function(id, |b| {
+        b.iter(|| {
+            i += 1;
+            let r = record(&mut gc, domain, i);
+            gc.observe(std::slice::from_ref(&r)).unwrap()
+        })
+    });
+}
+
 fn grid_steps(c: &mut Criterion) {
     let mut g = c.benchmark_group("gc_train_step");
     g.throughput(Throughput::Elements(1));
     g.sample_size(20);
     let domain = grid();
     for latent in [64, 128, 256, 512] {
-        let mut gc = warm(&format!("gc[latent={latent}, min_buffer=100]"), &domain);
-        let mut i = 100;
-        g.bench_with_input(BenchmarkId::from_parameter(latent), &latent, |b, _| {
-            b.iter(|| {
-                i += 1;
-                let r = record(&mut gc, &domain, i);
-                gc.observe(std::slice::from_ref(&r)).unwrap()
-            })
-        });
+        let spec = format!("gc[latent={latent}, min_buffer=100]");
+        bench_step(&mut g, BenchmarkId::from_parameter(latent), &spec, &domain);
     }
     g.finish();
 }
@@ -119,15 +134,7 @@ fn set_steps(c: &mut Criterion) {
     let domain = light_dark();
     for items in [32, 256] {
         let spec = format!("gc[latent=64, min_buffer=100, set_items={items}]");
-        let mut gc = warm(&spec, &domain);
-        let mut i = 100;
-        g.bench_with_input(BenchmarkId::new("set_items", items), &items, |b, _| {
-            b.iter(|| {
-                i += 1;
-                let r = record(&mut gc, &domain, i);
-                gc.observe(std::slice::from_ref(&r)).unwrap()
-            })
-        });
+        bench_step(&mut g, BenchmarkId::new("set_items", items), &spec, &domain);
     }
     g.finish();
 }

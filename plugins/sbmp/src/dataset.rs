@@ -407,8 +407,7 @@ fn read_list(dir: &Path, env: Env, d: usize, most: Option<usize>) -> Result<Vec<
 }
 
 fn yaml(path: &Path) -> Result<serde_norway::Value> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
+    let text = crate::robot::urdf::read_text(path)?;
     serde_norway::from_str(&text)
         .map_err(|e| Error::new(format!("{}: not YAML: {e}", path.display())))
 }

@@ -8,7 +8,7 @@ use opof_sdk::{Error, Result};
 
 use super::{
     builtin::Builtin,
-    urdf::{resolve_mesh, MeshDir},
+    urdf::{read_text, resolve_mesh, MeshDir},
     Robot, Setup,
 };
 
@@ -47,8 +47,12 @@ impl RobotSource {
         match self {
             RobotSource::Builtin(b) => Ok(format!("{}{}", b.urdf(), b.srdf())),
             RobotSource::File { urdf, srdf, setup } => {
-                let text = read(urdf)?;
-                let srdf_text = srdf.as_deref().map(read).transpose()?.unwrap_or_default();
+                let text = read_text(urdf)?;
+                let srdf_text = srdf
+                    .as_deref()
+                    .map(read_text)
+                    .transpose()?
+                    .unwrap_or_default();
                 let mut meshes = String::new();
                 let model = urdf_rs::read_from_string(&text).map_err(|e| {
                     Error::new(format!("{}: not a readable URDF: {e}", urdf.display()))
@@ -69,11 +73,6 @@ impl RobotSource {
             }
         }
     }
-}
-
-fn read(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path)
-        .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))
 }
 
 /// The 64-bit FNV-1a digest of `bytes`.

@@ -30,16 +30,18 @@ pub fn pose(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
     )
 }
 
+/// A text file's contents, or an error naming the file.
+pub fn read_text(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path)
+        .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))
+}
+
 impl Robot {
     /// Reads a robot from a URDF file (meshes relative to its folder) and an optional
     /// SRDF file whose `disable_collisions` entries exempt link pairs from self-collision.
     pub fn from_urdf_file(urdf: &Path, srdf: Option<&Path>, setup: &Setup) -> Result<Robot> {
-        let read = |p: &Path| {
-            std::fs::read_to_string(p)
-                .map_err(|e| Error::new(format!("cannot read {}: {e}", p.display())))
-        };
-        let text = read(urdf)?;
-        let srdf_text = srdf.map(read).transpose()?;
+        let text = read_text(urdf)?;
+        let srdf_text = srdf.map(read_text).transpose()?;
         Robot::from_urdf(
             &text,
             srdf_text.as_deref(),
