@@ -171,6 +171,11 @@ impl Maker {
     /// Up to 100 IK attempts from random seeds and rest poses; the first accepted
     /// configuration (within limits, every end effector within 0.1 m per axis and
     /// 0.05 rad of its target, collision-free).
+    ///
+    /// When the end effectors' chains share no joint (Baxter's two arms), an attempt
+    /// whose first arm already misses cannot be accepted, so the later arms' solves are
+    /// skipped; their random seeds and rest poses are still drawn, which keeps every
+    /// later draw, and so every problem made, the same as without the shortcut.
     fn goal(
         &self,
         robot: &Robot,
@@ -179,17 +184,38 @@ impl Maker {
         rng: &mut SmallRng,
     ) -> Option<Vec<f64>> {
         let settings = IkSettings::default();
+        let chains: Vec<Vec<usize>> = robot
+            .end_effectors
+            .iter()
+            .map(|&ee| robot.chain(ee))
+            .collect();
+        let disjoint = chains_disjoint(&chains);
+        let mut poses = Vec::new();
         for _ in 0..IK_ATTEMPTS {
             let mut q = robot.random_configuration(rng);
-            for (&ee, target) in robot.end_effectors.iter().zip(targets) {
+            let mut missed = false;
+            for ((&ee, target), chain) in robot.end_effectors.iter().zip(targets).zip(&chains) {
                 let mut seed_q = robot.random_configuration(rng);
                 let rest = robot.random_configuration(rng);
+                if missed {
+                    continue;
+                }
                 robot.solve_ik(ee, target, &mut seed_q, &rest, &settings);
-                for k in robot.chain(ee) {
+                for &k in chain {
                     q[k] = seed_q[k];
                 }
+                if disjoint {
+                    let joints = &robot.joints;
+                    let within = chain.iter().all(|&k| {
+                        let (lo, hi) = joints[robot.group[k]].limits;
+                        (lo..=hi).contains(&q[k])
+                    });
+                    robot.link_poses(&q, &mut poses);
+                    missed = !(within && on_target(&poses[ee], target, 0.1, 0.05));
+                }
             }
-            if robot.within_limits(&q)
+            if !missed
+                && robot.within_limits(&q)
                 && reaches(robot, &q, targets, 0.1, 0.05)
                 && checker.valid(&q)
             {
@@ -198,6 +224,12 @@ impl Maker {
         }
         None
     }
+}
+
+/// Whether no two of `chains` share a joint.
+fn chains_disjoint(chains: &[Vec<usize>]) -> bool {
+    let mut seen = std::collections::HashSet::new();
+    chains.iter().flatten().all(|k| seen.insert(*k))
 }
 
 /// The default LBKPIECE1 projection: the first two joints.
@@ -226,11 +258,18 @@ pub fn reaches(
 ) -> bool {
     let mut poses = Vec::new();
     robot.link_poses(q, &mut poses);
-    robot.end_effectors.iter().zip(targets).all(|(&ee, t)| {
-        let p = poses[ee];
-        let dp = p.translation.vector - t.translation.vector;
-        dp.iter().all(|v| v.abs() <= tolerance) && angle_between(&p.rotation, &t.rotation) <= angle
-    })
+    robot
+        .end_effectors
+        .iter()
+        .zip(targets)
+        .all(|(&ee, t)| on_target(&poses[ee], t, tolerance, angle))
+}
+
+/// Whether `pose` is within `tolerance` metres per axis and `angle` radians of `target`.
+fn on_target(pose: &Isometry3<f64>, target: &Isometry3<f64>, tolerance: f64, angle: f64) -> bool {
+    let dp = pose.translation.vector - target.translation.vector;
+    dp.iter().all(|v| v.abs() <= tolerance)
+        && angle_between(&pose.rotation, &target.rotation) <= angle
 }
 
 /// Which list of problems.
@@ -503,6 +542,7 @@ fn read_problem(dir: &Path, n: &str, env: Env, d: usize) -> Result<Solved> {
 mod tests {
     use super::*;
     use crate::collision::SELF_ALLOWANCE;
+    use opof_sdk::rand::Rng;
 
     pub(crate) fn maker(env: Env) -> Maker {
         let source = crate::robot::source::RobotSource::Builtin(env.robot());
@@ -532,6 +572,59 @@ mod tests {
         std::fs::write(&file, b"{ not json").unwrap();
         assert!(read_cached(&file).is_none(), "a corrupt file is made again");
         assert_ne!(m.fingerprint(0), m.fingerprint(1));
+    }
+
+    /// [`Maker::goal`] without the shortcut: every arm solved in every attempt.
+    fn goal_solving_every_arm(
+        robot: &Robot,
+        checker: &mut Checker,
+        targets: &[Isometry3<f64>],
+        rng: &mut SmallRng,
+    ) -> Option<Vec<f64>> {
+        let settings = IkSettings::default();
+        for _ in 0..IK_ATTEMPTS {
+            let mut q = robot.random_configuration(rng);
+            for (&ee, target) in robot.end_effectors.iter().zip(targets) {
+                let mut seed_q = robot.random_configuration(rng);
+                let rest = robot.random_configuration(rng);
+                robot.solve_ik(ee, target, &mut seed_q, &rest, &settings);
+                for k in robot.chain(ee) {
+                    q[k] = seed_q[k];
+                }
+            }
+            if robot.within_limits(&q)
+                && reaches(robot, &q, targets, 0.1, 0.05)
+                && checker.valid(&q)
+            {
+                return Some(q);
+            }
+        }
+        None
+    }
+
+    #[test]
+    fn skipping_the_second_arm_after_a_miss_changes_no_goal() {
+        let m = maker(Env::Table);
+        let robot = m.robot().clone();
+        // Seed 11's first scene has a goal, seed 12's none in 100 attempts.
+        for (seed, has_goal) in [(11, true), (12, false)] {
+            let mut rng = SmallRng::seed_from_u64(seed);
+            let scene = m.env.random_scene(&mut rng, m.geometry);
+            let mut checker = m.checker(&scene).unwrap();
+            let targets = m.env.targets(&scene, &mut rng);
+            let (mut a, mut b) = (rng.clone(), rng);
+            let fast = m.goal(&robot, &mut checker, &targets, &mut a);
+            let plain = goal_solving_every_arm(&robot, &mut checker, &targets, &mut b);
+            assert_eq!(fast, plain);
+            assert_eq!(fast.is_some(), has_goal, "seed {seed}");
+            assert_eq!(
+                a.gen::<u64>(),
+                b.gen::<u64>(),
+                "the same numbers were drawn"
+            );
+        }
+        assert!(chains_disjoint(&[vec![0, 1], vec![2]]));
+        assert!(!chains_disjoint(&[vec![0, 1], vec![1]]));
     }
 
     #[test]

@@ -379,7 +379,7 @@ impl DomainFactory for SbmpHyp {
             .transpose()?;
         if folder.is_none() && env == Env::Table && matches!(source, RobotSource::Builtin(_)) {
             bail!(
-                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1 rarely solves the crossed-arm goals: over 10 CPU-minutes per problem): pass data=DIR with the original's Table files, or robot=FILE.urdf with a Baxter of your own"
+                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1 solved none of 480 crossed-arm goals within the 50,000 iterations that accept a problem: over 15 CPU-minutes per problem): pass data=DIR with the original's Table files, or robot=FILE.urdf with a Baxter of your own"
             );
         }
         let (train, test) = match &folder {

@@ -97,12 +97,13 @@ impl Robot {
         settings: &IkSettings,
     ) {
         let chain = self.chain(link);
+        let path = self.path_to(link);
         let mut poses = Vec::new();
         let lambda2 = settings.damping * settings.damping;
         let mut best = f64::INFINITY;
         let mut stalled = 0;
         for _ in 0..settings.iterations {
-            self.link_poses(q, &mut poses);
+            self.path_poses(q, &path, &mut poses);
             let e = pose_error(&poses[link], target);
             let error = e.norm();
             if error < settings.residual {
