@@ -205,13 +205,9 @@ impl Maker {
                     q[k] = seed_q[k];
                 }
                 if disjoint {
-                    let joints = &robot.joints;
-                    let within = chain.iter().all(|&k| {
-                        let (lo, hi) = joints[robot.group[k]].limits;
-                        (lo..=hi).contains(&q[k])
-                    });
                     robot.link_poses(&q, &mut poses);
-                    missed = !(within && on_target(&poses[ee], target, 0.1, 0.05));
+                    missed = !(robot.within_limits_at(&q, chain)
+                        && on_target(&poses[ee], target, 0.1, 0.05));
                 }
             }
             if !missed

@@ -151,6 +151,15 @@ impl Robot {
             .all(|(j, &v)| v >= j.limits.0 && v <= j.limits.1)
     }
 
+    /// Whether the planning joints `ks` (group indices, as [`Robot::chain`] gives them)
+    /// of `q` are within their limits (inclusive).
+    pub fn within_limits_at(&self, q: &[f64], ks: &[usize]) -> bool {
+        ks.iter().all(|&k| {
+            let (lo, hi) = self.joints[self.group[k]].limits;
+            q[k] >= lo && q[k] <= hi
+        })
+    }
+
     /// A configuration drawn uniformly within the joint limits (spec §3.4).
     pub fn random_configuration<R: opof_sdk::rand::Rng + ?Sized>(&self, rng: &mut R) -> Vec<f64> {
         self.group_joints()
