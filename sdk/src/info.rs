@@ -44,6 +44,20 @@ impl DomainInfo {
         })?;
         Ok(Some(defaults))
     }
+
+    /// The [`defaults`](Self::defaults) as a point of the unit cube that
+    /// [`Parameters::from_unit`] maps back onto them, for an optimizer that starts its
+    /// search there; `asker` (the option that asked, `smac[defaults=true]`) names who
+    /// needs them in the error when the domain declares none.
+    pub fn defaults_in_unit_cube(&self, asker: &str) -> Result<Vec<f64>> {
+        let Some(defaults) = self.checked_defaults()? else {
+            return Err(Error::new(format!(
+                "{asker} starts from the domain's default parameters, but {} declares none: drop the option",
+                self.spec
+            )));
+        };
+        defaults.to_unit(&self.parameters)
+    }
 }
 
 /// A published result of an algorithm on a domain instance, with the budget it had.
@@ -133,6 +147,21 @@ mod tests {
             .to_string();
         assert!(
             err.contains("domain Line[2] declares default parameters"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn defaults_in_the_unit_cube_map_back_or_are_asked_for_by_name() {
+        let fits = Parameters(vec![Tensor::new(vec![2, 1], vec![0.5, 0.25]).unwrap()]);
+        let unit = info(Some(fits)).defaults_in_unit_cube("opt[x]").unwrap();
+        assert_eq!(unit, vec![0.5, 0.25]);
+        let err = info(None)
+            .defaults_in_unit_cube("smac[defaults=true]")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("smac[defaults=true] starts from the domain's default parameters, but Line[2] declares none"),
             "{err}"
         );
     }

@@ -147,6 +147,43 @@ impl ParameterSpace {
         Tensor::new(self.shape().to_vec(), data)
     }
 
+    /// A preimage of `value` under [`from_unit`](Self::from_unit): unit inputs that map
+    /// back onto it (to float precision). The map is many-to-one for Simplex and
+    /// Sphere rows (any positive scaling of a row's inputs' images gives the same row);
+    /// the preimage chosen is the one whose scale is typical of uniform inputs, so an
+    /// optimizer searching the unit cube can start from a given value (a domain's
+    /// declared defaults) as from any other point.
+    pub fn to_unit(&self, value: &Tensor) -> Result<Vec<f64>> {
+        self.validate(value)?;
+        let width = self.width();
+        let mut unit = Vec::with_capacity(self.unit_inputs());
+        match self {
+            ParameterSpace::Interval { .. } => unit.extend(value.data.iter().map(|&v| v as f64)),
+            ParameterSpace::Simplex { .. } => {
+                for row in value.rows() {
+                    // −ln u = c·p; c = width makes the mean image 1, as for uniform u,
+                    // capped so that no input reaches the clamp at SIMPLEX_EPS.
+                    let largest = row.iter().fold(0.0f64, |m, &p| m.max(p as f64));
+                    let c = (width as f64).min(25.0 / largest);
+                    unit.extend(row.iter().map(|&p| (-(c * p as f64)).exp()));
+                }
+            }
+            ParameterSpace::Sphere { .. } => {
+                for row in value.rows() {
+                    // z = s·v with |z| ≈ √width, as for uniform inputs, capped inside the
+                    // squashed range of Φ⁻¹'s argument.
+                    let largest = row.iter().fold(0.0f64, |m, &v| m.max((v as f64).abs()));
+                    let s = (width as f64).sqrt().min(4.5 / largest);
+                    unit.extend(row.iter().map(|&v| {
+                        let p = normal_cdf_by_bisection(s * v as f64);
+                        ((p - 1e-6) / (1.0 - 2e-6)).clamp(0.0, 1.0)
+                    }));
+                }
+            }
+        }
+        Ok(unit)
+    }
+
     /// Draws a uniformly distributed value.
     pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> Tensor {
         let unit: Vec<f64> = (0..self.unit_inputs()).map(|_| rng.gen::<f64>()).collect();
@@ -240,6 +277,17 @@ impl Parameters {
         Ok(Parameters(tensors))
     }
 
+    /// A flat unit-cube vector that [`from_unit`](Self::from_unit) maps back onto these
+    /// parameters (each space's [`ParameterSpace::to_unit`], concatenated).
+    pub fn to_unit(&self, spaces: &[ParameterSpace]) -> Result<Vec<f64>> {
+        self.validate(spaces)?;
+        let mut unit = Vec::with_capacity(unit_inputs(spaces));
+        for (space, value) in spaces.iter().zip(&self.0) {
+            unit.extend(space.to_unit(value)?);
+        }
+        Ok(unit)
+    }
+
     /// Draws uniformly distributed parameters.
     pub fn sample<R: Rng + ?Sized>(spaces: &[ParameterSpace], rng: &mut R) -> Self {
         Parameters(spaces.iter().map(|s| s.sample(rng)).collect())
@@ -261,6 +309,22 @@ impl Parameters {
         }
         Ok(())
     }
+}
+
+/// `Φ(z)` within the squashed range of [`ParameterSpace::from_unit`]'s sphere map,
+/// found by bisection on [`inverse_normal_cdf`] so that the two maps invert each other
+/// to the last bits.
+fn normal_cdf_by_bisection(z: f64) -> f64 {
+    let (mut lo, mut hi) = (1e-6, 1.0 - 1e-6);
+    for _ in 0..64 {
+        let mid = 0.5 * (lo + hi);
+        if inverse_normal_cdf(mid) < z {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// The standard normal quantile function `Φ⁻¹(p)` for `p` in (0, 1).
@@ -333,6 +397,39 @@ mod tests {
             .check()
             .is_err());
         assert!(ParameterSpace::Interval { count: 0 }.check().is_err());
+    }
+
+    #[test]
+    fn to_unit_finds_a_preimage_of_every_kind() {
+        let spaces = [
+            ParameterSpace::Interval { count: 3 },
+            ParameterSpace::Simplex { count: 2, dim: 50 },
+            ParameterSpace::Sphere { count: 2, dim: 3 },
+        ];
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let mut values = vec![Parameters::sample(&spaces, &mut rng)];
+        // Rows at the edges: a one-hot simplex row, a sphere row on an axis.
+        let mut edge = Parameters::sample(&spaces, &mut rng);
+        edge.0[1].data[..50]
+            .iter_mut()
+            .enumerate()
+            .for_each(|(i, v)| *v = (i == 7) as u8 as f32);
+        edge.0[2].data[..3].copy_from_slice(&[0.0, -1.0, 0.0]);
+        edge.0[0].data[0] = 1.0;
+        values.push(edge);
+        for value in values {
+            let unit = value.to_unit(&spaces).unwrap();
+            assert_eq!(unit.len(), unit_inputs(&spaces));
+            assert!(unit.iter().all(|u| (0.0..=1.0).contains(u)));
+            let back = Parameters::from_unit(&spaces, &unit).unwrap();
+            for (a, b) in value.0.iter().zip(&back.0) {
+                for (x, y) in a.data.iter().zip(&b.data) {
+                    assert!((x - y).abs() < 1e-5, "{x} came back as {y}");
+                }
+            }
+        }
+        let wrong = Parameters(vec![Tensor::new(vec![1, 1], vec![0.5]).unwrap()]);
+        assert!(wrong.to_unit(&spaces).is_err(), "values of another space");
     }
 
     #[test]

@@ -97,6 +97,11 @@ impl AlgorithmFactory for Smac {
             Value::Int(8),
             "uniform candidates scored per maximization (SMAC3 2.0 scores 8)",
         )
+        .optional(
+            "defaults",
+            Value::Bool(false),
+            "first try the domain's default parameters (SMAC3's additional initial configurations)",
+        )
     }
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
@@ -128,7 +133,10 @@ impl AlgorithmFactory for Smac {
         }
         let race = Race::new(keys, &mut rng);
         let count = if initial == 0 { 10 * n } else { initial };
-        let design = sobol_design(count, n, seed, &mut rng);
+        let mut design = sobol_design(count, n, seed, &mut rng);
+        if args.get("defaults")? {
+            design.insert(0, domain.defaults_in_unit_cube("smac[defaults=true]")?);
+        }
         Ok(Smac {
             state: State {
                 spec: args.canonical(),
@@ -351,5 +359,35 @@ mod tests {
             .message()
             .contains("smac[batch=2]"));
         assert!(other.load(b"junk").is_err());
+    }
+
+    #[test]
+    fn defaults_are_the_first_configuration_tried_when_asked_for() {
+        let mut with = domain();
+        with.defaults = Some(Parameters(vec![opof_sdk::Tensor::new(
+            vec![3, 1],
+            vec![0.3, 0.6, 0.9],
+        )
+        .unwrap()]));
+        let args = Smac::signature()
+            .parse("smac[batch=2, defaults=true]")
+            .unwrap();
+        let mut alg = Smac::create(&args, &with, 5).unwrap();
+        let (_, first) = alg.propose_indexed(1, 20).unwrap().unwrap().remove(0);
+        assert_eq!(first, with.defaults.clone().unwrap());
+        // Its trial of two calls scores the optimum, so the defaults become the incumbent.
+        let mut plain = smac("smac[batch=2]");
+        let (_, sobol) = plain.propose_indexed(1, 20).unwrap().unwrap().remove(0);
+        assert_ne!(
+            sobol, first,
+            "without the option the Sobol design comes first"
+        );
+        let mut alg = Smac::create(&args, &with, 5).unwrap();
+        run(&mut alg, 2);
+        let defaults = [0.3f32, 0.6, 0.9].map(f64::from);
+        assert_eq!(alg.state.history.configs[0], defaults);
+        assert_eq!(alg.incumbent().unwrap(), &defaults[..]);
+        let err = Smac::create(&args, &domain(), 5).err().unwrap().to_string();
+        assert!(err.contains("but Toy declares none"), "{err}");
     }
 }
