@@ -208,6 +208,10 @@ impl Strategy for CmaEs {
         Ok(es)
     }
 
+    fn start_at(&mut self, mean: Vec<f64>) {
+        self.mean = DVector::from_vec(mean);
+    }
+
     fn ask(&mut self, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
         let bd = &self.b * DMatrix::from_diagonal(&self.d);
         (0..self.lambda)

@@ -43,6 +43,9 @@ pub trait Strategy: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// The search distribution's mean.
     fn mean(&self) -> Vec<f64>;
 
+    /// Moves the first run's mean to `mean` (a point of the cube), before any ask.
+    fn start_at(&mut self, mean: Vec<f64>);
+
     /// Extra cost for a point outside the cube (it is evaluated clipped).
     fn penalty(&self, point: &[f64]) -> f64 {
         let _ = point;
@@ -124,6 +127,11 @@ impl<S: Strategy + std::fmt::Debug> AlgorithmFactory for Es<S> {
                 Value::Str(S::DEFAULT_REPORT.name().into()),
                 "the generator's point: best (best trial so far) or mean (of the distribution)",
             )
+            .optional(
+                "defaults",
+                Value::Bool(false),
+                "start the search at the domain's default parameters",
+            )
     }
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
@@ -133,8 +141,11 @@ impl<S: Strategy + std::fmt::Debug> AlgorithmFactory for Es<S> {
         let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
             .map_err(|e| e.context(name.clone()))?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed::derive(seed, "es/create", 0));
-        let strategy =
-            S::create(args, trials.dimension(), &mut rng).map_err(|e| e.context(name))?;
+        let mut strategy =
+            S::create(args, trials.dimension(), &mut rng).map_err(|e| e.context(name.clone()))?;
+        if args.get("defaults")? {
+            strategy.start_at(domain.defaults_in_unit_cube(&format!("{name}[defaults=true]"))?);
+        }
         Ok(Es {
             state: State {
                 spec: args.canonical(),
@@ -424,5 +435,38 @@ mod algorithm_tests {
         let x = &generated[0].0;
         assert!((x[0].data[0] - 0.8).abs() < 0.05, "{x:?}");
         assert!(x[1].data[2] > 0.9, "{x:?}");
+    }
+
+    fn starts_at_the_defaults<S: Strategy + std::fmt::Debug>(name: &str) {
+        let mut with = domain();
+        let defaults = Parameters(vec![
+            opof_sdk::Tensor::new(vec![2, 1], vec![0.8, 0.2]).unwrap(),
+            opof_sdk::Tensor::new(vec![1, 3], vec![0.1, 0.2, 0.7]).unwrap(),
+        ]);
+        with.defaults = Some(defaults.clone());
+        let args = Es::<S>::signature()
+            .parse(&format!("{name}[defaults=true, report=mean]"))
+            .unwrap();
+        let alg = Es::<S>::create(&args, &with, 11).unwrap();
+        let generated = alg.generate(&[problem(0)], 0).unwrap().remove(0);
+        for (a, b) in generated.0.iter().zip(&defaults.0) {
+            for (x, y) in a.data.iter().zip(&b.data) {
+                assert!((x - y).abs() < 1e-5, "{name}: {generated:?}");
+            }
+        }
+        let err = Es::<S>::create(&args, &domain(), 11)
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(
+            err.contains(&format!("{name}[defaults=true] starts from the domain's default parameters, but Toy declares none")),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn defaults_true_starts_the_search_at_the_domains_defaults() {
+        starts_at_the_defaults::<CmaEs>("cmaes");
+        starts_at_the_defaults::<Mmes>("mmes");
     }
 }

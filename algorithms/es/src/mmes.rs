@@ -193,6 +193,10 @@ impl Strategy for Mmes {
         Ok(es)
     }
 
+    fn start_at(&mut self, mean: Vec<f64>) {
+        self.mean = mean;
+    }
+
     fn ask(&mut self, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
         if self.previous.is_none() {
             return vec![self.mean.clone()];
