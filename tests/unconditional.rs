@@ -99,3 +99,49 @@ fn a_resumed_run_continues_exactly_as_an_uninterrupted_one() {
         assert_eq!(resumed["calls"], 8000);
     }
 }
+
+/// `defaults=true` starts each optimizer at the domain's declared defaults (here the
+/// Bowl's optimum, without noise): one trial of SMAC, or one candidate of an evolution
+/// strategy whose generator is its mean, already generates them. A domain without
+/// defaults refuses the option in one line.
+#[test]
+fn defaults_true_starts_every_optimizer_at_the_declared_defaults() {
+    for space in ["interval", "simplex", "sphere"] {
+        let domain = format!("Bowl[space={space}, noise=0.0, defaults=true]");
+        let best = optimum(&domain);
+        for algo in [
+            "smac[batch=10, defaults=true]",
+            "cmaes[batch=10, defaults=true, report=mean]",
+            "mmes[batch=10, defaults=true, report=mean]",
+        ] {
+            let dir = tempfile::tempdir().unwrap();
+            let summary = train(dir.path(), &domain, algo, "10", "1");
+            let found = summary["final"]["objective"].as_f64().unwrap();
+            let defaults = summary["defaults"]["objective"].as_f64().unwrap();
+            assert!(
+                (defaults - best).abs() < 1e-6,
+                "{domain}: defaults {defaults}"
+            );
+            assert!(
+                (found - best).abs() < 1e-6,
+                "{algo} on {domain}: {found:.7}, the defaults score {best:.7}"
+            );
+        }
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let err = support::fails(&[
+        "train",
+        "--domain",
+        "Bowl",
+        "--algo",
+        "smac[defaults=true]",
+        "--calls",
+        "10",
+        "--out",
+        arg(dir.path()),
+    ]);
+    assert!(
+        err.contains("smac[defaults=true] starts from the domain's default parameters, but Bowl declares none"),
+        "{err}"
+    );
+}
