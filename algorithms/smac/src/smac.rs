@@ -12,9 +12,11 @@
 //! Deliberate departures, each a parameter: the forest is fitted on at most `max_rows`
 //! trials (a uniform subsample beyond; 0 = all, as SMAC), so the cost per trial stops
 //! growing; the run history lives in memory with hash lookups and is written only with
-//! checkpoints; `seed` is the run's seed (OPOF fixed SMAC's at 0). When SMAC would end
-//! the run (its selector finds only known configurations), the remaining budget goes
-//! to uniform configurations, raced like the others.
+//! checkpoints; `seed` is the run's seed (OPOF fixed SMAC's at 0); `defaults=true`
+//! tries the domain's declared defaults first, where SMAC3's `use_default_config`
+//! appends them after the initial design, which a short run never reaches. When SMAC
+//! would end the run (its selector finds only known configurations), the remaining
+//! budget goes to uniform configurations, raced like the others.
 
 use opof_sdk::{
     bail, saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
@@ -100,7 +102,7 @@ impl AlgorithmFactory for Smac {
         .optional(
             "defaults",
             Value::Bool(false),
-            "first try the domain's default parameters (SMAC3's additional initial configurations)",
+            "try the domain's default parameters first (SMAC3's use_default_config, moved before the design)",
         )
     }
 
