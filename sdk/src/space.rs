@@ -18,6 +18,10 @@ pub const NORM_TOLERANCE: f32 = 1e-3;
 /// the original that is fixed here).
 pub const SIMPLEX_EPS: f64 = 1e-12;
 
+/// The sphere map squashes its inputs into `[SPHERE_EPS, 1 - SPHERE_EPS]` before
+/// `Φ⁻¹`, so that no input maps to an infinite coordinate.
+pub const SPHERE_EPS: f64 = 1e-6;
+
 /// One block of a domain's parameter space.
 ///
 /// Every kind has a value shape `count × width` (`width` is 1 for `Interval`, `dim`
@@ -129,7 +133,7 @@ impl ParameterSpace {
                 for row in unit.chunks_exact(width) {
                     let z: Vec<f64> = row
                         .iter()
-                        .map(|&u| inverse_normal_cdf(1e-6 + (1.0 - 2e-6) * u))
+                        .map(|&u| inverse_normal_cdf(SPHERE_EPS + (1.0 - 2.0 * SPHERE_EPS) * u))
                         .collect();
                     let norm = z.iter().map(|v| v * v).sum::<f64>().sqrt();
                     if norm < 1e-8 {
@@ -176,7 +180,7 @@ impl ParameterSpace {
                     let s = (width as f64).sqrt().min(4.5 / largest);
                     unit.extend(row.iter().map(|&v| {
                         let p = normal_cdf_by_bisection(s * v as f64);
-                        ((p - 1e-6) / (1.0 - 2e-6)).clamp(0.0, 1.0)
+                        ((p - SPHERE_EPS) / (1.0 - 2.0 * SPHERE_EPS)).clamp(0.0, 1.0)
                     }));
                 }
             }
@@ -315,7 +319,7 @@ impl Parameters {
 /// found by bisection on [`inverse_normal_cdf`] so that the two maps invert each other
 /// to the last bits.
 fn normal_cdf_by_bisection(z: f64) -> f64 {
-    let (mut lo, mut hi) = (1e-6, 1.0 - 1e-6);
+    let (mut lo, mut hi) = (SPHERE_EPS, 1.0 - SPHERE_EPS);
     for _ in 0..64 {
         let mid = 0.5 * (lo + hi);
         if inverse_normal_cdf(mid) < z {

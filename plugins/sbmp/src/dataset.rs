@@ -206,7 +206,7 @@ impl Maker {
                 }
                 if disjoint {
                     robot.link_poses(&q, &mut poses);
-                    missed = !(robot.within_limits_at(&q, chain)
+                    missed = !(robot.within_limits_at(&q, chain.iter().copied())
                         && on_target(&poses[ee], target, 0.1, 0.05));
                 }
             }

@@ -146,15 +146,13 @@ impl Robot {
 
     /// Whether every planning joint of `q` is within its limits (inclusive).
     pub fn within_limits(&self, q: &[f64]) -> bool {
-        self.group_joints()
-            .zip(q)
-            .all(|(j, &v)| v >= j.limits.0 && v <= j.limits.1)
+        self.within_limits_at(q, 0..self.dof())
     }
 
     /// Whether the planning joints `ks` (group indices, as [`Robot::chain`] gives them)
     /// of `q` are within their limits (inclusive).
-    pub fn within_limits_at(&self, q: &[f64], ks: &[usize]) -> bool {
-        ks.iter().all(|&k| {
+    pub fn within_limits_at(&self, q: &[f64], ks: impl IntoIterator<Item = usize>) -> bool {
+        ks.into_iter().all(|k| {
             let (lo, hi) = self.joints[self.group[k]].limits;
             q[k] >= lo && q[k] <= hi
         })
