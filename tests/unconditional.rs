@@ -102,8 +102,9 @@ fn a_resumed_run_continues_exactly_as_an_uninterrupted_one() {
 
 /// `defaults=true` starts each optimizer at the domain's declared defaults (here the
 /// Bowl's optimum, without noise): one trial of SMAC, or one candidate of an evolution
-/// strategy whose generator is its mean, already generates them. A domain without
-/// defaults refuses the option in one line.
+/// strategy whose generator is its mean, already generates them; so does GC's untrained
+/// generator, whose distributions start centred there. A domain without defaults
+/// refuses the option in one line.
 #[test]
 fn defaults_true_starts_every_optimizer_at_the_declared_defaults() {
     for space in ["interval", "simplex", "sphere"] {
@@ -113,6 +114,8 @@ fn defaults_true_starts_every_optimizer_at_the_declared_defaults() {
             "smac[batch=10, defaults=true]",
             "cmaes[batch=10, defaults=true, report=mean]",
             "mmes[batch=10, defaults=true, report=mean]",
+            // Untrained (10 results, below min_buffer): its distributions' means.
+            "gc[latent=16, blocks=1, defaults=true, draw=mean]",
         ] {
             let dir = tempfile::tempdir().unwrap();
             let summary = train(dir.path(), &domain, algo, "10", "1");

@@ -45,18 +45,23 @@ impl DomainInfo {
         Ok(Some(defaults))
     }
 
-    /// The [`defaults`](Self::defaults) as a point of the unit cube that
-    /// [`Parameters::from_unit`] maps back onto them, for an optimizer that starts its
-    /// search there; `asker` (the option that asked, `smac[defaults=true]`) names who
+    /// The [`defaults`](Self::defaults), checked, for an optimizer that starts its
+    /// search there; `asker` (the option that asked, `gc[defaults=true]`) names who
     /// needs them in the error when the domain declares none.
-    pub fn defaults_in_unit_cube(&self, asker: &str) -> Result<Vec<f64>> {
-        let Some(defaults) = self.checked_defaults()? else {
-            return Err(Error::new(format!(
+    pub fn required_defaults(&self, asker: &str) -> Result<&Parameters> {
+        self.checked_defaults()?.ok_or_else(|| {
+            Error::new(format!(
                 "{asker} starts from the domain's default parameters, but {} declares none: drop the option",
                 self.spec
-            )));
-        };
-        defaults.to_unit(&self.parameters)
+            ))
+        })
+    }
+
+    /// The [`required_defaults`](Self::required_defaults) as a point of the unit cube
+    /// that [`Parameters::from_unit`] maps back onto them, for an optimizer that
+    /// searches the cube (`smac[defaults=true]`).
+    pub fn defaults_in_unit_cube(&self, asker: &str) -> Result<Vec<f64>> {
+        self.required_defaults(asker)?.to_unit(&self.parameters)
     }
 }
 

@@ -34,6 +34,9 @@ pub struct Config {
     pub save_buffer: bool,
     /// Clamp `log_alpha` to [−50, 20] after each step (the original's bounds are soft).
     pub alpha_clamp: bool,
+    /// Start the generator's distributions centred on the domain's default parameters,
+    /// for every problem (OPOF starts them anywhere).
+    pub defaults: bool,
 }
 
 /// `gc[...]`'s signature.
@@ -101,6 +104,11 @@ pub fn signature() -> Signature {
         Value::Bool(false),
         "hard-clamp log_alpha to [-50, 20]",
     )
+    .optional(
+        "defaults",
+        Value::Bool(false),
+        "start the generator centred on the domain's default parameters",
+    )
 }
 
 impl Config {
@@ -138,6 +146,7 @@ impl Config {
             },
             save_buffer: args.get("save_buffer")?,
             alpha_clamp: args.get("alpha_clamp")?,
+            defaults: args.get("defaults")?,
         };
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");

@@ -118,7 +118,16 @@ impl AlgorithmFactory for Gc {
                 trunk,
             })
         };
-        let generator = net(0, raw)?;
+        let mut generator = net(0, raw)?;
+        if config.defaults {
+            let defaults = domain.required_defaults("gc[defaults=true]")?;
+            let start: Vec<f32> = heads
+                .iter()
+                .zip(&defaults.0)
+                .flat_map(|(head, values)| head.centred_on(&values.data))
+                .collect();
+            generator.trunk.start_at(&mut generator.params, &start)?;
+        }
         let critic = net(param_len, 2)?;
         let log_alpha = Tensor::full(
             [targets.len() as i64],
@@ -725,6 +734,56 @@ mod tests {
         // ...and a hard clamp brings it back inside.
         temperature_step(&mut low, &mut adam, &entropy, &target, true);
         assert_eq!(low.double_value(&[0]), LOG_ALPHA_MIN);
+    }
+
+    #[test]
+    fn defaults_true_centres_the_untrained_generator_on_the_defaults() {
+        let mut with = domain();
+        with.parameters
+            .push(ParameterSpace::Sphere { count: 1, dim: 3 });
+        let defaults = Parameters(vec![
+            SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
+            SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
+            SdkTensor::new(vec![1, 3], vec![0.0, 0.6, -0.8]).unwrap(),
+        ]);
+        with.defaults = Some(defaults.clone());
+        let spec = "gc[latent=16, blocks=1, defaults=true, draw=mean]";
+        let mut alg = Gc::create(&config::signature().parse(spec).unwrap(), &with, 5).unwrap();
+        // Whatever the features, the means are the defaults.
+        for generated in alg.generate(&problems(4, 0), 0).unwrap() {
+            for (got, want) in generated.0.iter().zip(&defaults.0) {
+                for (g, w) in got.data.iter().zip(&want.data) {
+                    assert!((g - w).abs() < 1e-5, "{generated:?} vs {defaults:?}");
+                }
+            }
+        }
+        // Proposals are samples around them.
+        let proposals = alg.propose(&problems(400, 0)).unwrap();
+        let mean = |space: usize, i: usize| {
+            proposals.iter().map(|p| p.0[space].data[i]).sum::<f32>() / 400.0
+        };
+        assert!((mean(0, 0) - 0.2).abs() < 0.03 && (mean(0, 1) - 0.9).abs() < 0.03);
+        assert!((mean(1, 0) - 0.5).abs() < 0.03 && (mean(1, 2) - 0.2).abs() < 0.03);
+        assert!(mean(2, 2) < -0.6, "samples near the default direction");
+        let spread = proposals
+            .iter()
+            .map(|p| (p.0[0].data[0] - 0.2).powi(2))
+            .sum::<f32>()
+            / 400.0;
+        assert!(spread.sqrt() > 0.03, "samples, not the mean: {spread}");
+
+        let err = Gc::create(
+            &config::signature().parse("gc[defaults=true]").unwrap(),
+            &domain(),
+            5,
+        )
+        .err()
+        .unwrap()
+        .to_string();
+        assert!(
+            err.contains("gc[defaults=true] starts from the domain's default parameters, but Toy declares none"),
+            "{err}"
+        );
     }
 
     #[test]

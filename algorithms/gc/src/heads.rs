@@ -42,9 +42,34 @@ pub enum Head {
     },
 }
 
+/// What `softplus_pos` adds, so that no concentration is zero.
+const POSITIVE_FLOOR: f64 = 1e-6;
+
 fn softplus_pos(x: &Tensor) -> Tensor {
-    x.softplus() + 1e-6
+    x.softplus() + POSITIVE_FLOOR
 }
+
+/// The raw output that `softplus_pos` maps onto `y` (> `POSITIVE_FLOOR`).
+fn softplus_pos_inverse(y: f64) -> f32 {
+    let y = y - POSITIVE_FLOOR;
+    // ln(eʸ − 1), written to keep its precision for large and small y.
+    (y + (-(-y).exp_m1()).ln()) as f32
+}
+
+/// Total concentration `a + b` of a Beta centred on a default value: a standard
+/// deviation of about 0.11 around 0.5.
+pub const START_BETA_CONCENTRATION: f64 = 20.0;
+/// Concentration per component (`Σα / dim`) of a Dirichlet centred on a default row:
+/// equal weights get `α = 10` each, samples within about a third of each weight.
+pub const START_DIRICHLET_CONCENTRATION: f64 = 10.0;
+/// Least concentration of a component, so that a default weight of 0 still leaves
+/// the generator room to learn it up.
+pub const START_DIRICHLET_FLOOR: f64 = 0.1;
+/// κ of a Power Spherical centred on a default direction (in 6 dimensions, a mean
+/// cosine of 0.8 to it).
+pub const START_SPHERE_KAPPA: f64 = 20.0;
+/// How far from 0 and 1 a Beta's mean is kept (Beta(0, b) is not a distribution).
+const START_BETA_MARGIN: f64 = 0.01;
 
 impl Head {
     /// The head of `space`.
@@ -82,6 +107,38 @@ impl Head {
             Head::Sphere { dim, .. } => sphere_target_entropy(dim as i64),
         };
         vec![per; self.count()]
+    }
+
+    /// The raw outputs (in [`draw`](Self::draw)'s layout) of distributions whose
+    /// means are `values` (this space's values, row-major, a valid point of it), with
+    /// the `START_*` spreads: where `gc[defaults=true]` starts the generator. A Beta's
+    /// mean is kept within [0.01, 0.99] and a Dirichlet's concentrations at least
+    /// [`START_DIRICHLET_FLOOR`], so a default on the space's edge starts next to it.
+    pub fn centred_on(&self, values: &[f32]) -> Vec<f32> {
+        let mut raw = Vec::with_capacity(self.raw_inputs());
+        match *self {
+            Head::Interval { .. } => {
+                for &v in values {
+                    let m = f64::from(v).clamp(START_BETA_MARGIN, 1.0 - START_BETA_MARGIN);
+                    raw.push(softplus_pos_inverse(m * START_BETA_CONCENTRATION));
+                    raw.push(softplus_pos_inverse((1.0 - m) * START_BETA_CONCENTRATION));
+                }
+            }
+            Head::Simplex { dim, .. } => {
+                let total = START_DIRICHLET_CONCENTRATION * dim as f64;
+                for &w in values {
+                    let alpha = (f64::from(w) * total).max(START_DIRICHLET_FLOOR);
+                    raw.push(softplus_pos_inverse(alpha));
+                }
+            }
+            Head::Sphere { dim, .. } => {
+                for row in values.chunks(dim) {
+                    raw.extend_from_slice(row);
+                    raw.push(softplus_pos_inverse(START_SPHERE_KAPPA - 1.0));
+                }
+            }
+        }
+        raw
     }
 
     /// Parameters `(B, count, width)` and entropies `(B, count)` from raw outputs
@@ -122,5 +179,70 @@ impl Head {
                 (x, power_spherical_entropy(&kappa, dim as i64))
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn means(head: &Head, values: &[f32]) -> Vec<f32> {
+        let raw = head.centred_on(values);
+        assert_eq!(raw.len(), head.raw_inputs());
+        let raw = Tensor::from_slice(&raw).view([1, -1]);
+        Vec::<f32>::try_from(head.draw(&raw, Draw::Mean).0.view([-1])).unwrap()
+    }
+
+    fn close(got: &[f32], want: &[f32], tolerance: f32) {
+        assert_eq!(got.len(), want.len());
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() < tolerance, "{got:?} vs {want:?}");
+        }
+    }
+
+    #[test]
+    fn softplus_pos_inverse_inverts_softplus_pos() {
+        for y in [0.05, 0.4, 1.0, 19.0, 200.0] {
+            let x = Tensor::from_slice(&[softplus_pos_inverse(y)]);
+            let back = softplus_pos(&x).double_value(&[0]);
+            assert!((back - y).abs() < 1e-5 * y.max(1.0), "{y}: {back}");
+        }
+    }
+
+    #[test]
+    fn centred_distributions_have_the_given_means() {
+        let interval = Head::Interval { count: 3 };
+        close(
+            &means(&interval, &[0.2, 0.5, 0.93]),
+            &[0.2, 0.5, 0.93],
+            1e-5,
+        );
+        // On the edges the mean stays 0.01 inside.
+        close(
+            &means(&interval, &[0.0, 1.0, 0.5]),
+            &[0.01, 0.99, 0.5],
+            1e-5,
+        );
+
+        let simplex = Head::Simplex { count: 2, dim: 4 };
+        let rows = [0.25, 0.25, 0.25, 0.25, 0.1, 0.2, 0.3, 0.4];
+        close(&means(&simplex, &rows), &rows, 1e-5);
+        // A zero weight gets the floor's concentration, 0.1 of the row's 40.1.
+        let one_hot = means(&Head::Simplex { count: 1, dim: 2 }, &[1.0, 0.0]);
+        close(&one_hot, &[20.0 / 20.1, 0.1 / 20.1], 1e-5);
+
+        let sphere = Head::Sphere { count: 2, dim: 3 };
+        let rows = [0.0, 0.6, -0.8, 1.0, 0.0, 0.0];
+        close(&means(&sphere, &rows), &rows, 1e-6);
+    }
+
+    #[test]
+    fn centred_spreads_are_the_documented_ones() {
+        let raw = Head::Interval { count: 1 }.centred_on(&[0.5]);
+        let ab = softplus_pos(&Tensor::from_slice(&raw)).sum(Kind::Float);
+        assert!((ab.double_value(&[]) - START_BETA_CONCENTRATION).abs() < 1e-4);
+        let raw = Head::Sphere { count: 1, dim: 6 }.centred_on(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        let kappa = softplus_pos(&Tensor::from_slice(&raw[6..])).double_value(&[0]) + 1.0;
+        assert!((kappa - START_SPHERE_KAPPA).abs() < 1e-4);
     }
 }

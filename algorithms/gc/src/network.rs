@@ -108,6 +108,14 @@ impl Params {
         }
     }
 
+    /// Overwrites one tensor with `values` (its length), keeping gradient tracking.
+    fn set(&mut self, id: ParamId, values: &[f32]) {
+        let _guard = tch::no_grad_guard();
+        let t = &mut self.tensors[id.0];
+        let shape = t.size();
+        t.copy_(&Tensor::from_slice(values).view(shape.as_slice()));
+    }
+
     /// Turns gradient tracking on or off.
     pub fn set_requires_grad(&mut self, on: bool) {
         for t in &self.tensors {
@@ -187,6 +195,24 @@ impl FcResNet {
             block_size: shape.block_size,
             head,
         }
+    }
+
+    /// Makes the network output `outputs` for every input: the head's weights become
+    /// zero and its bias `outputs`. The hidden layers keep their random initialisation,
+    /// so the first gradient steps on the head's weights break the symmetry at once.
+    pub fn start_at(&self, params: &mut Params, outputs: &[f32]) -> Result<()> {
+        let [rows, cols] = params.get(self.head.w).size()[..] else {
+            bail!("the network's head is not a matrix");
+        };
+        if outputs.len() != rows as usize {
+            bail!(
+                "the network has {rows} outputs, but {} start values were given",
+                outputs.len()
+            );
+        }
+        params.set(self.head.w, &vec![0.0; (rows * cols) as usize]);
+        params.set(self.head.b, outputs);
+        Ok(())
     }
 
     /// Applies the network.
