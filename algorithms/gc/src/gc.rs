@@ -6,7 +6,9 @@
 //! likelihood of the objective), a generator step (the critic's predicted mean plus
 //! the entropy bonus, through the reparameterized samples) and a temperature step.
 //! Every random draw is seeded from the run seed and a counter, so a resumed run draws
-//! exactly what an uninterrupted one would.
+//! exactly what an uninterrupted one would. `defaults=true` starts the generator's
+//! distributions centred on the domain's default parameters ([`Head::centred_on`],
+//! [`FcResNet::start_at`]).
 //!
 //! The original's bugs (§3.11) are fixed: a step whose gradient is not finite is
 //! skipped (1); the temperature is not updated from a non-finite entropy (2); an
