@@ -4,6 +4,11 @@ use opof_sdk::{bail, Args, Result, Signature, Value};
 
 use crate::{heads::Draw, network::Shape};
 
+/// The soft bounds of `log_alpha` (the original's), hard with `alpha_clamp`.
+pub const LOG_ALPHA_MIN: f64 = -50.0;
+/// See [`LOG_ALPHA_MIN`].
+pub const LOG_ALPHA_MAX: f64 = 20.0;
+
 /// GC's hyperparameters.
 #[derive(Clone, Debug)]
 pub struct Config {
@@ -34,6 +39,8 @@ pub struct Config {
     pub save_buffer: bool,
     /// Clamp `log_alpha` to [−50, 20] after each step (the original's bounds are soft).
     pub alpha_clamp: bool,
+    /// The initial `log_alpha` of every distribution (the original's −1).
+    pub log_alpha: f64,
     /// Start the generator's distributions centred on the domain's default parameters,
     /// for every problem (OPOF starts them anywhere).
     pub defaults: bool,
@@ -105,6 +112,11 @@ pub fn signature() -> Signature {
         "hard-clamp log_alpha to [-50, 20]",
     )
     .optional(
+        "log_alpha",
+        Value::Float(-1.0),
+        "initial log temperature of every entropy bonus",
+    )
+    .optional(
         "defaults",
         Value::Bool(false),
         "start the generator centred on the domain's default parameters",
@@ -146,10 +158,17 @@ impl Config {
             },
             save_buffer: args.get("save_buffer")?,
             alpha_clamp: args.get("alpha_clamp")?,
+            log_alpha: args.get("log_alpha")?,
             defaults: args.get("defaults")?,
         };
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");
+        }
+        if !(LOG_ALPHA_MIN..=LOG_ALPHA_MAX).contains(&config.log_alpha) {
+            bail!(
+                "gc's log_alpha must lie in [{LOG_ALPHA_MIN}, {LOG_ALPHA_MAX}], got {}",
+                config.log_alpha
+            );
         }
         if !(config.updates >= 0.0 && config.updates.is_finite()) {
             bail!("gc needs updates >= 0, got {}", config.updates);

@@ -28,16 +28,13 @@ use tch::{Kind, Tensor};
 
 use crate::{
     adam::{clipped, Adam},
-    config::{self, Config},
+    config::{self, Config, LOG_ALPHA_MAX, LOG_ALPHA_MIN},
     heads::{Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
     replay::Replay,
     rng,
 };
 
-const LOG_ALPHA_INIT: f64 = -1.0;
-const LOG_ALPHA_MIN: f64 = -50.0;
-const LOG_ALPHA_MAX: f64 = 20.0;
 const MAX_GRAD_NORM: f64 = 1.0;
 const CHECKPOINT_MAGIC: &[u8; 8] = b"OPOFGC01";
 /// Problems per forward pass in `generate`.
@@ -133,7 +130,7 @@ impl AlgorithmFactory for Gc {
         let critic = net(param_len, 2)?;
         let log_alpha = Tensor::full(
             [targets.len() as i64],
-            LOG_ALPHA_INIT,
+            config.log_alpha,
             (Kind::Float, tch::Device::Cpu),
         );
         Ok(Gc {
@@ -800,5 +797,28 @@ mod tests {
         .err()
         .unwrap();
         assert!(err.message().contains("would never train"));
+    }
+
+    #[test]
+    fn log_alpha_sets_the_initial_temperatures_within_the_bounds() {
+        let alg = gc("gc[latent=16, blocks=1, log_alpha=-4.5]");
+        let values = Vec::<f64>::try_from(alg.log_alpha.to_kind(Kind::Double)).unwrap();
+        assert_eq!(
+            values,
+            vec![-4.5; 3],
+            "one per distribution: 2 Betas, 1 Dirichlet"
+        );
+        let err = Gc::create(
+            &config::signature().parse("gc[log_alpha=30]").unwrap(),
+            &domain(),
+            0,
+        )
+        .err()
+        .unwrap();
+        assert!(
+            err.message()
+                .contains("gc's log_alpha must lie in [-50, 20], got 30"),
+            "{err}"
+        );
     }
 }
