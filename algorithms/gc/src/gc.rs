@@ -29,7 +29,7 @@ use tch::{Kind, Tensor};
 use crate::{
     adam::{clipped, Adam},
     config::{self, Config, LOG_ALPHA_MAX, LOG_ALPHA_MIN},
-    heads::{Draw, Head},
+    heads::{softplus_pos, Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
     replay::Replay,
     rng,
@@ -218,7 +218,7 @@ impl Gc {
             1,
         );
         let out = c.trunk.forward(&c.params, &input);
-        (out.select(1, 0), out.select(1, 1).softplus() + 1e-6)
+        (out.select(1, 0), softplus_pos(&out.select(1, 1)))
     }
 
     /// Converts sampled tensors to one `Parameters` per problem.

@@ -45,7 +45,8 @@ pub enum Head {
 /// What `softplus_pos` adds, so that no concentration is zero.
 const POSITIVE_FLOOR: f64 = 1e-6;
 
-fn softplus_pos(x: &Tensor) -> Tensor {
+/// `softplus(x)` lifted off zero: a positive concentration or scale from a raw output.
+pub(crate) fn softplus_pos(x: &Tensor) -> Tensor {
     x.softplus() + POSITIVE_FLOOR
 }
 
@@ -68,6 +69,8 @@ pub const START_DIRICHLET_FLOOR: f64 = 0.1;
 /// κ of a Power Spherical centred on a default direction (in 6 dimensions, a mean
 /// cosine of 0.8 to it).
 pub const START_SPHERE_KAPPA: f64 = 20.0;
+/// The least κ of a Power Spherical head (`1 + softplus_pos(raw)`).
+const KAPPA_MIN: f64 = 1.0;
 /// How far from 0 and 1 a Beta's mean is kept (Beta(0, b) is not a distribution).
 const START_BETA_MARGIN: f64 = 0.01;
 
@@ -134,7 +137,7 @@ impl Head {
             Head::Sphere { dim, .. } => {
                 for row in values.chunks(dim) {
                     raw.extend_from_slice(row);
-                    raw.push(softplus_pos_inverse(START_SPHERE_KAPPA - 1.0));
+                    raw.push(softplus_pos_inverse(START_SPHERE_KAPPA - KAPPA_MIN));
                 }
             }
         }
@@ -171,7 +174,7 @@ impl Head {
                 let r = raw.view([b, count, dim as i64 + 1]);
                 let dir = r.narrow(2, 0, dim as i64);
                 let mu = &dir / dir.norm_scalaropt_dim(2.0, [-1].as_slice(), true);
-                let kappa = softplus_pos(&r.select(2, dim as i64)) + 1.0;
+                let kappa = softplus_pos(&r.select(2, dim as i64)) + KAPPA_MIN;
                 let x = match draw {
                     Draw::Sample => power_spherical_rsample(&mu, &kappa),
                     Draw::Mean => mu,
@@ -242,7 +245,7 @@ mod tests {
         let ab = softplus_pos(&Tensor::from_slice(&raw)).sum(Kind::Float);
         assert!((ab.double_value(&[]) - START_BETA_CONCENTRATION).abs() < 1e-4);
         let raw = Head::Sphere { count: 1, dim: 6 }.centred_on(&[1.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
-        let kappa = softplus_pos(&Tensor::from_slice(&raw[6..])).double_value(&[0]) + 1.0;
+        let kappa = softplus_pos(&Tensor::from_slice(&raw[6..])).double_value(&[0]) + KAPPA_MIN;
         assert!((kappa - START_SPHERE_KAPPA).abs() < 1e-4);
     }
 }
