@@ -17,7 +17,7 @@ use opof_sdk::{
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    collision::{Checker, RobotShapes},
+    collision::{Checker, RobotShapes, SELF_ALLOWANCE},
     env::{Env, Geometry, Scene},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
     robot::{ik::IkSettings, source::fnv1a, Robot},
@@ -79,7 +79,34 @@ pub struct Maker {
 const START_DRAWS: usize = 100;
 const IK_ATTEMPTS: usize = 100;
 
+/// LBKPIECE1 iterations that accept a generated problem (the paper's 5 s budget, in
+/// iterations of a checker about as fast as the original's).
+pub const ACCEPT_ITERATIONS: u64 = 50_000;
+
 impl Maker {
+    /// The maker of `env`'s problems with `robot` (described by `robot_description`,
+    /// see [`Maker::robot_description`]), its self-collision allowance the default
+    /// [`SELF_ALLOWANCE`], accepting with
+    /// [`ACCEPT_ITERATIONS`].
+    pub fn new(
+        env: Env,
+        geometry: Geometry,
+        robot: Arc<Robot>,
+        robot_description: String,
+        interpolate: bool,
+    ) -> Maker {
+        let space = robot.space();
+        Maker {
+            env,
+            geometry,
+            shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+            robot_description,
+            space,
+            solve_iterations: ACCEPT_ITERATIONS,
+            interpolate,
+        }
+    }
+
     /// The robot.
     pub fn robot(&self) -> &Arc<Robot> {
         self.shapes.robot()
@@ -94,7 +121,7 @@ impl Maker {
             self.geometry,
             self.solve_iterations,
             self.interpolate,
-            crate::collision::SELF_ALLOWANCE
+            SELF_ALLOWANCE
         );
         format!(
             "v2-{}-{data_seed}-{:016x}",
@@ -116,28 +143,16 @@ impl Maker {
     /// valid start, a goal found by IK on its targets, and an LBKPIECE1 solution.
     pub fn make(&self, seed: u64) -> Result<Solved> {
         let mut rng = SmallRng::seed_from_u64(seed);
-        let robot = self.robot().clone();
         let mut rejected = Rejected::default();
         for _ in 0..10_000 {
-            let scene = self.env.random_scene(&mut rng, self.geometry);
-            let mut checker = self.checker(&scene)?;
-            let Some(start) = (0..START_DRAWS)
-                .map(|_| robot.random_configuration(&mut rng))
-                .find(|q| checker.valid(q))
-            else {
-                rejected.no_start += 1;
-                continue;
-            };
-            let targets = self.env.targets(&scene, &mut rng);
-            let Some(goal) = self.goal(&robot, &mut checker, &targets, &mut rng) else {
-                rejected.no_goal += 1;
+            let Some((instance, mut checker)) = self.draw(&mut rng, &mut rejected)? else {
                 continue;
             };
             let mut query = Query {
                 space: &self.space,
                 checker: &mut checker,
-                start: start.clone(),
-                goal: goal.clone(),
+                start: instance.start.clone(),
+                goal: instance.goal.clone(),
             };
             let settings = lbkpiece::Settings {
                 range: 0.0,
@@ -157,7 +172,7 @@ impl Maker {
                 solution.path
             };
             return Ok(Solved {
-                instance: Instance { scene, start, goal },
+                instance,
                 basis,
                 rejected,
             });
@@ -166,6 +181,41 @@ impl Maker {
             "no solvable {} problem in 10000 scenes: the environment or robot model is broken",
             self.env.name()
         )
+    }
+
+    /// The first candidate that [`Maker::make`] draws from `seed`, before LBKPIECE1
+    /// decides whether to accept it: `None` when its scene has no valid start or its
+    /// targets no valid goal (then `make` goes on to the next scene).
+    pub fn candidate(&self, seed: u64) -> Result<Option<Instance>> {
+        let mut rng = SmallRng::seed_from_u64(seed);
+        Ok(self
+            .draw(&mut rng, &mut Rejected::default())?
+            .map(|(instance, _)| instance))
+    }
+
+    /// One candidate: a scene, a valid start and an IK goal, with the scene's checker;
+    /// `None` (counted in `rejected`) when the scene has no valid start or no goal.
+    fn draw(
+        &self,
+        rng: &mut SmallRng,
+        rejected: &mut Rejected,
+    ) -> Result<Option<(Instance, Checker)>> {
+        let robot = self.robot().clone();
+        let scene = self.env.random_scene(rng, self.geometry);
+        let mut checker = self.checker(&scene)?;
+        let Some(start) = (0..START_DRAWS)
+            .map(|_| robot.random_configuration(rng))
+            .find(|q| checker.valid(q))
+        else {
+            rejected.no_start += 1;
+            return Ok(None);
+        };
+        let targets = self.env.targets(&scene, rng);
+        let Some(goal) = self.goal(&robot, &mut checker, &targets, rng) else {
+            rejected.no_goal += 1;
+            return Ok(None);
+        };
+        Ok(Some((Instance { scene, start, goal }, checker)))
     }
 
     /// Up to 100 IK attempts from random seeds and rest poses; the first accepted
@@ -537,22 +587,44 @@ fn read_problem(dir: &Path, n: &str, env: Env, d: usize) -> Result<Solved> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::collision::SELF_ALLOWANCE;
     use opof_sdk::rand::Rng;
 
     pub(crate) fn maker(env: Env) -> Maker {
         let source = crate::robot::source::RobotSource::Builtin(env.robot());
         let robot = Arc::new(source.load().unwrap());
-        let space = robot.space();
-        Maker {
+        Maker::new(
             env,
-            geometry: Geometry::Paper,
-            shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
-            robot_description: source.description().unwrap(),
-            space,
-            solve_iterations: 50_000,
-            interpolate: false,
+            Geometry::Paper,
+            robot,
+            source.description().unwrap(),
+            false,
+        )
+    }
+
+    #[test]
+    fn a_candidate_is_the_first_problem_make_draws() {
+        let m = maker(Env::Cage);
+        let (mut first_accepted, mut first_rejected) = (false, false);
+        for seed in 0..8 {
+            let made = m.make(seed).unwrap();
+            let candidate = m.candidate(seed).unwrap();
+            let r = made.rejected;
+            if r.no_start + r.no_goal + r.unsolved == 0 {
+                assert_eq!(candidate.as_ref(), Some(&made.instance), "seed {seed}");
+                first_accepted = true;
+            } else {
+                assert_ne!(candidate.as_ref(), Some(&made.instance), "seed {seed}");
+                if r.no_start + r.no_goal == 0 {
+                    // Only LBKPIECE1 rejected: the first scene had a start and a goal.
+                    assert!(candidate.is_some(), "seed {seed}");
+                }
+                first_rejected = true;
+            }
         }
+        assert!(
+            first_accepted && first_rejected,
+            "both cases among seeds 0..8"
+        );
     }
 
     #[test]

@@ -18,7 +18,6 @@ use opof_sdk::{
 };
 
 use crate::{
-    collision::{RobotShapes, SELF_ALLOWANCE},
     dataset::{Cache, Folder, Instance, List, Maker, Solved},
     env::{Env, Geometry},
     planner::{
@@ -371,15 +370,14 @@ impl DomainFactory for SbmpHyp {
                 env.robot()
             )),
         })?);
-        let space = robot.space();
-        let d = space.dim();
+        let d = robot.dof();
         let folder = args
             .get::<Option<String>>("data")?
             .map(|dir| Folder::read(&PathBuf::from(dir), env, d))
             .transpose()?;
         if folder.is_none() && env == Env::Table && matches!(source, RobotSource::Builtin(_)) {
             bail!(
-                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1 solved none of 480 crossed-arm goals within the 50,000 iterations that accept a problem: over 15 CPU-minutes per problem): pass data=DIR with the original's Table files, or robot=FILE.urdf with a Baxter of your own"
+                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1, ours and OMPL's alike, solves almost none of the crossed-arm goals between the bar groups within the 50,000 iterations that accept a problem: over 15 CPU-minutes per problem): pass data=DIR with the original's Table files, or robot=FILE.urdf with a Baxter of your own"
             );
         }
         let (train, test) = match &folder {
@@ -391,15 +389,13 @@ impl DomainFactory for SbmpHyp {
         }
         let data_seed = args.get::<i64>("data_seed")? as u64;
         let sigma: f64 = args.get("sigma")?;
-        let maker = Maker {
+        let maker = Maker::new(
             env,
             geometry,
-            shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
-            robot_description: source.description()?,
-            space,
-            solve_iterations: 50_000,
-            interpolate: profile == Profile::Package && env == Env::Bookshelf,
-        };
+            robot,
+            source.description()?,
+            profile == Profile::Package && env == Env::Bookshelf,
+        );
         Ok(SbmpHyp {
             spec: args.canonical(),
             shared: Arc::new(Shared {

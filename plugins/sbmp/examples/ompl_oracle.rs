@@ -1,0 +1,227 @@
+//! Our candidate problems and validity check behind a C ABI, so that OMPL's own planners
+//! (the `ompl` Python package) can plan them with exactly our collision model and be
+//! compared with ours: `scripts/ompl_oracle.py` loads this library with `ctypes`.
+//!
+//! Built with `cargo build --release -p opof-sbmp --example ompl_oracle` (a `cdylib`,
+//! `target/release/examples/libompl_oracle.so`). One problem is current at a time; every
+//! function returns a negative value (or 0 for validity) on bad input instead of
+//! panicking across the boundary.
+
+use std::{
+    ffi::{c_char, CStr},
+    panic::{catch_unwind, AssertUnwindSafe},
+    sync::{Arc, Mutex},
+};
+
+use opof_sbmp::{
+    collision::Checker,
+    dataset::{first_two_joints, Instance, Maker},
+    env::{Env, Geometry, Obstacle},
+    planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
+    robot::source::RobotSource,
+    space::Component,
+};
+use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+
+/// The current problem and what checks it.
+struct Current {
+    maker: Maker,
+    instance: Instance,
+    obstacles: Vec<Obstacle>,
+    checker: Checker,
+}
+
+static CURRENT: Mutex<Option<Current>> = Mutex::new(None);
+
+/// Runs `f` on the current problem; `fallback` when there is none or `f` panics.
+fn with_current<T>(fallback: T, f: impl FnOnce(&mut Current) -> T) -> T {
+    catch_unwind(AssertUnwindSafe(|| {
+        let mut guard = CURRENT.lock().unwrap_or_else(|e| e.into_inner());
+        guard.as_mut().map(f)
+    }))
+    .ok()
+    .flatten()
+    .unwrap_or(fallback)
+}
+
+/// Draws the candidate problem of `seed` in environment `env` (`Cage`, `Bookshelf` or
+/// `Table`, paper geometry, built-in robot), as the generator draws it before LBKPIECE1
+/// decides whether to accept it, and makes it current. `skip` names scene objects left
+/// out of the collision check (a comma-separated list, e.g. `bars_left,bars_right`; may
+/// be null). Writes the start and goal (`dim` values each) and returns 1, or 0 when the
+/// seed's scene has no valid start or goal, or −1 on bad input (unknown environment,
+/// `dim` not the robot's joint count).
+///
+/// # Safety
+/// `env` and `skip` are null or NUL-terminated strings; `start` and `goal` point to
+/// `dim` writable doubles each.
+#[no_mangle]
+pub unsafe extern "C" fn oracle_candidate(
+    env: *const c_char,
+    seed: u64,
+    skip: *const c_char,
+    start: *mut f64,
+    goal: *mut f64,
+    dim: usize,
+) -> i32 {
+    let text = |p: *const c_char| -> String {
+        if p.is_null() {
+            String::new()
+        } else {
+            // SAFETY: the caller passes a NUL-terminated string.
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
+    let (env, skip) = (text(env), text(skip));
+    let made = catch_unwind(|| -> Option<Option<Current>> {
+        let env = Env::parse(&env).ok()?;
+        let source = RobotSource::Builtin(env.robot());
+        let robot = Arc::new(source.load().ok()?);
+        if robot.dof() != dim {
+            return None;
+        }
+        let maker = Maker::new(
+            env,
+            Geometry::Paper,
+            robot,
+            source.description().ok()?,
+            false,
+        );
+        let Some(instance) = maker.candidate(seed).ok()? else {
+            return Some(None);
+        };
+        let skipped: Vec<&str> = skip.split(',').map(str::trim).collect();
+        let mut obstacles = env.obstacles(&instance.scene, Geometry::Paper).ok()?;
+        obstacles.retain(|o| !skipped.contains(&o.object));
+        let checker = Checker::new(maker.shapes.clone(), &obstacles, 0.0);
+        Some(Some(Current {
+            maker,
+            instance,
+            obstacles,
+            checker,
+        }))
+    });
+    let Ok(Some(made)) = made else {
+        return -1;
+    };
+    let Some(current) = made else {
+        return 0;
+    };
+    // SAFETY: the caller passes `dim` writable doubles at each, and `dim` is the robot's
+    // joint count, the length of both configurations.
+    unsafe {
+        std::ptr::copy_nonoverlapping(current.instance.start.as_ptr(), start, dim);
+        std::ptr::copy_nonoverlapping(current.instance.goal.as_ptr(), goal, dim);
+    }
+    *CURRENT.lock().unwrap_or_else(|e| e.into_inner()) = Some(current);
+    1
+}
+
+/// The current problem's configuration space, one component per joint: an SO(2) angle
+/// (`lo` and `hi` NaN) or a bounded interval [`lo`, `hi`] (a prismatic joint). Returns
+/// 1, or −1 with no current problem or a wrong `dim`.
+///
+/// # Safety
+/// `lo` and `hi` point to `dim` writable doubles each.
+#[no_mangle]
+pub unsafe extern "C" fn oracle_space(lo: *mut f64, hi: *mut f64, dim: usize) -> i32 {
+    let bounds = with_current(None, |c| {
+        let components = c.maker.space.components();
+        (components.len() == dim).then(|| {
+            components
+                .iter()
+                .map(|component| match *component {
+                    Component::So2 => (f64::NAN, f64::NAN),
+                    Component::Interval { lo, hi } => (lo, hi),
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    let Some(bounds) = bounds else {
+        return -1;
+    };
+    for (k, (l, h)) in bounds.into_iter().enumerate() {
+        // SAFETY: the caller passes `dim` writable doubles at each; `k < dim`.
+        unsafe {
+            *lo.add(k) = l;
+            *hi.add(k) = h;
+        }
+    }
+    1
+}
+
+/// Our validity check of configuration `q` (`dim` values) in the current problem:
+/// 1 valid, 0 invalid (also with no current problem or a wrong `dim`).
+///
+/// # Safety
+/// `q` points to `dim` readable doubles.
+#[no_mangle]
+pub unsafe extern "C" fn oracle_valid(q: *const f64, dim: usize) -> i32 {
+    // SAFETY: the caller passes `dim` readable doubles.
+    let q = unsafe { std::slice::from_raw_parts(q, dim) };
+    with_current(0, |c| {
+        (q.len() == c.maker.space.dim() && c.checker.valid(q)) as i32
+    })
+}
+
+/// Validity checks made on the current problem so far (−1 with none).
+#[no_mangle]
+pub extern "C" fn oracle_checks() -> i64 {
+    with_current(-1, |c| c.checker.checks() as i64)
+}
+
+/// Plans the current problem with our planner (`0` RRTConnect, `1` LBKPIECE1) at its
+/// default settings (OMPL's range; LBKPIECE1's fractions 0.9 and 0.5, projected on the
+/// first two joints; RRTConnect sampling uniformly) within `iterations`, randomness from
+/// `seed`: the iterations used when solved, −1 when not, −2 on bad input.
+#[no_mangle]
+pub extern "C" fn oracle_plan(planner: u32, iterations: u64, seed: u64) -> i64 {
+    with_current(-2, |c| {
+        let mut checker = Checker::new(c.maker.shapes.clone(), &c.obstacles, 0.0);
+        let space = &c.maker.space;
+        let mut query = Query {
+            space,
+            checker: &mut checker,
+            start: c.instance.start.clone(),
+            goal: c.instance.goal.clone(),
+        };
+        let mut stop = Termination::new(Budget::Iterations(iterations));
+        let mut rng = SmallRng::seed_from_u64(seed);
+        let solution = match planner {
+            0 => rrt_connect::solve(&mut query, 0.0, &mut stop, &mut rng, |s, r, out| {
+                s.sample_uniform(r, out)
+            }),
+            1 => {
+                let settings = lbkpiece::Settings {
+                    range: 0.0,
+                    border_fraction: 0.9,
+                    min_valid_path_fraction: 0.5,
+                    projection: first_two_joints(space.dim()),
+                };
+                lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng)
+            }
+            _ => return -2,
+        };
+        if solution.success {
+            solution.iterations as i64
+        } else {
+            -1
+        }
+    })
+}
+
+/// Writes the current problem's scene as JSON (object name → pose) into `out` (at most
+/// `len` bytes, not NUL-terminated) and returns its full length, or −1 with none.
+///
+/// # Safety
+/// `out` points to `len` writable bytes.
+#[no_mangle]
+pub unsafe extern "C" fn oracle_scene(out: *mut u8, len: usize) -> i64 {
+    let json = with_current(None, |c| serde_json::to_vec(&c.instance.scene).ok());
+    let Some(json) = json else {
+        return -1;
+    };
+    // SAFETY: the caller passes `len` writable bytes; at most that many are written.
+    unsafe { std::ptr::copy_nonoverlapping(json.as_ptr(), out, json.len().min(len)) };
+    json.len() as i64
+}
