@@ -79,15 +79,14 @@ pub struct Maker {
 const START_DRAWS: usize = 100;
 const IK_ATTEMPTS: usize = 100;
 
-/// LBKPIECE1 iterations that accept a generated problem (the paper's 5 s budget, in
-/// iterations of a checker about as fast as the original's).
+/// LBKPIECE1 iterations within which a generated problem must be solved to be accepted:
+/// the stand-in for the paper version's 5 s budget, which would depend on the machine.
 pub const ACCEPT_ITERATIONS: u64 = 50_000;
 
 impl Maker {
     /// The maker of `env`'s problems with `robot` (described by `robot_description`,
-    /// see [`Maker::robot_description`]), its self-collision allowance the default
-    /// [`SELF_ALLOWANCE`], accepting with
-    /// [`ACCEPT_ITERATIONS`].
+    /// see [`Maker::robot_description`]) at the default self-collision allowance
+    /// [`SELF_ALLOWANCE`], accepting within [`ACCEPT_ITERATIONS`].
     pub fn new(
         env: Env,
         geometry: Geometry,
