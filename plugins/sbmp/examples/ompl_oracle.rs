@@ -15,7 +15,7 @@ use std::{
 
 use opof_sbmp::{
     collision::Checker,
-    dataset::{first_two_joints, Instance, Maker},
+    dataset::{Instance, Maker},
     env::{Env, Geometry, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
     robot::source::RobotSource,
@@ -25,13 +25,36 @@ use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 
 /// The current problem and what checks it.
 struct Current {
-    maker: Maker,
+    maker: Arc<Maker>,
     instance: Instance,
     obstacles: Vec<Obstacle>,
     checker: Checker,
 }
 
 static CURRENT: Mutex<Option<Current>> = Mutex::new(None);
+
+/// One maker per environment, made on first use (loading the robot and finding its
+/// always-colliding self pairs is the same work for every candidate).
+static MAKERS: Mutex<Vec<Arc<Maker>>> = Mutex::new(Vec::new());
+
+/// The maker of `env`'s problems with its built-in robot (paper geometry).
+fn maker(env: Env) -> Option<Arc<Maker>> {
+    let mut makers = MAKERS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(m) = makers.iter().find(|m| m.env == env) {
+        return Some(m.clone());
+    }
+    let source = RobotSource::Builtin(env.robot());
+    let robot = Arc::new(source.load().ok()?);
+    let m = Arc::new(Maker::new(
+        env,
+        Geometry::Paper,
+        robot,
+        source.description().ok()?,
+        false,
+    ));
+    makers.push(m.clone());
+    Some(m)
+}
 
 /// Runs `f` on the current problem; `fallback` when there is none or `f` panics.
 fn with_current<T>(fallback: T, f: impl FnOnce(&mut Current) -> T) -> T {
@@ -75,18 +98,10 @@ pub unsafe extern "C" fn oracle_candidate(
     let (env, skip) = (text(env), text(skip));
     let made = catch_unwind(|| -> Option<Option<Current>> {
         let env = Env::parse(&env).ok()?;
-        let source = RobotSource::Builtin(env.robot());
-        let robot = Arc::new(source.load().ok()?);
-        if robot.dof() != dim {
+        let maker = maker(env)?;
+        if maker.space.dim() != dim {
             return None;
         }
-        let maker = Maker::new(
-            env,
-            Geometry::Paper,
-            robot,
-            source.description().ok()?,
-            false,
-        );
         let Some(instance) = maker.candidate(seed).ok()? else {
             return Some(None);
         };
@@ -192,12 +207,7 @@ pub extern "C" fn oracle_plan(planner: u32, iterations: u64, seed: u64) -> i64 {
                 s.sample_uniform(r, out)
             }),
             1 => {
-                let settings = lbkpiece::Settings {
-                    range: 0.0,
-                    border_fraction: 0.9,
-                    min_valid_path_fraction: 0.5,
-                    projection: first_two_joints(space.dim()),
-                };
+                let settings = lbkpiece::Settings::defaults(space.dim());
                 lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng)
             }
             _ => return -2,

@@ -153,12 +153,7 @@ impl Maker {
                 start: instance.start.clone(),
                 goal: instance.goal.clone(),
             };
-            let settings = lbkpiece::Settings {
-                range: 0.0,
-                border_fraction: 0.9,
-                min_valid_path_fraction: 0.5,
-                projection: first_two_joints(self.space.dim()),
-            };
+            let settings = lbkpiece::Settings::defaults(self.space.dim());
             let mut stop = Termination::new(Budget::Iterations(self.solve_iterations));
             let solution = lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng);
             if !solution.success {
@@ -275,15 +270,6 @@ impl Maker {
 fn chains_disjoint(chains: &[Vec<usize>]) -> bool {
     let mut seen = std::collections::HashSet::new();
     chains.iter().flatten().all(|k| seen.insert(*k))
-}
-
-/// The default LBKPIECE1 projection: the first two joints.
-pub fn first_two_joints(d: usize) -> [Vec<f64>; 2] {
-    let mut a = vec![0.0; d];
-    let mut b = vec![0.0; d];
-    a[0] = 1.0;
-    b[1] = 1.0;
-    [a, b]
 }
 
 /// The angle between two orientations, `arccos(2⟨q₁, q₂⟩² − 1)`.

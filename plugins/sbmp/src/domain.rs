@@ -94,9 +94,6 @@ const PAPER_TABLE: [(Env, PlannerKind, f64, f64, f64, f64); 6] = [
     (Env::Table, PlannerKind::Lbkpiece1, -2.88, 6.1, -2.92, 8.1),
 ];
 
-/// OMPL's LBKPIECE1 defaults (border fraction, minimum valid path fraction).
-const LBKPIECE1_DEFAULTS: [f64; 2] = [0.9, 0.5];
-
 /// What every problem set and planner of a domain shares.
 struct Shared {
     env: Env,
@@ -206,12 +203,6 @@ impl Shared {
         }
     }
 
-    /// The planner's default settings as a point of [`spaces`](Self::spaces): OMPL's
-    /// automatic range (a fifth of the space's extent, 3.77 for the UR5) and LBKPIECE1
-    /// fractions; every experience weighted alike; and, for LBKPIECE1's projection, the
-    /// first two planning joints' angles (OMPL's default projection of a compound space
-    /// of SO(2) joints projects onto its first component; the parameter space needs two
-    /// rows, so the second joint is the second).
     /// The paper's figures, for the paper profile under its time budget (the only
     /// setting they were measured in).
     fn paper_references(&self) -> Vec<Reference> {
@@ -235,6 +226,12 @@ impl Shared {
             .collect()
     }
 
+    /// The planner's default settings as a point of [`spaces`](Self::spaces): OMPL's
+    /// automatic range (a fifth of the space's extent, 3.77 for the UR5) and LBKPIECE1
+    /// fractions; every experience weighted alike; and, for LBKPIECE1's projection, the
+    /// first two planning joints' angles (OMPL's default projection of a compound space
+    /// of SO(2) joints projects onto its first component; the parameter space needs two
+    /// rows, so the second joint is the second).
     fn defaults(&self) -> Parameters {
         let d = self.maker.space.dim();
         // A setting `lo + (hi − lo) · p` as its p.
@@ -253,10 +250,15 @@ impl Shared {
             (PlannerKind::RrtConnect, Profile::Paper) => vec![column(vec![auto_range]), weights()],
             (PlannerKind::RrtConnect, Profile::Package) => vec![weights()],
             (PlannerKind::Lbkpiece1, _) => {
-                let [border, valid] = LBKPIECE1_DEFAULTS.map(|v| unit(v, 0.001, 1.0));
-                let mut projection = vec![0.0; 2 * d];
-                projection[0] = 1.0;
-                projection[d + 1] = 1.0;
+                let ompl = lbkpiece::Settings::defaults(d);
+                let [border, valid] = [ompl.border_fraction, ompl.min_valid_path_fraction]
+                    .map(|v| unit(v, 0.001, 1.0));
+                let projection = ompl
+                    .projection
+                    .concat()
+                    .into_iter()
+                    .map(|v| v as f32)
+                    .collect();
                 vec![column(vec![auto_range, border, valid]), column(projection)]
             }
         })

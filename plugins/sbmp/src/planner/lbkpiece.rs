@@ -23,6 +23,29 @@ pub struct Settings {
     pub projection: [Vec<f64>; 2],
 }
 
+impl Settings {
+    /// OMPL's defaults as the original used them on `d` joints: the automatic range,
+    /// border fraction 0.9, minimum valid path fraction 0.5, and the projection onto the
+    /// first two joints.
+    pub fn defaults(d: usize) -> Settings {
+        Settings {
+            range: 0.0,
+            border_fraction: 0.9,
+            min_valid_path_fraction: 0.5,
+            projection: first_two_joints(d),
+        }
+    }
+}
+
+/// The default projection of `d` joints: the first two joints' values.
+pub fn first_two_joints(d: usize) -> [Vec<f64>; 2] {
+    let mut a = vec![0.0; d];
+    let mut b = vec![0.0; d];
+    a[0] = 1.0;
+    b[1] = 1.0;
+    [a, b]
+}
+
 type Coord = (i64, i64);
 
 struct Motion {
