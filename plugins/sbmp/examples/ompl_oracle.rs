@@ -15,7 +15,7 @@ use std::{
 
 use opof_sbmp::{
     collision::Checker,
-    dataset::{Instance, Maker},
+    dataset::{Folder, Instance, Maker},
     env::{Env, Geometry, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
     robot::source::RobotSource,
@@ -67,6 +67,34 @@ fn with_current<T>(fallback: T, f: impl FnOnce(&mut Current) -> T) -> T {
     .unwrap_or(fallback)
 }
 
+/// Makes a problem made for a `dim`-joint robot current and writes its start and goal:
+/// 1; 0 when there was none to make; −1 when making it failed or panicked.
+///
+/// # Safety
+/// `start` and `goal` point to `dim` writable doubles each; a made problem's
+/// configurations have `dim` values.
+unsafe fn make_current(
+    made: std::thread::Result<Option<Option<Current>>>,
+    start: *mut f64,
+    goal: *mut f64,
+    dim: usize,
+) -> i32 {
+    let Ok(Some(made)) = made else {
+        return -1;
+    };
+    let Some(current) = made else {
+        return 0;
+    };
+    // SAFETY: the caller passes `dim` writable doubles at each, and `dim` is the robot's
+    // joint count, the length of both configurations.
+    unsafe {
+        std::ptr::copy_nonoverlapping(current.instance.start.as_ptr(), start, dim);
+        std::ptr::copy_nonoverlapping(current.instance.goal.as_ptr(), goal, dim);
+    }
+    *CURRENT.lock().unwrap_or_else(|e| e.into_inner()) = Some(current);
+    1
+}
+
 /// Draws the candidate problem of `seed` in environment `env` (`Cage`, `Bookshelf` or
 /// `Table`, paper geometry, built-in robot), as the generator draws it before LBKPIECE1
 /// decides whether to accept it, and makes it current. `skip` names scene objects left
@@ -116,20 +144,113 @@ pub unsafe extern "C" fn oracle_candidate(
             checker,
         }))
     });
-    let Ok(Some(made)) = made else {
-        return -1;
-    };
-    let Some(current) = made else {
-        return 0;
-    };
-    // SAFETY: the caller passes `dim` writable doubles at each, and `dim` is the robot's
-    // joint count, the length of both configurations.
-    unsafe {
-        std::ptr::copy_nonoverlapping(current.instance.start.as_ptr(), start, dim);
-        std::ptr::copy_nonoverlapping(current.instance.goal.as_ptr(), goal, dim);
+    // SAFETY: passed on from the caller.
+    unsafe { make_current(made, start, goal, dim) }
+}
+
+/// The original package's problems of one environment, read once, with the maker of
+/// its own robot (the package's URDF and SRDF, meshes as convex hulls).
+struct Original {
+    dir: String,
+    maker: Arc<Maker>,
+    problems: Vec<Instance>,
+}
+
+static ORIGINALS: Mutex<Vec<Arc<Original>>> = Mutex::new(Vec::new());
+
+/// `env`'s problems in the unpacked original package at `dir` (train then test).
+fn original(env: Env, dir: &str) -> Option<Arc<Original>> {
+    let mut originals = ORIGINALS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(o) = originals
+        .iter()
+        .find(|o| o.maker.env == env && o.dir == dir)
+    {
+        return Some(o.clone());
     }
-    *CURRENT.lock().unwrap_or_else(|e| e.into_inner()) = Some(current);
-    1
+    let builtin = env.robot();
+    let (urdf, srdf) = builtin.original_files();
+    let root = std::path::Path::new(dir);
+    let source = RobotSource::File {
+        urdf: root.join(urdf),
+        srdf: Some(root.join(srdf)),
+        setup: builtin.setup(),
+    };
+    let robot = Arc::new(source.load().ok()?);
+    let d = robot.dof();
+    let maker = Arc::new(Maker::new(
+        env,
+        Geometry::Package,
+        robot,
+        source.description().ok()?,
+        false,
+    ));
+    let folder = Folder::read(&root.join("datasets").join(env.name()), env, d).ok()?;
+    let problems = folder
+        .train
+        .into_iter()
+        .chain(folder.test)
+        .map(|s| s.instance)
+        .collect();
+    let o = Arc::new(Original {
+        dir: dir.to_owned(),
+        maker,
+        problems,
+    });
+    originals.push(o.clone());
+    Some(o)
+}
+
+/// Makes problem `index` (train files first, then test) of environment `env` in the
+/// unpacked original package at `dir` current (`plugins/sbmp/scripts/fetch-original.sh`),
+/// checked with the package's own robot, its meshes as convex hulls, and the package's
+/// geometry, states closer than `margin` metres to a collision counting as invalid
+/// (0: touching only). Writes its start and goal (`dim` values each) and returns 1, or 0 past the
+/// last problem, or −1 on bad input (unknown environment, unreadable folder, `dim` not
+/// the robot's joint count).
+///
+/// # Safety
+/// `env` and `dir` are NUL-terminated strings; `start` and `goal` point to `dim`
+/// writable doubles each.
+#[no_mangle]
+pub unsafe extern "C" fn oracle_original(
+    env: *const c_char,
+    dir: *const c_char,
+    index: usize,
+    margin: f64,
+    start: *mut f64,
+    goal: *mut f64,
+    dim: usize,
+) -> i32 {
+    if env.is_null() || dir.is_null() {
+        return -1;
+    }
+    // SAFETY: the caller passes NUL-terminated strings.
+    let (env, dir) = unsafe {
+        (
+            CStr::from_ptr(env).to_string_lossy().into_owned(),
+            CStr::from_ptr(dir).to_string_lossy().into_owned(),
+        )
+    };
+    let made = catch_unwind(|| -> Option<Option<Current>> {
+        let env = Env::parse(&env).ok()?;
+        let original = original(env, &dir)?;
+        if original.maker.space.dim() != dim {
+            return None;
+        }
+        let Some(instance) = original.problems.get(index).cloned() else {
+            return Some(None);
+        };
+        let obstacles = env.obstacles(&instance.scene, Geometry::Package).ok()?;
+        let checker = Checker::new(original.maker.shapes.clone(), &obstacles, margin);
+        Some(Some(Current {
+            maker: original.maker.clone(),
+            instance,
+            obstacles,
+            checker,
+        }))
+    });
+    // SAFETY: passed on from the caller.
+    unsafe { make_current(made, start, goal, dim) }
 }
 
 /// The current problem's configuration space, one component per joint: an SO(2) angle

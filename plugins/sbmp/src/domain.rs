@@ -4,7 +4,7 @@
 
 use nalgebra::Isometry3;
 use std::{
-    path::PathBuf,
+    path::{Path, PathBuf},
     sync::{Arc, OnceLock},
     time::Duration,
 };
@@ -277,7 +277,7 @@ impl DomainFactory for SbmpHyp {
             "SBMPHyp",
             "learned parameters of a sampling-based motion planner (UR5 in a cage, Fetch at a bookshelf)",
         )
-        .required("env", "Cage or Bookshelf (Table: with data=DIR or robot=FILE only)")
+        .required("env", "Cage or Bookshelf (Table: with original=DIR, data=DIR or robot=FILE only)")
         .required("planner", "RRTConnect or LBKPIECE1")
         .optional("profile", Value::Str("paper".into()), "paper (v0.2.0) or package (v0.3.0)")
         .optional(
@@ -293,6 +293,11 @@ impl DomainFactory for SbmpHyp {
             "data",
             Value::None,
             "a folder of the original's scene/task/basis YAML files instead of generated problems",
+        )
+        .optional(
+            "original",
+            Value::None,
+            "the original opof_sbmp package, unpacked (scripts/fetch-original.sh): its dataset of env and its robot, meshes as convex hulls",
         )
         .optional(
             "sigma",
@@ -363,7 +368,11 @@ impl DomainFactory for SbmpHyp {
             Profile::Paper => Geometry::Paper,
             Profile::Package => Geometry::Package,
         };
-        let source = robot_source(args, env)?;
+        let original = args.get::<Option<String>>("original")?.map(PathBuf::from);
+        let source = match &original {
+            Some(dir) => original_robot(args, env, dir, profile)?,
+            None => robot_source(args, env)?,
+        };
         let robot = Arc::new(source.load().map_err(|e| match &source {
             RobotSource::Builtin(_) => e,
             RobotSource::File { .. } => e.context(format!(
@@ -373,13 +382,14 @@ impl DomainFactory for SbmpHyp {
             )),
         })?);
         let d = robot.dof();
-        let folder = args
-            .get::<Option<String>>("data")?
-            .map(|dir| Folder::read(&PathBuf::from(dir), env, d))
-            .transpose()?;
+        let data = match &original {
+            Some(dir) => Some(dir.join("datasets").join(env.name())),
+            None => args.get::<Option<String>>("data")?.map(PathBuf::from),
+        };
+        let folder = data.map(|dir| Folder::read(&dir, env, d)).transpose()?;
         if folder.is_none() && env == Env::Table && matches!(source, RobotSource::Builtin(_)) {
             bail!(
-                "generating Table problems is too slow to use yet (with the project's Baxter model LBKPIECE1, ours and OMPL's alike, solves almost none of the crossed-arm goals between the bar groups within the 50,000 iterations that accept a problem: over 15 CPU-minutes per problem): pass data=DIR with the original's Table files, or robot=FILE.urdf with a Baxter of your own"
+                "Table problems with the built-in Baxter take over 15 CPU-minutes each to generate: pass original=DIR (the original package, plugins/sbmp/scripts/fetch-original.sh), data=DIR or robot=FILE.urdf (its primitives reject 43 % of the original's own Table goals, and LBKPIECE1 solves almost none of the crossed-arm goals it accepts)"
             );
         }
         let (train, test) = match &folder {
@@ -421,6 +431,40 @@ impl DomainFactory for SbmpHyp {
     fn default_spec() -> String {
         "SBMPHyp[Cage, RRTConnect, budget=iterations]".into()
     }
+}
+
+/// The robot of `SBMPHyp[env, ..., original=DIR]`: the original package's own
+/// description of the environment's robot, set up as ours (spec §2.2). `original`
+/// replaces `data`, `robot` and the arguments that describe a robot file; the package's
+/// Bookshelf data was made with the package's shelf (`profile=package`).
+fn original_robot(args: &Args, env: Env, dir: &Path, profile: Profile) -> Result<RobotSource> {
+    let given = [
+        ("data", args.get::<Option<String>>("data")?.is_some()),
+        ("robot", args.get::<Option<String>>("robot")?.is_some()),
+        ("srdf", args.get::<Option<String>>("srdf")?.is_some()),
+        ("group", args.get::<Option<Vec<String>>>("group")?.is_some()),
+        ("tips", args.get::<Option<Vec<String>>>("tips")?.is_some()),
+        ("base", args.get::<Option<Vec<f64>>>("base")?.is_some()),
+    ];
+    if let Some((name, _)) = given.iter().find(|(_, g)| *g) {
+        bail!("original=DIR brings its own data and robot: leave out {name}=");
+    }
+    if env == Env::Bookshelf && profile == Profile::Paper {
+        bail!("the original package's Bookshelf problems stand on its lowered shelf: add profile=package");
+    }
+    if !dir.join("datasets").is_dir() {
+        bail!(
+            "{} is not the unpacked opof_sbmp package (no datasets/ in it): run plugins/sbmp/scripts/fetch-original.sh and pass the folder it prints",
+            dir.display()
+        );
+    }
+    let builtin = env.robot();
+    let (urdf, srdf) = builtin.original_files();
+    Ok(RobotSource::File {
+        urdf: dir.join(urdf),
+        srdf: Some(dir.join(srdf)),
+        setup: builtin.setup(),
+    })
 }
 
 /// The robot of `SBMPHyp[env, ..., robot=FILE, srdf=, group=, tips=, base=]`: the
@@ -879,5 +923,28 @@ mod tests {
             missing.contains("cannot read /no/such/robot.urdf"),
             "{missing}"
         );
+    }
+
+    #[test]
+    fn the_original_package_is_refused_with_a_reason() {
+        let error = |spec: &str| domain(spec).err().expect("refused").to_string();
+        let empty = tempfile::tempdir().unwrap();
+        let dir = empty.path().display();
+        let not_package = error(&format!("SBMPHyp[Cage, RRTConnect, original={dir}]"));
+        assert!(
+            not_package.contains("not the unpacked opof_sbmp package")
+                && not_package.contains("fetch-original.sh"),
+            "{not_package}"
+        );
+        let both = error(&format!(
+            "SBMPHyp[Cage, RRTConnect, original={dir}, data={dir}]"
+        ));
+        assert!(both.contains("leave out data="), "{both}");
+        let robot = error(&format!(
+            "SBMPHyp[Cage, RRTConnect, original={dir}, robot=r.urdf]"
+        ));
+        assert!(robot.contains("leave out robot="), "{robot}");
+        let shelf = error(&format!("SBMPHyp[Bookshelf, RRTConnect, original={dir}]"));
+        assert!(shelf.contains("add profile=package"), "{shelf}");
     }
 }

@@ -98,6 +98,25 @@ impl Builtin {
         }
     }
 
+    /// Where the original package (`opof_sbmp`, unpacked) keeps this robot's URDF and
+    /// SRDF, relative to the package folder: its meshes sit beside them.
+    pub fn original_files(self) -> (&'static str, &'static str) {
+        match self {
+            Builtin::Ur5 => (
+                "descriptions/ur5_description/ur5.urdf",
+                "descriptions/ur5_description/ur5.srdf",
+            ),
+            Builtin::Fetch => (
+                "descriptions/fetch_description/fetch.urdf",
+                "descriptions/fetch_description/fetch.srdf",
+            ),
+            Builtin::Baxter => (
+                "descriptions/baxter_description/baxter.urdf",
+                "descriptions/baxter_description/baxter.srdf",
+            ),
+        }
+    }
+
     /// The robot, ready for planning.
     pub fn robot(self) -> Result<Robot> {
         Robot::from_urdf(

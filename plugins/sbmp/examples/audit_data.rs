@@ -1,0 +1,58 @@
+//! Audits a folder of the original's problems with a collision model (spec §5.3): how
+//! many starts, goals, basis waypoints and motions it rejects, which pairs collide, and
+//! the smallest clearance.
+//!
+//! ```text
+//! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes]
+//! ```
+//!
+//! `ORIGINAL` is the unpacked original package (`scripts/fetch-original.sh`); `ENV` is
+//! Cage, Bookshelf or Table. Without `--meshes` the crate's own robot (primitives) is
+//! audited, with it the package's robot (its meshes as convex hulls). The package's
+//! geometry is used (its Bookshelf problems stand on the lowered shelf).
+
+use std::{path::Path, sync::Arc};
+
+use opof_sbmp::{
+    audit::Audit,
+    dataset::{Folder, Maker},
+    env::{Env, Geometry},
+    robot::source::RobotSource,
+};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let meshes = args.iter().any(|a| a == "--meshes");
+    let positional: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
+    let [env, dir] = positional[..] else {
+        eprintln!("usage: audit_data ENV ORIGINAL [--meshes]");
+        std::process::exit(2);
+    };
+    if let Err(e) = run(env, Path::new(dir), meshes) {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn run(env: &str, dir: &Path, meshes: bool) -> opof_sdk::Result<()> {
+    let env = Env::parse(env)?;
+    let builtin = env.robot();
+    let source = if meshes {
+        let (urdf, srdf) = builtin.original_files();
+        RobotSource::File {
+            urdf: dir.join(urdf),
+            srdf: Some(dir.join(srdf)),
+            setup: builtin.setup(),
+        }
+    } else {
+        RobotSource::Builtin(builtin)
+    };
+    let robot = Arc::new(source.load()?);
+    let d = robot.dof();
+    let maker = Maker::new(env, Geometry::Package, robot, source.description()?, false);
+    let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d)?;
+    let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
+    let audit = Audit::of(&maker, &problems, problems.len())?;
+    println!("{audit}");
+    Ok(())
+}

@@ -1,0 +1,82 @@
+//! The original's own problems against our collision model with the original's robots
+//! (spec §5.3): every start and goal of the package's 3 × 1000 problems must be valid,
+//! and the waypoints and motions of their bases (the first 200 problems' here, all of
+//! them with `examples/audit_data.rs`), and the smallest clearance shows the
+//! original's effective margin (a few millimetres, not Bullet's 2 cm).
+//!
+//! Needs the original package's files, which the project does not ship:
+//! `OPOF_SBMP_ORIGINAL=$(plugins/sbmp/scripts/fetch-original.sh) cargo test -p opof-sbmp
+//! --test original_data -- --ignored` (`.ci/run` does so).
+
+use std::{path::PathBuf, sync::Arc};
+
+use opof_sbmp::{
+    audit::Audit,
+    dataset::{Folder, Maker},
+    env::{Env, Geometry},
+    robot::source::RobotSource,
+};
+
+/// The unpacked package, from `OPOF_SBMP_ORIGINAL`.
+fn original() -> PathBuf {
+    let dir = std::env::var_os("OPOF_SBMP_ORIGINAL").expect(
+        "set OPOF_SBMP_ORIGINAL to the folder plugins/sbmp/scripts/fetch-original.sh prints",
+    );
+    PathBuf::from(dir)
+}
+
+/// The audit of `env`'s problems with the package's robot, the bases of the first
+/// `with_bases` problems included.
+fn audit(env: Env, with_bases: usize) -> Audit {
+    let dir = original();
+    let builtin = env.robot();
+    let (urdf, srdf) = builtin.original_files();
+    let source = RobotSource::File {
+        urdf: dir.join(urdf),
+        srdf: Some(dir.join(srdf)),
+        setup: builtin.setup(),
+    };
+    let robot = Arc::new(source.load().unwrap());
+    let d = robot.dof();
+    let maker = Maker::new(
+        env,
+        Geometry::Package,
+        robot,
+        source.description().unwrap(),
+        false,
+    );
+    let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d).unwrap();
+    assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
+    let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
+    Audit::of(&maker, &problems, with_bases).unwrap()
+}
+
+fn check(env: Env, with_bases: usize) {
+    let audit = audit(env, with_bases);
+    assert!(audit.all_valid(), "{env:?}: {audit}");
+    assert!(audit.waypoints > 0 && audit.motions > 0, "{env:?}: {audit}");
+    // The original's states keep at least a couple of millimetres clear; none touches.
+    for clearance in [audit.scene_clearance, audit.self_clearance] {
+        assert!((0.002..0.02).contains(&clearance), "{env:?}: {audit}");
+    }
+}
+
+#[test]
+#[ignore = "needs the original package's files: see the module comment"]
+fn the_originals_cage_problems_are_valid() {
+    check(Env::Cage, 200);
+}
+
+#[test]
+#[ignore = "needs the original package's files: see the module comment"]
+fn the_originals_table_problems_are_valid() {
+    check(Env::Table, 200);
+}
+
+#[test]
+#[ignore = "needs the original package's files: see the module comment"]
+fn the_originals_bookshelf_problems_are_valid() {
+    // The package's Bookshelf bases are interpolated densely (730,000 waypoints): the
+    // first 50, the experience library, are enough here.
+    check(Env::Bookshelf, 50);
+}
