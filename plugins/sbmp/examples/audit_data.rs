@@ -36,16 +36,10 @@ fn main() {
 
 fn run(env: &str, dir: &Path, meshes: bool) -> opof_sdk::Result<()> {
     let env = Env::parse(env)?;
-    let builtin = env.robot();
     let source = if meshes {
-        let (urdf, srdf) = builtin.original_files();
-        RobotSource::File {
-            urdf: dir.join(urdf),
-            srdf: Some(dir.join(srdf)),
-            setup: builtin.setup(),
-        }
+        RobotSource::original(env.robot(), dir)
     } else {
-        RobotSource::Builtin(builtin)
+        RobotSource::Builtin(env.robot())
     };
     let robot = Arc::new(source.load()?);
     let d = robot.dof();

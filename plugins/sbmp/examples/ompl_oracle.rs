@@ -167,14 +167,8 @@ fn original(env: Env, dir: &str) -> Option<Arc<Original>> {
     {
         return Some(o.clone());
     }
-    let builtin = env.robot();
-    let (urdf, srdf) = builtin.original_files();
     let root = std::path::Path::new(dir);
-    let source = RobotSource::File {
-        urdf: root.join(urdf),
-        srdf: Some(root.join(srdf)),
-        setup: builtin.setup(),
-    };
+    let source = RobotSource::original(env.robot(), root);
     let robot = Arc::new(source.load().ok()?);
     let d = robot.dof();
     let maker = Arc::new(Maker::new(

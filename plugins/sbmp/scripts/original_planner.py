@@ -17,7 +17,7 @@ unsolved), and prints the objective, success rate and seconds per call:
 `ompl_core` is built for CPython 3.11.) RRTConnect gets uniformly random experience
 weights (a flat Dirichlet draw, renormalized as the original does) and the package's
 fixed range; LBKPIECE1 its defaults with the projection on the first two joints, as the
-original's dataset generator set it. Compare with ours on the same problems:
+original's dataset generator set it, and ours plans the same problem at its defaults too. Compare with ours on the same problems:
 `opof-host probe --domain 'SBMPHyp[Cage, RRTConnect, profile=package, original=DIR]'`
 (add `--defaults` for LBKPIECE1).
 """
@@ -78,6 +78,8 @@ def main():
     lib.oracle_valid.restype = ctypes.c_int32
     lib.oracle_space.argtypes = [vector, vector, ctypes.c_size_t]
     lib.oracle_space.restype = ctypes.c_int32
+    lib.oracle_plan.argtypes = [ctypes.c_uint32, ctypes.c_uint64, ctypes.c_uint64]
+    lib.oracle_plan.restype = ctypes.c_int64
 
     def valid(x):
         return lib.oracle_valid(vector(*x), dim) == 1
@@ -88,6 +90,7 @@ def main():
     budget = BUDGET[args.planner][args.env]
     rng = np.random.default_rng(args.seed)
     objectives, solved, seconds = [], 0, []
+    ours = []  # LBKPIECE1 only: our planner's objective on the same problem
     for i in range(args.problems):
         start, goal = vector(), vector()
         made = lib.oracle_original(args.env.encode(), str(root).encode(), i, args.margin,
@@ -113,13 +116,21 @@ def main():
         ok = result["success"] > 0.5
         solved += ok
         objectives.append(-result["iterations"] / budget if ok else -1.0)
-        print(f"problem {i:3}: {'solved' if ok else 'unsolved'} "
-              f"iterations {result['iterations']}", flush=True)
+        line = f"problem {i:3}: {'solved' if ok else 'unsolved'} iterations {result['iterations']}"
+        if args.planner == "LBKPIECE1":
+            used = lib.oracle_plan(1, budget, args.seed + i)
+            ours.append(-used / budget if used >= 0 else -1.0)
+            line += f"; ours {'unsolved' if used < 0 else f'solved in {used}'}"
+        print(line, flush=True)
     n = len(objectives)
     sem = statistics.stdev(objectives) / n ** 0.5 if n > 1 else 0.0
     print(f"{args.env} {args.planner}, {n} problems, budget {budget} iterations: objective "
           f"{statistics.mean(objectives):.4f} ± {sem:.4f}, solved {solved} "
           f"({100 * solved / n:.0f} %), {statistics.mean(seconds):.3f} s per call")
+    if ours:
+        won = sum(o > -1.0 for o in ours)
+        print(f"ours (LBKPIECE1 at its defaults, same problems): objective "
+              f"{statistics.mean(ours):.4f}, solved {won} ({100 * won / n:.0f} %)")
 
 
 if __name__ == "__main__":

@@ -458,13 +458,7 @@ fn original_robot(args: &Args, env: Env, dir: &Path, profile: Profile) -> Result
             dir.display()
         );
     }
-    let builtin = env.robot();
-    let (urdf, srdf) = builtin.original_files();
-    Ok(RobotSource::File {
-        urdf: dir.join(urdf),
-        srdf: Some(dir.join(srdf)),
-        setup: builtin.setup(),
-    })
+    Ok(RobotSource::original(env.robot(), dir))
 }
 
 /// The robot of `SBMPHyp[env, ..., robot=FILE, srdf=, group=, tips=, base=]`: the

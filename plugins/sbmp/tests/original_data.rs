@@ -29,13 +29,7 @@ fn original() -> PathBuf {
 /// `with_bases` problems included.
 fn audit(env: Env, with_bases: usize) -> Audit {
     let dir = original();
-    let builtin = env.robot();
-    let (urdf, srdf) = builtin.original_files();
-    let source = RobotSource::File {
-        urdf: dir.join(urdf),
-        srdf: Some(dir.join(srdf)),
-        setup: builtin.setup(),
-    };
+    let source = RobotSource::original(env.robot(), &dir);
     let robot = Arc::new(source.load().unwrap());
     let d = robot.dof();
     let maker = Maker::new(

@@ -30,6 +30,18 @@ pub enum RobotSource {
 }
 
 impl RobotSource {
+    /// The original package's own description of `robot` (its URDF, SRDF and meshes,
+    /// the meshes collided as convex hulls) in the unpacked package at `dir`, set up as
+    /// ours (spec §2.2).
+    pub fn original(robot: Builtin, dir: &Path) -> RobotSource {
+        let (urdf, srdf) = robot.original_files();
+        RobotSource::File {
+            urdf: dir.join(urdf),
+            srdf: Some(dir.join(srdf)),
+            setup: robot.setup(),
+        }
+    }
+
     /// Reads the robot.
     pub fn load(&self) -> Result<Robot> {
         match self {
