@@ -3,12 +3,14 @@
 //! the smallest clearance.
 //!
 //! ```text
-//! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes]
+//! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes | --robot=FILE.urdf]
 //! ```
 //!
 //! `ORIGINAL` is the unpacked original package (`scripts/fetch-original.sh`); `ENV` is
 //! Cage, Bookshelf or Table. Without `--meshes` the crate's own robot (primitives) is
-//! audited, with it the package's robot (its meshes as convex hulls). The package's
+//! audited, with it the package's robot (its meshes as convex hulls), with `--robot` the
+//! given URDF and the SRDF beside it (`FILE.srdf`), set up as the environment's robot (a
+//! `describe_robot` output, say). The package's
 //! geometry is used (its Bookshelf problems stand on the lowered shelf).
 
 use std::{path::Path, sync::Arc};
@@ -23,20 +25,27 @@ use opof_sbmp::{
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let meshes = args.iter().any(|a| a == "--meshes");
+    let file = args.iter().find_map(|a| a.strip_prefix("--robot="));
     let positional: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
     let [env, dir] = positional[..] else {
-        eprintln!("usage: audit_data ENV ORIGINAL [--meshes]");
+        eprintln!("usage: audit_data ENV ORIGINAL [--meshes | --robot=FILE.urdf]");
         std::process::exit(2);
     };
-    if let Err(e) = run(env, Path::new(dir), meshes) {
+    if let Err(e) = run(env, Path::new(dir), meshes, file) {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
 }
 
-fn run(env: &str, dir: &Path, meshes: bool) -> opof_sdk::Result<()> {
+fn run(env: &str, dir: &Path, meshes: bool, file: Option<&str>) -> opof_sdk::Result<()> {
     let env = Env::parse(env)?;
-    let source = if meshes {
+    let source = if let Some(urdf) = file {
+        RobotSource::File {
+            urdf: urdf.into(),
+            srdf: Some(Path::new(urdf).with_extension("srdf")),
+            setup: env.robot().setup(),
+        }
+    } else if meshes {
         RobotSource::original(env.robot(), dir)
     } else {
         RobotSource::Builtin(env.robot())

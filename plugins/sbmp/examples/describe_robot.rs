@@ -24,7 +24,7 @@ use std::{collections::HashSet, path::Path};
 
 use nalgebra::{Isometry3, Point3};
 use opof_sbmp::robot::{
-    fit::{fit_hull, CutAxes, Fit, Kinds, Primitive},
+    fit::{fit_hull, reach_beyond, CutAxes, Fit, Kinds, Primitive},
     urdf::{pose, read_stl_points, resolve_mesh, MeshDir},
 };
 
@@ -117,7 +117,7 @@ fn run(
                 hull.points().iter().map(|p| origin * p.cast()).collect();
             let (lo, hi) = bounds(points.iter().copied());
             eprintln!(
-                "{:36} lo ({:+.3} {:+.3} {:+.3}) hi ({:+.3} {:+.3} {:+.3}): {}",
+                "{:36} lo ({:+.3} {:+.3} {:+.3}) hi ({:+.3} {:+.3} {:+.3}): {} (reaching {:.1} mm beyond the hull)",
                 link.name,
                 lo.x,
                 lo.y,
@@ -129,7 +129,8 @@ fn run(
                     .iter()
                     .map(|f| kind(&f.primitive))
                     .collect::<Vec<_>>()
-                    .join(" + ")
+                    .join(" + "),
+                1000.0 * reach_beyond(&pieces, &hull)
             );
             for f in pieces {
                 collision.push(element(&origin, &f));

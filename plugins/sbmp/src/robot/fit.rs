@@ -211,6 +211,15 @@ fn clip(
     out
 }
 
+/// How far (metres) the farthest of `pieces` reaches beyond `hull`.
+pub fn reach_beyond(pieces: &[Fit], hull: &ConvexPolyhedron) -> f64 {
+    pieces
+        .iter()
+        .flat_map(surface)
+        .map(|p| hull.distance_to_local_point(&p.cast::<f32>(), true) as f64)
+        .fold(0.0, f64::max)
+}
+
 /// The candidate of [`fit`]'s family whose surface reaches least far beyond the hull
 /// of `points`, and that overreach (the largest distance from the candidate's surface
 /// to the hull, in the points' units), among the `kinds` allowed.
@@ -218,13 +227,10 @@ pub fn fit_tight(points: &[Point3<f64>], kinds: Kinds) -> (Fit, f64) {
     let hull_points: Vec<Point3<f32>> = points.iter().map(|p| p.cast()).collect();
     let hull = ConvexPolyhedron::from_convex_hull(&hull_points);
     let overreach = |f: &Fit| -> f64 {
-        let Some(hull) = &hull else {
-            return f.primitive.volume();
-        };
-        surface(f)
-            .iter()
-            .map(|p| hull.distance_to_local_point(&p.cast::<f32>(), true) as f64)
-            .fold(0.0, f64::max)
+        match &hull {
+            Some(hull) => reach_beyond(std::slice::from_ref(f), hull),
+            None => f.primitive.volume(),
+        }
     };
     candidates(points)
         .into_iter()
