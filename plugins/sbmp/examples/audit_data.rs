@@ -3,20 +3,22 @@
 //! the smallest clearance.
 //!
 //! ```text
-//! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes | --robot=FILE.urdf]
+//! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes | --robot=FILE.urdf] [--bullet]
 //! ```
 //!
 //! `ORIGINAL` is the unpacked original package (`scripts/fetch-original.sh`); `ENV` is
 //! Cage, Bookshelf or Table. Without `--meshes` the crate's own robot (primitives) is
 //! audited, with it the package's robot (its meshes as convex hulls), with `--robot` the
 //! given URDF and the SRDF beside it (`FILE.srdf`), set up as the environment's robot (a
-//! `describe_robot` output, say). The package's
+//! `describe_robot` output, say); `--bullet` counts shapes closer than PyBullet's contact
+//! threshold as colliding (`Contacts::Bullet`), as the original did. The package's
 //! geometry is used (its Bookshelf problems stand on the lowered shelf).
 
 use std::{path::Path, sync::Arc};
 
 use opof_sbmp::{
     audit::Audit,
+    collision::{Contacts, SELF_ALLOWANCE},
     dataset::{Folder, Maker},
     env::{Env, Geometry},
     robot::source::RobotSource,
@@ -26,18 +28,31 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let meshes = args.iter().any(|a| a == "--meshes");
     let file = args.iter().find_map(|a| a.strip_prefix("--robot="));
+    let contacts = if args.iter().any(|a| a == "--bullet") {
+        Contacts::Bullet
+    } else {
+        Contacts::Exact {
+            allowance: SELF_ALLOWANCE,
+        }
+    };
     let positional: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
     let [env, dir] = positional[..] else {
-        eprintln!("usage: audit_data ENV ORIGINAL [--meshes | --robot=FILE.urdf]");
+        eprintln!("usage: audit_data ENV ORIGINAL [--meshes | --robot=FILE.urdf] [--bullet]");
         std::process::exit(2);
     };
-    if let Err(e) = run(env, Path::new(dir), meshes, file) {
+    if let Err(e) = run(env, Path::new(dir), meshes, file, contacts) {
         eprintln!("error: {e}");
         std::process::exit(1);
     }
 }
 
-fn run(env: &str, dir: &Path, meshes: bool, file: Option<&str>) -> opof_sdk::Result<()> {
+fn run(
+    env: &str,
+    dir: &Path,
+    meshes: bool,
+    file: Option<&str>,
+    contacts: Contacts,
+) -> opof_sdk::Result<()> {
     let env = Env::parse(env)?;
     let source = if let Some(urdf) = file {
         RobotSource::File {
@@ -52,7 +67,8 @@ fn run(env: &str, dir: &Path, meshes: bool, file: Option<&str>) -> opof_sdk::Res
     };
     let robot = Arc::new(source.load()?);
     let d = robot.dof();
-    let maker = Maker::new(env, Geometry::Package, robot, source.description()?, false);
+    let maker = Maker::new(env, Geometry::Package, robot, source.description()?, false)
+        .with_contacts(contacts);
     let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d)?;
     let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
     let audit = Audit::of(&maker, &problems, problems.len())?;

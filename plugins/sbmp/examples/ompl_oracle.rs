@@ -14,7 +14,7 @@ use std::{
 };
 
 use opof_sbmp::{
-    collision::Checker,
+    collision::{Checker, Contacts},
     dataset::{Folder, Instance, Maker},
     env::{Env, Geometry, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
@@ -158,12 +158,13 @@ struct Original {
 
 static ORIGINALS: Mutex<Vec<Arc<Original>>> = Mutex::new(Vec::new());
 
-/// `env`'s problems in the unpacked original package at `dir` (train then test).
-fn original(env: Env, dir: &str) -> Option<Arc<Original>> {
+/// `env`'s problems in the unpacked original package at `dir` (train then test), its
+/// shapes colliding as `contacts` says.
+fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
     let mut originals = ORIGINALS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(o) = originals
         .iter()
-        .find(|o| o.maker.env == env && o.dir == dir)
+        .find(|o| o.maker.env == env && o.dir == dir && o.maker.shapes.contacts() == contacts)
     {
         return Some(o.clone());
     }
@@ -171,13 +172,16 @@ fn original(env: Env, dir: &str) -> Option<Arc<Original>> {
     let source = RobotSource::original(env.robot(), root);
     let robot = Arc::new(source.load().ok()?);
     let d = robot.dof();
-    let maker = Arc::new(Maker::new(
-        env,
-        Geometry::Package,
-        robot,
-        source.description().ok()?,
-        false,
-    ));
+    let maker = Arc::new(
+        Maker::new(
+            env,
+            Geometry::Package,
+            robot,
+            source.description().ok()?,
+            false,
+        )
+        .with_contacts(contacts),
+    );
     let folder = Folder::read(&root.join("datasets").join(env.name()), env, d).ok()?;
     let problems = folder
         .train
@@ -198,7 +202,8 @@ fn original(env: Env, dir: &str) -> Option<Arc<Original>> {
 /// unpacked original package at `dir` current (`plugins/sbmp/scripts/fetch-original.sh`),
 /// checked with the package's own robot, its meshes as convex hulls, and the package's
 /// geometry, states closer than `margin` metres to a collision counting as invalid
-/// (0: touching only). Writes its start and goal (`dim` values each) and returns 1, or 0 past the
+/// (0: touching only), and shapes colliding as PyBullet reported contacts when `bullet`
+/// is 1 (`Contacts::Bullet`), when they overlap when 0. Writes its start and goal (`dim` values each) and returns 1, or 0 past the
 /// last problem, or −1 on bad input (unknown environment, unreadable folder, `dim` not
 /// the robot's joint count).
 ///
@@ -211,6 +216,7 @@ pub unsafe extern "C" fn oracle_original(
     dir: *const c_char,
     index: usize,
     margin: f64,
+    bullet: i32,
     start: *mut f64,
     goal: *mut f64,
     dim: usize,
@@ -227,7 +233,12 @@ pub unsafe extern "C" fn oracle_original(
     };
     let made = catch_unwind(|| -> Option<Option<Current>> {
         let env = Env::parse(&env).ok()?;
-        let original = original(env, &dir)?;
+        let contacts = if bullet == 1 {
+            Contacts::Bullet
+        } else {
+            Contacts::Exact { allowance: 0.0 }
+        };
+        let original = original(env, &dir, contacts)?;
         if original.maker.space.dim() != dim {
             return None;
         }

@@ -50,6 +50,8 @@ def main():
     parser.add_argument("--planner", choices=sorted(BUDGET), default="RRTConnect")
     parser.add_argument("--problems", type=int, default=50, help="the first N training problems")
     parser.add_argument("--seed", type=int, default=0, help="seed of the experience weights")
+    parser.add_argument("--contacts", choices=["bullet", "exact"], default="bullet",
+                        help="shapes collide closer than PyBullet's contact threshold, or on overlap")
     parser.add_argument("--margin", type=float, default=0.0,
                         help="metres of clearance a valid state needs (0: touching only)")
     parser.add_argument(
@@ -71,8 +73,8 @@ def main():
     vector = ctypes.c_double * dim
     lib = ctypes.CDLL(args.library)
     lib.oracle_original.argtypes = [
-        ctypes.c_char_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.c_double, vector, vector,
-        ctypes.c_size_t]
+        ctypes.c_char_p, ctypes.c_char_p, ctypes.c_size_t, ctypes.c_double, ctypes.c_int32,
+        vector, vector, ctypes.c_size_t]
     lib.oracle_original.restype = ctypes.c_int32
     lib.oracle_valid.argtypes = [vector, ctypes.c_size_t]
     lib.oracle_valid.restype = ctypes.c_int32
@@ -94,7 +96,7 @@ def main():
     for i in range(args.problems):
         start, goal = vector(), vector()
         made = lib.oracle_original(args.env.encode(), str(root).encode(), i, args.margin,
-                                   start, goal, dim)
+                                   int(args.contacts == "bullet"), start, goal, dim)
         if made != 1:
             sys.exit(f"problem {i} of {args.env} in {root}: oracle_original answered {made}")
         lo, hi = vector(), vector()

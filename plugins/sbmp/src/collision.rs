@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use nalgebra::{Isometry3, Point3};
 use parry3d::{
-    bounding_volume::Aabb,
+    bounding_volume::{Aabb, BoundingVolume},
     query::{self, PointQuery},
     shape::SharedShape,
 };
@@ -46,6 +46,65 @@ struct Part {
     centre: Point3<f32>,
     radius: f32,
     moves: bool,
+    /// Bullet's contact threshold of the shape alone ([`Contacts::Bullet`]), 0 otherwise.
+    threshold: f32,
+}
+
+/// When two shapes count as colliding.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Contacts {
+    /// When they overlap; two robot links when they overlap by more than `allowance`
+    /// metres ([`SELF_ALLOWANCE`] for the project's primitive models, which reach
+    /// beyond the meshes they enclose).
+    Exact {
+        /// The self-collision allowance.
+        allowance: f64,
+    },
+    /// As PyBullet reported contacts to the original: two pieces whose world boxes
+    /// (grown by [`BULLET_MARGIN`]) overlap and which are closer than [`BULLET_CONTACT_FACTOR`] × the smaller
+    /// bounding radius of their bodies (a link's shapes in its centre-of-mass frame, an
+    /// object's pieces in its frame; the radius is the distance from the frame's
+    /// origin to the centre of the body's box plus the box's half-diagonal: Bullet's
+    /// contact breaking threshold), so a forearm counts as touching the cage about
+    /// 5 mm away and a finger tip the cube 1 mm away.
+    Bullet,
+}
+
+/// Bullet's default contact breaking threshold factor (`gContactBreakingThreshold`).
+pub const BULLET_CONTACT_FACTOR: f64 = 0.02;
+
+/// The collision margin PyBullet gives every convex mesh piece (metres): Bullet's
+/// distances are between the pieces grown by it, so two pieces are this much closer
+/// to it, each. Measured: with it our checker and PyBullet agree on 1194 of 1200
+/// perturbed Cage states (1 mm less: 1184; 1 mm more: 1189, 6 of them stricter).
+pub const BULLET_MARGIN: f64 = 0.001;
+
+impl Contacts {
+    /// The contact threshold of a body whose shapes fill `extent` in its frame.
+    fn threshold(self, extent: &Aabb) -> f32 {
+        match self {
+            Contacts::Exact { .. } => 0.0,
+            Contacts::Bullet => {
+                let disc = extent.center().coords.norm() + extent.half_extents().norm();
+                BULLET_CONTACT_FACTOR as f32 * disc
+            }
+        }
+    }
+
+    /// What two pieces' margins add to their contact threshold.
+    fn margins(self) -> f32 {
+        match self {
+            Contacts::Exact { .. } => 0.0,
+            Contacts::Bullet => 2.0 * BULLET_MARGIN as f32,
+        }
+    }
+
+    fn allowance(self) -> f32 {
+        match self {
+            Contacts::Exact { allowance } => allowance as f32,
+            Contacts::Bullet => 0.0,
+        }
+    }
 }
 
 /// The scene-independent part of a checker: the robot's shapes and its self pairs.
@@ -53,7 +112,7 @@ pub struct RobotShapes {
     robot: Arc<Robot>,
     parts: Vec<Part>,
     self_pairs: Vec<(u16, u16)>,
-    allowance: f32,
+    contacts: Contacts,
     always: Vec<(String, String)>,
 }
 
@@ -73,8 +132,20 @@ impl RobotShapes {
     /// that overlap (by more than `allowance`) in at least 95% of 1000 random
     /// configurations within the joint limits.
     pub fn new(robot: Arc<Robot>, allowance: f64) -> Self {
+        Self::with_contacts(robot, Contacts::Exact { allowance })
+    }
+
+    /// As [`RobotShapes::new`], two shapes colliding as `contacts` says (the
+    /// always-colliding pairs found under the same rule).
+    pub fn with_contacts(robot: Arc<Robot>, contacts: Contacts) -> Self {
         let mut parts = Vec::new();
         for (l, link) in robot.links.iter().enumerate() {
+            let to_mass = link.inertial.inverse();
+            let extent = link
+                .colliders
+                .iter()
+                .map(|c| c.shape.compute_aabb(&(to_mass * c.origin)))
+                .reduce(|a, b| a.merged(&b));
             for c in &link.colliders {
                 let sphere = c.shape.compute_bounding_sphere(&c.origin);
                 parts.push(Part {
@@ -84,6 +155,7 @@ impl RobotShapes {
                     centre: sphere.center,
                     radius: sphere.radius,
                     moves: robot.mover[l].is_some(),
+                    threshold: extent.map_or(0.0, |e| contacts.threshold(&e)),
                 });
             }
         }
@@ -105,7 +177,7 @@ impl RobotShapes {
             robot,
             parts,
             self_pairs,
-            allowance: allowance as f32,
+            contacts,
             always: Vec::new(),
         }
         .without_always_colliding()
@@ -162,6 +234,11 @@ impl RobotShapes {
     pub fn self_pairs(&self) -> usize {
         self.self_pairs.len()
     }
+
+    /// When two shapes count as colliding.
+    pub fn contacts(&self) -> Contacts {
+        self.contacts
+    }
 }
 
 /// An obstacle in the check's tables.
@@ -170,13 +247,15 @@ struct Placed {
     shape: SharedShape,
     pose: Isometry3<f32>,
     aabb: Aabb,
+    threshold: f32,
 }
 
 /// A state-validity checker for one robot in one scene.
 pub struct Checker {
     shapes: Arc<RobotShapes>,
     obstacles: Vec<Placed>,
-    margin: f32,
+    /// The margin asked for plus what the contact rule adds to every pair.
+    near: f32,
     allowance: f32,
     poses: Vec<Isometry3<f64>>,
     world: Vec<Isometry3<f32>>,
@@ -188,6 +267,16 @@ impl Checker {
     /// A checker of `shapes` among `obstacles`; states closer than `margin` (metres) to
     /// a collision count as invalid (0: touching only).
     pub fn new(shapes: Arc<RobotShapes>, obstacles: &[Obstacle], margin: f64) -> Self {
+        let contacts = shapes.contacts;
+        // An object's threshold comes from the box of all its pieces.
+        let object_threshold = |name: &str| {
+            obstacles
+                .iter()
+                .filter(|o| o.object == name)
+                .map(|o| o.extent)
+                .reduce(|a, b| a.merged(&b))
+                .map_or(0.0, |e| contacts.threshold(&e))
+        };
         let obstacles = obstacles
             .iter()
             .map(|o| {
@@ -197,15 +286,16 @@ impl Checker {
                     aabb: o.shape.compute_aabb(&pose),
                     shape: o.shape.clone(),
                     pose,
+                    threshold: object_threshold(o.object),
                 }
             })
             .collect();
         let n = shapes.parts.len();
-        let allowance = shapes.allowance;
+        let allowance = contacts.allowance();
         Checker {
             shapes,
             obstacles,
-            margin: margin as f32,
+            near: margin as f32 + contacts.margins(),
             allowance,
             poses: Vec::new(),
             world: vec![Isometry3::identity(); n],
@@ -250,12 +340,15 @@ impl Checker {
             if !part.moves {
                 continue;
             }
-            let reach = part.radius + self.margin;
             for o in &self.obstacles {
-                if o.aabb.distance_to_local_point(&self.centres[k], true) > reach {
+                let near = self.near + part.threshold.min(o.threshold);
+                if o.aabb.distance_to_local_point(&self.centres[k], true) > part.radius + near {
                     continue;
                 }
-                if self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape) {
+                if self.boxes_apart(k, &o.aabb) {
+                    continue;
+                }
+                if self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape, near) {
                     return true;
                 }
             }
@@ -273,27 +366,51 @@ impl Checker {
     /// Whether robot shapes `i` and `j`, as placed, collide.
     fn pair_hits(&self, i: usize, j: usize) -> bool {
         let parts = &self.shapes.parts;
-        let reach = parts[i].radius + parts[j].radius + self.margin;
+        let near = self.near + parts[i].threshold.min(parts[j].threshold);
+        let reach = parts[i].radius + parts[j].radius + near;
         if (self.centres[i] - self.centres[j]).norm_squared() > reach * reach {
             return false;
+        }
+        if self.shapes.contacts == Contacts::Bullet {
+            let aabb = parts[j].shape.compute_aabb(&self.world[j]);
+            if self.boxes_apart(i, &aabb) {
+                return false;
+            }
         }
         self.overlap(
             &self.world[i],
             &*parts[i].shape,
             &self.world[j],
             &*parts[j].shape,
+            near,
         )
     }
 
-    /// Whether two robot shapes overlap by more than the self-collision allowance.
+    /// Under [`Contacts::Bullet`], whether robot shape `k`'s world box misses `other`
+    /// (Bullet tests two pieces only when their boxes overlap); never otherwise.
+    fn boxes_apart(&self, k: usize, other: &Aabb) -> bool {
+        if self.shapes.contacts != Contacts::Bullet {
+            return false;
+        }
+        // Both boxes grown by their pieces' margins, as Bullet's are.
+        let grown = self.shapes.parts[k]
+            .shape
+            .compute_aabb(&self.world[k])
+            .loosened(2.0 * BULLET_MARGIN as f32);
+        !grown.intersects(other)
+    }
+
+    /// Whether two robot shapes, `near` metres apart or closer, overlap by more than the
+    /// self-collision allowance.
     fn overlap(
         &self,
         a: &Isometry3<f32>,
         sa: &dyn parry3d::shape::Shape,
         b: &Isometry3<f32>,
         sb: &dyn parry3d::shape::Shape,
+        near: f32,
     ) -> bool {
-        if !self.touch(a, sa, b, sb) {
+        if !self.touch(a, sa, b, sb, near) {
             return false;
         }
         if self.allowance <= 0.0 {
@@ -306,15 +423,17 @@ impl Checker {
         }
     }
 
+    /// Whether two shapes are closer than `near` metres (touch when `near` is 0).
     fn touch(
         &self,
         a: &Isometry3<f32>,
         sa: &dyn parry3d::shape::Shape,
         b: &Isometry3<f32>,
         sb: &dyn parry3d::shape::Shape,
+        near: f32,
     ) -> bool {
-        if self.margin > 0.0 {
-            query::distance(a, sa, b, sb).map_or(true, |d| d < self.margin)
+        if near > 0.0 {
+            query::distance(a, sa, b, sb).map_or(true, |d| d < near)
         } else {
             query::intersection_test(a, sa, b, sb).unwrap_or(true)
         }
@@ -330,7 +449,10 @@ impl Checker {
         let mut found = Vec::new();
         for (k, part) in parts.iter().enumerate().filter(|(_, p)| p.moves) {
             for o in &self.obstacles {
-                if self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape) {
+                let near = self.near + part.threshold.min(o.threshold);
+                if !self.boxes_apart(k, &o.aabb)
+                    && self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape, near)
+                {
                     found.push((link(k), o.object.to_string()));
                 }
             }
@@ -451,5 +573,40 @@ mod tests {
     fn joint_limits_make_states_invalid_before_geometry() {
         let mut c = checker(Env::Cage, &cage_at(0.7));
         assert!(!c.valid(&[0.0, -PI / 2.0, 3.2, 0.0, 0.0, 0.0]));
+    }
+
+    #[test]
+    fn bullet_contacts_count_near_misses_as_the_original_did() {
+        let robot = Arc::new(Builtin::Ur5.robot().unwrap());
+        let up = [0.0, -PI / 2.0, 0.0, 0.0, 0.0, 0.0];
+        // A wide wall beside the raised arm, turned 30° about the vertical so that its
+        // box overlaps the arm's; placed `gap` metres from the arm's nearest link.
+        let wall = |x: f64| {
+            let shape = SharedShape::cuboid(0.005, 1.0, 1.0);
+            Obstacle {
+                object: "wall",
+                extent: shape.compute_local_aabb(),
+                shape,
+                // Moved along its own normal, so the gap changes as `x` does.
+                pose: Isometry3::new(
+                    nalgebra::Vector3::new(x * (PI / 6.0).cos(), x * (PI / 6.0).sin(), 1.0),
+                    nalgebra::Vector3::z() * (PI / 6.0),
+                ),
+            }
+        };
+        let exact = Arc::new(RobotShapes::new(robot.clone(), SELF_ALLOWANCE));
+        let bullet = Arc::new(RobotShapes::with_contacts(robot, Contacts::Bullet));
+        let at_gap = |gap: f64| {
+            let (d, _) = Checker::new(exact.clone(), &[wall(0.5)], 0.0).clearance(&up);
+            let x = 0.5 - (d - gap);
+            let mut e = Checker::new(exact.clone(), &[wall(x)], 0.0);
+            let mut b = Checker::new(bullet.clone(), &[wall(x)], 0.0);
+            (e.valid(&up), b.valid(&up))
+        };
+        // 3 mm away: touching for Bullet (the margins alone make 2 mm, the link's size
+        // adds more), free for the exact rule; 5 cm away: free for both.
+        assert_eq!(at_gap(0.003), (true, false));
+        assert_eq!(at_gap(0.05), (true, true));
+        assert!(at_gap(-0.003) == (false, false));
     }
 }

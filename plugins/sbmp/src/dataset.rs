@@ -17,7 +17,7 @@ use opof_sdk::{
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    collision::{Checker, RobotShapes, SELF_ALLOWANCE},
+    collision::{Checker, Contacts, RobotShapes, SELF_ALLOWANCE},
     env::{Env, Geometry, Scene},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
     robot::{ik::IkSettings, source::fnv1a, Robot},
@@ -106,6 +106,15 @@ impl Maker {
         }
     }
 
+    /// This maker with shapes colliding as `contacts` says.
+    pub fn with_contacts(mut self, contacts: Contacts) -> Maker {
+        self.shapes = Arc::new(RobotShapes::with_contacts(
+            self.shapes.robot().clone(),
+            contacts,
+        ));
+        self
+    }
+
     /// The robot.
     pub fn robot(&self) -> &Arc<Robot> {
         self.shapes.robot()
@@ -114,13 +123,17 @@ impl Maker {
     /// A name for everything that decides what [`Maker::make`] makes: the generator's
     /// version, the environment, geometry, robot model, budget and the data seed.
     pub fn fingerprint(&self, data_seed: u64) -> String {
+        let contacts = match self.shapes.contacts() {
+            Contacts::Exact { allowance } => allowance.to_string(),
+            Contacts::Bullet => "bullet".to_string(),
+        };
         let text = format!(
             "{}{:?}{}{}{}",
             self.robot_description,
             self.geometry,
             self.solve_iterations,
             self.interpolate,
-            SELF_ALLOWANCE
+            contacts
         );
         format!(
             "v2-{}-{data_seed}-{:016x}",

@@ -18,6 +18,7 @@ use opof_sdk::{
 };
 
 use crate::{
+    collision::{Contacts, SELF_ALLOWANCE},
     dataset::{Cache, Folder, Instance, List, Maker, Solved},
     env::{Env, Geometry},
     planner::{
@@ -300,6 +301,11 @@ impl DomainFactory for SbmpHyp {
             "the original opof_sbmp package, unpacked (scripts/fetch-original.sh): its dataset of env and its robot, meshes as convex hulls",
         )
         .optional(
+            "contacts",
+            Value::None,
+            "exact (shapes collide when they overlap) or bullet (closer than PyBullet's contact threshold, as the original counted); default bullet with original=, else exact",
+        )
+        .optional(
             "sigma",
             Value::Float(0.2),
             "σ of the experience sampler, divided by the number of joints as in the original",
@@ -401,13 +407,25 @@ impl DomainFactory for SbmpHyp {
         }
         let data_seed = args.get::<i64>("data_seed")? as u64;
         let sigma: f64 = args.get("sigma")?;
+        let contacts = match args.get::<Option<String>>("contacts")?.as_deref() {
+            Some("bullet") => Contacts::Bullet,
+            Some("exact") => Contacts::Exact {
+                allowance: SELF_ALLOWANCE,
+            },
+            None if original.is_some() => Contacts::Bullet,
+            None => Contacts::Exact {
+                allowance: SELF_ALLOWANCE,
+            },
+            Some(other) => bail!("unknown contacts '{other}': use exact or bullet"),
+        };
         let maker = Maker::new(
             env,
             geometry,
             robot,
             source.description()?,
             profile == Profile::Package && env == Env::Bookshelf,
-        );
+        )
+        .with_contacts(contacts);
         Ok(SbmpHyp {
             spec: args.canonical(),
             shared: Arc::new(Shared {

@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use opof_sdk::{bail, rand::Rng, Result};
-use parry3d::shape::SharedShape;
+use parry3d::{bounding_volume::Aabb, shape::SharedShape};
 use serde::{Deserialize, Serialize};
 
 use crate::robot::builtin::Builtin;
@@ -39,6 +39,27 @@ pub struct Obstacle {
     pub shape: SharedShape,
     /// Its world pose.
     pub pose: Isometry3<f64>,
+    /// The piece's box in its object's frame (the object's mesh is the union of its
+    /// pieces; [`Contacts::Bullet`](crate::collision::Contacts::Bullet) sizes the
+    /// object's contact threshold from the union's box).
+    pub extent: Aabb,
+}
+
+impl Obstacle {
+    /// `shape`, placed at `offset` in its object's frame, with its object at `at`.
+    fn new(
+        object: &'static str,
+        shape: SharedShape,
+        at: &Isometry3<f64>,
+        offset: Isometry3<f64>,
+    ) -> Obstacle {
+        Obstacle {
+            object,
+            extent: shape.compute_aabb(&offset.cast::<f32>()),
+            shape,
+            pose: at * offset,
+        }
+    }
 }
 
 /// A scene: the world pose of each named object, as in the original's scene files.
@@ -160,22 +181,27 @@ fn boxes(object: &'static str, at: &Isometry3<f64>, parts: &[Part]) -> Vec<Obsta
         .iter()
         .map(|p| {
             let half = p.size.map(|s| s / 2.0);
-            Obstacle {
+            Obstacle::new(
                 object,
-                shape: SharedShape::cuboid(half[0] as f32, half[1] as f32, half[2] as f32),
-                pose: at * Translation3::new(p.centre[0], p.centre[1], p.centre[2]),
-            }
+                SharedShape::cuboid(half[0] as f32, half[1] as f32, half[2] as f32),
+                at,
+                Translation3::new(p.centre[0], p.centre[1], p.centre[2]).into(),
+            )
         })
         .collect()
 }
 
 /// A z-axis cylinder obstacle (parry's cylinders run along y).
 fn cylinder(object: &'static str, at: &Isometry3<f64>, radius: f64, height: f64) -> Obstacle {
-    Obstacle {
+    Obstacle::new(
         object,
-        shape: SharedShape::cylinder(height as f32 / 2.0, radius as f32),
-        pose: at * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI / 2.0),
-    }
+        SharedShape::cylinder(height as f32 / 2.0, radius as f32),
+        at,
+        Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI / 2.0),
+        ),
+    )
 }
 
 /// The convex hull of two z cylinders (32-gons), as the original's single-object OBJ
@@ -194,11 +220,12 @@ fn bar_pair(object: &'static str, at: &Isometry3<f64>, bars: [[f64; 2]; 2]) -> O
             }
         }
     }
-    Obstacle {
+    Obstacle::new(
         object,
-        shape: SharedShape::convex_hull(&points).expect("two bars have a hull"),
-        pose: *at,
-    }
+        SharedShape::convex_hull(&points).expect("two bars have a hull"),
+        at,
+        Isometry3::identity(),
+    )
 }
 
 impl Env {
@@ -253,11 +280,12 @@ impl Env {
             Env::Cage => {
                 let mut o = boxes("cage", &pose("cage")?, &CAGE);
                 let h = CUBE / 2.0;
-                o.push(Obstacle {
-                    object: "cube",
-                    shape: SharedShape::cuboid(h as f32, h as f32, h as f32),
-                    pose: pose("cube")?,
-                });
+                o.push(Obstacle::new(
+                    "cube",
+                    SharedShape::cuboid(h as f32, h as f32, h as f32),
+                    &pose("cube")?,
+                    Isometry3::identity(),
+                ));
                 o
             }
             Env::Bookshelf => {

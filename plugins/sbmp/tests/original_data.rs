@@ -12,9 +12,15 @@ use std::{path::PathBuf, sync::Arc};
 
 use opof_sbmp::{
     audit::Audit,
+    collision::{Contacts, SELF_ALLOWANCE},
     dataset::{Folder, Maker},
     env::{Env, Geometry},
     robot::source::RobotSource,
+};
+
+/// Shapes collide when they overlap (links by more than the default allowance).
+const EXACT: Contacts = Contacts::Exact {
+    allowance: SELF_ALLOWANCE,
 };
 
 /// The unpacked package, from `OPOF_SBMP_ORIGINAL`.
@@ -25,9 +31,9 @@ fn original() -> PathBuf {
     PathBuf::from(dir)
 }
 
-/// The audit of `env`'s problems with the package's robot, the bases of the first
-/// `with_bases` problems included.
-fn audit(env: Env, with_bases: usize) -> Audit {
+/// The audit of `env`'s problems with the package's robot, shapes colliding as
+/// `contacts` says, the bases of the first `with_bases` problems included.
+fn audit(env: Env, with_bases: usize, contacts: Contacts) -> Audit {
     let dir = original();
     let source = RobotSource::original(env.robot(), &dir);
     let robot = Arc::new(source.load().unwrap());
@@ -38,15 +44,16 @@ fn audit(env: Env, with_bases: usize) -> Audit {
         robot,
         source.description().unwrap(),
         false,
-    );
+    )
+    .with_contacts(contacts);
     let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d).unwrap();
     assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
     let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
     Audit::of(&maker, &problems, with_bases).unwrap()
 }
 
-fn check(env: Env, with_bases: usize) {
-    let audit = audit(env, with_bases);
+fn check(env: Env, with_bases: usize, contacts: Contacts) {
+    let audit = audit(env, with_bases, contacts);
     assert!(audit.all_valid(), "{env:?}: {audit}");
     assert!(audit.waypoints > 0 && audit.motions > 0, "{env:?}: {audit}");
     // The original's states keep at least a couple of millimetres clear; none touches.
@@ -58,13 +65,13 @@ fn check(env: Env, with_bases: usize) {
 #[test]
 #[ignore = "needs the original package's files: see the module comment"]
 fn the_originals_cage_problems_are_valid() {
-    check(Env::Cage, 200);
+    check(Env::Cage, 200, EXACT);
 }
 
 #[test]
 #[ignore = "needs the original package's files: see the module comment"]
 fn the_originals_table_problems_are_valid() {
-    check(Env::Table, 200);
+    check(Env::Table, 200, EXACT);
 }
 
 #[test]
@@ -72,5 +79,13 @@ fn the_originals_table_problems_are_valid() {
 fn the_originals_bookshelf_problems_are_valid() {
     // The package's Bookshelf bases are interpolated densely (730,000 waypoints): the
     // first 50, the experience library, are enough here.
-    check(Env::Bookshelf, 50);
+    check(Env::Bookshelf, 50, EXACT);
+}
+
+#[test]
+#[ignore = "needs the original package's files: see the module comment"]
+fn the_originals_cage_problems_are_valid_under_bullets_contact_rule() {
+    // PyBullet's near contacts (`Contacts::Bullet`) reject none of the original's Cage
+    // states either: it accepted them under that rule.
+    check(Env::Cage, 200, Contacts::Bullet);
 }

@@ -65,6 +65,9 @@ pub struct Link {
     pub name: String,
     /// The collision geometry (empty for frame-only links).
     pub colliders: Vec<Collider>,
+    /// Link frame → its centre-of-mass frame (the URDF's inertial origin), where Bullet
+    /// places the link's collision shapes.
+    pub inertial: Isometry3<f32>,
 }
 
 /// How a robot is set up for planning: which joints the planner moves, where the others

@@ -78,9 +78,11 @@ impl Robot {
                     origin: (origin * inner).cast::<f32>(),
                 });
             }
+            let inertial = pose(*l.inertial.origin.xyz, *l.inertial.origin.rpy).cast::<f32>();
             links.push(Link {
                 name: l.name.clone(),
                 colliders,
+                inertial,
             });
         }
         let mut joints = Vec::with_capacity(model.joints.len());
