@@ -74,9 +74,9 @@ pub enum Contacts {
 pub const BULLET_CONTACT_FACTOR: f64 = 0.02;
 
 /// The collision margin PyBullet gives every convex mesh piece (metres): Bullet's
-/// distances are between the pieces grown by it, so two pieces are this much closer
-/// to it, each. Measured: with it our checker and PyBullet agree on 1194 of 1200
-/// perturbed Cage states (1 mm less: 1184; 1 mm more: 1189, 6 of them stricter).
+/// boxes and distances are those of the pieces grown by it. Measured: with it our
+/// checker and PyBullet agree on 1197 of 1200 perturbed Cage states, never stricter
+/// (without it 1166; with 3 mm a pair instead of 2, 6 of the 1200 stricter).
 pub const BULLET_MARGIN: f64 = 0.001;
 
 impl Contacts {
