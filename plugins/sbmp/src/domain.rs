@@ -958,5 +958,7 @@ mod tests {
         assert!(robot.contains("leave out robot="), "{robot}");
         let shelf = error(&format!("SBMPHyp[Bookshelf, RRTConnect, original={dir}]"));
         assert!(shelf.contains("add profile=package"), "{shelf}");
+        let contacts = error("SBMPHyp[Cage, RRTConnect, contacts=soft]");
+        assert!(contacts.contains("use exact or bullet"), "{contacts}");
     }
 }
