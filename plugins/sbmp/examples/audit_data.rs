@@ -67,8 +67,14 @@ fn run(
     };
     let robot = Arc::new(source.load()?);
     let d = robot.dof();
-    let maker = Maker::new(env, Geometry::Package, robot, source.description()?, false)
-        .with_contacts(contacts);
+    let maker = Maker::with_contacts(
+        env,
+        Geometry::Package,
+        robot,
+        source.description()?,
+        false,
+        contacts,
+    );
     let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d)?;
     let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
     let audit = Audit::of(&maker, &problems, problems.len())?;

@@ -172,16 +172,14 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
     let source = RobotSource::original(env.robot(), root);
     let robot = Arc::new(source.load().ok()?);
     let d = robot.dof();
-    let maker = Arc::new(
-        Maker::new(
-            env,
-            Geometry::Package,
-            robot,
-            source.description().ok()?,
-            false,
-        )
-        .with_contacts(contacts),
-    );
+    let maker = Arc::new(Maker::with_contacts(
+        env,
+        Geometry::Package,
+        robot,
+        source.description().ok()?,
+        false,
+        contacts,
+    ));
     let folder = Folder::read(&root.join("datasets").join(env.name()), env, d).ok()?;
     let problems = folder
         .train

@@ -5,7 +5,9 @@
 //! tested against the scene, and links rigidly attached to each other (no planning
 //! joint between them) are not tested against each other. Each test is culled first by
 //! the link shape's bounding sphere (against the obstacle's AABB or the other link's
-//! sphere), so exact tests are rare.
+//! sphere), so exact tests are rare. Shapes collide when they overlap, or, as the
+//! original's PyBullet counted contacts, when they come closer than Bullet's contact
+//! threshold ([`Contacts`]).
 
 use std::sync::Arc;
 
@@ -46,7 +48,8 @@ struct Part {
     centre: Point3<f32>,
     radius: f32,
     moves: bool,
-    /// Bullet's contact threshold of the shape alone ([`Contacts::Bullet`]), 0 otherwise.
+    /// Bullet's contact threshold of the shape's link, a body ([`Contacts::Bullet`]);
+    /// 0 otherwise.
     threshold: f32,
 }
 
@@ -61,8 +64,8 @@ pub enum Contacts {
         allowance: f64,
     },
     /// As PyBullet reported contacts to the original: two pieces whose world boxes
-    /// (grown by [`BULLET_MARGIN`]) overlap and which are closer than [`BULLET_CONTACT_FACTOR`] × the smaller
-    /// bounding radius of their bodies (a link's shapes in its centre-of-mass frame, an
+    /// (grown by [`BULLET_MARGIN`]) overlap and which are closer than
+    /// [`BULLET_CONTACT_FACTOR`] × the smaller bounding radius of their bodies (a link's shapes in its centre-of-mass frame, an
     /// object's pieces in its frame; the radius is the distance from the frame's
     /// origin to the centre of the body's box plus the box's half-diagonal: Bullet's
     /// contact breaking threshold), so a forearm counts as touching the cage about

@@ -94,25 +94,31 @@ impl Maker {
         robot_description: String,
         interpolate: bool,
     ) -> Maker {
+        let exact = Contacts::Exact {
+            allowance: SELF_ALLOWANCE,
+        };
+        Self::with_contacts(env, geometry, robot, robot_description, interpolate, exact)
+    }
+
+    /// As [`Maker::new`], shapes colliding as `contacts` says.
+    pub fn with_contacts(
+        env: Env,
+        geometry: Geometry,
+        robot: Arc<Robot>,
+        robot_description: String,
+        interpolate: bool,
+        contacts: Contacts,
+    ) -> Maker {
         let space = robot.space();
         Maker {
             env,
             geometry,
-            shapes: Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
+            shapes: Arc::new(RobotShapes::with_contacts(robot, contacts)),
             robot_description,
             space,
             solve_iterations: ACCEPT_ITERATIONS,
             interpolate,
         }
-    }
-
-    /// This maker with shapes colliding as `contacts` says.
-    pub fn with_contacts(mut self, contacts: Contacts) -> Maker {
-        self.shapes = Arc::new(RobotShapes::with_contacts(
-            self.shapes.robot().clone(),
-            contacts,
-        ));
-        self
     }
 
     /// The robot.

@@ -418,14 +418,14 @@ impl DomainFactory for SbmpHyp {
             },
             Some(other) => bail!("unknown contacts '{other}': use exact or bullet"),
         };
-        let maker = Maker::new(
+        let maker = Maker::with_contacts(
             env,
             geometry,
             robot,
             source.description()?,
             profile == Profile::Package && env == Env::Bookshelf,
-        )
-        .with_contacts(contacts);
+            contacts,
+        );
         Ok(SbmpHyp {
             spec: args.canonical(),
             shared: Arc::new(Shared {

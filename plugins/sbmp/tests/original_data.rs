@@ -38,14 +38,14 @@ fn audit(env: Env, with_bases: usize, contacts: Contacts) -> Audit {
     let source = RobotSource::original(env.robot(), &dir);
     let robot = Arc::new(source.load().unwrap());
     let d = robot.dof();
-    let maker = Maker::new(
+    let maker = Maker::with_contacts(
         env,
         Geometry::Package,
         robot,
         source.description().unwrap(),
         false,
-    )
-    .with_contacts(contacts);
+        contacts,
+    );
     let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d).unwrap();
     assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
     let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
