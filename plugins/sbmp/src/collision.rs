@@ -68,8 +68,8 @@ pub enum Contacts {
     /// [`BULLET_CONTACT_FACTOR`] × the smaller bounding radius of their bodies (a link's shapes in its centre-of-mass frame, an
     /// object's pieces in its frame; the radius is the distance from the frame's
     /// origin to the centre of the body's box plus the box's half-diagonal: Bullet's
-    /// contact breaking threshold), so a forearm counts as touching the cage about
-    /// 5 mm away and a finger tip the cube 1 mm away.
+    /// contact breaking threshold) plus both pieces' margins, so a UR5 forearm counts
+    /// as touching the cage up to about 8 mm away and a finger tip the cube 3 mm.
     Bullet,
 }
 
