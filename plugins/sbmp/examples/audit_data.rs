@@ -14,12 +14,12 @@
 //! threshold as colliding (`Contacts::Bullet`), as the original did. The package's
 //! geometry is used (its Bookshelf problems stand on the lowered shelf).
 
-use std::{path::Path, sync::Arc};
+use std::path::Path;
 
 use opof_sbmp::{
     audit::Audit,
     collision::{Contacts, SELF_ALLOWANCE},
-    dataset::{Folder, Maker},
+    dataset::{original_problems, Folder, Maker},
     env::{Env, Geometry},
     robot::source::RobotSource,
 };
@@ -65,18 +65,9 @@ fn run(
     } else {
         RobotSource::Builtin(env.robot())
     };
-    let robot = Arc::new(source.load()?);
-    let d = robot.dof();
-    let maker = Maker::with_contacts(
-        env,
-        Geometry::Package,
-        robot,
-        source.description()?,
-        false,
-        contacts,
-    );
-    let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d)?;
-    let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
+    let maker = Maker::from_source(env, Geometry::Package, &source, false, contacts)?;
+    let d = maker.robot().dof();
+    let problems = Folder::read(&original_problems(dir, env), env, d)?.into_all();
     let audit = Audit::of(&maker, &problems, problems.len())?;
     println!("{audit}");
     Ok(())

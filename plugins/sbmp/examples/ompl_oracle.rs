@@ -14,8 +14,8 @@ use std::{
 };
 
 use opof_sbmp::{
-    collision::{Checker, Contacts},
-    dataset::{Folder, Instance, Maker},
+    collision::{Checker, Contacts, SELF_ALLOWANCE},
+    dataset::{original_problems, Folder, Instance, Maker},
     env::{Env, Geometry, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
     robot::source::RobotSource,
@@ -44,14 +44,10 @@ fn maker(env: Env) -> Option<Arc<Maker>> {
         return Some(m.clone());
     }
     let source = RobotSource::Builtin(env.robot());
-    let robot = Arc::new(source.load().ok()?);
-    let m = Arc::new(Maker::new(
-        env,
-        Geometry::Paper,
-        robot,
-        source.description().ok()?,
-        false,
-    ));
+    let exact = Contacts::Exact {
+        allowance: SELF_ALLOWANCE,
+    };
+    let m = Arc::new(Maker::from_source(env, Geometry::Paper, &source, false, exact).ok()?);
     makers.push(m.clone());
     Some(m)
 }
@@ -170,21 +166,13 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
     }
     let root = std::path::Path::new(dir);
     let source = RobotSource::original(env.robot(), root);
-    let robot = Arc::new(source.load().ok()?);
-    let d = robot.dof();
-    let maker = Arc::new(Maker::with_contacts(
-        env,
-        Geometry::Package,
-        robot,
-        source.description().ok()?,
-        false,
-        contacts,
-    ));
-    let folder = Folder::read(&root.join("datasets").join(env.name()), env, d).ok()?;
-    let problems = folder
-        .train
+    let maker =
+        Arc::new(Maker::from_source(env, Geometry::Package, &source, false, contacts).ok()?);
+    let d = maker.robot().dof();
+    let problems = Folder::read(&original_problems(root, env), env, d)
+        .ok()?
+        .into_all()
         .into_iter()
-        .chain(folder.test)
         .map(|s| s.instance)
         .collect();
     let o = Arc::new(Original {
@@ -201,9 +189,9 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
 /// checked with the package's own robot, its meshes as convex hulls, and the package's
 /// geometry, states closer than `margin` metres to a collision counting as invalid
 /// (0: touching only), and shapes colliding as PyBullet reported contacts when `bullet`
-/// is 1 (`Contacts::Bullet`), when they overlap when 0. Writes its start and goal (`dim` values each) and returns 1, or 0 past the
-/// last problem, or −1 on bad input (unknown environment, unreadable folder, `dim` not
-/// the robot's joint count).
+/// is 1 (`Contacts::Bullet`), when they overlap when 0. Writes its start and goal
+/// (`dim` values each) and returns 1, or 0 past the last problem, or −1 on bad input
+/// (unknown environment, unreadable folder, `dim` not the robot's joint count).
 ///
 /// # Safety
 /// `env` and `dir` are NUL-terminated strings; `start` and `goal` point to `dim`

@@ -4,7 +4,7 @@
 
 use std::{
     collections::HashMap,
-    path::Path,
+    path::{Path, PathBuf},
     sync::{Arc, Mutex, OnceLock},
 };
 
@@ -20,7 +20,11 @@ use crate::{
     collision::{Checker, Contacts, RobotShapes, SELF_ALLOWANCE},
     env::{Env, Geometry, Scene},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
-    robot::{ik::IkSettings, source::fnv1a, Robot},
+    robot::{
+        ik::IkSettings,
+        source::{fnv1a, RobotSource},
+        Robot,
+    },
     space::Space,
 };
 
@@ -119,6 +123,26 @@ impl Maker {
             solve_iterations: ACCEPT_ITERATIONS,
             interpolate,
         }
+    }
+
+    /// As [`Maker::with_contacts`], with the robot of `source` (loaded and described).
+    pub fn from_source(
+        env: Env,
+        geometry: Geometry,
+        source: &RobotSource,
+        interpolate: bool,
+        contacts: Contacts,
+    ) -> Result<Maker> {
+        let robot = Arc::new(source.load()?);
+        let description = source.description()?;
+        Ok(Self::with_contacts(
+            env,
+            geometry,
+            robot,
+            description,
+            interpolate,
+            contacts,
+        ))
     }
 
     /// The robot.
@@ -464,6 +488,18 @@ impl Folder {
             Ok(Folder { train: all, test })
         }
     }
+}
+
+impl Folder {
+    /// Every problem: the training problems, then the test problems.
+    pub fn into_all(self) -> Vec<Solved> {
+        self.train.into_iter().chain(self.test).collect()
+    }
+}
+
+/// Where the unpacked original package at `dir` keeps `env`'s problems.
+pub fn original_problems(dir: &Path, env: Env) -> PathBuf {
+    dir.join("datasets").join(env.name())
 }
 
 fn read_list(dir: &Path, env: Env, d: usize, most: Option<usize>) -> Result<Vec<Solved>> {

@@ -19,7 +19,7 @@ use opof_sdk::{
 
 use crate::{
     collision::{Contacts, SELF_ALLOWANCE},
-    dataset::{Cache, Folder, Instance, List, Maker, Solved},
+    dataset::{original_problems, Cache, Folder, Instance, List, Maker, Solved},
     env::{Env, Geometry},
     planner::{
         experience::{ExperienceSampler, Library},
@@ -389,7 +389,7 @@ impl DomainFactory for SbmpHyp {
         })?);
         let d = robot.dof();
         let data = match &original {
-            Some(dir) => Some(dir.join("datasets").join(env.name())),
+            Some(dir) => Some(original_problems(dir, env)),
             None => args.get::<Option<String>>("data")?.map(PathBuf::from),
         };
         let folder = data.map(|dir| Folder::read(&dir, env, d)).transpose()?;
@@ -470,10 +470,11 @@ fn original_robot(args: &Args, env: Env, dir: &Path, profile: Profile) -> Result
     if env == Env::Bookshelf && profile == Profile::Paper {
         bail!("the original package's Bookshelf problems stand on its lowered shelf: add profile=package");
     }
-    if !dir.join("datasets").is_dir() {
+    if !original_problems(dir, env).is_dir() {
         bail!(
-            "{} is not the unpacked opof_sbmp package (no datasets/ in it): run plugins/sbmp/scripts/fetch-original.sh and pass the folder it prints",
-            dir.display()
+            "{} is not the unpacked opof_sbmp package (no datasets/{} in it): run plugins/sbmp/scripts/fetch-original.sh and pass the folder it prints",
+            dir.display(),
+            env.name()
         );
     }
     Ok(RobotSource::original(env.robot(), dir))

@@ -8,12 +8,12 @@
 //! `OPOF_SBMP_ORIGINAL=$(plugins/sbmp/scripts/fetch-original.sh) cargo test -p opof-sbmp
 //! --test original_data -- --ignored` (`.ci/run` does so).
 
-use std::{path::PathBuf, sync::Arc};
+use std::path::PathBuf;
 
 use opof_sbmp::{
     audit::Audit,
     collision::{Contacts, SELF_ALLOWANCE},
-    dataset::{Folder, Maker},
+    dataset::{original_problems, Folder, Maker},
     env::{Env, Geometry},
     robot::source::RobotSource,
 };
@@ -36,19 +36,11 @@ fn original() -> PathBuf {
 fn audit(env: Env, with_bases: usize, contacts: Contacts) -> Audit {
     let dir = original();
     let source = RobotSource::original(env.robot(), &dir);
-    let robot = Arc::new(source.load().unwrap());
-    let d = robot.dof();
-    let maker = Maker::with_contacts(
-        env,
-        Geometry::Package,
-        robot,
-        source.description().unwrap(),
-        false,
-        contacts,
-    );
-    let folder = Folder::read(&dir.join("datasets").join(env.name()), env, d).unwrap();
+    let maker = Maker::from_source(env, Geometry::Package, &source, false, contacts).unwrap();
+    let d = maker.robot().dof();
+    let folder = Folder::read(&original_problems(&dir, env), env, d).unwrap();
     assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
-    let problems: Vec<_> = folder.train.into_iter().chain(folder.test).collect();
+    let problems = folder.into_all();
     Audit::of(&maker, &problems, with_bases).unwrap()
 }
 
