@@ -31,8 +31,8 @@ pub struct Audit {
     /// The smallest distance between the links of an active self pair over all starts
     /// and goals.
     pub self_clearance: f64,
-    /// How many rejected starts and goals each colliding pair (robot link, object or
-    /// link) took part in.
+    /// How many rejected starts, goals and basis waypoints each colliding pair (robot
+    /// link, object or link) took part in.
     pub pairs: BTreeMap<(String, String), usize>,
 }
 
@@ -68,7 +68,12 @@ impl Audit {
             }
             for w in &solved.basis {
                 audit.waypoints += 1;
-                audit.invalid_waypoints += usize::from(!checker.valid(w));
+                if !checker.valid(w) {
+                    audit.invalid_waypoints += 1;
+                    for pair in checker.collisions(w) {
+                        *audit.pairs.entry(pair).or_default() += 1;
+                    }
+                }
             }
             for pair in solved.basis.windows(2) {
                 audit.motions += 1;

@@ -9,15 +9,17 @@
 //! original's PyBullet counted contacts, when they come closer than Bullet's contact
 //! threshold ([`Contacts`]).
 
+mod piece;
+
 use std::sync::Arc;
 
 use nalgebra::{Isometry3, Point3};
 use parry3d::{
     bounding_volume::{Aabb, BoundingVolume},
     query::{self, PointQuery},
-    shape::SharedShape,
 };
 
+use self::piece::{depth, touch, Piece, Warm};
 use crate::{env::Obstacle, robot::Robot};
 
 /// A state-validity test, as the planners use it.
@@ -42,8 +44,11 @@ impl Validity for Checker {
 #[derive(Clone)]
 struct Part {
     link: usize,
-    shape: SharedShape,
+    piece: Piece,
     origin: Isometry3<f32>,
+    /// The shape's box in its own frame; placed, it bounds the shape as Bullet's boxes
+    /// do ([`Checker::world_box`]).
+    local_box: Aabb,
     /// The bounding sphere, in the link frame.
     centre: Point3<f32>,
     radius: f32,
@@ -153,8 +158,9 @@ impl RobotShapes {
                 let sphere = c.shape.compute_bounding_sphere(&c.origin);
                 parts.push(Part {
                     link: l,
-                    shape: c.shape.clone(),
+                    piece: Piece::new(c.shape.clone()),
                     origin: c.origin,
+                    local_box: c.shape.compute_local_aabb(),
                     centre: sphere.center,
                     radius: sphere.radius,
                     moves: robot.mover[l].is_some(),
@@ -197,9 +203,9 @@ impl RobotShapes {
         let mut c = Checker::new(shapes.clone(), &[], 0.0);
         for _ in 0..SAMPLES {
             c.place(&shapes.robot.random_configuration(&mut rng));
-            for (k, &(i, j)) in shapes.self_pairs.iter().enumerate() {
-                if c.pair_hits(i as usize, j as usize) {
-                    hits[k] += 1;
+            for (p, hit) in hits.iter_mut().enumerate() {
+                if c.pair_hits(p) {
+                    *hit += 1;
                 }
             }
         }
@@ -247,7 +253,7 @@ impl RobotShapes {
 /// An obstacle in the check's tables.
 struct Placed {
     object: &'static str,
-    shape: SharedShape,
+    piece: Piece,
     pose: Isometry3<f32>,
     aabb: Aabb,
     threshold: f32,
@@ -263,6 +269,10 @@ pub struct Checker {
     poses: Vec<Isometry3<f64>>,
     world: Vec<Isometry3<f32>>,
     centres: Vec<Point3<f32>>,
+    /// Per (robot shape, obstacle) pair, row by row, and per self pair: what its last
+    /// exact test learned.
+    warm_scene: Vec<Warm>,
+    warm_self: Vec<Warm>,
     checks: u64,
 }
 
@@ -280,14 +290,14 @@ impl Checker {
                 .reduce(|a, b| a.merged(&b))
                 .map_or(0.0, |e| contacts.threshold(&e))
         };
-        let obstacles = obstacles
+        let obstacles: Vec<Placed> = obstacles
             .iter()
             .map(|o| {
                 let pose = o.pose.cast::<f32>();
                 Placed {
                     object: o.object,
                     aabb: o.shape.compute_aabb(&pose),
-                    shape: o.shape.clone(),
+                    piece: Piece::new(o.shape.clone()),
                     pose,
                     threshold: object_threshold(o.object),
                 }
@@ -295,7 +305,11 @@ impl Checker {
             .collect();
         let n = shapes.parts.len();
         let allowance = contacts.allowance();
+        let warm_scene = vec![Warm::default(); n * obstacles.len()];
+        let warm_self = vec![Warm::default(); shapes.self_pairs.len()];
         Checker {
+            warm_scene,
+            warm_self,
             shapes,
             obstacles,
             near: margin as f32 + contacts.margins(),
@@ -338,20 +352,11 @@ impl Checker {
         }
     }
 
-    fn hits_scene(&self) -> bool {
-        for (k, part) in self.shapes.parts.iter().enumerate() {
-            if !part.moves {
-                continue;
-            }
-            for o in &self.obstacles {
-                let near = self.near + part.threshold.min(o.threshold);
-                if o.aabb.distance_to_local_point(&self.centres[k], true) > part.radius + near {
-                    continue;
-                }
-                if self.boxes_apart(k, &o.aabb) {
-                    continue;
-                }
-                if self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape, near) {
+    fn hits_scene(&mut self) -> bool {
+        let shapes = self.shapes.clone();
+        for (k, part) in shapes.parts.iter().enumerate().filter(|(_, p)| p.moves) {
+            for o in 0..self.obstacles.len() {
+                if self.scene_pair_hits(k, part, o) {
                     return true;
                 }
             }
@@ -359,34 +364,54 @@ impl Checker {
         false
     }
 
-    fn hits_itself(&self) -> bool {
-        self.shapes
-            .self_pairs
-            .iter()
-            .any(|&(i, j)| self.pair_hits(i as usize, j as usize))
+    /// Whether robot shape `k` (`part`), as placed, collides with obstacle `o`.
+    #[inline(always)]
+    fn scene_pair_hits(&mut self, k: usize, part: &Part, o: usize) -> bool {
+        let obstacle = &self.obstacles[o];
+        let near = self.near + part.threshold.min(obstacle.threshold);
+        if obstacle
+            .aabb
+            .distance_to_local_point(&self.centres[k], true)
+            > part.radius + near
+            || self.boxes_apart(k, &obstacle.aabb)
+        {
+            return false;
+        }
+        let warm = &mut self.warm_scene[k * self.obstacles.len() + o];
+        touch(
+            &self.world[k],
+            &part.piece,
+            &obstacle.pose,
+            &obstacle.piece,
+            near,
+            warm,
+        )
     }
 
-    /// Whether robot shapes `i` and `j`, as placed, collide.
-    fn pair_hits(&self, i: usize, j: usize) -> bool {
+    fn hits_itself(&mut self) -> bool {
+        (0..self.shapes.self_pairs.len()).any(|p| self.pair_hits(p))
+    }
+
+    /// Whether the shapes of self pair `p`, as placed, collide.
+    #[inline(always)]
+    fn pair_hits(&mut self, p: usize) -> bool {
+        let (i, j) = self.shapes.self_pairs[p];
+        let (i, j) = (i as usize, j as usize);
         let parts = &self.shapes.parts;
         let near = self.near + parts[i].threshold.min(parts[j].threshold);
         let reach = parts[i].radius + parts[j].radius + near;
         if (self.centres[i] - self.centres[j]).norm_squared() > reach * reach {
             return false;
         }
-        if self.shapes.contacts == Contacts::Bullet {
-            let aabb = parts[j].shape.compute_aabb(&self.world[j]);
-            if self.boxes_apart(i, &aabb) {
-                return false;
-            }
+        if self.shapes.contacts == Contacts::Bullet && self.boxes_apart(i, &self.world_box(j)) {
+            return false;
         }
-        self.overlap(
-            &self.world[i],
-            &*parts[i].shape,
-            &self.world[j],
-            &*parts[j].shape,
-            near,
-        )
+        let (a, b) = (
+            (&self.world[i], &parts[i].piece),
+            (&self.world[j], &parts[j].piece),
+        );
+        touch(a.0, a.1, b.0, b.1, near, &mut self.warm_self[p])
+            && (self.allowance <= 0.0 || depth(a.0, a.1, b.0, b.1) > self.allowance)
     }
 
     /// Under [`Contacts::Bullet`], whether robot shape `k`'s world box misses `other`
@@ -396,50 +421,15 @@ impl Checker {
             return false;
         }
         // Both boxes grown by their pieces' margins, as Bullet's are.
-        let grown = self.shapes.parts[k]
-            .shape
-            .compute_aabb(&self.world[k])
-            .loosened(2.0 * BULLET_MARGIN as f32);
+        let grown = self.world_box(k).loosened(2.0 * BULLET_MARGIN as f32);
         !grown.intersects(other)
     }
 
-    /// Whether two robot shapes, `near` metres apart or closer, overlap by more than the
-    /// self-collision allowance.
-    fn overlap(
-        &self,
-        a: &Isometry3<f32>,
-        sa: &dyn parry3d::shape::Shape,
-        b: &Isometry3<f32>,
-        sb: &dyn parry3d::shape::Shape,
-        near: f32,
-    ) -> bool {
-        if !self.touch(a, sa, b, sb, near) {
-            return false;
-        }
-        if self.allowance <= 0.0 {
-            return true;
-        }
-        match query::contact(a, sa, b, sb, 0.0) {
-            Ok(Some(c)) => c.dist < -self.allowance,
-            Ok(None) => false,
-            Err(_) => true,
-        }
-    }
-
-    /// Whether two shapes are closer than `near` metres (touch when `near` is 0).
-    fn touch(
-        &self,
-        a: &Isometry3<f32>,
-        sa: &dyn parry3d::shape::Shape,
-        b: &Isometry3<f32>,
-        sb: &dyn parry3d::shape::Shape,
-        near: f32,
-    ) -> bool {
-        if near > 0.0 {
-            query::distance(a, sa, b, sb).map_or(true, |d| d < near)
-        } else {
-            query::intersection_test(a, sa, b, sb).unwrap_or(true)
-        }
+    /// Robot shape `k`'s world box as Bullet bounds a convex piece: its box in its own
+    /// frame, placed, and bounded again (looser than the placed shape's own box, and
+    /// far cheaper than bounding a placed mesh hull's vertices).
+    fn world_box(&self, k: usize) -> Aabb {
+        self.shapes.parts[k].local_box.transform_by(&self.world[k])
     }
 
     /// What makes `q` invalid: each colliding (robot link, scene object) and (link,
@@ -447,21 +437,18 @@ impl Checker {
     /// or one outside the joint limits only).
     pub fn collisions(&mut self, q: &[f64]) -> Vec<(String, String)> {
         self.place(q);
-        let parts = &self.shapes.parts;
-        let link = |k: usize| self.shapes.robot.links[parts[k].link].name.clone();
+        let shapes = self.shapes.clone();
+        let link = |k: usize| shapes.robot.links[shapes.parts[k].link].name.clone();
         let mut found = Vec::new();
-        for (k, part) in parts.iter().enumerate().filter(|(_, p)| p.moves) {
-            for o in &self.obstacles {
-                let near = self.near + part.threshold.min(o.threshold);
-                if !self.boxes_apart(k, &o.aabb)
-                    && self.touch(&self.world[k], &*part.shape, &o.pose, &*o.shape, near)
-                {
-                    found.push((link(k), o.object.to_string()));
+        for (k, part) in shapes.parts.iter().enumerate().filter(|(_, p)| p.moves) {
+            for o in 0..self.obstacles.len() {
+                if self.scene_pair_hits(k, part, o) {
+                    found.push((link(k), self.obstacles[o].object.to_string()));
                 }
             }
         }
-        for &(i, j) in &self.shapes.self_pairs {
-            if self.pair_hits(i as usize, j as usize) {
+        for (p, &(i, j)) in shapes.self_pairs.iter().enumerate() {
+            if self.pair_hits(p) {
                 found.push((link(i as usize), link(j as usize)));
             }
         }
@@ -477,7 +464,9 @@ impl Checker {
         let mut scene = f64::INFINITY;
         for (k, part) in parts.iter().enumerate().filter(|(_, p)| p.moves) {
             for o in &self.obstacles {
-                if let Ok(d) = query::distance(&self.world[k], &*part.shape, &o.pose, &*o.shape) {
+                if let Ok(d) =
+                    query::distance(&self.world[k], part.piece.shape(), &o.pose, o.piece.shape())
+                {
                     scene = scene.min(d as f64);
                 }
             }
@@ -487,9 +476,9 @@ impl Checker {
             let (i, j) = (i as usize, j as usize);
             if let Ok(d) = query::distance(
                 &self.world[i],
-                &*parts[i].shape,
+                parts[i].piece.shape(),
                 &self.world[j],
-                &*parts[j].shape,
+                parts[j].piece.shape(),
             ) {
                 own = own.min(d as f64);
             }
@@ -504,6 +493,7 @@ mod tests {
 
     use nalgebra::Isometry3;
     use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
+    use parry3d::shape::SharedShape;
 
     use super::*;
     use crate::{
