@@ -2,7 +2,9 @@
 //! (spec §5.3): every start and goal of the package's 3 × 1000 problems must be valid,
 //! and the waypoints and motions of their bases (the first 200 problems' here, all of
 //! them with `examples/audit_data.rs`), and the smallest clearance shows the
-//! original's effective margin (a few millimetres, not Bullet's 2 cm).
+//! original's effective margin (a few millimetres, not Bullet's 2 cm). With the
+//! package's robot and Bullet's contact rule our generator finds no goal where the
+//! original's found none (spec §3.4's truncated distribution).
 //!
 //! Needs the original package's files, which the project does not ship:
 //! `OPOF_SBMP_ORIGINAL=$(plugins/sbmp/scripts/fetch-original.sh) cargo test -p opof-sbmp
@@ -80,4 +82,32 @@ fn the_originals_cage_problems_are_valid_under_bullets_contact_rule() {
     // PyBullet's near contacts (`Contacts::Bullet`) reject none of the original's Cage
     // states either: it accepted them under that rule.
     check(Env::Cage, 200, Contacts::Bullet);
+}
+
+/// The cage radii of the candidates (a valid start and an IK goal, before planning)
+/// drawn from scenes `0..scenes` with the package's robot, shapes colliding as
+/// `contacts` says.
+fn candidate_radii(scenes: u64, contacts: Contacts) -> Vec<f64> {
+    let source = RobotSource::original(Env::Cage.robot(), &original());
+    let maker = Maker::from_source(Env::Cage, Geometry::Paper, &source, false, contacts).unwrap();
+    (0..scenes)
+        .filter_map(|seed| maker.candidate(seed).unwrap())
+        .map(|instance| {
+            let at = instance.scene.objects[0].1.translation.vector;
+            at.x.hypot(at.y)
+        })
+        .collect()
+}
+
+#[test]
+#[ignore = "needs the original package's files: see the module comment"]
+fn under_bullets_contact_rule_no_goal_is_found_beyond_the_originals_farthest_cage() {
+    // The original's Cage radii end at 0.828 though its scenes reach 0.9: beyond, every
+    // goal touches the cage within Bullet's threshold. Ours finds none there either
+    // under that rule, and finds some when only overlaps count.
+    let bullet = candidate_radii(150, Contacts::Bullet);
+    assert!(bullet.len() >= 10, "{} candidates", bullet.len());
+    assert!(bullet.iter().all(|&r| r < 0.83), "{bullet:?}");
+    let exact = candidate_radii(150, EXACT);
+    assert!(exact.iter().any(|&r| r > 0.85), "{exact:?}");
 }
