@@ -69,12 +69,14 @@ pub enum Contacts {
         allowance: f64,
     },
     /// As PyBullet reported contacts to the original: two pieces whose world boxes
-    /// (grown by [`BULLET_MARGIN`]) overlap and which are closer than
-    /// [`BULLET_CONTACT_FACTOR`] × the smaller bounding radius of their bodies (a link's shapes in its centre-of-mass frame, an
-    /// object's pieces in its frame; the radius is the distance from the frame's
-    /// origin to the centre of the body's box plus the box's half-diagonal: Bullet's
-    /// contact breaking threshold) plus both pieces' margins, so a UR5 forearm counts
-    /// as touching the cage up to about 8 mm away and a finger tip the cube 3 mm.
+    /// (each piece's own box placed and bounded again, as Bullet bounds a convex
+    /// piece, grown by [`BULLET_MARGIN`]) overlap and which are closer than
+    /// [`BULLET_CONTACT_FACTOR`] × the smaller bounding radius of their bodies (a
+    /// link's shapes in its centre-of-mass frame, an object's pieces in its frame; the
+    /// radius is the distance from the frame's origin to the centre of the body's box
+    /// plus the box's half-diagonal: Bullet's contact breaking threshold) plus both
+    /// pieces' margins, so a UR5 forearm counts as touching the cage up to about 8 mm
+    /// away and a finger tip the cube 3 mm.
     Bullet,
 }
 
@@ -83,8 +85,8 @@ pub const BULLET_CONTACT_FACTOR: f64 = 0.02;
 
 /// The collision margin PyBullet gives every convex mesh piece (metres): Bullet's
 /// boxes and distances are those of the pieces grown by it. Measured: with it our
-/// checker and PyBullet agree on 1197 of 1200 perturbed Cage states, never stricter
-/// (without it 1166; with 3 mm a pair instead of 2, 6 of the 1200 stricter).
+/// checker and PyBullet agree on 1199 of 1200 perturbed Cage states (with the pieces'
+/// tight boxes 1197; with tight boxes and no margin 1166).
 pub const BULLET_MARGIN: f64 = 0.001;
 
 impl Contacts {
