@@ -7,7 +7,9 @@
 //! the link shape's bounding sphere (against the obstacle's AABB or the other link's
 //! sphere), so exact tests are rare. Shapes collide when they overlap, or, as the
 //! original's PyBullet counted contacts, when they come closer than Bullet's contact
-//! threshold ([`Contacts`]).
+//! threshold ([`Contacts`]). Exact tests of mesh hulls find support points by climbing
+//! the hull's edges and start from what the pair's last test learned (`piece`), so a
+//! robot of thousand-vertex hulls checks about as fast as one of primitives.
 
 mod piece;
 
