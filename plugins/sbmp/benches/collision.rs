@@ -40,15 +40,7 @@ fn original_checks(c: &mut Criterion) {
     };
     for env in [Env::Cage, Env::Bookshelf, Env::Table] {
         let source = RobotSource::original(env.robot(), &dir);
-        for (rule, contacts) in [
-            (
-                "exact",
-                Contacts::Exact {
-                    allowance: SELF_ALLOWANCE,
-                },
-            ),
-            ("bullet", Contacts::Bullet),
-        ] {
+        for (rule, contacts) in [("exact", Contacts::default()), ("bullet", Contacts::Bullet)] {
             let maker =
                 Maker::from_source(env, Geometry::Package, &source, false, contacts).unwrap();
             let folder =

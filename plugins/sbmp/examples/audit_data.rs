@@ -18,7 +18,7 @@ use std::path::Path;
 
 use opof_sbmp::{
     audit::Audit,
-    collision::{Contacts, SELF_ALLOWANCE},
+    collision::Contacts,
     dataset::{original_problems, Folder, Maker},
     env::{Env, Geometry},
     robot::source::RobotSource,
@@ -31,9 +31,7 @@ fn main() {
     let contacts = if args.iter().any(|a| a == "--bullet") {
         Contacts::Bullet
     } else {
-        Contacts::Exact {
-            allowance: SELF_ALLOWANCE,
-        }
+        Contacts::default()
     };
     let positional: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
     let [env, dir] = positional[..] else {

@@ -14,7 +14,7 @@ use std::{
 };
 
 use opof_sbmp::{
-    collision::{Checker, Contacts, SELF_ALLOWANCE},
+    collision::{Checker, Contacts},
     dataset::{original_problems, Folder, Instance, Maker},
     env::{Env, Geometry, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
@@ -44,9 +44,7 @@ fn maker(env: Env) -> Option<Arc<Maker>> {
         return Some(m.clone());
     }
     let source = RobotSource::Builtin(env.robot());
-    let exact = Contacts::Exact {
-        allowance: SELF_ALLOWANCE,
-    };
+    let exact = Contacts::default();
     let m = Arc::new(Maker::from_source(env, Geometry::Paper, &source, false, exact).ok()?);
     makers.push(m.clone());
     Some(m)

@@ -17,7 +17,7 @@ use opof_sdk::{
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    collision::{Checker, Contacts, RobotShapes, SELF_ALLOWANCE},
+    collision::{Checker, Contacts, RobotShapes},
     env::{Env, Geometry, Scene},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
     robot::{
@@ -89,8 +89,8 @@ pub const ACCEPT_ITERATIONS: u64 = 50_000;
 
 impl Maker {
     /// The maker of `env`'s problems with `robot` (described by `robot_description`,
-    /// see [`Maker::robot_description`]) at the default self-collision allowance
-    /// [`SELF_ALLOWANCE`], accepting within [`ACCEPT_ITERATIONS`].
+    /// see [`Maker::robot_description`]), its shapes colliding by the default rule
+    /// ([`Contacts::default`]), accepting within [`ACCEPT_ITERATIONS`].
     pub fn new(
         env: Env,
         geometry: Geometry,
@@ -98,9 +98,7 @@ impl Maker {
         robot_description: String,
         interpolate: bool,
     ) -> Maker {
-        let exact = Contacts::Exact {
-            allowance: SELF_ALLOWANCE,
-        };
+        let exact = Contacts::default();
         Self::with_contacts(env, geometry, robot, robot_description, interpolate, exact)
     }
 

@@ -18,7 +18,7 @@ use opof_sdk::{
 };
 
 use crate::{
-    collision::{Contacts, SELF_ALLOWANCE},
+    collision::Contacts,
     dataset::{original_problems, Cache, Folder, Instance, List, Maker, Solved},
     env::{Env, Geometry},
     planner::{
@@ -409,13 +409,9 @@ impl DomainFactory for SbmpHyp {
         let sigma: f64 = args.get("sigma")?;
         let contacts = match args.get::<Option<String>>("contacts")?.as_deref() {
             Some("bullet") => Contacts::Bullet,
-            Some("exact") => Contacts::Exact {
-                allowance: SELF_ALLOWANCE,
-            },
+            Some("exact") => Contacts::default(),
             None if original.is_some() => Contacts::Bullet,
-            None => Contacts::Exact {
-                allowance: SELF_ALLOWANCE,
-            },
+            None => Contacts::default(),
             Some(other) => bail!("unknown contacts '{other}': use exact or bullet"),
         };
         let maker = Maker::with_contacts(

@@ -14,15 +14,10 @@ use std::path::PathBuf;
 
 use opof_sbmp::{
     audit::Audit,
-    collision::{Contacts, SELF_ALLOWANCE},
+    collision::Contacts,
     dataset::{original_problems, Folder, Maker},
     env::{Env, Geometry},
     robot::source::RobotSource,
-};
-
-/// Shapes collide when they overlap (links by more than the default allowance).
-const EXACT: Contacts = Contacts::Exact {
-    allowance: SELF_ALLOWANCE,
 };
 
 /// The unpacked package, from `OPOF_SBMP_ORIGINAL`.
@@ -59,13 +54,13 @@ fn check(env: Env, with_bases: usize, contacts: Contacts) {
 #[test]
 #[ignore = "needs the original package's files: see the module comment"]
 fn the_originals_cage_problems_are_valid() {
-    check(Env::Cage, 200, EXACT);
+    check(Env::Cage, 200, Contacts::default());
 }
 
 #[test]
 #[ignore = "needs the original package's files: see the module comment"]
 fn the_originals_table_problems_are_valid() {
-    check(Env::Table, 200, EXACT);
+    check(Env::Table, 200, Contacts::default());
 }
 
 #[test]
@@ -73,7 +68,7 @@ fn the_originals_table_problems_are_valid() {
 fn the_originals_bookshelf_problems_are_valid() {
     // The package's Bookshelf bases are interpolated densely (730,000 waypoints): the
     // first 50, the experience library, are enough here.
-    check(Env::Bookshelf, 50, EXACT);
+    check(Env::Bookshelf, 50, Contacts::default());
 }
 
 #[test]
@@ -108,6 +103,6 @@ fn under_bullets_contact_rule_no_goal_is_found_beyond_the_originals_farthest_cag
     let bullet = candidate_radii(150, Contacts::Bullet);
     assert!(bullet.len() >= 10, "{} candidates", bullet.len());
     assert!(bullet.iter().all(|&r| r < 0.83), "{bullet:?}");
-    let exact = candidate_radii(150, EXACT);
+    let exact = candidate_radii(150, Contacts::default());
     assert!(exact.iter().any(|&r| r > 0.85), "{exact:?}");
 }

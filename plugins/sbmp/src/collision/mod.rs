@@ -49,7 +49,7 @@ struct Part {
     piece: Piece,
     origin: Isometry3<f32>,
     /// The shape's box in its own frame; placed, it bounds the shape as Bullet's boxes
-    /// do ([`Checker::world_box`]).
+    /// do (`Checker::boxes`).
     local_box: Aabb,
     /// The bounding sphere, in the link frame.
     centre: Point3<f32>,
@@ -80,6 +80,16 @@ pub enum Contacts {
     /// pieces' margins, so a UR5 forearm counts as touching the cage up to about 8 mm
     /// away and a finger tip the cube 3 mm.
     Bullet,
+}
+
+impl Default for Contacts {
+    /// Overlaps, robot links by more than [`SELF_ALLOWANCE`]: the rule for the project's
+    /// own primitive models.
+    fn default() -> Self {
+        Contacts::Exact {
+            allowance: SELF_ALLOWANCE,
+        }
+    }
 }
 
 /// Bullet's default contact breaking threshold factor (`gContactBreakingThreshold`).
@@ -273,6 +283,11 @@ pub struct Checker {
     poses: Vec<Isometry3<f64>>,
     world: Vec<Isometry3<f32>>,
     centres: Vec<Point3<f32>>,
+    /// Under [`Contacts::Bullet`], each robot shape's world box as Bullet bounds a
+    /// convex piece: its box in its own frame, placed, and bounded again (looser than
+    /// the placed shape's own box, and far cheaper than bounding a placed mesh hull's
+    /// vertices); empty otherwise.
+    boxes: Vec<Aabb>,
     /// Per (robot shape, obstacle) pair, row by row, and per self pair: what its last
     /// exact test learned.
     warm_scene: Vec<Warm>,
@@ -321,6 +336,11 @@ impl Checker {
             poses: Vec::new(),
             world: vec![Isometry3::identity(); n],
             centres: vec![Point3::origin(); n],
+            boxes: if contacts == Contacts::Bullet {
+                vec![Aabb::new_invalid(); n]
+            } else {
+                Vec::new()
+            },
             checks: 0,
         }
     }
@@ -353,6 +373,9 @@ impl Checker {
             // The bounding sphere's centre is in the link frame.
             self.centres[k] = link * part.centre;
             self.world[k] = link * part.origin;
+            if let Some(b) = self.boxes.get_mut(k) {
+                *b = part.local_box.transform_by(&self.world[k]);
+            }
         }
     }
 
@@ -407,7 +430,7 @@ impl Checker {
         if (self.centres[i] - self.centres[j]).norm_squared() > reach * reach {
             return false;
         }
-        if self.shapes.contacts == Contacts::Bullet && self.boxes_apart(i, &self.world_box(j)) {
+        if self.shapes.contacts == Contacts::Bullet && self.boxes_apart(i, &self.boxes[j]) {
             return false;
         }
         let (a, b) = (
@@ -425,15 +448,8 @@ impl Checker {
             return false;
         }
         // Both boxes grown by their pieces' margins, as Bullet's are.
-        let grown = self.world_box(k).loosened(2.0 * BULLET_MARGIN as f32);
+        let grown = self.boxes[k].loosened(2.0 * BULLET_MARGIN as f32);
         !grown.intersects(other)
-    }
-
-    /// Robot shape `k`'s world box as Bullet bounds a convex piece: its box in its own
-    /// frame, placed, and bounded again (looser than the placed shape's own box, and
-    /// far cheaper than bounding a placed mesh hull's vertices).
-    fn world_box(&self, k: usize) -> Aabb {
-        self.shapes.parts[k].local_box.transform_by(&self.world[k])
     }
 
     /// What makes `q` invalid: each colliding (robot link, scene object) and (link,
