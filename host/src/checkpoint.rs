@@ -100,10 +100,14 @@ impl Checkpoint {
         let mut part = || -> std::result::Result<Vec<u8>, String> {
             let bad = || "its sections are malformed".to_string();
             let len =
-                u64::from_le_bytes(rest.get(..8).ok_or_else(bad)?.try_into().expect("8 bytes"))
-                    as usize;
-            let data = rest.get(8..8 + len).ok_or_else(bad)?.to_vec();
-            rest = &rest[8 + len..];
+                u64::from_le_bytes(rest.get(..8).ok_or_else(bad)?.try_into().expect("8 bytes"));
+            let end = usize::try_from(len)
+                .ok()
+                .and_then(|len| len.checked_add(8))
+                .filter(|&end| end <= rest.len())
+                .ok_or_else(bad)?;
+            let data = rest[8..end].to_vec();
+            rest = &rest[end..];
             Ok(data)
         };
         let header = part()?;
@@ -195,5 +199,24 @@ mod tests {
         assert!(Checkpoint::from_bytes(b"hello")
             .unwrap_err()
             .contains("not an opof-rs checkpoint"));
+    }
+
+    /// A checkpoint whose first section claims `len` bytes, with a valid checksum.
+    fn claiming(len: u64) -> Vec<u8> {
+        let mut bytes = MAGIC.to_vec();
+        bytes.extend_from_slice(&FORMAT.to_le_bytes());
+        bytes.extend_from_slice(&len.to_le_bytes());
+        bytes.extend_from_slice(&[0; 16]);
+        let crc = crc32fast::hash(&bytes);
+        bytes.extend_from_slice(&crc.to_le_bytes());
+        bytes
+    }
+
+    #[test]
+    fn section_lengths_past_the_end_are_malformed_not_overflows() {
+        for len in [u64::MAX, u64::MAX - 7, 1 << 40, 17] {
+            let why = Checkpoint::from_bytes(&claiming(len)).unwrap_err();
+            assert!(why.contains("sections are malformed"), "{len}: {why}");
+        }
     }
 }

@@ -293,15 +293,23 @@ pub fn run(args: Vec<String>) -> Result<String> {
         ));
     }
     let registry = Registry::locate(cli.registry.as_deref());
-    let plugins = || {
+    let discover = || {
         Plugins::discover(
             &search_dirs(&cli.plugin_dirs, registry.as_ref()),
             registry.clone(),
         )
     };
+    // Every command but `list` (which lists them) warns of the libraries it skipped.
+    let plugins = || {
+        let found = discover();
+        for (_, why) in &found.skipped {
+            eprintln!("warning: skipped a plugin library: {why}");
+        }
+        found
+    };
     let workers = |w: Option<usize>| w.unwrap_or_else(default_workers);
     match cli.command {
-        Some(Command::List { json }) => Ok(commands::list::run(&plugins(), json)),
+        Some(Command::List { json }) => Ok(commands::list::run(&discover(), json)),
         Some(Command::Probe {
             domain,
             defaults,
@@ -451,12 +459,14 @@ fn train_command(
     )
 }
 
-/// `--minutes` in seconds, refused unless positive and finite.
+/// `--minutes` in seconds, refused unless positive and at most a year.
 fn minutes_to_seconds(minutes: f64) -> Result<f64> {
-    if !(minutes.is_finite() && minutes > 0.0) {
-        return Err(Error::new(format!(
-            "--minutes must be a positive number of minutes, got {minutes}"
-        )));
-    }
-    Ok(minutes * 60.0)
+    crate::limits::seconds("--minutes", minutes * 60.0)
+        .map(|d| d.as_secs_f64())
+        .map_err(|_| {
+            Error::new(format!(
+                "--minutes must be a positive number of minutes up to a year ({}), got {minutes}",
+                crate::limits::MAX_SECONDS / 60.0
+            ))
+        })
 }

@@ -93,7 +93,12 @@ impl Plugins {
     /// Searches `dirs` and loads every plugin library there; `registry` resolves
     /// pinned versions (its newest versions are searched when `dirs` include them, as
     /// [`search_dirs`] does).
+    ///
+    /// A library installed in the registry is opened only if it still has the SHA-256
+    /// its package recorded; a file that fails that check, or to load, is skipped and
+    /// reported in [`Plugins::skipped`].
     pub fn discover(dirs: &[PathBuf], registry: Option<Registry>) -> Plugins {
+        let installed = registry.as_ref().map_or_else(Vec::new, Registry::newest);
         let mut seen = HashSet::new();
         let mut plugins = Plugins {
             libraries: Vec::new(),
@@ -118,7 +123,11 @@ impl Plugins {
                 if !seen.insert(key) {
                     continue;
                 }
-                match PluginLibrary::open(&file) {
+                let opened = match installed.iter().find(|i| i.library() == file) {
+                    Some(entry) => entry.verify().and_then(|()| PluginLibrary::open(&file)),
+                    None => PluginLibrary::open(&file),
+                };
+                match opened {
                     Ok(library) => plugins.libraries.push(library),
                     Err(e) => plugins.skipped.push((file, e)),
                 }
@@ -164,17 +173,58 @@ impl Plugins {
             return Ok(Resolved { library, spec });
         }
         let name = Spec::parse(argument)?.name;
-        let found = self
-            .libraries
-            .iter()
-            .find(|lib| kind.entries(lib).iter().any(|e| e.signature.name == name));
-        match found {
+        match self.find(kind, &name) {
             Some(library) => Ok(Resolved {
                 library: library.clone(),
                 spec: argument.to_string(),
             }),
             None => Err(self.unknown(kind, &name)),
         }
+    }
+
+    /// Resolves what a file recorded (a run's `config.json`, a checkpoint's header): a
+    /// spec, and the library it was created from, if known. A path written in a file
+    /// is not a search path: the recorded library is used only if it is one of the
+    /// libraries found or installed in the registry; otherwise the spec's name is
+    /// looked up in the plugins found. The spec is only ever a spec, never a library
+    /// path.
+    pub fn reopen(&self, kind: Kind, library: Option<&Path>, spec: &str) -> Result<Resolved> {
+        let name = Spec::parse(spec)
+            .map_err(|e| Error::new(format!("the recorded {} is not a spec: {e}", kind.word())))?
+            .name;
+        let resolved = |library: &PluginLibrary| Resolved {
+            library: library.clone(),
+            spec: spec.to_string(),
+        };
+        if let Some(wanted) = library.and_then(|l| l.canonicalize().ok()) {
+            let same = |path: &Path| path.canonicalize().ok().as_ref() == Some(&wanted);
+            if let Some(found) = self.libraries.iter().find(|l| same(l.path())) {
+                return Ok(resolved(found));
+            }
+            let installed = self.registry.as_ref().map(|r| r.installed().0);
+            if let Some(entry) = installed.iter().flatten().find(|i| same(&i.library())) {
+                entry.verify()?;
+                return Ok(resolved(&PluginLibrary::open(&entry.library())?));
+            }
+        }
+        match self.find(kind, &name) {
+            Some(found) => Ok(resolved(found)),
+            None => Err(match library {
+                Some(library) => Error::new(format!(
+                    "{} '{name}' came from {}, which is not among the plugins found: add its directory with --plugin-dir (a library named in a file is not loaded from there by itself)",
+                    kind.word(),
+                    library.display()
+                )),
+                None => self.unknown(kind, &name),
+            }),
+        }
+    }
+
+    /// The first library found that provides `name` of this kind.
+    fn find(&self, kind: Kind, name: &str) -> Option<&PluginLibrary> {
+        self.libraries
+            .iter()
+            .find(|lib| kind.entries(lib).iter().any(|e| e.signature.name == name))
     }
 
     fn unknown(&self, kind: Kind, name: &str) -> Error {

@@ -12,6 +12,7 @@ pub mod commands;
 pub mod discovery;
 pub mod engine;
 pub mod isolate;
+pub mod limits;
 pub mod plot;
 pub mod progress;
 pub mod record;

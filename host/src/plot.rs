@@ -154,8 +154,15 @@ impl Figure {
         if !lo.is_finite() {
             return (-1.0, 0.0);
         }
-        let margin = ((hi - lo) * 0.06).max(1e-3 * hi.abs().max(1.0));
-        (lo - margin, hi + margin)
+        // Halved first, so that the span of values near ±f64::MAX is a number too.
+        let half_span = hi / 2.0 - lo / 2.0;
+        let margin = (half_span * 0.12).max(1e-3 * hi.abs().max(1.0));
+        let (lo, hi) = (lo - margin, hi + margin);
+        if lo.is_finite() && hi.is_finite() {
+            (lo, hi)
+        } else {
+            (lo.max(-f64::MAX / 2.0), hi.min(f64::MAX / 2.0))
+        }
     }
 
     /// The largest value of an x coordinate, at least 1.
@@ -453,6 +460,25 @@ mod tests {
         let png = std::fs::read(stem.with_extension("png")).unwrap();
         assert_eq!(&png[1..4], b"PNG");
         assert!(!dir.path().join("plots/training.partial.png").exists());
+    }
+
+    #[test]
+    fn objectives_at_the_ends_of_the_floats_still_draw() {
+        let dir = tempfile::tempdir().unwrap();
+        for extreme in [crate::limits::MAX_OBJECTIVE, f64::MAX] {
+            let a = evals(&[(0, -extreme), (100, extreme)]);
+            let figure = runs_figure(&[RunLine {
+                label: "random".into(),
+                domain: "Bowl",
+                evals: &a,
+                baseline: Some(-extreme),
+                defaults: None,
+                references: &[],
+            }]);
+            let (lo, hi) = figure.y_range();
+            assert!(lo.is_finite() && hi.is_finite() && lo < hi, "{lo} {hi}");
+            figure.write(&dir.path().join("extreme")).unwrap();
+        }
     }
 
     #[test]

@@ -9,12 +9,18 @@ use opof_sdk::{Error, Reference, Result};
 use serde::{Deserialize, Serialize};
 
 use crate::{
+    limits,
     plot::{runs_figure, RunLine},
-    state::{Evaluation, HostState},
+    state::{number, Evaluation, HostState},
 };
 
 /// How many checkpoints a run keeps (the newest).
 pub const KEEP_CHECKPOINTS: usize = 3;
+
+/// The lock of a run directory, held until dropped (see [`RunDir::lock`]).
+pub struct RunLock {
+    _file: std::fs::File,
+}
 
 /// `config.json`: what was run, so that `resume` and `eval` can rebuild it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -52,6 +58,27 @@ pub struct RunConfig {
     /// The domain's published figures, drawn in the plots.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub references: Vec<Reference>,
+}
+
+impl RunConfig {
+    /// Refuses settings a run cannot have (the flags' bounds in [`crate::limits`]),
+    /// before a run directory is made from them and whenever one is read.
+    pub fn validate(&self) -> Result<()> {
+        if self.calls == 0 {
+            return Err(Error::new("--calls must be at least 1"));
+        }
+        if self.eval_every == 0 {
+            return Err(Error::new("--eval-every must be at least 1"));
+        }
+        limits::workers(self.workers)?;
+        if let Some(limit) = self.time_limit_s {
+            limits::seconds("--minutes (time_limit_s)", limit)?;
+        }
+        if let Some(timeout) = self.call_timeout_s {
+            limits::seconds("--call-timeout", timeout)?;
+        }
+        Ok(())
+    }
 }
 
 /// Versions recorded in `config.json` and in checkpoints.
@@ -100,6 +127,7 @@ pub struct Summary {
     /// The first failed calls: proposal number and the planner's message.
     pub failures: Vec<(u64, String)>,
     /// Wall-clock seconds of the run, over every session.
+    #[serde(deserialize_with = "number::f64_or_nan")]
     pub wall_s: f64,
     /// Every evaluation.
     pub evals: Vec<Evaluation>,
@@ -112,6 +140,7 @@ pub struct Summary {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub defaults: Option<Score>,
     /// The algorithm's last diagnostics.
+    #[serde(deserialize_with = "number::pairs_or_nan")]
     pub diagnostics: Vec<(String, f64)>,
 }
 
@@ -119,8 +148,10 @@ pub struct Summary {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Score {
     /// Mean objective.
+    #[serde(deserialize_with = "number::f64_or_nan")]
     pub objective: f64,
     /// Mean metrics.
+    #[serde(deserialize_with = "number::map_or_nan")]
     pub metrics: std::collections::BTreeMap<String, f64>,
 }
 
@@ -246,6 +277,41 @@ impl RunDir {
         })
     }
 
+    /// Takes the run's lock (`DIR/lock`, holding the owner's process id) for as long as
+    /// the returned guard lives, so that two processes never train one run at once. The
+    /// lock is the operating system's (`flock`): it is released when its process
+    /// ends, however it ends.
+    pub fn lock(&self) -> Result<RunLock> {
+        use std::os::fd::AsRawFd;
+        let path = self.path.join("lock");
+        let mut file = std::fs::OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(&path)
+            .map_err(|e| io_error("open", &path, e))?;
+        // SAFETY: flock on a descriptor this function owns (through `file`).
+        let taken = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } == 0;
+        if !taken {
+            let holder = std::fs::read_to_string(&path).unwrap_or_default();
+            let holder = match holder.trim() {
+                "" => "another process".to_string(),
+                pid => format!("process {pid}"),
+            };
+            return Err(Error::new(format!(
+                "{} is in use by {holder} (an opof-host train or resume of this run): wait for it to end or stop it",
+                self.path.display()
+            )));
+        }
+        let written = file
+            .set_len(0)
+            .and_then(|()| write!(file, "{}", std::process::id()))
+            .and_then(|()| file.flush());
+        written.map_err(|e| io_error("write", &path, e))?;
+        Ok(RunLock { _file: file })
+    }
+
     /// Opens an existing run directory.
     pub fn open(path: &Path) -> Result<Self> {
         if !path.join("config.json").is_file() {
@@ -276,7 +342,15 @@ impl RunDir {
 
     /// Reads `config.json`.
     pub fn read_config(&self) -> Result<RunConfig> {
-        read_json(&self.path.join("config.json"))
+        let file = self.path.join("config.json");
+        let config: RunConfig = read_json(&file)?;
+        config.validate().map_err(|e| {
+            Error::new(format!(
+                "{} is unusable: {e}; correct that value in the file",
+                file.display()
+            ))
+        })?;
+        Ok(config)
     }
 
     /// Writes `summary.json` and `eval.csv` from the state.

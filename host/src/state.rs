@@ -10,11 +10,14 @@ pub struct Evaluation {
     /// Training planner calls done when it was taken.
     pub calls: u64,
     /// Run wall-clock seconds when it was taken.
+    #[serde(deserialize_with = "number::f64_or_nan")]
     pub wall_s: f64,
     /// Mean objective over the test problems (a failed call counts as the domain's
     /// worst objective).
+    #[serde(deserialize_with = "number::f64_or_nan")]
     pub objective: f64,
     /// Mean of each metric over the calls that reported it, plus `failures`.
+    #[serde(deserialize_with = "number::map_or_nan")]
     pub metrics: BTreeMap<String, f64>,
 }
 
@@ -28,6 +31,7 @@ pub struct HostState {
     /// Segments (stretches between evaluations) done; seeds the next segment's problem sets.
     pub segment: u64,
     /// Wall-clock seconds spent, over every session of the run.
+    #[serde(deserialize_with = "number::f64_or_nan")]
     pub wall_s: f64,
     /// Every evaluation, in order.
     pub evals: Vec<Evaluation>,
@@ -37,11 +41,72 @@ pub struct HostState {
     #[serde(default)]
     pub defaults: Option<Evaluation>,
     /// The algorithm's last diagnostics.
+    #[serde(deserialize_with = "number::pairs_or_nan")]
     pub diagnostics: Vec<(String, f64)>,
     /// The first [`FAILURES_KEPT`] failed training calls: proposal number and message.
     #[serde(default)]
     pub failures: Vec<(u64, String)>,
 }
 
+/// Reading numbers back from JSON, which has no NaN or infinity: serde_json writes
+/// them as `null`, and these read `null` as NaN, so that every file the host writes
+/// (an algorithm's diagnostics may be NaN) is readable by the host.
+pub mod number {
+    use std::collections::BTreeMap;
+
+    use serde::{Deserialize, Deserializer};
+
+    /// A number, or `null` as NaN.
+    pub fn f64_or_nan<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+    }
+
+    /// Named numbers, `null` as NaN.
+    pub fn pairs_or_nan<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<(String, f64)>, D::Error> {
+        let pairs = Vec::<(String, Option<f64>)>::deserialize(d)?;
+        Ok(pairs
+            .into_iter()
+            .map(|(k, v)| (k, v.unwrap_or(f64::NAN)))
+            .collect())
+    }
+
+    /// A map of numbers, `null` as NaN.
+    pub fn map_or_nan<'de, D: Deserializer<'de>>(d: D) -> Result<BTreeMap<String, f64>, D::Error> {
+        let map = BTreeMap::<String, Option<f64>>::deserialize(d)?;
+        Ok(map
+            .into_iter()
+            .map(|(k, v)| (k, v.unwrap_or(f64::NAN)))
+            .collect())
+    }
+}
+
 /// How many failed calls a run keeps the message of.
 pub const FAILURES_KEPT: usize = 10;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn non_finite_numbers_written_as_null_read_back_as_nan() {
+        let state = HostState {
+            wall_s: 2.5,
+            diagnostics: vec![("loss".into(), f64::NAN), ("alpha".into(), 0.5)],
+            evals: vec![Evaluation {
+                calls: 10,
+                wall_s: 1.0,
+                objective: f64::NEG_INFINITY,
+                metrics: [("steps".to_string(), f64::NAN)].into(),
+            }],
+            ..HostState::default()
+        };
+        let json = serde_json::to_string(&state).unwrap();
+        assert!(json.contains("[\"loss\",null]"), "{json}");
+        let back: HostState = serde_json::from_str(&json).unwrap();
+        assert!(back.diagnostics[0].1.is_nan());
+        assert_eq!(back.diagnostics[1], ("alpha".to_string(), 0.5));
+        assert!(back.evals[0].objective.is_nan());
+        assert!(back.evals[0].metrics["steps"].is_nan());
+        assert_eq!(back.wall_s, 2.5);
+    }
+}

@@ -170,10 +170,17 @@ impl std::str::FromStr for Spec {
     }
 }
 
+/// The deepest nesting of lists a spec may have. The parser recurses once per level,
+/// so without a bound a long run of `[` would overflow the stack; no domain or
+/// algorithm takes more than a list of lists.
+pub const MAX_SPEC_DEPTH: usize = 32;
+
 struct Parser<'a> {
     input: &'a str,
     chars: Vec<char>,
     pos: usize,
+    /// Lists open at `pos`.
+    depth: usize,
 }
 
 impl<'a> Parser<'a> {
@@ -182,6 +189,7 @@ impl<'a> Parser<'a> {
             input,
             chars: input.chars().collect(),
             pos: 0,
+            depth: 0,
         }
     }
 
@@ -275,9 +283,15 @@ impl<'a> Parser<'a> {
     fn value(&mut self) -> Result<Value, SpecError> {
         match self.peek() {
             Some('[') => {
+                if self.depth == MAX_SPEC_DEPTH {
+                    return self.fail(format!("lists nested deeper than {MAX_SPEC_DEPTH} levels"));
+                }
                 self.pos += 1;
+                self.depth += 1;
+                let args = self.args()?;
+                self.depth -= 1;
                 let mut items = Vec::new();
-                for arg in self.args()? {
+                for arg in args {
                     if arg.key.is_some() {
                         return self.fail("a list cannot hold key=value items");
                     }
@@ -667,6 +681,20 @@ mod tests {
         assert_eq!(Spec::parse("Maze2D[5]]").unwrap_err().position, 9);
         assert_eq!(Spec::parse("[5]").unwrap_err().position, 0);
         assert_eq!(Spec::parse("X[a=]").unwrap_err().position, 4);
+    }
+
+    #[test]
+    fn nesting_is_bounded() {
+        let deep = |n: usize| format!("A[{}{}]", "[".repeat(n), "]".repeat(n));
+        assert!(Spec::parse(&deep(MAX_SPEC_DEPTH)).is_ok());
+        let err = Spec::parse(&deep(MAX_SPEC_DEPTH + 1)).unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("lists nested deeper than 32 levels"),
+            "{err}"
+        );
+        // Deep enough to overflow the stack of an unbounded parser.
+        assert!(Spec::parse(&deep(20_000)).is_err());
     }
 
     #[test]

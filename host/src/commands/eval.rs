@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::{
     checkpoint::Checkpoint,
-    discovery::Plugins,
+    discovery::{Kind, Plugins},
     engine::Evaluator,
     run_dir::{RunDir, Score},
 };
@@ -59,10 +59,20 @@ pub fn run(
         }
         Source::Checkpoint { file, domain } => {
             let checkpoint = Checkpoint::read(file)?;
-            let domain_arg = domain.unwrap_or(&checkpoint.header.domain);
-            let (domain, _, domain_plugin) = super::open_domain(plugins, domain_arg)?;
-            let (mut algorithm, _, algorithm_plugin) =
-                super::open_algorithm(plugins, &checkpoint.header.algorithm, domain.as_ref(), 0)?;
+            // The names in the header are specs to look up, never libraries to load.
+            let (domain, _, domain_plugin) = match domain {
+                Some(argument) => super::open_domain(plugins, argument)?,
+                None => super::create_domain(plugins.reopen(
+                    Kind::Domain,
+                    None,
+                    &checkpoint.header.domain,
+                )?)?,
+            };
+            let (mut algorithm, _, algorithm_plugin) = super::create_algorithm(
+                plugins.reopen(Kind::Algorithm, None, &checkpoint.header.algorithm)?,
+                domain.as_ref(),
+                0,
+            )?;
             let now = crate::run_dir::Versions::current(domain_plugin, algorithm_plugin);
             checkpoint.header.check_versions(&now).map_err(|why| {
                 Error::new(format!("checkpoint {} is unusable: {why}", file.display()))

@@ -12,7 +12,7 @@ pub mod train;
 
 use opof_sdk::{seed, Algorithm, Domain, Result};
 
-use crate::discovery::{Kind, Plugins};
+use crate::discovery::{Kind, Plugins, Resolved};
 
 /// The seed an algorithm is created with, derived from the run seed.
 pub fn algorithm_seed(run_seed: u64) -> u64 {
@@ -34,7 +34,11 @@ pub fn open_domain(
     plugins: &Plugins,
     argument: &str,
 ) -> Result<(Box<dyn Domain>, std::path::PathBuf, String)> {
-    let resolved = plugins.resolve(Kind::Domain, argument)?;
+    create_domain(plugins.resolve(Kind::Domain, argument)?)
+}
+
+/// The domain of a resolved spec, with its library and the library's version.
+pub fn create_domain(resolved: Resolved) -> Result<(Box<dyn Domain>, std::path::PathBuf, String)> {
     let domain = resolved.library.create_domain(&resolved.spec)?;
     let version = resolved.library.manifest().version.clone();
     Ok((domain, resolved.library.path().to_path_buf(), version))
@@ -47,7 +51,19 @@ pub fn open_algorithm(
     domain: &dyn Domain,
     run_seed: u64,
 ) -> Result<(Box<dyn Algorithm>, std::path::PathBuf, String)> {
-    let resolved = plugins.resolve(Kind::Algorithm, argument)?;
+    create_algorithm(
+        plugins.resolve(Kind::Algorithm, argument)?,
+        domain,
+        run_seed,
+    )
+}
+
+/// The algorithm of a resolved spec for `domain`, with its library and version.
+pub fn create_algorithm(
+    resolved: Resolved,
+    domain: &dyn Domain,
+    run_seed: u64,
+) -> Result<(Box<dyn Algorithm>, std::path::PathBuf, String)> {
     let algorithm = resolved.library.create_algorithm(
         &resolved.spec,
         &domain.info(),
@@ -74,15 +90,9 @@ pub fn isolation(
     spec: &str,
     call_timeout_s: Option<f64>,
 ) -> Result<Option<crate::isolate::Isolation>> {
-    let timeout = match call_timeout_s {
-        None => None,
-        Some(s) if s.is_finite() && s > 0.0 => Some(std::time::Duration::from_secs_f64(s)),
-        Some(s) => {
-            return Err(opof_sdk::Error::new(format!(
-                "--call-timeout must be a positive number of seconds, got {s}"
-            )))
-        }
-    };
+    let timeout = call_timeout_s
+        .map(|s| crate::limits::seconds("--call-timeout", s))
+        .transpose()?;
     if !isolate {
         return match timeout {
             Some(_) => Err(opof_sdk::Error::new(
@@ -92,14 +102,4 @@ pub fn isolation(
         };
     }
     crate::isolate::Isolation::new(library.to_path_buf(), spec.to_string(), timeout).map(Some)
-}
-
-/// The `--domain`/`--algo` argument that reopens what a run recorded: its library if it
-/// is still there, else the spec alone, looked up in the plugins found.
-pub fn reopen_argument(library: &std::path::Path, spec: &str) -> String {
-    if library.is_file() {
-        format!("{}:{spec}", library.display())
-    } else {
-        spec.to_string()
-    }
 }

@@ -6,7 +6,7 @@ use opof_sdk::{seed, Algorithm, Diagnostics, Domain, Error, Result, Split};
 
 use crate::{
     checkpoint::{Checkpoint, Header},
-    discovery::Plugins,
+    discovery::{Kind, Plugins},
     engine::{checked, Engine, RunSink, TrainSettings},
     progress,
     record::{Call, Recorder},
@@ -59,8 +59,10 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         call_timeout_s: args.isolate.call_timeout_s,
         references: domain.info().references,
     };
+    config.validate()?;
     let out = args.out.unwrap_or_else(|| default_out(&config));
     let run = RunDir::create(&out)?;
+    let _lock = run.lock()?;
     run.write_config(&config)?;
     execute(
         &run,
@@ -86,6 +88,7 @@ pub struct Extension {
 /// from its config.
 pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) -> Result<String> {
     let run = RunDir::open(dir)?;
+    let _lock = run.lock()?;
     let mut config = run.read_config()?;
     if let Some(limit) = extension.time_limit_s {
         config.time_limit_s = Some(limit);
@@ -212,13 +215,17 @@ struct OpenRun {
 
 /// The run's domain and a fresh algorithm, from the libraries and specs of its config.
 fn open_run(plugins: &Plugins, config: &RunConfig) -> Result<OpenRun> {
-    let (domain, _, domain_plugin) = super::open_domain(
-        plugins,
-        &super::reopen_argument(&config.domain_library, &config.domain),
-    )?;
-    let (algorithm, _, algorithm_plugin) = super::open_algorithm(
-        plugins,
-        &super::reopen_argument(&config.algorithm_library, &config.algorithm),
+    let (domain, _, domain_plugin) = super::create_domain(plugins.reopen(
+        Kind::Domain,
+        Some(&config.domain_library),
+        &config.domain,
+    )?)?;
+    let (algorithm, _, algorithm_plugin) = super::create_algorithm(
+        plugins.reopen(
+            Kind::Algorithm,
+            Some(&config.algorithm_library),
+            &config.algorithm,
+        )?,
         domain.as_ref(),
         config.seed,
     )?;

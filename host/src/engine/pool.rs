@@ -20,9 +20,7 @@ impl Pool {
         name: &'static str,
         isolation: Option<&Isolation>,
     ) -> Result<Pool> {
-        if workers == 0 {
-            return Err(Error::new("--workers must be at least 1"));
-        }
+        let workers = crate::limits::workers(workers)?;
         let threads = rayon::ThreadPoolBuilder::new()
             .num_threads(workers)
             .thread_name(move |i| format!("opof-{name}-{i}"))

@@ -17,6 +17,10 @@ pub use package::{PackageManifest, HOST_TARGET};
 /// The environment variable naming the registry directory.
 pub const REGISTRY_VAR: &str = "OPOF_REGISTRY";
 
+/// The start of the name of an install's staging directory, followed by the
+/// installing process's id.
+const STAGING_PREFIX: &str = ".staging-";
+
 /// A registry directory.
 #[derive(Clone, Debug)]
 pub struct Registry {
@@ -44,6 +48,23 @@ impl Installed {
             "{}@{}",
             self.manifest.plugin.plugin, self.manifest.plugin.version
         )
+    }
+
+    /// Checks that the installed library still has the SHA-256 its package recorded.
+    pub fn verify(&self) -> Result<()> {
+        let path = self.library();
+        let bytes = std::fs::read(&path)
+            .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
+        let actual = package::sha256_hex(&bytes);
+        if actual != self.manifest.sha256 {
+            return Err(Error::new(format!(
+                "{} differs from what was installed (SHA-256 {actual}, the package recorded {}): reinstall {} with opof-host plugin install --force",
+                path.display(),
+                self.manifest.sha256,
+                self.label()
+            )));
+        }
+        Ok(())
     }
 
     fn version(&self) -> Option<Version> {
@@ -183,20 +204,9 @@ impl Registry {
     pub fn install(&self, archive: &Path, force: bool) -> Result<Installed> {
         let package = package::read(archive)?;
         let manifest = package.manifest;
+        package::check_names(&manifest.plugin, archive)?;
         let name = &manifest.plugin.plugin;
         let version = &manifest.plugin.version;
-        let valid_component = |s: &str| {
-            !s.is_empty()
-                && s.chars()
-                    .all(|c| c.is_ascii_alphanumeric() || "-_.+".contains(c))
-                && !s.starts_with('.')
-        };
-        if !valid_component(name) || !valid_component(version) {
-            return Err(Error::new(format!(
-                "{} names its plugin '{name}' version '{version}', which cannot be a registry entry: use letters, digits, '-', '_' and '.'",
-                archive.display()
-            )));
-        }
         let target = self.dir.join(name).join(version);
         if target.exists() && !force {
             return Err(Error::new(format!(
@@ -207,9 +217,11 @@ impl Registry {
         let io = |what: &str, path: &Path, e: std::io::Error| {
             Error::new(format!("cannot {what} {}: {e}", path.display()))
         };
-        let staging = self
-            .dir
-            .join(format!(".staging-{}-{name}-{version}", std::process::id()));
+        self.remove_abandoned_staging();
+        let staging = self.dir.join(format!(
+            "{STAGING_PREFIX}{}-{name}-{version}",
+            std::process::id()
+        ));
         let _ = std::fs::remove_dir_all(&staging);
         std::fs::create_dir_all(&staging).map_err(|e| io("create", &staging, e))?;
         let result = (|| {
@@ -227,12 +239,25 @@ impl Registry {
                     loaded.manifest().version
                 )));
             }
-            if target.exists() {
-                std::fs::remove_dir_all(&target).map_err(|e| io("replace", &target, e))?;
-            }
             let parent = target.parent().expect("target has a parent");
             std::fs::create_dir_all(parent).map_err(|e| io("create", parent, e))?;
-            std::fs::rename(&staging, &target).map_err(|e| io("install into", &target, e))
+            if !target.exists() {
+                return std::fs::rename(&staging, &target)
+                    .map_err(|e| io("install into", &target, e));
+            }
+            // Replacing: the old version moves aside and is deleted only once the new
+            // one is in place, so that a failure leaves one of them installed.
+            let old = self.dir.join(format!(
+                "{STAGING_PREFIX}{}-{name}-{version}-replaced",
+                std::process::id()
+            ));
+            std::fs::rename(&target, &old).map_err(|e| io("replace", &target, e))?;
+            if let Err(e) = std::fs::rename(&staging, &target) {
+                let _ = std::fs::rename(&old, &target);
+                return Err(io("install into", &target, e));
+            }
+            let _ = std::fs::remove_dir_all(&old);
+            Ok(())
         })();
         if result.is_err() {
             let _ = std::fs::remove_dir_all(&staging);
@@ -242,6 +267,27 @@ impl Registry {
             manifest,
             dir: target,
         })
+    }
+
+    /// Deletes the staging directories that installs of processes no longer running
+    /// left behind (a process killed while it installed).
+    fn remove_abandoned_staging(&self) {
+        let Ok(entries) = std::fs::read_dir(&self.dir) else {
+            return;
+        };
+        for entry in entries.filter_map(|e| e.ok()) {
+            let name = entry.file_name();
+            let Some(rest) = name.to_str().and_then(|n| n.strip_prefix(STAGING_PREFIX)) else {
+                continue;
+            };
+            let owner = rest.split('-').next().and_then(|p| p.parse::<u32>().ok());
+            // Where /proc cannot tell, every staging directory is taken to be in use.
+            let alive = !cfg!(target_os = "linux")
+                || owner.is_some_and(|pid| Path::new(&format!("/proc/{pid}")).exists());
+            if !alive {
+                let _ = std::fs::remove_dir_all(entry.path());
+            }
+        }
     }
 
     /// Removes plugin `name`, every version or the ones matching `pin`; returns what

@@ -24,6 +24,17 @@ pub const MANIFEST_FILE: &str = "opof-package.json";
 /// The package format this host writes and reads.
 const FORMAT: u32 = 1;
 
+/// The largest library a package may hold. A package is checked in memory, so a small
+/// archive that inflates to gigabytes must be refused while it is read; plugin
+/// libraries link their large dependencies (libtorch) dynamically and stay far below.
+pub const MAX_LIBRARY_BYTES: u64 = 256 << 20;
+
+/// The largest manifest a package may hold.
+pub const MAX_MANIFEST_BYTES: u64 = 1 << 20;
+
+/// The most entries a package may hold (it needs two; more are refused anyway).
+const MAX_ENTRIES: usize = 8;
+
 /// What a package says about itself; also kept beside each installed library.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PackageManifest {
@@ -66,6 +77,27 @@ pub fn sdk_compatible(plugin: &str, host: &str) -> bool {
     }
 }
 
+/// Refuses a plugin name or version that cannot be one component of a path (the
+/// registry's directories and the archive's file name are made of them): only letters,
+/// digits, `-`, `_`, `.` and `+`, not starting with a dot.
+pub fn check_names(plugin: &Manifest, source: &Path) -> Result<()> {
+    let valid = |s: &str| {
+        !s.is_empty()
+            && s.chars()
+                .all(|c| c.is_ascii_alphanumeric() || "-_.+".contains(c))
+            && !s.starts_with('.')
+    };
+    if valid(&plugin.plugin) && valid(&plugin.version) {
+        return Ok(());
+    }
+    Err(Error::new(format!(
+        "{} names its plugin '{}' version '{}', which cannot be a registry entry: use letters, digits, '-', '_' and '.'",
+        source.display(),
+        plugin.plugin,
+        plugin.version
+    )))
+}
+
 /// The archive's file name: `NAME-VERSION-TARGET.tar.gz`.
 pub fn archive_name(manifest: &PackageManifest) -> String {
     format!(
@@ -78,8 +110,16 @@ pub fn archive_name(manifest: &PackageManifest) -> String {
 /// The library is loaded first, so only a working plugin of this SDK is packed.
 pub fn pack(path: &Path, out_dir: &Path) -> Result<PathBuf> {
     let library = PluginLibrary::open(path)?;
+    check_names(library.manifest(), path)?;
     let bytes = std::fs::read(path)
         .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
+    if bytes.len() as u64 > MAX_LIBRARY_BYTES {
+        return Err(Error::new(format!(
+            "{} is larger than the {} MiB a package may hold: strip it (cargo's strip = true) or link large dependencies dynamically",
+            path.display(),
+            MAX_LIBRARY_BYTES >> 20
+        )));
+    }
     let file_name = path
         .file_name()
         .and_then(|n| n.to_str())
@@ -138,10 +178,26 @@ pub fn read(path: &Path) -> Result<Package> {
         if name.contains('/') || name.contains('\\') || name.starts_with('.') {
             return Err(corrupt(format!("unexpected entry '{name}'")));
         }
+        if files.len() == MAX_ENTRIES {
+            return Err(corrupt(format!("more than {MAX_ENTRIES} entries")));
+        }
+        let limit = if name == MANIFEST_FILE {
+            MAX_MANIFEST_BYTES
+        } else {
+            MAX_LIBRARY_BYTES
+        };
+        // Read at most one byte past the limit, whatever the entry's header claims.
         let mut data = Vec::new();
-        entry
+        (&mut entry)
+            .take(limit + 1)
             .read_to_end(&mut data)
             .map_err(|e| corrupt(e.to_string()))?;
+        if data.len() as u64 > limit {
+            return Err(corrupt(format!(
+                "entry '{name}' is larger than the limit of {} MiB",
+                limit >> 20
+            )));
+        }
         files.push((name, data));
     }
     let mut take = |name: &str| {

@@ -1,7 +1,7 @@
 //! Problem lists: generated deterministically from a seed, or read from a JSON Lines
 //! file of the user's own instances.
 
-use std::path::Path;
+use std::{io::Read, path::Path};
 
 use opof_sdk::{
     bail,
@@ -89,12 +89,45 @@ pub fn pooled(
     }
 }
 
+/// The most instances a split may hold, generated or read.
+pub const MAX_INSTANCES: usize = 1_000_000;
+
+/// The most board cells (instances × size²) generated per split: every instance is
+/// held in memory.
+pub const MAX_GENERATED_CELLS: usize = 1 << 28;
+
+/// The largest instance file read.
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// The longest line of an instance file.
+pub const MAX_LINE_BYTES: usize = 1 << 20;
+
 /// Instances from a JSON Lines file, one per line (blank lines skipped). A line's
 /// optional `"split"` puts it in `train` or `test`; without it, it is in both. Every
 /// instance must have the domain's `size`.
 pub fn from_file(path: &Path, size: usize) -> Result<Lists> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::new(format!("cannot read instance file {}: {e}", path.display())))?;
+    let cannot = |e: std::io::Error| {
+        Error::new(format!("cannot read instance file {}: {e}", path.display()))
+    };
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    // Read at most one byte past the limit, whatever the file is (`/dev/zero` never ends).
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(Error::new(format!(
+            "instance file {} is larger than the limit of {} MiB: split it into files of fewer instances",
+            path.display(),
+            MAX_FILE_BYTES >> 20
+        )));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        Error::new(format!(
+            "instance file {} is not UTF-8 text ({e}): give a JSON Lines file",
+            path.display()
+        ))
+    })?;
     parse_lines(&text, size).map_err(|e| e.context(path.display()))
 }
 
@@ -109,6 +142,17 @@ pub fn parse_lines(text: &str, size: usize) -> Result<Lists> {
             continue;
         }
         let at = |e: Error| e.context(format!("line {number}"));
+        if line.len() > MAX_LINE_BYTES {
+            return Err(at(Error::new(format!(
+                "a line longer than the limit of {} KiB",
+                MAX_LINE_BYTES >> 10
+            ))));
+        }
+        if lists.train.len().max(lists.test.len()) == MAX_INSTANCES {
+            return Err(at(Error::new(format!(
+                "more than {MAX_INSTANCES} instances in a split"
+            ))));
+        }
         let parsed: GridLine = serde_json::from_str(line)
             .map_err(|e| at(Error::new(format!("not a grid instance ({e})"))))?;
         if parsed.size != size {

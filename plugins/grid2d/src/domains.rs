@@ -47,14 +47,29 @@ fn with_source(signature: Signature) -> Signature {
 impl Source {
     fn from_args(args: &Args) -> Result<Self> {
         let count: usize = args.get("count")?;
-        if count == 0 {
-            bail!("count must be at least 1");
+        if !(1..=dataset::MAX_INSTANCES).contains(&count) {
+            bail!(
+                "count must be between 1 and {} instances per split, got {count}",
+                dataset::MAX_INSTANCES
+            );
         }
         Ok(Source {
             count,
             data_seed: args.get("data_seed")?,
             data: args.get::<Option<String>>("data")?.map(PathBuf::from),
         })
+    }
+
+    /// Refuses a `count` of generated instances of `size` that would not fit in memory.
+    fn check_generated(&self, size: usize) -> Result<()> {
+        if self.count.saturating_mul(size * size) > dataset::MAX_GENERATED_CELLS {
+            bail!(
+                "count={} instances of size {size} are more than the {} board cells generated per split: give a smaller count",
+                self.count,
+                dataset::MAX_GENERATED_CELLS
+            );
+        }
+        Ok(())
     }
 
     fn lists(
@@ -65,12 +80,9 @@ impl Source {
     ) -> Result<Lists> {
         match &self.data {
             Some(path) => dataset::from_file(path, size),
-            None => Ok(dataset::generated(
-                self.count,
-                self.data_seed,
-                stream,
-                generate,
-            )),
+            None => self
+                .check_generated(size)
+                .map(|()| dataset::generated(self.count, self.data_seed, stream, generate)),
         }
     }
 }
@@ -213,13 +225,15 @@ impl DomainFactory for Maze2D {
         let lists = match (pool, &source.data) {
             (0, _) => source.lists(size, "maze2d", |rng| generate::maze(size, rng))?,
             (_, Some(_)) => bail!("pool shapes generated instances: drop it when reading data="),
-            (workers, None) => dataset::pooled(
-                source.count,
-                source.data_seed,
-                workers,
-                "maze2d",
-                |mazes, points| generate::maze_with_points(size, mazes, points),
-            ),
+            (workers, None) => source.check_generated(size).map(|()| {
+                dataset::pooled(
+                    source.count,
+                    source.data_seed,
+                    workers,
+                    "maze2d",
+                    |mazes, points| generate::maze_with_points(size, mazes, points),
+                )
+            })?,
         };
         Ok(Maze2D {
             spec: args.canonical(),

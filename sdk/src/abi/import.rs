@@ -40,13 +40,17 @@ impl std::fmt::Debug for PluginLibrary {
 
 impl PluginLibrary {
     /// Opens the library at `path`, checks that it is an opof plugin with this SDK's
-    /// ABI layout and a compatible SDK version, and reads its manifest. Nothing in the
-    /// library is called before those checks pass.
+    /// ABI layout and a compatible SDK version, and reads its manifest. A file cut
+    /// short is refused before it is mapped ([`check_library_file`](super::check_library_file)). Nothing in the
+    /// library is called before those checks pass, but the dynamic loader runs the
+    /// library's own initialisers when it opens it, as with any native plugin: open
+    /// only libraries you trust.
     ///
     /// Each library is opened through its own header, so any number of plugins load
     /// side by side.
     pub fn open(path: &Path) -> Result<Self> {
         let shown = path.display();
+        super::check_library_file(path)?;
         let header = lib_header_from_path(path).map_err(|e| describe(path, e))?;
         let module = header
             .init_root_module::<PluginModRef>()

@@ -9,6 +9,7 @@
 //! library's layout and SDK version before it calls anything in it.
 
 mod export;
+mod file_check;
 mod import;
 mod objects;
 mod types;
@@ -22,6 +23,7 @@ use abi_stable::{
 };
 
 pub use export::{root_module_constructor, PluginDefinition, PluginExport};
+pub use file_check::check_library_file;
 pub use import::PluginLibrary;
 pub use objects::{
     FfiAlgorithm, FfiAlgorithmBox, FfiDomain, FfiDomainBox, FfiPlanner, FfiPlannerBox,
@@ -112,6 +114,11 @@ macro_rules! export_plugin {
 
         #[doc(hidden)]
         #[export_name = "_1as_0lib_1header_0root_bmodule_bloader"]
+        // SAFETY: `LibHeader::from_constructor::<M>` needs a constructor that builds the
+        // root module `M` and a header exported under abi_stable's loader symbol, where
+        // a host looks for it and checks `M`'s layout before calling anything.
+        // `root_module_constructor` builds exactly `PluginModRef`, and the symbol is
+        // abi_stable's `ROOT_MODULE_LOADER_NAME` (a unit test of the SDK checks the name).
         pub static __OPOF_PLUGIN_HEADER: $crate::abi::__private::LibHeader = unsafe {
             $crate::abi::__private::LibHeader::from_constructor::<$crate::abi::PluginModRef>(
                 $crate::abi::root_module_constructor::<__OpofPluginExport>,
