@@ -48,7 +48,10 @@ fn unknown_names_and_bad_arguments_say_what_exists() {
     let err = fails(&["probe", "--domain", "Maze2D[5, speed=2]"]);
     assert!(err.contains("Maze2D has no parameter 'speed'"), "{err}");
     let err = fails(&["probe", "--domain", "Maze2D[5]", "--workers", "0"]);
-    assert!(err.contains("--workers must be at least 1"), "{err}");
+    assert!(
+        err.contains("--workers must be between 1 and 1024"),
+        "{err}"
+    );
     let err = fails(&["probe", "--domain", "Maze2D[5]", "--calls", "many"]);
     assert!(err.contains("invalid value 'many'"), "{err}");
     let err = fails(&["train", "--algo", "random"]);

@@ -7,6 +7,7 @@ use clap::{Args, Parser, Subcommand};
 use opof_sdk::{Error, Result, Split};
 
 use crate::{
+    broker::BrokerSettings,
     commands::{self, default_workers},
     discovery::{search_dirs, Plugins},
     registry::Registry,
@@ -71,6 +72,8 @@ enum Command {
         seed: u64,
         #[command(flatten)]
         isolate: IsolateArgs,
+        #[command(flatten)]
+        broker: BrokerArgs,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -88,6 +91,10 @@ enum Command {
         /// run's limit, if it has one].
         #[arg(long)]
         minutes: Option<f64>,
+        /// For a brokered run: the broker's password, if it has one
+        /// [default: OPOF_BROKER_PASSWORD].
+        #[arg(long)]
+        password: Option<String>,
     },
     /// Evaluate a saved generator on the domain's test problems.
     Eval {
@@ -167,9 +174,34 @@ enum Command {
         #[arg(long, default_value = "bench")]
         out: PathBuf,
     },
-    /// A planner worker process of `--isolate` (started by opof-host itself).
-    #[command(name = "worker", hide = true)]
+    /// A brokered worker: takes planner calls from the broker for the domain plugins
+    /// it finds, and runs each in a worker process of its own.
     Worker {
+        /// The broker: nats://HOST:PORT (tls://HOST:PORT with TLS).
+        #[arg(long, value_name = "URL")]
+        connect: String,
+        #[command(flatten)]
+        auth: AuthArgs,
+        /// Calls run at once.
+        #[arg(long, default_value_t = 1)]
+        slots: usize,
+        /// The longest a call may take, in seconds, when its run sets no limit.
+        #[arg(long, value_name = "SECONDS")]
+        call_timeout: Option<f64>,
+        /// Seconds a call stays leased to this worker without news (renewed while it
+        /// runs); a call whose worker died is delivered again after that.
+        #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
+        lease: f64,
+        /// Deliveries of a call before it counts as failed.
+        #[arg(long, default_value_t = 5)]
+        max_deliver: i64,
+        /// How long the broker may be unreachable when the worker starts, in seconds.
+        #[arg(long, value_name = "SECONDS", default_value_t = 120.0)]
+        broker_timeout: f64,
+    },
+    /// A planner worker process of `--isolate` (started by opof-host itself).
+    #[command(name = "planner-process", hide = true)]
+    PlannerProcess {
         /// The domain's plugin library.
         #[arg(long)]
         library: PathBuf,
@@ -242,6 +274,68 @@ struct TrainArgs {
     out: Option<PathBuf>,
     #[command(flatten)]
     isolate: IsolateArgs,
+    #[command(flatten)]
+    broker: BrokerArgs,
+}
+
+/// How to authenticate with the broker.
+#[derive(Args, Debug, Default, Clone)]
+struct AuthArgs {
+    /// A NATS credentials file.
+    #[arg(long, value_name = "FILE", conflicts_with = "user")]
+    creds: Option<PathBuf>,
+    /// A broker user name (with --password or OPOF_BROKER_PASSWORD).
+    #[arg(long)]
+    user: Option<String>,
+    /// The broker user's password [default: OPOF_BROKER_PASSWORD].
+    #[arg(long, requires = "user")]
+    password: Option<String>,
+    /// The certificate authority of the broker's TLS certificate.
+    #[arg(long, value_name = "FILE")]
+    tls_ca: Option<PathBuf>,
+}
+
+/// `--broker` and its settings.
+#[derive(Args, Debug, Default, Clone)]
+struct BrokerArgs {
+    /// Run the planner calls on brokered workers (opof-host worker) through the NATS
+    /// JetStream server at URL instead of local threads.
+    #[arg(long, value_name = "URL")]
+    broker: Option<String>,
+    #[command(flatten)]
+    auth: AuthArgs,
+    /// With --broker: how long the broker may be unreachable (or without workers for
+    /// the domain) before the run stops, in seconds.
+    #[arg(
+        long,
+        value_name = "SECONDS",
+        default_value_t = 120.0,
+        requires = "broker"
+    )]
+    broker_timeout: f64,
+}
+
+impl AuthArgs {
+    fn settings(self, url: String, timeout_s: f64) -> Result<BrokerSettings> {
+        Ok(BrokerSettings {
+            url,
+            creds: self.creds,
+            user: self.user,
+            password: self.password,
+            tls_ca: self.tls_ca,
+            timeout: crate::limits::seconds("--broker-timeout", timeout_s)?,
+        })
+    }
+}
+
+impl BrokerArgs {
+    /// The broker settings, if `--broker` is given.
+    fn settings(self) -> Result<Option<BrokerSettings>> {
+        match self.broker {
+            Some(url) => self.auth.settings(url, self.broker_timeout).map(Some),
+            None => Ok(None),
+        }
+    }
 }
 
 #[derive(Args, Debug, Default, Clone, Copy)]
@@ -250,8 +344,8 @@ struct IsolateArgs {
     /// costs one failed call and a restart, not the run.
     #[arg(long)]
     isolate: bool,
-    /// With --isolate: the longest a planner call may take, in seconds.
-    #[arg(long, value_name = "SECONDS", requires = "isolate")]
+    /// With --isolate or --broker: the longest a planner call may take, in seconds.
+    #[arg(long, value_name = "SECONDS")]
     call_timeout: Option<f64>,
 }
 
@@ -299,11 +393,12 @@ pub fn run(args: Vec<String>) -> Result<String> {
             registry.clone(),
         )
     };
-    // Every command but `list` (which lists them) warns of the libraries it skipped.
+    // Every command but `list` (which lists them) warns of the damaged libraries it
+    // skipped.
     let plugins = || {
         let found = discover();
-        for (_, why) in &found.skipped {
-            eprintln!("warning: skipped a plugin library: {why}");
+        for why in &found.damaged {
+            eprintln!("warning: skipped {why}");
         }
         found
     };
@@ -317,6 +412,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
             workers: w,
             seed,
             isolate,
+            broker,
             json,
         }) => commands::probe::run(
             &plugins(),
@@ -324,9 +420,10 @@ pub fn run(args: Vec<String>) -> Result<String> {
                 domain: &domain,
                 defaults,
                 calls,
-                workers: workers(w),
+                workers: w,
                 seed,
                 isolate: isolate.into(),
+                broker: broker.settings()?,
                 json,
             },
             cli.quiet,
@@ -337,10 +434,12 @@ pub fn run(args: Vec<String>) -> Result<String> {
             dir,
             calls,
             minutes,
+            password,
         }) => {
             let extension = commands::train::Extension {
                 calls,
                 time_limit_s: minutes.map(minutes_to_seconds).transpose()?,
+                password,
             };
             commands::train::resume(&plugins(), &dir, extension, cli.quiet)
         }
@@ -367,8 +466,29 @@ pub fn run(args: Vec<String>) -> Result<String> {
             commands::eval::run(&plugins(), source, workers(w), seed, json)
         }
         Some(Command::Plot { dirs, out }) => commands::plot::run(&dirs, &out),
-        Some(Command::Worker { library, domain }) => {
+        Some(Command::PlannerProcess { library, domain }) => {
             crate::isolate::worker::serve(&library, &domain)
+        }
+        Some(Command::Worker {
+            connect,
+            auth,
+            slots,
+            call_timeout,
+            lease,
+            max_deliver,
+            broker_timeout,
+        }) => {
+            let settings = crate::broker::worker::WorkerSettings {
+                broker: auth.settings(connect, broker_timeout)?,
+                slots,
+                call_timeout: call_timeout
+                    .map(|s| crate::limits::seconds("--call-timeout", s))
+                    .transpose()?,
+                lease: crate::limits::seconds("--lease", lease)?,
+                max_deliver,
+            };
+            settings.validate()?;
+            crate::broker::worker::serve(&plugins(), settings)
         }
         Some(Command::Bench {
             domains,
@@ -447,13 +567,14 @@ fn train_command(
             domain: &domain,
             algorithm: &algorithm,
             calls: args.calls,
-            workers: args.workers.unwrap_or_else(default_workers),
+            workers: args.workers,
             seed: args.seed,
             eval_every: args.eval_every,
             time_limit_s: args.minutes.map(minutes_to_seconds).transpose()?,
             out: args.out,
             command,
             isolate: args.isolate.into(),
+            broker: args.broker.settings()?,
         },
         quiet,
     )

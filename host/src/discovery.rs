@@ -13,7 +13,10 @@ use std::{
     path::{Path, PathBuf},
 };
 
-use opof_sdk::{abi::PluginLibrary, Error, ManifestEntry, Result, Spec};
+use opof_sdk::{
+    abi::{check_library_file, PluginLibrary},
+    Error, ManifestEntry, Result, Spec,
+};
 
 use crate::registry::{parse_pin, Registry};
 
@@ -26,6 +29,10 @@ pub struct Plugins {
     pub libraries: Vec<PluginLibrary>,
     /// Files that looked like plugins but failed to load, with the reason.
     pub skipped: Vec<(PathBuf, Error)>,
+    /// Why each damaged file among them was skipped: cut short, or changed since it
+    /// was installed. Commands warn of these (a library of another SDK, or a file that
+    /// is not a plugin, is only listed by `opof-host list`).
+    pub damaged: Vec<String>,
     /// The registry searched, which also resolves pinned versions.
     pub registry: Option<Registry>,
 }
@@ -95,14 +102,16 @@ impl Plugins {
     /// [`search_dirs`] does).
     ///
     /// A library installed in the registry is opened only if it still has the SHA-256
-    /// its package recorded; a file that fails that check, or to load, is skipped and
-    /// reported in [`Plugins::skipped`].
+    /// its package recorded, any other only if it is not cut short
+    /// ([`check_library_file`]); a file that fails those checks, or to load, is skipped
+    /// and reported in [`Plugins::skipped`].
     pub fn discover(dirs: &[PathBuf], registry: Option<Registry>) -> Plugins {
         let installed = registry.as_ref().map_or_else(Vec::new, Registry::newest);
         let mut seen = HashSet::new();
         let mut plugins = Plugins {
             libraries: Vec::new(),
             skipped: Vec::new(),
+            damaged: Vec::new(),
             registry,
         };
         for dir in dirs {
@@ -123,11 +132,16 @@ impl Plugins {
                 if !seen.insert(key) {
                     continue;
                 }
-                let opened = match installed.iter().find(|i| i.library() == file) {
-                    Some(entry) => entry.verify().and_then(|()| PluginLibrary::open(&file)),
-                    None => PluginLibrary::open(&file),
+                let intact = match installed.iter().find(|i| i.library() == file) {
+                    Some(entry) => entry.verify(),
+                    None => check_library_file(&file),
                 };
-                match opened {
+                if let Err(e) = intact {
+                    plugins.damaged.push(e.to_string());
+                    plugins.skipped.push((file, e));
+                    continue;
+                }
+                match PluginLibrary::open(&file) {
                     Ok(library) => plugins.libraries.push(library),
                     Err(e) => plugins.skipped.push((file, e)),
                 }

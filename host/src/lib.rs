@@ -6,6 +6,7 @@
 //! an optimizer: those are plugins built against `opof-sdk`. `main.rs` is a thin
 //! wrapper over [`cli::run`].
 
+pub mod broker;
 pub mod checkpoint;
 pub mod cli;
 pub mod commands;

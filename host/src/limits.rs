@@ -5,7 +5,7 @@
 
 use std::time::Duration;
 
-use opof_sdk::{Error, Result};
+use opof_sdk::{DomainInfo, Error, Result};
 
 /// The most planner workers of one host. Each is a thread with its own planner (with
 /// `--isolate`, a process), so far more than a machine's cores only costs memory and
@@ -61,6 +61,21 @@ pub fn unusable_value(what: &str, value: f64) -> Option<String> {
         ));
     }
     None
+}
+
+/// Refuses a domain whose declared objective range is not finite or reaches beyond
+/// [`MAX_OBJECTIVE`]: its worst objective stands in for every failed call, so it must
+/// be a number the host can average.
+pub fn check_objective_range(info: &DomainInfo) -> Result<()> {
+    let [worst, best] = info.objective_range;
+    let usable = |v: f64| v.is_finite() && v.abs() <= MAX_OBJECTIVE;
+    if usable(worst) && usable(best) && worst <= best {
+        return Ok(());
+    }
+    Err(Error::new(format!(
+        "domain {} declares the objective range [{worst}, {best}], which is not an ordered pair of numbers within ±{MAX_OBJECTIVE:e}: give it settings with a smaller range, or fix the domain",
+        info.spec
+    )))
 }
 
 #[cfg(test)]

@@ -58,6 +58,32 @@ pub struct RunConfig {
     /// The domain's published figures, drawn in the plots.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub references: Vec<Reference>,
+    /// Where the planner calls go when they run on brokered workers (`--broker`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub broker: Option<RunBroker>,
+}
+
+/// A brokered run's connection (its password is never written: give it again with
+/// `--password` or `OPOF_BROKER_PASSWORD`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunBroker {
+    /// The server's URL.
+    pub url: String,
+    /// The run's id on the broker (its subjects and call ids).
+    pub run: String,
+    /// The domain's plugin name, which workers must have.
+    pub plugin: String,
+    /// A credentials file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub creds: Option<PathBuf>,
+    /// A user name.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub user: Option<String>,
+    /// The certificate authority of the server's TLS certificate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tls_ca: Option<PathBuf>,
+    /// Seconds the broker may be away before the run stops.
+    pub timeout_s: f64,
 }
 
 impl RunConfig {
@@ -76,6 +102,9 @@ impl RunConfig {
         }
         if let Some(timeout) = self.call_timeout_s {
             limits::seconds("--call-timeout", timeout)?;
+        }
+        if let Some(broker) = &self.broker {
+            limits::seconds("--broker-timeout", broker.timeout_s)?;
         }
         Ok(())
     }
@@ -142,6 +171,12 @@ pub struct Summary {
     /// The algorithm's last diagnostics.
     #[serde(deserialize_with = "number::pairs_or_nan")]
     pub diagnostics: Vec<(String, f64)>,
+    /// Training calls per second of wall time over the whole run.
+    #[serde(default, deserialize_with = "number::f64_or_nan")]
+    pub calls_per_s: f64,
+    /// How the broker carried the calls of this session, for brokered runs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub broker: Option<crate::broker::dispatch::BrokerStats>,
 }
 
 /// `{objective, metrics}` of an evaluation.
@@ -166,7 +201,12 @@ impl From<&Evaluation> for Score {
 
 impl Summary {
     /// The summary of a run in `state`.
-    pub fn new(config: &RunConfig, state: &HostState, status: &Status) -> Self {
+    pub fn new(
+        config: &RunConfig,
+        state: &HostState,
+        status: &Status,
+        broker: Option<crate::broker::dispatch::BrokerStats>,
+    ) -> Self {
         Summary {
             domain: config.domain.clone(),
             algorithm: config.algorithm.clone(),
@@ -185,6 +225,11 @@ impl Summary {
             baseline: state.baseline.as_ref().map(Score::from),
             defaults: state.defaults.as_ref().map(Score::from),
             diagnostics: state.diagnostics.clone(),
+            calls_per_s: match state.wall_s {
+                w if w > 0.0 => state.calls as f64 / w,
+                _ => 0.0,
+            },
+            broker,
         }
     }
 }
@@ -359,10 +404,11 @@ impl RunDir {
         config: &RunConfig,
         state: &HostState,
         status: &Status,
+        broker: Option<crate::broker::dispatch::BrokerStats>,
     ) -> Result<()> {
         write_json(
             &self.path.join("summary.json"),
-            &Summary::new(config, state, status),
+            &Summary::new(config, state, status, broker),
         )?;
         write_atomic(
             &self.path.join("eval.csv"),

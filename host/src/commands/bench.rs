@@ -151,6 +151,7 @@ fn bench_pair(
     let to_calls = super::train::Extension {
         calls: Some(calls),
         time_limit_s: None,
+        password: None,
     };
     let result = match done {
         Ok(summary) if summary.status == "finished" && summary.calls >= calls => Ok(()),
@@ -164,7 +165,7 @@ fn bench_pair(
                 domain,
                 algorithm,
                 calls,
-                workers,
+                workers: Some(workers),
                 seed: args.seed,
                 eval_every: eval_every(calls),
                 time_limit_s: None,
@@ -175,6 +176,7 @@ fn bench_pair(
                     format!("--scale={}", args.scale),
                 ],
                 isolate: super::Isolate::default(),
+                broker: None,
             },
             quiet,
         )

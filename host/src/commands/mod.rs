@@ -10,9 +10,18 @@ pub mod probe;
 pub mod render;
 pub mod train;
 
+use std::sync::Arc;
+
 use opof_sdk::{seed, Algorithm, Domain, Result};
 
-use crate::discovery::{Kind, Plugins, Resolved};
+use crate::{
+    broker::{
+        dispatch::{Dispatcher, Target},
+        BrokerSettings,
+    },
+    discovery::{Kind, Plugins, Resolved},
+    engine::PlannerSource,
+};
 
 /// The seed an algorithm is created with, derived from the run seed.
 pub fn algorithm_seed(run_seed: u64) -> u64 {
@@ -40,6 +49,7 @@ pub fn open_domain(
 /// The domain of a resolved spec, with its library and the library's version.
 pub fn create_domain(resolved: Resolved) -> Result<(Box<dyn Domain>, std::path::PathBuf, String)> {
     let domain = resolved.library.create_domain(&resolved.spec)?;
+    crate::limits::check_objective_range(&domain.info())?;
     let version = resolved.library.manifest().version.clone();
     Ok((domain, resolved.library.path().to_path_buf(), version))
 }
@@ -82,24 +92,93 @@ pub struct Isolate {
     pub call_timeout_s: Option<f64>,
 }
 
-/// The isolation of planners in worker processes that `--isolate` and
-/// `--call-timeout SECONDS` ask for, for the domain `spec` of `library`.
-pub fn isolation(
-    isolate: bool,
+/// Where a run's or a probe's planners come from: the domain's own in-process
+/// planners (no source), worker processes of this host (`--isolate`), or brokered
+/// workers (`--broker`).
+pub struct Placement {
+    /// The planners' source, if not the domain itself.
+    pub source: Option<Arc<dyn PlannerSource>>,
+    /// The broker client, for brokered calls.
+    pub dispatcher: Option<Arc<Dispatcher>>,
+}
+
+/// A brokered placement's run: its id on the broker and the domain's plugin.
+pub struct BrokeredRun<'a> {
+    /// The broker.
+    pub settings: &'a BrokerSettings,
+    /// The run's id on the broker.
+    pub run: &'a str,
+    /// The domain's plugin name.
+    pub plugin: &'a str,
+    /// The plugin's version.
+    pub version: &'a str,
+}
+
+/// The placement that `--isolate`, `--call-timeout SECONDS` and `--broker` ask for,
+/// for the domain `spec` of `library`.
+pub fn place(
+    isolate: Isolate,
     library: &std::path::Path,
     spec: &str,
-    call_timeout_s: Option<f64>,
-) -> Result<Option<crate::isolate::Isolation>> {
-    let timeout = call_timeout_s
+    broker: Option<BrokeredRun<'_>>,
+) -> Result<Placement> {
+    let timeout = isolate
+        .call_timeout_s
         .map(|s| crate::limits::seconds("--call-timeout", s))
         .transpose()?;
-    if !isolate {
+    if let Some(brokered) = broker {
+        if isolate.isolate {
+            return Err(opof_sdk::Error::new(
+                "--isolate is for local workers: brokered workers run every call in a worker process already (drop --isolate)",
+            ));
+        }
+        let target = Target {
+            plugin: brokered.plugin.to_string(),
+            version: brokered.version.to_string(),
+            spec: spec.to_string(),
+            timeout_s: isolate.call_timeout_s,
+        };
+        let dispatcher = Dispatcher::connect(brokered.settings, brokered.run, target)?;
+        return Ok(Placement {
+            source: Some(Arc::new(dispatcher.clone())),
+            dispatcher: Some(dispatcher),
+        });
+    }
+    if !isolate.isolate {
         return match timeout {
             Some(_) => Err(opof_sdk::Error::new(
-                "--call-timeout needs --isolate: only a planner in a worker process can be stopped",
+                "--call-timeout needs --isolate or --broker: only a planner in a worker process can be stopped",
             )),
-            None => Ok(None),
+            None => Ok(Placement {
+                source: None,
+                dispatcher: None,
+            }),
         };
     }
-    crate::isolate::Isolation::new(library.to_path_buf(), spec.to_string(), timeout).map(Some)
+    let isolation =
+        crate::isolate::Isolation::new(library.to_path_buf(), spec.to_string(), timeout)?;
+    Ok(Placement {
+        source: Some(Arc::new(isolation)),
+        dispatcher: None,
+    })
+}
+
+/// The name of the plugin the library at `path` holds.
+pub fn plugin_name(path: &std::path::Path) -> Result<String> {
+    Ok(opof_sdk::abi::PluginLibrary::open(path)?
+        .manifest()
+        .plugin
+        .clone())
+}
+
+/// A new run's id on the broker: unique to this machine, process and moment.
+pub fn new_run_id() -> String {
+    use sha2::Digest;
+    let host = std::fs::read_to_string("/etc/hostname").unwrap_or_default();
+    let now = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let digest = sha2::Sha256::digest(format!("{host}/{}/{now}", std::process::id()));
+    let hex: String = digest[..8].iter().map(|b| format!("{b:02x}")).collect();
+    format!("r{hex}")
 }

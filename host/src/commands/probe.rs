@@ -3,7 +3,7 @@
 use opof_sdk::Result;
 
 use super::Isolate;
-use crate::{discovery::Plugins, engine, progress};
+use crate::{broker::BrokerSettings, discovery::Plugins, engine, progress};
 
 /// What `probe` was asked for.
 pub struct ProbeArgs<'a> {
@@ -13,12 +13,14 @@ pub struct ProbeArgs<'a> {
     pub defaults: bool,
     /// `--calls`.
     pub calls: u64,
-    /// `--workers`.
-    pub workers: usize,
+    /// `--workers` [default: the CPUs, or with `--broker` the workers' slots].
+    pub workers: Option<usize>,
     /// `--seed`.
     pub seed: u64,
     /// `--isolate` and `--call-timeout`.
     pub isolate: Isolate,
+    /// `--broker`.
+    pub broker: Option<BrokerSettings>,
     /// `--json`.
     pub json: bool,
 }
@@ -32,15 +34,28 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
         workers,
         seed,
         isolate,
+        broker,
         json,
     } = args;
-    let (domain, library, _) = super::open_domain(plugins, domain)?;
-    let isolation = super::isolation(
-        isolate.isolate,
+    let (domain, library, version) = super::open_domain(plugins, domain)?;
+    let plugin = super::plugin_name(&library)?;
+    let run = super::new_run_id();
+    let placement = super::place(
+        isolate,
         &library,
         &domain.info().spec,
-        isolate.call_timeout_s,
+        broker.as_ref().map(|settings| super::BrokeredRun {
+            settings,
+            run: &run,
+            plugin: &plugin,
+            version: &version,
+        }),
     )?;
+    let workers = match (workers, &placement.dispatcher) {
+        (Some(w), _) => w,
+        (None, Some(dispatcher)) => crate::broker::in_flight(dispatcher.wait_for_workers()?),
+        (None, None) => super::default_workers(),
+    };
     let bar = progress::calls_bar(quiet, "probe");
     let report = engine::probe(
         domain.as_ref(),
@@ -48,11 +63,16 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
         calls,
         workers,
         seed,
-        isolation.as_ref(),
+        placement.source,
         &bar,
     )?;
+    let stats = placement.dispatcher.as_ref().map(|d| d.stats());
     if json {
-        return Ok(serde_json::to_string(&report).expect("plain data") + "\n");
+        let mut value = serde_json::to_value(&report).expect("plain data");
+        if let Some(stats) = &stats {
+            value["broker"] = serde_json::to_value(stats).expect("plain data");
+        }
+        return Ok(value.to_string() + "\n");
     }
     let mut out = format!(
         "{}: {} calls with {} parameters on {} worker(s) in {:.3} s ({:.3} CPU s)\n  {:.0} calls/s, {:.0} calls/CPU-s\n  objective {:.4} ± {:.4}",
@@ -71,6 +91,12 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
         out.push_str(&format!(", {} failed call(s)", report.failures));
     }
     out.push('\n');
+    if let Some(stats) = &stats {
+        out.push_str(&format!(
+            "  broker: {} calls, {:.3} ms per call outside the planner\n",
+            stats.calls, stats.overhead_ms
+        ));
+    }
     for (k, v) in &report.metrics {
         out.push_str(&format!("  {k} {v:.4}\n"));
     }

@@ -5,12 +5,13 @@ use std::path::{Path, PathBuf};
 use opof_sdk::{seed, Algorithm, Diagnostics, Domain, Error, Result, Split};
 
 use crate::{
+    broker::{dispatch::Dispatcher, BrokerSettings},
     checkpoint::{Checkpoint, Header},
     discovery::{Kind, Plugins},
     engine::{checked, Engine, RunSink, TrainSettings},
     progress,
     record::{Call, Recorder},
-    run_dir::{path_safe, RunConfig, RunDir, Status, Versions},
+    run_dir::{path_safe, RunBroker, RunConfig, RunDir, Status, Versions},
     state::HostState,
 };
 
@@ -22,8 +23,8 @@ pub struct NewRun<'a> {
     pub algorithm: &'a str,
     /// `--calls`.
     pub calls: u64,
-    /// `--workers`.
-    pub workers: usize,
+    /// `--workers` [default: the CPUs, or with `--broker` the workers' slots].
+    pub workers: Option<usize>,
     /// `--seed`.
     pub seed: u64,
     /// `--eval-every`.
@@ -36,6 +37,8 @@ pub struct NewRun<'a> {
     pub command: Vec<String>,
     /// `--isolate` and `--call-timeout`.
     pub isolate: super::Isolate,
+    /// `--broker`.
+    pub broker: Option<BrokerSettings>,
 }
 
 /// Starts a run.
@@ -43,13 +46,44 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
     let (domain, domain_library, domain_version) = super::open_domain(plugins, args.domain)?;
     let (algorithm, algorithm_library, algorithm_version) =
         super::open_algorithm(plugins, args.algorithm, domain.as_ref(), args.seed)?;
+    let broker = match &args.broker {
+        Some(settings) => Some(RunBroker {
+            url: settings.url.clone(),
+            run: super::new_run_id(),
+            plugin: super::plugin_name(&domain_library)?,
+            creds: settings.creds.clone(),
+            user: settings.user.clone(),
+            tls_ca: settings.tls_ca.clone(),
+            timeout_s: settings.timeout.as_secs_f64(),
+        }),
+        None => None,
+    };
+    let placement = super::place(
+        args.isolate,
+        &domain_library,
+        &domain.info().spec,
+        match (&args.broker, &broker) {
+            (Some(settings), Some(b)) => Some(super::BrokeredRun {
+                settings,
+                run: &b.run,
+                plugin: &b.plugin,
+                version: &domain_version,
+            }),
+            _ => None,
+        },
+    )?;
+    let workers = match (args.workers, &placement.dispatcher) {
+        (Some(w), _) => w,
+        (None, Some(dispatcher)) => crate::broker::in_flight(dispatcher.wait_for_workers()?),
+        (None, None) => super::default_workers(),
+    };
     let config = RunConfig {
         domain: domain.info().spec,
         algorithm: algorithm.info().spec,
         domain_library,
         algorithm_library,
         seed: args.seed,
-        workers: args.workers,
+        workers,
         calls: args.calls,
         eval_every: args.eval_every,
         time_limit_s: args.time_limit_s,
@@ -58,6 +92,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         isolate: args.isolate.isolate,
         call_timeout_s: args.isolate.call_timeout_s,
         references: domain.info().references,
+        broker,
     };
     config.validate()?;
     let out = args.out.unwrap_or_else(|| default_out(&config));
@@ -70,17 +105,20 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         domain.as_ref(),
         algorithm,
         HostState::default(),
+        placement,
         quiet,
     )
 }
 
 /// A new budget for a resumed run: `resume --calls` and `--minutes`.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct Extension {
     /// Total training calls to reach.
     pub calls: Option<u64>,
     /// Total wall-clock seconds over every session of the run.
     pub time_limit_s: Option<f64>,
+    /// A brokered run's password (`resume --password`).
+    pub password: Option<String>,
 }
 
 /// Continues the run in `dir` from its newest checkpoint, to the budget of `extension`
@@ -107,12 +145,14 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
         } = open_run(plugins, &config)?;
         config.versions = versions;
         run.write_config(&config)?;
+        let placement = placement(&config, extension.password.clone())?;
         return execute(
             &run,
             &config,
             domain.as_ref(),
             algorithm,
             HostState::default(),
+            placement,
             quiet,
         );
     }
@@ -136,13 +176,45 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
         config.calls = calls;
         run.write_config(&config)?;
     }
+    let placement = placement(&config, extension.password)?;
     execute(
         &run,
         &config,
         domain.as_ref(),
         algorithm,
         checkpoint.header.host,
+        placement,
         quiet,
+    )
+}
+
+/// The planners a run's config asks for: local, isolated, or on its broker (whose
+/// earlier session's calls are cleared, to be issued again).
+fn placement(config: &RunConfig, password: Option<String>) -> Result<super::Placement> {
+    let settings = config.broker.as_ref().map(|b| BrokerSettings {
+        url: b.url.clone(),
+        creds: b.creds.clone(),
+        user: b.user.clone(),
+        password,
+        tls_ca: b.tls_ca.clone(),
+        timeout: std::time::Duration::from_secs_f64(b.timeout_s),
+    });
+    super::place(
+        super::Isolate {
+            isolate: config.isolate,
+            call_timeout_s: config.call_timeout_s,
+        },
+        &config.domain_library,
+        &config.domain,
+        match (&settings, &config.broker) {
+            (Some(settings), Some(b)) => Some(super::BrokeredRun {
+                settings,
+                run: &b.run,
+                plugin: &b.plugin,
+                version: &config.versions.domain_plugin,
+            }),
+            _ => None,
+        },
     )
 }
 
@@ -262,6 +334,8 @@ struct DirSink<'a> {
     recorder: Recorder,
     /// Evaluations already in the record.
     recorded: usize,
+    /// The broker client of a brokered run, for its figures in the summary.
+    dispatcher: Option<std::sync::Arc<Dispatcher>>,
 }
 
 impl DirSink<'_> {
@@ -357,6 +431,7 @@ impl RunSink for DirSink<'_> {
             } else {
                 &Status::Running
             },
+            self.dispatcher.as_ref().map(|d| d.stats()),
         )
     }
 }
@@ -367,6 +442,7 @@ fn execute(
     domain: &dyn Domain,
     mut algorithm: Box<dyn Algorithm>,
     mut state: HostState,
+    placement: super::Placement,
     quiet: bool,
 ) -> Result<String> {
     let settings = TrainSettings {
@@ -384,22 +460,18 @@ fn execute(
         recorder,
         // A resumed run's record starts after the evaluations it already has.
         recorded: state.evals.len(),
+        dispatcher: placement.dispatcher.clone(),
     };
-    let isolation = super::isolation(
-        config.isolate,
-        &config.domain_library,
-        &config.domain,
-        config.call_timeout_s,
-    )?;
-    let result = Engine::new(domain, config.workers, isolation.as_ref()).and_then(|mut engine| {
+    let result = Engine::new(domain, config.workers, placement.source).and_then(|mut engine| {
         engine.train(algorithm.as_mut(), &mut state, &settings, &mut sink, &bar)
     });
     bar.finish_and_clear();
+    let stats = placement.dispatcher.as_ref().map(|d| d.stats());
     let closed = sink.recorder.finish();
     let result = result.and(closed);
     match result {
         Ok(()) => {
-            run.write_results(config, &state, &Status::Finished)?;
+            run.write_results(config, &state, &Status::Finished, stats.clone())?;
             let last = state.evals.last().map_or(f64::NAN, |e| e.objective);
             let baseline = state.baseline.as_ref().map_or(f64::NAN, |e| e.objective);
             let defaults = state
@@ -417,7 +489,7 @@ fn execute(
         }
         Err(e) => {
             // Keep what was recorded: the checkpoints stay, the summary says why it stopped.
-            let _ = run.write_results(config, &state, &Status::Failed(&e));
+            let _ = run.write_results(config, &state, &Status::Failed(&e), stats);
             Err(e.context(format!(
                 "run {} stopped after {} calls",
                 run.path().display(),

@@ -10,7 +10,10 @@ use opof_sdk::{
 };
 
 use super::{checked, Pool};
-use crate::{isolate::Isolation, state::Evaluation};
+use std::sync::Arc;
+
+use super::PlannerSource;
+use crate::state::Evaluation;
 
 /// Problems evaluated when the domain's test set is not a finite list.
 pub const DYNAMIC_TEST_PROBLEMS: usize = 100;
@@ -25,7 +28,11 @@ pub struct Evaluator {
 impl Evaluator {
     /// Draws the domain's whole `test` split (or [`DYNAMIC_TEST_PROBLEMS`] of it)
     /// and starts `workers` evaluation planners.
-    pub fn new(domain: &dyn Domain, workers: usize, isolation: Option<&Isolation>) -> Result<Self> {
+    pub fn new(
+        domain: &dyn Domain,
+        workers: usize,
+        source: Option<Arc<dyn PlannerSource>>,
+    ) -> Result<Self> {
         let mut set = domain.problem_set(Split::Test, 0)?;
         let n = set.len().unwrap_or(DYNAMIC_TEST_PROBLEMS);
         if n == 0 {
@@ -37,7 +44,7 @@ impl Evaluator {
         Ok(Evaluator {
             info: domain.info(),
             problems,
-            pool: Pool::new(domain, workers, "eval", isolation)?,
+            pool: Pool::new(domain, workers, "eval", source)?,
         })
     }
 
@@ -64,7 +71,7 @@ impl Evaluator {
             return Ok(own);
         }
         let params = checked_generate(algorithm, &self.info, &self.problems, seed)?;
-        Ok(self.run(&params, seed))
+        self.run(&params, seed)
     }
 
     /// Evaluates uniform random parameters, one draw per problem (or per call of the
@@ -83,7 +90,7 @@ impl Evaluator {
                 Parameters::sample(&self.info.parameters, &mut rng)
             })
             .collect();
-        Ok(self.run(&params, seed))
+        self.run(&params, seed)
     }
 
     /// Evaluates the domain's default parameters ([`DomainInfo::defaults`]), the same
@@ -97,7 +104,7 @@ impl Evaluator {
             return Ok(Some(own));
         }
         let params = vec![defaults; self.problems.len()];
-        Ok(Some(self.run(&params, seed)))
+        self.run(&params, seed).map(Some)
     }
 
     /// The domain's own evaluation of `generator`, if it has one.
@@ -119,7 +126,7 @@ impl Evaluator {
         }))
     }
 
-    fn run(&mut self, params: &[Parameters], seed: u64) -> Evaluation {
+    fn run(&mut self, params: &[Parameters], seed: u64) -> Result<Evaluation> {
         let problems = &self.problems;
         let outcomes: Vec<std::result::Result<Outcome, String>> = self
             .pool
@@ -134,7 +141,10 @@ impl Evaluator {
             .into_iter()
             .flatten()
             .collect();
-        summarize(&outcomes, self.info.objective_range[0])
+        if let Some(e) = self.pool.fatal() {
+            return Err(e);
+        }
+        Ok(summarize(&outcomes, self.info.objective_range[0]))
     }
 }
 

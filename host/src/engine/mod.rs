@@ -4,11 +4,13 @@
 mod evaluate;
 mod pool;
 mod probe;
+mod source;
 mod train;
 
 pub use evaluate::{Evaluator, DYNAMIC_TEST_PROBLEMS};
 pub use pool::Pool;
 pub use probe::{probe, ProbeReport};
+pub use source::PlannerSource;
 pub use train::{Engine, RunSink, TrainSettings, DIAGNOSTICS_PER_SECOND};
 
 use opof_sdk::{Outcome, Result};

@@ -1,24 +1,28 @@
 //! `Pool`: W planner threads, and the planners that live on them.
 
+use std::sync::Arc;
+
 use opof_sdk::{Domain, Error, Planner, Result};
 
-use crate::isolate::Isolation;
+use super::PlannerSource;
 
 /// A rayon pool of `workers` threads with one planner per thread.
 pub struct Pool {
     threads: rayon::ThreadPool,
     /// One planner per worker.
     pub planners: Vec<Box<dyn Planner>>,
+    /// Where the planners came from, if not from the domain.
+    source: Option<Arc<dyn PlannerSource>>,
 }
 
 impl Pool {
-    /// A pool of `workers` threads, each with its own planner from `domain`, or in a
-    /// worker process of its own with `isolation`.
+    /// A pool of `workers` threads, each with its own planner from `domain`, or from
+    /// `source` (worker processes, brokered workers).
     pub fn new(
         domain: &dyn Domain,
         workers: usize,
         name: &'static str,
-        isolation: Option<&Isolation>,
+        source: Option<Arc<dyn PlannerSource>>,
     ) -> Result<Pool> {
         let workers = crate::limits::workers(workers)?;
         let threads = rayon::ThreadPoolBuilder::new()
@@ -27,12 +31,26 @@ impl Pool {
             .build()
             .map_err(|e| Error::new(format!("cannot start {workers} worker threads: {e}")))?;
         let planners = (0..workers)
-            .map(|_| match isolation {
-                Some(isolation) => isolation.planner(),
+            .map(|_| match &source {
+                Some(source) => source.planner(),
                 None => domain.planner(),
             })
             .collect::<Result<_>>()?;
-        Ok(Pool { threads, planners })
+        Ok(Pool {
+            threads,
+            planners,
+            source,
+        })
+    }
+
+    /// The error that ends the run, if the planners' source has failed.
+    pub fn fatal(&self) -> Option<Error> {
+        self.source.as_ref().and_then(|s| s.fatal())
+    }
+
+    /// The planners' source, if not the domain.
+    pub fn source(&self) -> Option<Arc<dyn PlannerSource>> {
+        self.source.clone()
     }
 
     /// The number of workers.

@@ -11,7 +11,9 @@ use opof_sdk::{
 use serde::Serialize;
 
 use super::{checked, pool::share, Pool};
-use crate::isolate::Isolation;
+use std::sync::Arc;
+
+use super::PlannerSource;
 
 /// What `opof-host probe --json` prints.
 #[derive(Clone, Debug, Serialize)]
@@ -61,7 +63,7 @@ pub fn probe(
     calls: u64,
     workers: usize,
     run_seed: u64,
-    isolation: Option<&Isolation>,
+    source: Option<Arc<dyn PlannerSource>>,
     progress: &ProgressBar,
 ) -> Result<ProbeReport> {
     let info = domain.info();
@@ -76,7 +78,7 @@ pub fn probe(
     } else {
         None
     };
-    let mut pool = Pool::new(domain, workers, "probe", isolation)?;
+    let mut pool = Pool::new(domain, workers, "probe", source)?;
     let mut sets = (0..workers)
         .map(|w| {
             domain.problem_set(
@@ -140,6 +142,9 @@ pub fn probe(
         t
     });
     let wall_s = wall.elapsed().as_secs_f64();
+    if let Some(e) = pool.fatal() {
+        return Err(e);
+    }
     let cpu_s = cpu
         .and_then(|c| c.try_elapsed().ok())
         .map_or(f64::NAN, |d| d.as_secs_f64());

@@ -10,7 +10,10 @@
 //! (bit for bit with one worker).
 
 use std::{
-    sync::mpsc::{channel, Receiver, Sender},
+    sync::{
+        mpsc::{channel, Receiver, Sender},
+        Arc,
+    },
     time::{Duration, Instant},
 };
 
@@ -20,9 +23,8 @@ use opof_sdk::{
     ProblemSet, Record, Result, Split,
 };
 
-use super::{checked, Evaluator, Pool};
+use super::{checked, Evaluator, PlannerSource, Pool};
 use crate::{
-    isolate::Isolation,
     record::Call,
     state::{Evaluation, HostState, FAILURES_KEPT},
 };
@@ -131,14 +133,14 @@ impl<'a> Engine<'a> {
     pub fn new(
         domain: &'a dyn Domain,
         workers: usize,
-        isolation: Option<&Isolation>,
+        source: Option<Arc<dyn PlannerSource>>,
     ) -> Result<Self> {
         let fixed = random_access(domain.problem_set(Split::Train, 0)?);
         Ok(Engine {
             domain,
             info: domain.info(),
-            pool: Pool::new(domain, workers, "train", isolation)?,
-            evaluator: Evaluator::new(domain, workers, isolation)?,
+            pool: Pool::new(domain, workers, "train", source.clone())?,
+            evaluator: Evaluator::new(domain, workers, source)?,
             indexed: fixed.is_some(),
             fixed,
         })
@@ -263,13 +265,24 @@ impl<'a> Engine<'a> {
             progress,
             invalid_in_a_row: 0,
         };
+        let source = self.pool.source();
         let (threads, planners) = self.pool.parts();
         threads.in_place_scope(|scope| {
             for (w, ((planner, set), inbox)) in
                 planners.iter_mut().zip(sets).zip(inboxes).enumerate()
             {
                 let to_learner = to_learner.clone();
-                scope.spawn(move |_| work(w, planner.as_mut(), set, inbox, to_learner));
+                let source = source.clone();
+                scope.spawn(move |_| {
+                    work(
+                        w,
+                        planner.as_mut(),
+                        source.as_deref(),
+                        set,
+                        inbox,
+                        to_learner,
+                    )
+                });
             }
             drop(to_learner);
             learner.learn(algorithm, state, stop, sink)
@@ -287,6 +300,7 @@ fn random_access(set: Box<dyn ProblemSet>) -> Option<Box<dyn ProblemSet>> {
 fn work(
     worker: usize,
     planner: &mut dyn Planner,
+    source: Option<&dyn PlannerSource>,
     mut set: Box<dyn ProblemSet>,
     inbox: Receiver<ToWorker>,
     to_learner: Sender<ToLearner>,
@@ -321,6 +335,10 @@ fn work(
             None => checked(planner.plan(&problem, &parameters, seed)),
         };
         let duration_s = started.elapsed().as_secs_f64();
+        if let Some(e) = source.and_then(PlannerSource::fatal) {
+            let _ = to_learner.send(ToLearner::Fatal(e));
+            return;
+        }
         let record = Record {
             proposal,
             problem,

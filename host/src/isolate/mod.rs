@@ -21,7 +21,7 @@ use opof_sdk::{Error, Outcome, Parameters, Planner, Problem, Result};
 use protocol::{read_frame, write_frame, Request, Response};
 
 /// The hidden subcommand a worker process runs.
-pub const WORKER_COMMAND: &str = "worker";
+pub const WORKER_COMMAND: &str = "planner-process";
 
 /// How long a worker process may take to load its plugin and create its planner.
 const START_TIMEOUT: Duration = Duration::from_secs(300);
@@ -64,6 +64,12 @@ impl Isolation {
         // Start now, so that a plugin that cannot start is an error before training.
         planner.process()?;
         Ok(Box::new(planner))
+    }
+}
+
+impl crate::engine::PlannerSource for Isolation {
+    fn planner(&self) -> Result<Box<dyn Planner>> {
+        Isolation::planner(self)
     }
 }
 

@@ -264,6 +264,30 @@ mod tests {
     }
 
     #[test]
+    fn names_that_are_not_one_path_component_are_refused() {
+        let manifest = |plugin: &str, version: &str| Manifest {
+            plugin: plugin.into(),
+            version: version.into(),
+            sdk_version: SDK_VERSION.into(),
+            domains: Vec::new(),
+            algorithms: Vec::new(),
+        };
+        let source = Path::new("libopof_x.so");
+        assert!(check_names(&manifest("opof-grid2d", "0.1.0+local"), source).is_ok());
+        for (plugin, version) in [
+            ("../../x", "0.1.0"),
+            ("x", "../0.1"),
+            (".hidden", "1"),
+            ("", "1"),
+        ] {
+            let message = check_names(&manifest(plugin, version), source)
+                .unwrap_err()
+                .to_string();
+            assert!(message.contains("cannot be a registry entry"), "{message}");
+        }
+    }
+
+    #[test]
     fn garbage_is_not_a_package() {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("x.tar.gz");

@@ -1,7 +1,10 @@
 //! Problem lists: generated deterministically from a seed, or read from a JSON Lines
 //! file of the user's own instances.
 
-use std::{io::Read, path::Path};
+use std::{
+    io::{BufRead, Read},
+    path::Path,
+};
 
 use opof_sdk::{
     bail,
@@ -96,9 +99,6 @@ pub const MAX_INSTANCES: usize = 1_000_000;
 /// held in memory.
 pub const MAX_GENERATED_CELLS: usize = 1 << 28;
 
-/// The largest instance file read.
-pub const MAX_FILE_BYTES: u64 = 1 << 30;
-
 /// The longest line of an instance file.
 pub const MAX_LINE_BYTES: usize = 1 << 20;
 
@@ -106,47 +106,46 @@ pub const MAX_LINE_BYTES: usize = 1 << 20;
 /// optional `"split"` puts it in `train` or `test`; without it, it is in both. Every
 /// instance must have the domain's `size`.
 pub fn from_file(path: &Path, size: usize) -> Result<Lists> {
-    let cannot = |e: std::io::Error| {
-        Error::new(format!("cannot read instance file {}: {e}", path.display()))
-    };
-    let file = std::fs::File::open(path).map_err(cannot)?;
-    // Read at most one byte past the limit, whatever the file is (`/dev/zero` never ends).
-    let mut bytes = Vec::new();
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(cannot)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(Error::new(format!(
-            "instance file {} is larger than the limit of {} MiB: split it into files of fewer instances",
-            path.display(),
-            MAX_FILE_BYTES >> 20
-        )));
-    }
-    let text = String::from_utf8(bytes).map_err(|e| {
-        Error::new(format!(
-            "instance file {} is not UTF-8 text ({e}): give a JSON Lines file",
-            path.display()
-        ))
-    })?;
-    parse_lines(&text, size).map_err(|e| e.context(path.display()))
+    let file = std::fs::File::open(path)
+        .map_err(|e| Error::new(format!("cannot read instance file {}: {e}", path.display())))?;
+    read_lines(std::io::BufReader::new(file), size).map_err(|e| e.context(path.display()))
 }
 
 /// [`from_file`] on text already read.
 pub fn parse_lines(text: &str, size: usize) -> Result<Lists> {
+    read_lines(text.as_bytes(), size)
+}
+
+/// [`from_file`] on any reader: line by line, each line read only up to the limit
+/// ([`MAX_LINE_BYTES`]), so that a file without line breaks (`/dev/zero`) is refused
+/// at once.
+pub fn read_lines(mut input: impl BufRead, size: usize) -> Result<Lists> {
     let mut lists = Lists {
         train: Vec::new(),
         test: Vec::new(),
     };
-    for (number, line) in text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())) {
-        if line.is_empty() {
-            continue;
-        }
+    let mut bytes = Vec::new();
+    for number in 1.. {
         let at = |e: Error| e.context(format!("line {number}"));
-        if line.len() > MAX_LINE_BYTES {
+        bytes.clear();
+        (&mut input)
+            .take(MAX_LINE_BYTES as u64 + 1)
+            .read_until(b'\n', &mut bytes)
+            .map_err(|e| at(Error::new(format!("cannot read it ({e})"))))?;
+        if bytes.is_empty() {
+            break;
+        }
+        if bytes.len() > MAX_LINE_BYTES {
             return Err(at(Error::new(format!(
                 "a line longer than the limit of {} KiB",
                 MAX_LINE_BYTES >> 10
             ))));
+        }
+        let line = std::str::from_utf8(&bytes)
+            .map_err(|e| at(Error::new(format!("not UTF-8 text ({e})"))))?
+            .trim();
+        if line.is_empty() {
+            continue;
         }
         if lists.train.len().max(lists.test.len()) == MAX_INSTANCES {
             return Err(at(Error::new(format!(

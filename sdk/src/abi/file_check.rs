@@ -31,8 +31,11 @@ const ELF_CLASS_64: u8 = 2;
 /// cannot be read.
 pub fn check_library_file(path: &Path) -> Result<()> {
     let shown = path.display();
-    let file =
-        std::fs::File::open(path).map_err(|e| Error::new(format!("cannot open {shown}: {e}")))?;
+    let file = std::fs::File::open(path).map_err(|e| {
+        Error::new(format!(
+            "cannot load {shown} ({e}): give the path of a plugin library"
+        ))
+    })?;
     let size = file
         .metadata()
         .map_err(|e| Error::new(format!("cannot read {shown}: {e}")))?

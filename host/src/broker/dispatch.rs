@@ -1,0 +1,521 @@
+//! The host's side: a [`Dispatcher`] publishes planner calls and routes their results
+//! back to the engine's threads, each of which holds a [`BrokeredPlanner`].
+
+use std::{
+    collections::HashMap,
+    sync::{
+        atomic::{AtomicU64, Ordering},
+        mpsc, Arc, Mutex,
+    },
+    time::{Duration, Instant},
+};
+
+use async_nats::jetstream::{self, consumer::pull};
+use futures_util::StreamExt;
+use opof_sdk::{Error, Outcome, Parameters, Planner, Problem, Result};
+use serde::{Deserialize, Serialize};
+
+use super::{
+    broker_error, call_subject, ensure_streams, result_subject,
+    wire::{decode, encode, CallMessage, Hello, ResultMessage},
+    BrokerSettings, CALLS_STREAM, PING_SUBJECT, RESULTS_STREAM,
+};
+use crate::{engine::PlannerSource, isolate::protocol::Request};
+
+/// What the calls run: a domain spec of a plugin at one version.
+#[derive(Clone, Debug)]
+pub struct Target {
+    /// The plugin's name.
+    pub plugin: String,
+    /// Its version.
+    pub version: String,
+    /// The domain's spec.
+    pub spec: String,
+    /// The longest a call may take, if the run sets a limit.
+    pub timeout_s: Option<f64>,
+}
+
+/// How the broker carried a run's calls: the figures `probe --json` and `summary.json`
+/// report.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct BrokerStats {
+    /// Calls that came back with a result.
+    pub calls: u64,
+    /// Results dropped because their call had one already (a call delivered twice).
+    pub duplicates: u64,
+    /// Calls that failed because no worker finished them within the deliveries allowed.
+    pub undelivered: u64,
+    /// Mean milliseconds a call spent outside the planner: from publishing it to
+    /// reading its result, less the planner's own time on the worker.
+    pub overhead_ms: f64,
+}
+
+/// The calls in flight and what became of the others.
+#[derive(Default)]
+struct Ledger {
+    /// Waiting calls: where their result goes.
+    waiting: HashMap<String, mpsc::Sender<Reply>>,
+    /// The stream sequence of each published call still waiting.
+    sequences: HashMap<u64, String>,
+    stats: BrokerStats,
+    overhead_s: f64,
+}
+
+/// What a waiting call hears.
+struct Reply {
+    outcome: std::result::Result<Outcome, String>,
+    /// The planner's own seconds on the worker (zero for an undelivered call).
+    duration_s: f64,
+}
+
+/// Whether the connection is up, and since when it is down.
+#[derive(Default)]
+struct Link {
+    down_since: Mutex<Option<Instant>>,
+    fatal: Mutex<Option<Error>>,
+}
+
+/// Publishes a run's calls and routes their results, for every [`BrokeredPlanner`]
+/// of the run.
+pub struct Dispatcher {
+    runtime: tokio::runtime::Runtime,
+    js: jetstream::Context,
+    client: async_nats::Client,
+    target: Target,
+    subject: String,
+    /// The prefix of this session's call ids: `<run>.<session>.`.
+    prefix: String,
+    next: AtomicU64,
+    ledger: Arc<Mutex<Ledger>>,
+    link: Arc<Link>,
+    settings: BrokerSettings,
+}
+
+/// How often a waiting call checks whether the run must stop.
+const POLL: Duration = Duration::from_millis(200);
+
+impl Dispatcher {
+    /// Connects to the broker for the run `run`, clears what an earlier session of the
+    /// same run left there (calls not yet taken, results not yet read: a resumed run
+    /// issues its calls again), and starts reading results.
+    pub fn connect(settings: &BrokerSettings, run: &str, target: Target) -> Result<Arc<Self>> {
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .thread_name("opof-broker")
+            .enable_all()
+            .build()
+            .map_err(|e| Error::new(format!("cannot start the broker client's threads: {e}")))?;
+        let link = Arc::new(Link::default());
+        let url = settings.url.clone();
+        let events = {
+            let link = link.clone();
+            move |event: async_nats::Event| match event {
+                async_nats::Event::Disconnected => {
+                    let mut down = link.down_since.lock().expect("not poisoned");
+                    if down.is_none() {
+                        eprintln!("warning: lost the broker at {url}: waiting for it to return");
+                        *down = Some(Instant::now());
+                    }
+                }
+                async_nats::Event::Connected => {
+                    if link
+                        .down_since
+                        .lock()
+                        .expect("not poisoned")
+                        .take()
+                        .is_some()
+                    {
+                        eprintln!("the broker at {url} is back: continuing");
+                    }
+                }
+                _ => {}
+            }
+        };
+        let session = format!(
+            "{:x}{:x}",
+            std::process::id(),
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_nanos() as u64)
+        );
+        let ledger = Arc::new(Mutex::new(Ledger::default()));
+        let (client, js) = runtime.block_on(async {
+            let client = settings
+                .connect(&format!("opof-host {run}"), events)
+                .await?;
+            let js = jetstream::new(client.clone());
+            ensure_streams(&js).await?;
+            clear_run(&js, run).await?;
+            Ok::<_, Error>((client, js))
+        })?;
+        let dispatcher = Arc::new(Dispatcher {
+            subject: call_subject(&target.plugin, &target.version, run),
+            prefix: format!("{run}.{session}."),
+            runtime,
+            js,
+            client,
+            target,
+            next: AtomicU64::new(0),
+            ledger,
+            link,
+            settings: settings.clone(),
+        });
+        dispatcher.start_readers(run)?;
+        Ok(dispatcher)
+    }
+
+    /// Starts the tasks that read results and undeliverable-call advisories, and the
+    /// watchdog of the connection.
+    fn start_readers(self: &Arc<Self>, run: &str) -> Result<()> {
+        let consumer = self.runtime.block_on(async {
+            let stream = self
+                .js
+                .get_stream(RESULTS_STREAM)
+                .await
+                .map_err(|e| broker_error("open the results stream", e))?;
+            let name = format!("results-{run}");
+            let _ = stream.delete_consumer(&name).await;
+            stream
+                .create_consumer(pull::Config {
+                    durable_name: Some(name),
+                    filter_subject: result_subject(run),
+                    ack_policy: jetstream::consumer::AckPolicy::Explicit,
+                    ..Default::default()
+                })
+                .await
+                .map_err(|e| broker_error("create the run's results consumer", e))
+        })?;
+        let ledger = self.ledger.clone();
+        self.runtime.spawn(async move {
+            loop {
+                let Ok(mut messages) = consumer.messages().await else {
+                    tokio::time::sleep(POLL).await;
+                    continue;
+                };
+                while let Some(message) = messages.next().await {
+                    let Ok(message) = message else {
+                        // A missed heartbeat while the server is away: read again.
+                        break;
+                    };
+                    if let Ok(result) = decode::<ResultMessage>(&message.payload) {
+                        complete(&ledger, result);
+                    }
+                    let _ = message.ack().await;
+                }
+                tokio::time::sleep(POLL).await;
+            }
+        });
+        let advisories = format!("$JS.EVENT.ADVISORY.CONSUMER.MAX_DELIVERIES.{CALLS_STREAM}.>");
+        let subscription = self
+            .runtime
+            .block_on(self.client.subscribe(advisories))
+            .map_err(|e| broker_error("subscribe to delivery advisories", e))?;
+        let (ledger, js) = (self.ledger.clone(), self.js.clone());
+        self.runtime.spawn(undeliverable(subscription, ledger, js));
+        let (link, ledger, timeout) = (
+            self.link.clone(),
+            self.ledger.clone(),
+            self.settings.timeout,
+        );
+        let url = self.settings.url.clone();
+        self.runtime.spawn(async move {
+            loop {
+                tokio::time::sleep(POLL).await;
+                let down = *link.down_since.lock().expect("not poisoned");
+                if down.is_some_and(|since| since.elapsed() >= timeout) {
+                    let error = Error::new(format!(
+                        "the broker at {url} was unreachable for {} s (--broker-timeout): the run stops; resume it once the broker is back",
+                        timeout.as_secs_f64()
+                    ));
+                    link.fatal.lock().expect("not poisoned").get_or_insert(error);
+                    ledger.lock().expect("not poisoned").waiting.clear();
+                    return;
+                }
+            }
+        });
+        Ok(())
+    }
+
+    /// Asks the workers who is there, for `wait`; returns every answer.
+    pub fn ping(&self, wait: Duration) -> Vec<Hello> {
+        let client = self.client.clone();
+        self.runtime.block_on(async move {
+            let inbox = client.new_inbox();
+            let Ok(mut replies) = client.subscribe(inbox.clone()).await else {
+                return Vec::new();
+            };
+            if client
+                .publish_with_reply(PING_SUBJECT, inbox, bytes::Bytes::new())
+                .await
+                .is_err()
+            {
+                return Vec::new();
+            }
+            let mut hellos = Vec::new();
+            let deadline = tokio::time::Instant::now() + wait;
+            while let Ok(Some(reply)) = tokio::time::timeout_at(deadline, replies.next()).await {
+                if let Ok(hello) = decode::<Hello>(&reply.payload) {
+                    hellos.push(hello);
+                }
+            }
+            hellos
+        })
+    }
+
+    /// Waits, up to the broker timeout, until workers that have the run's plugin at
+    /// its version answer; returns their slots in all. Workers with another version
+    /// of it are named in the error if none has this one.
+    pub fn wait_for_workers(&self) -> Result<usize> {
+        let started = Instant::now();
+        let mut told = false;
+        loop {
+            let hellos = self.ping(Duration::from_millis(300));
+            let (plugin, version) = (&self.target.plugin, &self.target.version);
+            let slots: usize = (hellos.iter())
+                .filter(|h| h.plugins.iter().any(|(p, v)| p == plugin && v == version))
+                .map(|h| h.slots)
+                .sum();
+            if slots > 0 {
+                return Ok(slots);
+            }
+            let others: Vec<String> = (hellos.iter())
+                .flat_map(|h| {
+                    (h.plugins.iter())
+                        .filter(|(p, _)| p == plugin)
+                        .map(move |(p, v)| format!("{} has {p}@{v}", h.worker))
+                })
+                .collect();
+            if started.elapsed() >= self.settings.timeout {
+                let seen = match (hellos.is_empty(), others.is_empty()) {
+                    (true, _) => "no worker answered".to_string(),
+                    (false, true) => {
+                        format!("{} worker(s) answered without {plugin}", hellos.len())
+                    }
+                    (false, false) => format!("workers refuse its calls: {}", others.join(", ")),
+                };
+                return Err(Error::new(format!(
+                    "no worker has {plugin}@{version} after {} s ({seen}): start opof-host worker where {plugin} {version} is installed",
+                    self.settings.timeout.as_secs_f64()
+                )));
+            }
+            if !told {
+                told = true;
+                let why = match others.is_empty() {
+                    true => String::new(),
+                    false => format!(" ({}; they refuse its calls)", others.join(", ")),
+                };
+                eprintln!(
+                    "waiting up to {} s for workers with {plugin}@{version} on {}{why}",
+                    self.settings.timeout.as_secs_f64(),
+                    self.settings.url
+                );
+            }
+            std::thread::sleep(Duration::from_millis(200));
+        }
+    }
+
+    /// The figures so far.
+    pub fn stats(&self) -> BrokerStats {
+        let ledger = self.ledger.lock().expect("not poisoned");
+        let mut stats = ledger.stats.clone();
+        let timed = stats.calls.saturating_sub(stats.undelivered);
+        stats.overhead_ms = match timed {
+            0 => 0.0,
+            n => ledger.overhead_s / n as f64 * 1e3,
+        };
+        stats
+    }
+
+    /// Publishes one call and waits for its outcome.
+    fn call(&self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+        let id = format!(
+            "{}{}",
+            self.prefix,
+            self.next.fetch_add(1, Ordering::Relaxed)
+        );
+        let message = CallMessage {
+            call: id.clone(),
+            run: self
+                .prefix
+                .split('.')
+                .next()
+                .unwrap_or_default()
+                .to_string(),
+            plugin: self.target.plugin.clone(),
+            version: self.target.version.clone(),
+            domain: self.target.spec.clone(),
+            timeout_s: self.target.timeout_s,
+            request: Request::Plan {
+                problem: problem.clone(),
+                parameters: parameters.clone(),
+                seed,
+            },
+        };
+        let payload = encode(&message);
+        let (sender, receiver) = mpsc::channel();
+        self.ledger
+            .lock()
+            .expect("not poisoned")
+            .waiting
+            .insert(id.clone(), sender);
+        let started = Instant::now();
+        // Published again until the server stores it: the message id lets the server
+        // drop a second copy of a call whose first acknowledgement was lost.
+        loop {
+            if let Some(e) = self.fatal() {
+                return Err(e);
+            }
+            let published = self.runtime.block_on(async {
+                let ack = self
+                    .js
+                    .send_publish(
+                        self.subject.clone(),
+                        jetstream::message::PublishMessage::build()
+                            .payload(payload.clone())
+                            .message_id(&id),
+                    )
+                    .await?;
+                ack.await
+                    .map_err(|e| Box::new(e) as Box<dyn std::error::Error + Send + Sync>)
+            });
+            match published {
+                Ok(ack) => {
+                    let mut ledger = self.ledger.lock().expect("not poisoned");
+                    if ledger.waiting.contains_key(&id) {
+                        ledger.sequences.insert(ack.sequence, id.clone());
+                    }
+                    break;
+                }
+                Err(_) => std::thread::sleep(POLL),
+            }
+        }
+        loop {
+            match receiver.recv_timeout(POLL) {
+                Ok(reply) => {
+                    let mut ledger = self.ledger.lock().expect("not poisoned");
+                    if reply.duration_s > 0.0 || reply.outcome.is_ok() {
+                        ledger.overhead_s +=
+                            (started.elapsed().as_secs_f64() - reply.duration_s).max(0.0);
+                    }
+                    drop(ledger);
+                    return reply.outcome.map_err(Error::new);
+                }
+                Err(mpsc::RecvTimeoutError::Timeout) => {
+                    if let Some(e) = self.fatal() {
+                        return Err(e);
+                    }
+                }
+                Err(mpsc::RecvTimeoutError::Disconnected) => {
+                    return Err(self.fatal().unwrap_or_else(|| {
+                        Error::new("the broker client stopped while a call was waiting")
+                    }))
+                }
+            }
+        }
+    }
+}
+
+impl PlannerSource for Arc<Dispatcher> {
+    fn planner(&self) -> Result<Box<dyn Planner>> {
+        Ok(Box::new(BrokeredPlanner(self.clone())))
+    }
+
+    fn fatal(&self) -> Option<Error> {
+        Dispatcher::fatal(self)
+    }
+}
+
+impl Dispatcher {
+    /// The error that ends the run, once the broker has been away too long.
+    fn fatal(&self) -> Option<Error> {
+        self.link.fatal.lock().expect("not poisoned").clone()
+    }
+}
+
+/// A planner whose calls run on brokered workers.
+pub struct BrokeredPlanner(Arc<Dispatcher>);
+
+impl Planner for BrokeredPlanner {
+    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+        self.0.call(problem, parameters, seed)
+    }
+}
+
+/// Hands a result to its waiting call: the first for a call id wins.
+fn complete(ledger: &Mutex<Ledger>, result: ResultMessage) {
+    let mut ledger = ledger.lock().expect("not poisoned");
+    match ledger.waiting.remove(&result.call) {
+        Some(sender) => {
+            ledger.sequences.retain(|_, id| *id != result.call);
+            ledger.stats.calls += 1;
+            let _ = sender.send(Reply {
+                outcome: result.outcome,
+                duration_s: result.duration_s,
+            });
+        }
+        // Another session's call, or a second result of one already answered.
+        None => ledger.stats.duplicates += 1,
+    }
+}
+
+/// The part of a max-deliveries advisory that names the call.
+#[derive(Deserialize)]
+struct MaxDeliveries {
+    stream_seq: u64,
+    deliveries: u64,
+}
+
+/// Fails the calls the server gave up delivering, and removes them from the stream.
+async fn undeliverable(
+    mut subscription: async_nats::Subscriber,
+    ledger: Arc<Mutex<Ledger>>,
+    js: jetstream::Context,
+) {
+    while let Some(message) = subscription.next().await {
+        let Ok(advisory) = serde_json::from_slice::<MaxDeliveries>(&message.payload) else {
+            continue;
+        };
+        let failed = {
+            let mut ledger = ledger.lock().expect("not poisoned");
+            let id = ledger.sequences.remove(&advisory.stream_seq);
+            let sender = id.and_then(|id| ledger.waiting.remove(&id));
+            if sender.is_some() {
+                ledger.stats.calls += 1;
+                ledger.stats.undelivered += 1;
+            }
+            sender
+        };
+        let Some(sender) = failed else {
+            continue;
+        };
+        let _ = sender.send(Reply {
+            outcome: Err(format!(
+                "no worker finished the call in {} deliveries (the workers that took it died or lost their lease)",
+                advisory.deliveries
+            )),
+            duration_s: 0.0,
+        });
+        if let Ok(stream) = js.get_stream(CALLS_STREAM).await {
+            let _ = stream.delete_message(advisory.stream_seq).await;
+        }
+    }
+}
+
+/// Removes a run's calls not yet taken and results not yet read.
+async fn clear_run(js: &jetstream::Context, run: &str) -> Result<()> {
+    for (stream, subject) in [
+        (CALLS_STREAM, format!("opof.call.*.*.{run}")),
+        (RESULTS_STREAM, result_subject(run)),
+    ] {
+        let stream = js
+            .get_stream(stream)
+            .await
+            .map_err(|e| broker_error("open its streams", e))?;
+        stream
+            .purge()
+            .filter(subject)
+            .await
+            .map_err(|e| broker_error("clear an earlier session's calls", e))?;
+    }
+    Ok(())
+}

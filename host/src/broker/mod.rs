@@ -1,0 +1,236 @@
+//! Planner calls on many machines, carried by NATS JetStream (`--broker`, `opof-host
+//! worker`).
+//!
+//! One learner, many workers: the host publishes each planner call to a work-queue
+//! stream and waits for its result; long-lived worker processes, on any machine that
+//! reaches the server, take calls for the plugins they have installed, run each in an
+//! isolated child process (the `--isolate` machinery) and publish the outcome. Only
+//! data crosses the wire (a problem, parameters and a seed; an outcome): workers load
+//! their own copies of the plugins, at the exact version the run uses.
+//!
+//! - Streams: `OPOF_CALLS` (subjects `opof.call.<plugin>.<version>.<run>`, work-queue
+//!   retention) and `OPOF_RESULTS` (`opof.result.<run>`, work-queue retention).
+//! - Workers share one durable pull consumer per plugin version
+//!   (`calls-<plugin>-<version>`): each fetches at most its free slots, extends its
+//!   lease with in-progress acknowledgements while a call runs, publishes the result,
+//!   waits for the server to store it, then acknowledges the call. A worker killed
+//!   mid-call loses nothing: the server delivers the call again once its lease
+//!   (`AckWait`) expires, at most `MaxDeliver` times, after which the host records it
+//!   as a failed call.
+//! - The host keeps a ledger of its calls in flight, keyed by call id
+//!   (`<run>.<session>.<n>`): the first result of an id wins, later ones are dropped.
+//!   Its in-flight calls are bounded by its `--workers` (by default the slots of the
+//!   workers that answer when it starts, plus a small prefetch).
+//!
+//! The async runtime (tokio) lives in this module only: the engine and the plugins
+//! stay synchronous, and see a brokered call as an ordinary [`opof_sdk::Planner`].
+
+pub mod dispatch;
+pub mod wire;
+pub mod worker;
+
+use std::{path::PathBuf, time::Duration};
+
+use async_nats::jetstream::{self, stream};
+use opof_sdk::{Error, Result};
+
+/// The stream of planner calls.
+pub const CALLS_STREAM: &str = "OPOF_CALLS";
+
+/// The stream of results.
+pub const RESULTS_STREAM: &str = "OPOF_RESULTS";
+
+/// Where hosts ask which workers are there (core NATS request, many replies).
+pub const PING_SUBJECT: &str = "opof.workers.ping";
+
+/// How long the server keeps message ids to drop a message published twice.
+const DUPLICATE_WINDOW: Duration = Duration::from_secs(120);
+
+/// How to reach the server and who to be there.
+#[derive(Clone, Debug, Default)]
+pub struct BrokerSettings {
+    /// `nats://HOST:PORT` (or `tls://`).
+    pub url: String,
+    /// A NATS credentials file (`--creds`).
+    pub creds: Option<PathBuf>,
+    /// A user name (`--user`).
+    pub user: Option<String>,
+    /// Its password (`--password`, or `OPOF_BROKER_PASSWORD`).
+    pub password: Option<String>,
+    /// The certificate authority that signed the server's TLS certificate.
+    pub tls_ca: Option<PathBuf>,
+    /// How long the server may be unreachable before the host stops (and a worker
+    /// gives up connecting at start).
+    pub timeout: Duration,
+}
+
+/// The environment variable a password may come from instead of `--password`.
+pub const PASSWORD_VAR: &str = "OPOF_BROKER_PASSWORD";
+
+/// The default of `--broker-timeout`.
+pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(120);
+
+impl BrokerSettings {
+    /// The connection options these settings ask for.
+    async fn options(&self, name: &str) -> Result<async_nats::ConnectOptions> {
+        let mut options = match &self.creds {
+            Some(file) => async_nats::ConnectOptions::with_credentials_file(file)
+                .await
+                .map_err(|e| {
+                    Error::new(format!(
+                        "cannot read the credentials file {} ({e}): give a NATS .creds file",
+                        file.display()
+                    ))
+                })?,
+            None => async_nats::ConnectOptions::new(),
+        };
+        let password = self
+            .password
+            .clone()
+            .or_else(|| std::env::var(PASSWORD_VAR).ok());
+        match (&self.user, password) {
+            (Some(user), Some(password)) => {
+                options = options.user_and_password(user.clone(), password)
+            }
+            (Some(_), None) => {
+                return Err(Error::new(format!(
+                    "--user needs a password: give --password or set {PASSWORD_VAR}"
+                )))
+            }
+            (None, _) => {}
+        }
+        if let Some(ca) = &self.tls_ca {
+            options = options.add_root_certificates(ca.clone()).require_tls(true);
+        }
+        Ok(options
+            .name(name)
+            .connection_timeout(Duration::from_secs(5))
+            // Reconnect for ever: how long an outage may last is the host's decision.
+            .max_reconnects(None))
+    }
+
+    /// Connects, retrying while the server cannot be reached for up to the timeout;
+    /// refused credentials and bad TLS fail at once. `events` hears of every
+    /// disconnection and reconnection.
+    pub async fn connect(
+        &self,
+        name: &str,
+        events: impl Fn(async_nats::Event) + Send + Sync + 'static,
+    ) -> Result<async_nats::Client> {
+        use async_nats::ConnectErrorKind as Kind;
+        let events = std::sync::Arc::new(events);
+        let started = std::time::Instant::now();
+        loop {
+            let events = events.clone();
+            let options = self.options(name).await?.event_callback(move |event| {
+                let events = events.clone();
+                async move { events(event) }
+            });
+            match options.connect(self.url.as_str()).await {
+                Ok(client) => return Ok(client),
+                Err(e) => match e.kind() {
+                    Kind::Authentication | Kind::AuthorizationViolation => {
+                        return Err(Error::new(format!(
+                            "the broker at {} refused these credentials ({e}): check --creds, or --user and --password",
+                            self.url
+                        )))
+                    }
+                    Kind::Tls | Kind::ServerParse => {
+                        return Err(Error::new(format!(
+                            "cannot connect to the broker at {} ({e}): check the URL and --tls-ca",
+                            self.url
+                        )))
+                    }
+                    _ if started.elapsed() >= self.timeout => {
+                        return Err(Error::new(format!(
+                            "cannot reach the broker at {} within {} s ({e}): start nats-server with JetStream (-js) or check --broker",
+                            self.url,
+                            self.timeout.as_secs_f64()
+                        )))
+                    }
+                    _ => tokio::time::sleep(Duration::from_millis(250)).await,
+                },
+            }
+        }
+    }
+}
+
+/// The calls a host keeps in flight for workers with `slots` slots in all: every slot
+/// busy, and a few more waiting at the server so that a slot that finishes finds its
+/// next call there at once.
+pub fn in_flight(slots: usize) -> usize {
+    (slots + slots.div_ceil(8)).min(crate::limits::MAX_WORKERS)
+}
+
+/// `text` as one subject token: letters, digits, `-` and `_`, every other character
+/// written as `_` (a version's dots would split the subject).
+pub fn token(text: &str) -> String {
+    text.chars()
+        .map(|c| match c {
+            'a'..='z' | 'A'..='Z' | '0'..='9' | '-' | '_' => c,
+            _ => '_',
+        })
+        .collect()
+}
+
+/// The subject of a run's calls for a plugin version.
+pub fn call_subject(plugin: &str, version: &str, run: &str) -> String {
+    format!("opof.call.{}.{}.{run}", token(plugin), token(version))
+}
+
+/// The subject of a run's results.
+pub fn result_subject(run: &str) -> String {
+    format!("opof.result.{run}")
+}
+
+/// The durable consumer the workers of a plugin version share.
+pub fn consumer_name(plugin: &str, version: &str) -> String {
+    format!("calls-{}-{}", token(plugin), token(version))
+}
+
+/// Creates the two streams if the server does not have them yet.
+pub async fn ensure_streams(js: &jetstream::Context) -> Result<()> {
+    for (name, subjects) in [
+        (CALLS_STREAM, "opof.call.>"),
+        (RESULTS_STREAM, "opof.result.>"),
+    ] {
+        let config = stream::Config {
+            name: name.to_string(),
+            subjects: vec![subjects.to_string()],
+            retention: stream::RetentionPolicy::WorkQueue,
+            storage: stream::StorageType::File,
+            duplicate_window: DUPLICATE_WINDOW,
+            ..Default::default()
+        };
+        js.get_or_create_stream(config).await.map_err(|e| {
+            Error::new(format!(
+                "the broker cannot keep the stream {name} ({e}): start nats-server with JetStream enabled (-js)"
+            ))
+        })?;
+    }
+    Ok(())
+}
+
+/// Why a JetStream operation failed, as one line.
+fn broker_error(what: &str, e: impl std::fmt::Display) -> Error {
+    Error::new(format!("the broker failed to {what}: {e}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn subjects_are_single_tokens_per_part() {
+        assert_eq!(token("0.1.0+local"), "0_1_0_local");
+        assert_eq!(
+            call_subject("opof-grid2d", "0.1.0", "r1f2"),
+            "opof.call.opof-grid2d.0_1_0.r1f2"
+        );
+        assert_eq!(
+            consumer_name("opof-grid2d", "0.1.0"),
+            "calls-opof-grid2d-0_1_0"
+        );
+        assert_eq!(result_subject("r1f2"), "opof.result.r1f2");
+    }
+}

@@ -1,0 +1,451 @@
+//! The worker's side: `opof-host worker --connect URL --slots N`, a long-lived process
+//! that takes planner calls for the domain plugins it has and runs each in an isolated
+//! child process.
+
+use std::{
+    path::PathBuf,
+    sync::{
+        atomic::{AtomicBool, AtomicU64, Ordering},
+        Arc,
+    },
+    time::{Duration, Instant},
+};
+
+use async_nats::jetstream::{self, consumer::pull, AckKind};
+use futures_util::StreamExt;
+use opof_sdk::{Error, Planner, Result};
+
+use super::{
+    broker_error, consumer_name, ensure_streams, result_subject, token,
+    wire::{decode, encode, CallMessage, Hello, ResultMessage},
+    BrokerSettings, CALLS_STREAM, PING_SUBJECT,
+};
+use crate::{
+    discovery::Plugins,
+    isolate::{protocol::Request, Isolation},
+};
+
+/// How a worker serves.
+#[derive(Clone, Debug)]
+pub struct WorkerSettings {
+    /// The broker.
+    pub broker: BrokerSettings,
+    /// Calls it runs at once.
+    pub slots: usize,
+    /// The longest a call may take when the run sets no limit.
+    pub call_timeout: Option<Duration>,
+    /// How long a call stays leased to a worker without news (`AckWait`); while a
+    /// call runs, the worker renews the lease three times per period.
+    pub lease: Duration,
+    /// How often a call is delivered before it fails (`MaxDeliver`).
+    pub max_deliver: i64,
+}
+
+/// The defaults of `--lease` and `--max-deliver`.
+pub const DEFAULT_LEASE: Duration = Duration::from_secs(30);
+/// See [`DEFAULT_LEASE`].
+pub const DEFAULT_MAX_DELIVER: i64 = 5;
+
+/// Isolated planners a slot keeps, one per domain spec: a worker may serve several
+/// runs, and each needs a process of its own.
+const PLANNERS_PER_SLOT: usize = 4;
+
+/// A domain plugin the worker serves.
+#[derive(Clone, Debug)]
+struct Served {
+    plugin: String,
+    version: String,
+    library: PathBuf,
+}
+
+/// Serves calls until the process is stopped (SIGINT or SIGTERM: it takes no new call,
+/// finishes the ones running, and exits).
+pub fn serve(plugins: &Plugins, settings: WorkerSettings) -> Result<String> {
+    if settings.slots == 0 || settings.slots > crate::limits::MAX_WORKERS {
+        return Err(Error::new(format!(
+            "--slots must be between 1 and {}, got {}",
+            crate::limits::MAX_WORKERS,
+            settings.slots
+        )));
+    }
+    let mut served: Vec<Served> = Vec::new();
+    for library in &plugins.libraries {
+        let manifest = library.manifest();
+        let known = served
+            .iter()
+            .any(|s| s.plugin == manifest.plugin && s.version == manifest.version);
+        if !manifest.domains.is_empty() && !known {
+            served.push(Served {
+                plugin: manifest.plugin.clone(),
+                version: manifest.version.clone(),
+                library: library.path().to_path_buf(),
+            });
+        }
+    }
+    if served.is_empty() {
+        return Err(Error::new(
+            "this worker found no domain plugin to serve: install one, or add its directory with --plugin-dir",
+        ));
+    }
+    let name = format!(
+        "{}-{}",
+        std::fs::read_to_string("/etc/hostname")
+            .map(|h| h.trim().to_string())
+            .unwrap_or_else(|_| "worker".into()),
+        std::process::id()
+    );
+    let runtime = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .thread_name("opof-worker")
+        .enable_all()
+        .build()
+        .map_err(|e| Error::new(format!("cannot start the worker's threads: {e}")))?;
+    runtime.block_on(run(name, served, settings))
+}
+
+async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Result<String> {
+    let url = settings.broker.url.clone();
+    let client = settings
+        .broker
+        .connect(
+            &format!("opof-host worker {name}"),
+            move |event| match event {
+                async_nats::Event::Disconnected => {
+                    eprintln!("warning: lost the broker at {url}: reconnecting")
+                }
+                async_nats::Event::Connected => eprintln!("connected to the broker at {url}"),
+                _ => {}
+            },
+        )
+        .await?;
+    let js = jetstream::new(client.clone());
+    ensure_streams(&js).await?;
+    let stream = js
+        .get_stream(CALLS_STREAM)
+        .await
+        .map_err(|e| broker_error("open the calls stream", e))?;
+    let mut consumers = Vec::new();
+    for s in &served {
+        let config = pull::Config {
+            durable_name: Some(consumer_name(&s.plugin, &s.version)),
+            filter_subject: format!("opof.call.{}.{}.*", token(&s.plugin), token(&s.version)),
+            ack_policy: jetstream::consumer::AckPolicy::Explicit,
+            ack_wait: settings.lease,
+            max_deliver: settings.max_deliver,
+            max_ack_pending: 65_536,
+            ..Default::default()
+        };
+        let consumer = stream
+            .get_or_create_consumer(&consumer_name(&s.plugin, &s.version), config)
+            .await
+            .map_err(|e| broker_error("create the calls consumer", e))?;
+        consumers.push(consumer);
+    }
+    let hello = Hello {
+        worker: name.clone(),
+        slots: settings.slots,
+        plugins: served
+            .iter()
+            .map(|s| (s.plugin.clone(), s.version.clone()))
+            .collect(),
+    };
+    let mut pings = client
+        .subscribe(PING_SUBJECT)
+        .await
+        .map_err(|e| broker_error("listen for hosts", e))?;
+    let answering = client.clone();
+    tokio::spawn(async move {
+        while let Some(ping) = pings.next().await {
+            if let Some(reply) = ping.reply {
+                let _ = answering.publish(reply, encode(&hello)).await;
+            }
+        }
+    });
+    let stopping = Arc::new(AtomicBool::new(false));
+    let done = Arc::new(AtomicU64::new(0));
+    let shared = Arc::new(Shared {
+        name: name.clone(),
+        js,
+        served: served.clone(),
+        settings: settings.clone(),
+        stopping: stopping.clone(),
+        done: done.clone(),
+    });
+    let pending = Arc::new(Pending::default());
+    tokio::spawn(watch_pending(
+        pending.clone(),
+        consumers.clone(),
+        stopping.clone(),
+    ));
+    let slots: Vec<_> = (0..settings.slots)
+        .map(|n| tokio::spawn(slot(n, shared.clone(), consumers.clone(), pending.clone())))
+        .collect();
+    let list: Vec<String> = served
+        .iter()
+        .map(|s| format!("{}@{}", s.plugin, s.version))
+        .collect();
+    eprintln!(
+        "worker {name}: {} slot(s) for {} on {}",
+        settings.slots,
+        list.join(", "),
+        settings.broker.url
+    );
+    stop_signal().await;
+    eprintln!("worker {name}: stopping after the calls it runs");
+    stopping.store(true, Ordering::SeqCst);
+    for slot in slots {
+        let _ = slot.await;
+    }
+    Ok(format!(
+        "worker {name} stopped after {} calls\n",
+        done.load(Ordering::SeqCst)
+    ))
+}
+
+/// Waits for SIGINT or SIGTERM.
+async fn stop_signal() {
+    use tokio::signal::unix::{signal, SignalKind};
+    match (
+        signal(SignalKind::terminate()),
+        signal(SignalKind::interrupt()),
+    ) {
+        (Ok(mut term), Ok(mut int)) => {
+            tokio::select! {
+                _ = term.recv() => {}
+                _ = int.recv() => {}
+            }
+        }
+        _ => std::future::pending().await,
+    }
+}
+
+/// What every slot of a worker shares.
+struct Shared {
+    name: String,
+    js: jetstream::Context,
+    served: Vec<Served>,
+    settings: WorkerSettings,
+    stopping: Arc<AtomicBool>,
+    done: Arc<AtomicU64>,
+}
+
+/// How long one pull request for a call waits at the server.
+const PULL_EXPIRY: Duration = Duration::from_secs(1);
+
+/// How often a worker with several plugins looks at which of them have calls waiting.
+const PENDING_CHECK: Duration = Duration::from_millis(100);
+
+/// Which of a worker's consumers have calls waiting, refreshed by [`watch_pending`].
+#[derive(Default)]
+struct Pending(std::sync::Mutex<Vec<usize>>);
+
+/// Keeps `pending` up to date with the consumers that have undelivered calls (with
+/// one consumer, it is always that one).
+async fn watch_pending(
+    pending: Arc<Pending>,
+    consumers: Vec<jetstream::consumer::Consumer<pull::Config>>,
+    stopping: Arc<AtomicBool>,
+) {
+    while !stopping.load(Ordering::SeqCst) {
+        let mut waiting = Vec::new();
+        for (i, consumer) in consumers.iter().enumerate() {
+            let busy = consumers.len() == 1
+                || consumer
+                    .get_info()
+                    .await
+                    .is_ok_and(|info| info.num_pending > 0);
+            if busy {
+                waiting.push(i);
+            }
+        }
+        *pending.0.lock().expect("not poisoned") = waiting;
+        tokio::time::sleep(PENDING_CHECK).await;
+    }
+}
+
+/// One slot: takes one call at a time. It stays with the consumer that last gave it a
+/// call, with a pull request waiting at the server, so that a run's next call reaches
+/// it at once; when that consumer has nothing for it, it moves to one that has calls
+/// waiting.
+async fn slot(
+    number: usize,
+    shared: Arc<Shared>,
+    consumers: Vec<jetstream::consumer::Consumer<pull::Config>>,
+    pending: Arc<Pending>,
+) {
+    let mut planners: Planners = Planners::default();
+    let mut current: Option<usize> = None;
+    while !shared.stopping.load(Ordering::SeqCst) {
+        let index = match current {
+            Some(index) => index,
+            None => {
+                let waiting = pending.0.lock().expect("not poisoned").clone();
+                match waiting.get(number % waiting.len().max(1)) {
+                    Some(&index) => index,
+                    None => {
+                        tokio::time::sleep(PENDING_CHECK).await;
+                        continue;
+                    }
+                }
+            }
+        };
+        let batch = consumers[index]
+            .batch()
+            .max_messages(1)
+            .expires(PULL_EXPIRY)
+            .messages()
+            .await;
+        let Ok(mut batch) = batch else {
+            current = None;
+            tokio::time::sleep(PENDING_CHECK).await;
+            continue;
+        };
+        let mut took = false;
+        while let Some(message) = batch.next().await {
+            let Ok(message) = message else {
+                break;
+            };
+            took = true;
+            planners = handle(&shared, message, planners).await;
+            shared.done.fetch_add(1, Ordering::SeqCst);
+        }
+        current = (took || consumers.len() == 1).then_some(index);
+    }
+}
+
+/// A slot's isolated planners, by (library, spec, timeout), least recently used first.
+#[derive(Default)]
+struct Planners(Vec<((PathBuf, String, Option<Duration>), Box<dyn Planner>)>);
+
+impl Planners {
+    /// The planner for a key, started if the slot has none.
+    fn take(&mut self, key: &(PathBuf, String, Option<Duration>)) -> Result<Box<dyn Planner>> {
+        if let Some(i) = self.0.iter().position(|(k, _)| k == key) {
+            return Ok(self.0.remove(i).1);
+        }
+        let isolation = Isolation::new(key.0.clone(), key.1.clone(), key.2)?;
+        isolation.planner()
+    }
+
+    /// Keeps a planner for its key's next call.
+    fn keep(&mut self, key: (PathBuf, String, Option<Duration>), planner: Box<dyn Planner>) {
+        if self.0.len() == PLANNERS_PER_SLOT {
+            self.0.remove(0);
+        }
+        self.0.push((key, planner));
+    }
+}
+
+/// Runs one call and publishes its result; returns the slot's planners.
+async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Planners) -> Planners {
+    let call: CallMessage = match decode(&message.payload) {
+        Ok(call) => call,
+        Err(why) => {
+            // Not a call of this protocol: nothing to answer, and no use delivering it again.
+            eprintln!("worker {}: dropped {why}", shared.name);
+            let _ = message.ack_with(AckKind::Term).await;
+            return planners;
+        }
+    };
+    let message = Arc::new(message);
+    let served = shared
+        .served
+        .iter()
+        .find(|s| s.plugin == call.plugin && s.version == call.version);
+    let started = Instant::now();
+    let outcome = match served {
+        None => Err(format!(
+            "worker {} refuses the call: it has no {}@{} (it serves {})",
+            shared.name,
+            call.plugin,
+            call.version,
+            shared
+                .served
+                .iter()
+                .map(|s| format!("{}@{}", s.plugin, s.version))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+        Some(served) => {
+            let timeout = match call.timeout_s {
+                Some(s) => crate::limits::seconds("the run's call timeout", s).ok(),
+                None => shared.settings.call_timeout,
+            };
+            let key = (served.library.clone(), call.domain.clone(), timeout);
+            // The lease is renewed while the planner runs.
+            let renewing = {
+                let message = message.clone();
+                let period = shared.settings.lease / 3;
+                tokio::spawn(async move {
+                    loop {
+                        tokio::time::sleep(period).await;
+                        let _ = message.ack_with(AckKind::Progress).await;
+                    }
+                })
+            };
+            let Request::Plan {
+                problem,
+                parameters,
+                seed,
+            } = call.request;
+            let planned = tokio::task::spawn_blocking(move || {
+                let outcome = planners.take(&key).and_then(|mut planner| {
+                    let outcome = planner.plan(&problem, &parameters, seed);
+                    planners.keep(key, planner);
+                    outcome
+                });
+                (planners, crate::engine::checked(outcome))
+            })
+            .await;
+            renewing.abort();
+            match planned {
+                Ok((kept, outcome)) => {
+                    planners = kept;
+                    outcome
+                }
+                Err(e) => {
+                    planners = Planners::default();
+                    Err(format!("the worker's call thread failed: {e}"))
+                }
+            }
+        }
+    };
+    let result = ResultMessage {
+        call: call.call.clone(),
+        worker: shared.name.clone(),
+        duration_s: started.elapsed().as_secs_f64(),
+        outcome,
+    };
+    let payload = encode(&result);
+    // Stored by the server before the call is acknowledged; the call id makes a
+    // result published twice one result.
+    loop {
+        let published = shared
+            .js
+            .send_publish(
+                result_subject(&call.run),
+                jetstream::message::PublishMessage::build()
+                    .payload(payload.clone())
+                    .message_id(&call.call),
+            )
+            .await;
+        if let Ok(ack) = published {
+            if ack.await.is_ok() {
+                break;
+            }
+        }
+        tokio::time::sleep(Duration::from_millis(200)).await;
+    }
+    let _ = message.double_ack().await;
+    planners
+}
+
+impl WorkerSettings {
+    /// Checks the settings a worker is started with.
+    pub fn validate(&self) -> Result<()> {
+        if self.max_deliver < 1 {
+            return Err(Error::new("--max-deliver must be at least 1"));
+        }
+        Ok(())
+    }
+}
