@@ -1,0 +1,477 @@
+//! Brokered planner calls, end to end: a real `nats-server` with JetStream (started
+//! here on a free port, stopped by its process id) and real `opof-host worker`
+//! processes. A brokered run gives the same results as a local one; killed workers,
+//! a killed host, a broker that goes away, workers without the run's plugin and wrong
+//! credentials each end as they should, with no call lost or counted twice.
+
+mod support;
+
+use std::{
+    collections::BTreeMap,
+    io::{BufRead, BufReader},
+    path::{Path, PathBuf},
+    process::{Child, Command, Stdio},
+    time::{Duration, Instant},
+};
+
+use support::{arg, command, command_in, json, objectives, ok, one_error_line, output, plugin_dir};
+
+/// A nats-server of the test's own, with JetStream storing under a temporary folder.
+struct Nats {
+    child: Child,
+    dir: tempfile::TempDir,
+    port: u16,
+    extra: Vec<String>,
+}
+
+/// Debian's nats-server, or the one on the PATH.
+fn nats_server() -> PathBuf {
+    let debian = PathBuf::from("/usr/sbin/nats-server");
+    if debian.is_file() {
+        return debian;
+    }
+    PathBuf::from("nats-server")
+}
+
+impl Nats {
+    /// Starts a server on a free port, with `extra` arguments (authentication).
+    fn start(extra: &[&str]) -> Nats {
+        let dir = tempfile::tempdir().unwrap();
+        let extra: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
+        let child = Self::spawn(dir.path(), "-1", &extra);
+        let deadline = Instant::now() + Duration::from_secs(20);
+        let port = loop {
+            let ports = std::fs::read_dir(dir.path())
+                .unwrap()
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .find(|p| p.extension().is_some_and(|x| x == "ports"));
+            if let Some(text) = ports.and_then(|p| std::fs::read_to_string(p).ok()) {
+                if let Ok(parsed) = serde_json::from_str::<serde_json::Value>(&text) {
+                    let url = parsed["nats"][0].as_str().unwrap().to_string();
+                    break url.rsplit(':').next().unwrap().parse().unwrap();
+                }
+            }
+            assert!(Instant::now() < deadline, "nats-server did not start");
+            std::thread::sleep(Duration::from_millis(20));
+        };
+        Nats {
+            child,
+            dir,
+            port,
+            extra,
+        }
+    }
+
+    fn spawn(dir: &Path, port: &str, extra: &[String]) -> Child {
+        Command::new(nats_server())
+            .args(["-a", "127.0.0.1", "-p", port, "-js", "-sd"])
+            .arg(dir.join("store"))
+            .arg("--ports_file_dir")
+            .arg(dir)
+            .arg("-P")
+            .arg(dir.join("pid"))
+            .args(extra)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("nats-server runs (apt-get install nats-server)")
+    }
+
+    fn url(&self) -> String {
+        format!("nats://127.0.0.1:{}", self.port)
+    }
+
+    /// Stops the server by its process id.
+    fn stop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+
+    /// Starts it again on the same port with the same store.
+    fn restart(&mut self) {
+        self.child = Self::spawn(self.dir.path(), &self.port.to_string(), &self.extra);
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while std::net::TcpStream::connect(("127.0.0.1", self.port)).is_err() {
+            assert!(Instant::now() < deadline, "nats-server did not restart");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+}
+
+impl Drop for Nats {
+    fn drop(&mut self) {
+        self.stop();
+    }
+}
+
+/// A running `opof-host worker`.
+struct Worker(Child);
+
+impl Worker {
+    /// Starts a worker with `slots` slots on the test plugins, and waits until it serves.
+    fn start(url: &str, slots: usize, extra: &[&str]) -> Worker {
+        Self::start_with(command(&[]), url, slots, extra)
+    }
+
+    fn start_with(mut command: Command, url: &str, slots: usize, extra: &[&str]) -> Worker {
+        let mut child = command
+            .args(["worker", "--connect", url, "--slots", &slots.to_string()])
+            .args(["--lease", "1"])
+            .args(extra)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut lines = BufReader::new(child.stderr.take().unwrap()).lines();
+        loop {
+            let line = lines
+                .next()
+                .expect("the worker printed why it stopped")
+                .unwrap();
+            if line.contains("slot(s) for") {
+                break;
+            }
+        }
+        // Keep draining its log so that it never blocks on a full pipe.
+        std::thread::spawn(move || for _ in lines {});
+        Worker(child)
+    }
+
+    fn kill(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
+/// `train` of random search on `domain` into `out`, brokered through `url` (with
+/// `--broker-timeout timeout`) if given, with `--workers` if given.
+fn train_args<'a>(
+    domain: &'a str,
+    calls: &'a str,
+    out: &'a Path,
+    url: Option<&'a str>,
+    timeout: &'a str,
+    workers: Option<&'a str>,
+) -> Vec<&'a str> {
+    let mut args = vec![
+        "train",
+        "--domain",
+        domain,
+        "--algo",
+        "random[batch=4]",
+        "--calls",
+        calls,
+        "--eval-every",
+        "20",
+        "--out",
+        arg(out),
+    ];
+    if let Some(url) = url {
+        args.extend_from_slice(&["--broker", url, "--broker-timeout", timeout]);
+    }
+    if let Some(workers) = workers {
+        args.extend_from_slice(&["--workers", workers]);
+    }
+    args
+}
+
+/// The training calls of every complete record file of a run, by call number.
+fn recorded_calls(dir: &Path) -> BTreeMap<u64, usize> {
+    let mut calls = BTreeMap::new();
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    files.sort();
+    for file in files {
+        let bytes = std::fs::read(&file).unwrap();
+        let Ok(stream) = mcap::MessageStream::new(&bytes) else {
+            continue;
+        };
+        for message in stream {
+            let Ok(message) = message else {
+                break;
+            };
+            if message.channel.topic == "/calls" {
+                let call: serde_json::Value = serde_json::from_slice(&message.data).unwrap();
+                *calls.entry(call["call"].as_u64().unwrap()).or_default() += 1;
+            }
+        }
+    }
+    calls
+}
+
+/// Waits until the run in `dir` has a checkpoint.
+fn wait_for_checkpoint(dir: &Path, host: &mut Child) {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    loop {
+        let has = std::fs::read_dir(dir.join("checkpoints")).is_ok_and(|mut d| {
+            d.any(|e| e.is_ok_and(|e| e.path().extension().is_some_and(|x| x == "ckpt")))
+        });
+        if has {
+            return;
+        }
+        assert!(host.try_wait().unwrap().is_none(), "the run ended early");
+        assert!(Instant::now() < deadline, "no checkpoint within a minute");
+        std::thread::sleep(Duration::from_millis(10));
+    }
+}
+
+#[test]
+fn a_brokered_run_gives_the_same_results_as_a_local_one() {
+    let nats = Nats::start(&[]);
+    let _worker = Worker::start(&nats.url(), 1, &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let (local, brokered) = (dir.path().join("local"), dir.path().join("brokered"));
+    let domain = "RandomWalk2D[5, count=40]";
+    ok(&train_args(domain, "120", &local, None, "20", Some("1")));
+    let url = nats.url();
+    ok(&train_args(
+        domain,
+        "120",
+        &brokered,
+        Some(&url),
+        "20",
+        Some("1"),
+    ));
+    let (a, b) = (
+        json(&local.join("summary.json")),
+        json(&brokered.join("summary.json")),
+    );
+    assert_eq!(objectives(&a), objectives(&b));
+    assert_eq!(a["baseline"], b["baseline"]);
+    assert_eq!(a["calls"], b["calls"]);
+    // Training, then seven evaluations and the baseline on the 40 test problems.
+    assert!(
+        b["broker"]["calls"].as_u64().unwrap() >= 120 + 8 * 40,
+        "{b}"
+    );
+    assert_eq!(b["broker"]["duplicates"], 0);
+    assert!(b["broker"]["overhead_ms"].as_f64().unwrap() > 0.0);
+    assert!(b["calls_per_s"].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn a_worker_killed_mid_call_loses_nothing() {
+    let nats = Nats::start(&[]);
+    let mut doomed = Worker::start(&nats.url(), 2, &[]);
+    let _other = Worker::start(&nats.url(), 2, &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let url = nats.url();
+    let mut host = command(&train_args(
+        "Faulty[every=0, sleep_ms=100]",
+        "60",
+        &out,
+        Some(&url),
+        "20",
+        None,
+    ))
+    .stdout(Stdio::null())
+    .stderr(Stdio::null())
+    .spawn()
+    .unwrap();
+    wait_for_checkpoint(&out, &mut host);
+    std::thread::sleep(Duration::from_millis(300));
+    doomed.kill();
+    assert!(host.wait().unwrap().success());
+    let summary = json(&out.join("summary.json"));
+    assert_eq!(summary["status"], "finished");
+    assert_eq!(summary["calls"], 60);
+    assert_eq!(summary["failed_calls"], 0, "{summary}");
+    let calls = recorded_calls(&out);
+    assert_eq!(
+        calls.keys().copied().collect::<Vec<_>>(),
+        (0..60).collect::<Vec<_>>()
+    );
+    assert!(calls.values().all(|&n| n == 1), "{calls:?}");
+}
+
+#[test]
+fn a_host_killed_mid_run_resumes_with_nothing_lost_or_counted_twice() {
+    let nats = Nats::start(&[]);
+    let _worker = Worker::start(&nats.url(), 2, &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let url = nats.url();
+    let mut host = command(&train_args(
+        "Faulty[every=0, sleep_ms=50]",
+        "80",
+        &out,
+        Some(&url),
+        "20",
+        None,
+    ))
+    .stdout(Stdio::null())
+    .stderr(Stdio::null())
+    .spawn()
+    .unwrap();
+    wait_for_checkpoint(&out, &mut host);
+    std::thread::sleep(Duration::from_millis(400));
+    host.kill().unwrap();
+    host.wait().unwrap();
+    ok(&["resume", arg(&out)]);
+    let summary = json(&out.join("summary.json"));
+    assert_eq!(summary["status"], "finished");
+    assert_eq!(summary["calls"], 80);
+    // The resumed session records every call from its checkpoint on, each once (the
+    // killed session's record ends where it was cut, and is not read here).
+    let resumed = out.join("run.1.mcap");
+    let bytes = std::fs::read(&resumed).expect("a record of the resumed session");
+    let mut numbers = Vec::new();
+    for message in mcap::MessageStream::new(&bytes).unwrap() {
+        let message = message.unwrap();
+        if message.channel.topic == "/calls" {
+            let call: serde_json::Value = serde_json::from_slice(&message.data).unwrap();
+            numbers.push(call["call"].as_u64().unwrap());
+        }
+    }
+    numbers.sort();
+    let first = numbers[0];
+    assert_eq!(first % 20, 0, "the resumed session starts at a checkpoint");
+    assert_eq!(numbers, (first..80).collect::<Vec<_>>());
+}
+
+#[test]
+fn the_host_waits_for_a_broker_that_goes_away_and_stops_after_its_timeout() {
+    let mut nats = Nats::start(&[]);
+    let _worker = Worker::start(&nats.url(), 2, &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let url = nats.url();
+    let mut host = command(&train_args(
+        "Faulty[every=0, sleep_ms=50]",
+        "80",
+        &out,
+        Some(&url),
+        "20",
+        None,
+    ))
+    .stdout(Stdio::null())
+    .stderr(Stdio::piped())
+    .spawn()
+    .unwrap();
+    wait_for_checkpoint(&out, &mut host);
+    nats.stop();
+    std::thread::sleep(Duration::from_secs(2));
+    nats.restart();
+    let finished = host.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&finished.stderr);
+    assert!(finished.status.success(), "{stderr}");
+    assert!(stderr.contains("lost the broker"), "{stderr}");
+    assert!(stderr.contains("is back: continuing"), "{stderr}");
+    assert_eq!(json(&out.join("summary.json"))["calls"], 80);
+
+    // Gone for longer than --broker-timeout: one line, and the checkpoints stay.
+    let out = dir.path().join("timed-out");
+    let args = train_args(
+        "Faulty[every=0, sleep_ms=50]",
+        "200",
+        &out,
+        Some(&url),
+        "2",
+        None,
+    );
+    let mut host = command(&args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    wait_for_checkpoint(&out, &mut host);
+    nats.stop();
+    let out_of_time = host.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out_of_time.stderr);
+    let last = stderr.lines().last().unwrap_or_default();
+    assert!(!out_of_time.status.success());
+    assert!(
+        last.starts_with("error: ") && last.contains("was unreachable for 2 s (--broker-timeout)"),
+        "{stderr}"
+    );
+    assert!(std::fs::read_dir(out.join("checkpoints")).unwrap().count() > 0);
+    assert_eq!(json(&out.join("summary.json"))["status"], "failed");
+}
+
+#[test]
+fn workers_without_the_runs_plugin_refuse_and_the_host_says_so() {
+    let nats = Nats::start(&[]);
+    // A worker whose only domain plugin is the fixture: its executable's directory
+    // holds nothing else.
+    let alone = tempfile::tempdir().unwrap();
+    let exe = alone.path().join("opof-host");
+    std::fs::copy(env!("CARGO_BIN_EXE_opof-host"), &exe).unwrap();
+    let fixture = support::library("fixture_faulty");
+    std::fs::copy(&fixture, alone.path().join(fixture.file_name().unwrap())).unwrap();
+    let mut worker = Command::new(&exe);
+    worker
+        .env("OPOF_REGISTRY", alone.path().join("no-registry"))
+        .env_remove("OPOF_PLUGIN_PATH");
+    let _worker = Worker::start_with(worker, &nats.url(), 1, &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let url = nats.url();
+    let run = dir.path().join("run");
+    let args = train_args("RandomWalk2D[5]", "20", &run, Some(&url), "2", None);
+    let out = output(command(&args));
+    assert!(!out.success);
+    let lines: Vec<&str> = out.stderr.lines().collect();
+    assert_eq!(lines.len(), 2, "{}", out.stderr);
+    assert!(
+        lines[0].starts_with("waiting up to 2 s for workers with opof-grid2d@0.1.0"),
+        "{}",
+        out.stderr
+    );
+    let expected =
+        "no worker has opof-grid2d@0.1.0 after 2 s (1 worker(s) answered without opof-grid2d)";
+    assert!(
+        lines[1].starts_with("error: ") && lines[1].contains(expected),
+        "{}",
+        out.stderr
+    );
+    assert!(!run.exists());
+}
+
+#[test]
+fn wrong_credentials_are_refused() {
+    let nats = Nats::start(&["--user", "opof", "--pass", "s3cret"]);
+    let out = output(command(&[
+        "worker",
+        "--connect",
+        &nats.url(),
+        "--user",
+        "opof",
+        "--password",
+        "wrong",
+    ]));
+    let line = one_error_line(&["worker"], out);
+    assert!(line.contains("refused these credentials"), "{line}");
+    // The right ones work, from the environment too.
+    let mut right = command(&[]);
+    right.env("OPOF_BROKER_PASSWORD", "s3cret");
+    let _worker = Worker::start_with(right, &nats.url(), 1, &["--user", "opof"]);
+    let mut probe = command_in(
+        &plugin_dir(),
+        &[
+            "probe",
+            "--domain",
+            "RandomWalk2D[5]",
+            "--calls",
+            "20",
+            "--broker",
+            &nats.url(),
+            "--user",
+            "opof",
+            "--json",
+        ],
+    );
+    probe.env("OPOF_BROKER_PASSWORD", "s3cret");
+    let probed = output(probe);
+    assert!(probed.success, "{}", probed.stderr);
+    let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
+    assert_eq!(report["broker"]["calls"], 20);
+}
