@@ -104,8 +104,8 @@ impl Drop for Nats {
     }
 }
 
-/// A running `opof-host worker`.
-struct Worker(Child);
+/// A running `opof-host worker`, and the lines of its log.
+struct Worker(Child, std::sync::mpsc::Receiver<String>);
 
 impl Worker {
     /// Starts a worker with `slots` slots on the test plugins, and waits until it serves.
@@ -133,8 +133,26 @@ impl Worker {
             }
         }
         // Keep draining its log so that it never blocks on a full pipe.
-        std::thread::spawn(move || for _ in lines {});
-        Worker(child)
+        let (send, log) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            for line in lines.map_while(|l| l.ok()) {
+                let _ = send.send(line);
+            }
+        });
+        Worker(child, log)
+    }
+
+    /// Waits for a line of its log that contains `text`.
+    fn wait_for(&self, text: &str) {
+        let deadline = Instant::now() + Duration::from_secs(30);
+        loop {
+            let left = deadline.saturating_duration_since(Instant::now());
+            match self.1.recv_timeout(left) {
+                Ok(line) if line.contains(text) => return,
+                Ok(_) => {}
+                Err(_) => panic!("the worker never logged '{text}'"),
+            }
+        }
     }
 
     fn kill(&mut self) {
@@ -474,4 +492,43 @@ fn wrong_credentials_are_refused() {
     assert!(probed.success, "{}", probed.stderr);
     let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
     assert_eq!(report["broker"]["calls"], 20);
+}
+
+#[test]
+fn a_call_whose_workers_keep_dying_becomes_a_failed_call() {
+    let nats = Nats::start(&[]);
+    let url = nats.url();
+    let flags = ["--max-deliver", "2", "--verbose"];
+    let mut first = Worker::start(&url, 1, &flags);
+    let probe = command(&[
+        "probe",
+        "--domain",
+        "Faulty[every=1, mode=hang]",
+        "--calls",
+        "1",
+        "--workers",
+        "1",
+        "--broker",
+        &url,
+        "--json",
+    ])
+    .stdout(Stdio::piped())
+    .stderr(Stdio::piped())
+    .spawn()
+    .unwrap();
+    // Each worker takes the call and hangs in it; killed, it loses its lease (one
+    // second) and the call goes to the next, twice in all.
+    first.wait_for("(delivery 1)");
+    first.kill();
+    let mut second = Worker::start(&url, 1, &flags);
+    second.wait_for("(delivery 2)");
+    second.kill();
+    // A worker waiting for calls is what makes the server notice the call is spent.
+    let _third = Worker::start(&url, 1, &flags);
+    let out = probe.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["failures"], 1, "{report}");
+    assert_eq!(report["broker"]["undelivered"], 1, "{report}");
 }

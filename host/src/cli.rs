@@ -198,6 +198,9 @@ enum Command {
         /// How long the broker may be unreachable when the worker starts, in seconds.
         #[arg(long, value_name = "SECONDS", default_value_t = 120.0)]
         broker_timeout: f64,
+        /// Log every call taken on stderr.
+        #[arg(long)]
+        verbose: bool,
     },
     /// A planner worker process of `--isolate` (started by opof-host itself).
     #[command(name = "planner-process", hide = true)]
@@ -477,6 +480,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
             lease,
             max_deliver,
             broker_timeout,
+            verbose,
         }) => {
             let settings = crate::broker::worker::WorkerSettings {
                 broker: auth.settings(connect, broker_timeout)?,
@@ -486,6 +490,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
                     .transpose()?,
                 lease: crate::limits::seconds("--lease", lease)?,
                 max_deliver,
+                verbose,
             };
             settings.validate()?;
             crate::broker::worker::serve(&plugins(), settings)

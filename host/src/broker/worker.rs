@@ -39,6 +39,8 @@ pub struct WorkerSettings {
     pub lease: Duration,
     /// How often a call is delivered before it fails (`MaxDeliver`).
     pub max_deliver: i64,
+    /// Log every call taken (its id and delivery) on stderr.
+    pub verbose: bool,
 }
 
 /// The defaults of `--lease` and `--max-deliver`.
@@ -233,27 +235,32 @@ struct Shared {
 const PULL_EXPIRY: Duration = Duration::from_secs(1);
 
 /// How often a worker with several plugins looks at which of them have calls waiting.
-const PENDING_CHECK: Duration = Duration::from_millis(100);
+const PENDING_CHECK: Duration = Duration::from_millis(250);
 
 /// Which of a worker's consumers have calls waiting, refreshed by [`watch_pending`].
 #[derive(Default)]
 struct Pending(std::sync::Mutex<Vec<usize>>);
 
-/// Keeps `pending` up to date with the consumers that have undelivered calls (with
-/// one consumer, it is always that one).
+/// Keeps `pending` up to date with the consumers that have calls waiting or leased
+/// (with one consumer, it is always that one).
 async fn watch_pending(
     pending: Arc<Pending>,
     consumers: Vec<jetstream::consumer::Consumer<pull::Config>>,
     stopping: Arc<AtomicBool>,
 ) {
+    if consumers.len() == 1 {
+        *pending.0.lock().expect("not poisoned") = vec![0];
+        return;
+    }
     while !stopping.load(Ordering::SeqCst) {
         let mut waiting = Vec::new();
         for (i, consumer) in consumers.iter().enumerate() {
-            let busy = consumers.len() == 1
-                || consumer
-                    .get_info()
-                    .await
-                    .is_ok_and(|info| info.num_pending > 0);
+            // Leased calls count too: one whose worker died is delivered again only
+            // to a slot that asks this consumer.
+            let busy = consumer
+                .get_info()
+                .await
+                .is_ok_and(|info| info.num_pending + info.num_ack_pending as u64 > 0);
             if busy {
                 waiting.push(i);
             }
@@ -347,6 +354,13 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             return planners;
         }
     };
+    if shared.settings.verbose {
+        let delivery = message.info().map_or(0, |i| i.delivered);
+        eprintln!(
+            "worker {}: took call {} (delivery {delivery})",
+            shared.name, call.call
+        );
+    }
     let message = Arc::new(message);
     let served = shared
         .served
