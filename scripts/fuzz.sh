@@ -1,19 +1,32 @@
 #!/usr/bin/env bash
-# Fuzzes every target of fuzz/ for SECONDS each (default 60), starting from the seeds
-# in fuzz/seeds/TARGET and keeping the corpus in fuzz/corpus/TARGET. Needs a nightly
-# toolchain and cargo-fuzz (cargo install cargo-fuzz). Prints, per target, the inputs
-# tried and whether it found a crash (saved under fuzz/artifacts/TARGET).
+# Fuzzes the targets of fuzz/ (every one, or those named after SECONDS) for SECONDS
+# each (default 60), starting from the seeds in fuzz/seeds/TARGET and keeping the
+# corpus in fuzz/corpus/TARGET. Needs cargo-fuzz (cargo install cargo-fuzz) and a
+# nightly toolchain, or the stable one with RUSTC_BOOTSTRAP=1 where no nightly is
+# installed. Prints, per target, the inputs tried and whether it found a crash (saved
+# under fuzz/artifacts/TARGET).
 set -euo pipefail
 seconds="${1:-60}"
+shift || true
 cd "$(dirname "$0")/../fuzz"
+if cargo +nightly --version >/dev/null 2>&1; then
+    cargo=(cargo +nightly)
+else
+    export RUSTC_BOOTSTRAP=1
+    cargo=(cargo)
+fi
 # No sanitizer: the targets look for panics in safe code, and AddressSanitizer's
 # one-definition-rule check trips on the plugin root-module symbol.
-cargo +nightly fuzz build -s none
+"${cargo[@]}" fuzz build -s none
+targets=("$@")
+if [ "${#targets[@]}" -eq 0 ]; then
+    mapfile -t targets < <("${cargo[@]}" fuzz list)
+fi
 status=0
-for target in $(cargo +nightly fuzz list); do
+for target in "${targets[@]}"; do
     mkdir -p "corpus/$target"
     log="$(mktemp)"
-    if cargo +nightly fuzz run -s none "$target" "corpus/$target" "seeds/$target" -- \
+    if "${cargo[@]}" fuzz run -s none "$target" "corpus/$target" "seeds/$target" -- \
         -max_total_time="$seconds" -print_final_stats=1 >"$log" 2>&1; then
         verdict="no crash"
     else

@@ -64,6 +64,9 @@ impl Nats {
 
     fn spawn(dir: &Path, port: &str, extra: &[String]) -> Child {
         Command::new(nats_server())
+            // The passwords the documented configuration reads.
+            .env("OPOF_HOST_PASSWORD", "host-secret")
+            .env("OPOF_WORKER_PASSWORD", "worker-secret")
             .args(["-a", "127.0.0.1", "-p", port, "-js", "-sd"])
             .arg(dir.join("store"))
             .arg("--ports_file_dir")
@@ -531,4 +534,46 @@ fn a_call_whose_workers_keep_dying_becomes_a_failed_call() {
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(report["failures"], 1, "{report}");
     assert_eq!(report["broker"]["undelivered"], 1, "{report}");
+}
+
+#[test]
+fn the_documented_server_configuration_admits_hosts_and_workers() {
+    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/nats/opof.conf");
+    let nats = Nats::start(&["-c", config.to_str().unwrap()]);
+    let mut worker = command(&[]);
+    worker.env("OPOF_BROKER_PASSWORD", "worker-secret");
+    let _worker = Worker::start_with(worker, &nats.url(), 2, &["--user", "worker"]);
+    let mut probe = command(&[
+        "probe",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--calls",
+        "30",
+        "--broker",
+        &nats.url(),
+        "--user",
+        "host",
+        "--json",
+    ]);
+    probe.env("OPOF_BROKER_PASSWORD", "host-secret");
+    let probed = output(probe);
+    assert!(probed.success, "{}", probed.stderr);
+    let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
+    assert_eq!(report["broker"]["calls"], 30);
+    // A worker may not pose as a host.
+    let mut posing = command(&[
+        "probe",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--calls",
+        "30",
+        "--broker",
+        &nats.url(),
+        "--user",
+        "worker",
+        "--broker-timeout",
+        "2",
+    ]);
+    posing.env("OPOF_BROKER_PASSWORD", "worker-secret");
+    assert!(!output(posing).success);
 }
