@@ -48,18 +48,39 @@ pub trait Domain: Send + Sync {
 
     /// The domain's own evaluation of a generator, for domains where it is not "one
     /// planner call per test problem" (POMDP episodes call the generator at every
-    /// step): the mean objective and metrics of whatever the domain measures, using up
-    /// to `workers` threads and seeded by `seed`. `Ok(None)`, the default, lets the host
-    /// plan each test problem once.
+    /// step): the mean objective and metrics of whatever the domain measures, seeded by
+    /// `seed`. Its planner calls go through `planners`, the host's (its threads,
+    /// worker processes or brokered workers), in batches planned in parallel.
+    /// `Ok(None)`, the default, lets the host plan each test problem once.
     fn evaluate(
         &self,
         generator: &mut dyn Generator,
-        workers: usize,
+        planners: &mut dyn Planners,
         seed: u64,
     ) -> Result<Option<Evaluated>> {
-        let _ = (generator, workers, seed);
+        let _ = (generator, planners, seed);
         Ok(None)
     }
+}
+
+/// The run's planners, lent to [`Domain::evaluate`]: the host makes the calls on its
+/// workers, as many at once as it has.
+pub trait Planners {
+    /// Plans every call with the domain's planner; one result per call, in order. A
+    /// call that fails (its planner failed, crashed or ran out of time) is an `Err`
+    /// with the reason.
+    fn plan(&mut self, calls: &[PlannerCall]) -> Vec<Result<Outcome>>;
+}
+
+/// One planner call of [`Planners::plan`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlannerCall {
+    /// The problem.
+    pub problem: Problem,
+    /// The parameters to plan with.
+    pub parameters: Parameters,
+    /// The call's seed.
+    pub seed: u64,
 }
 
 /// The generator under evaluation, as [`Domain::evaluate`] calls it: parameters for a

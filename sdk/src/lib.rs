@@ -93,10 +93,13 @@ pub mod seed;
 pub mod space;
 pub mod spec;
 mod tensor;
+pub mod testing;
 pub mod trials;
 
 pub use algorithm::{Algorithm, AlgorithmFactory, Diagnostics};
-pub use domain::{Domain, DomainFactory, Evaluated, Generator, Planner, ProblemSet};
+pub use domain::{
+    Domain, DomainFactory, Evaluated, Generator, Planner, PlannerCall, Planners, ProblemSet,
+};
 pub use error::{Error, Result};
 pub use info::{AlgorithmInfo, DomainInfo, Manifest, ManifestEntry, Reference};
 pub use problem::{FeatureKind, FeatureSpec, Outcome, Problem, Record, Split};

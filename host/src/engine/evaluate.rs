@@ -5,8 +5,8 @@ use std::collections::BTreeMap;
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Algorithm, Domain, DomainInfo, Error, Generator, Outcome, Parameters, Problem, Result,
-    Split,
+    seed, Algorithm, Domain, DomainInfo, Error, Generator, Outcome, Parameters, PlannerCall,
+    Planners, Problem, Result, Split,
 };
 
 use super::{checked, Pool};
@@ -61,9 +61,10 @@ impl Evaluator {
         algorithm: &dyn Algorithm,
         seed: u64,
     ) -> Result<Evaluation> {
+        let info = self.info.clone();
         let mut generator = AlgorithmGenerator {
             algorithm,
-            info: &self.info,
+            info: &info,
             seed,
             calls: 0,
         };
@@ -77,8 +78,9 @@ impl Evaluator {
     /// Evaluates uniform random parameters, one draw per problem (or per call of the
     /// domain's own evaluation).
     pub fn baseline(&mut self, domain: &dyn Domain, seed: u64) -> Result<Evaluation> {
+        let spaces = self.info.parameters.clone();
         let mut uniform = UniformGenerator {
-            spaces: &self.info.parameters,
+            spaces: &spaces,
             rng: SmallRng::seed_from_u64(seed::derive(seed, "baseline/own", 0)),
         };
         if let Some(own) = self.own(domain, &mut uniform, seed)? {
@@ -107,17 +109,21 @@ impl Evaluator {
         self.run(&params, seed).map(Some)
     }
 
-    /// The domain's own evaluation of `generator`, if it has one.
+    /// The domain's own evaluation of `generator`, if it has one, its planner calls
+    /// made on this evaluator's pool.
     fn own(
-        &self,
+        &mut self,
         domain: &dyn Domain,
         generator: &mut dyn Generator,
         seed: u64,
     ) -> Result<Option<Evaluation>> {
-        let workers = self.pool.workers();
+        let mut planners = PoolPlanners(&mut self.pool);
         let evaluated = domain
-            .evaluate(generator, workers, seed)
+            .evaluate(generator, &mut planners, seed)
             .map_err(|e| e.context(format!("domain {} failed to evaluate", self.info.spec)))?;
+        if let Some(e) = self.pool.fatal() {
+            return Err(e);
+        }
         Ok(evaluated.map(|e| Evaluation {
             calls: 0,
             wall_s: 0.0,
@@ -190,6 +196,28 @@ impl Generator for AlgorithmGenerator<'_> {
         let seed = seed::derive(self.seed, "eval/generate", self.calls);
         self.calls += 1;
         checked_generate(self.algorithm, self.info, problems, seed)
+    }
+}
+
+/// An evaluator's pool, lent to a domain's own evaluation: every batch of calls is
+/// spread over the pool's planners.
+struct PoolPlanners<'a>(&'a mut Pool);
+
+impl Planners for PoolPlanners<'_> {
+    fn plan(&mut self, calls: &[PlannerCall]) -> Vec<Result<Outcome>> {
+        self.0
+            .split(calls.len(), |_, planner, range| {
+                range
+                    .map(|i| {
+                        let call = &calls[i];
+                        checked(planner.plan(&call.problem, &call.parameters, call.seed))
+                            .map_err(Error::new)
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .into_iter()
+            .flatten()
+            .collect()
     }
 }
 

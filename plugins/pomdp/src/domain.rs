@@ -11,8 +11,8 @@ use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, SeedableRng},
     seed, Args, Domain, DomainFactory, DomainInfo, Error, Evaluated, FeatureKind, FeatureSpec,
-    Generator, Outcome, ParameterSpace, Parameters, Planner, Problem, ProblemSet, Record,
-    Reference, Result, Signature, Split, Value,
+    Generator, Outcome, ParameterSpace, Parameters, Planner, PlannerCall, Planners, Problem,
+    ProblemSet, Record, Reference, Result, Signature, Split, Value,
 };
 
 use crate::{
@@ -213,15 +213,15 @@ impl Domain for PomdpMacro {
     fn evaluate(
         &self,
         generator: &mut dyn Generator,
-        workers: usize,
+        planners: &mut dyn Planners,
         seed: u64,
     ) -> Result<Option<Evaluated>> {
         let evaluated = match self.task {
             TaskKind::LightDark => {
-                evaluate_episodes::<LightDark>(self.settings, generator, workers, seed)
+                evaluate_episodes::<LightDark>(self.settings, generator, planners, seed)
             }
             TaskKind::PuckPush => {
-                evaluate_episodes::<PuckPush>(self.settings, generator, workers, seed)
+                evaluate_episodes::<PuckPush>(self.settings, generator, planners, seed)
             }
         };
         evaluated.map(Some)
@@ -267,7 +267,7 @@ fn paper_references(task: TaskKind, length: usize) -> Vec<Reference> {
 fn evaluate_episodes<T: PomdpTask>(
     settings: Settings,
     generator: &mut dyn Generator,
-    workers: usize,
+    planners: &mut dyn Planners,
     seed: u64,
 ) -> Result<Evaluated> {
     let mut episodes: Vec<Episode<T>> = (0..settings.episodes as u64)
@@ -277,7 +277,6 @@ fn evaluate_episodes<T: PomdpTask>(
             Episode::new(instance, rng)
         })
         .collect();
-    let planner = DespotPlanner::<T>::new(settings);
     let mut round = 0u64;
     loop {
         let running: Vec<usize> = (0..episodes.len()).filter(|&i| !episodes[i].done).collect();
@@ -297,52 +296,29 @@ fn evaluate_episodes<T: PomdpTask>(
             );
         }
         let round_seed = seed::derive(seed, "eval/round", round);
-        let plans = plan_all(&planner, &problems, &parameters, workers.max(1), round_seed);
+        // The domain's planner, on the host's workers: each call seeded as the
+        // round's j-th.
+        let calls: Vec<PlannerCall> = (problems.iter().zip(&parameters).enumerate())
+            .map(|(j, (problem, parameters))| PlannerCall {
+                problem: problem.clone(),
+                parameters: parameters.clone(),
+                seed: seed::derive(round_seed, "call", j as u64),
+            })
+            .collect();
+        let plans = planners.plan(&calls);
+        if plans.len() != calls.len() {
+            bail!(
+                "the host answered {} planner calls with {} results",
+                calls.len(),
+                plans.len()
+            );
+        }
         for ((&i, parameters), plan) in running.iter().zip(&parameters).zip(plans) {
             episodes[i].advance(parameters, plan?, settings.length)?;
         }
         round += 1;
     }
     Ok(summarize(&episodes))
-}
-
-/// Plans every problem with its parameters on up to `workers` threads.
-fn plan_all<T: PomdpTask>(
-    planner: &DespotPlanner<T>,
-    problems: &[Problem],
-    parameters: &[Parameters],
-    workers: usize,
-    seed: u64,
-) -> Vec<Result<Outcome>> {
-    let chunk = problems.len().div_ceil(workers).max(1);
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = problems
-            .chunks(chunk)
-            .zip(parameters.chunks(chunk))
-            .enumerate()
-            .map(|(c, (problems, parameters))| {
-                scope.spawn(move || {
-                    let mut planner = *planner;
-                    problems
-                        .iter()
-                        .zip(parameters)
-                        .enumerate()
-                        .map(|(j, (p, x))| {
-                            let call = seed::derive(seed, "call", (c * chunk + j) as u64);
-                            planner.plan(p, x, call)
-                        })
-                        .collect::<Vec<_>>()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| vec![Err(Error::new("a planner thread panicked"))])
-            })
-            .collect()
-    })
 }
 
 /// The macro-action a planner result chose, among those of its parameters.
@@ -627,9 +603,14 @@ mod tests {
     fn evaluation_runs_closed_loop_episodes_to_their_end() {
         let d = domain("POMDPMacro[LightDark, trials=10, particles=200, episodes=6]");
         let run = |seed| {
-            d.evaluate(&mut Uniform(SmallRng::seed_from_u64(1)), 2, seed)
-                .unwrap()
-                .expect("the domain evaluates itself")
+            let mut planners = opof_sdk::testing::ThreadPlanners::new(&d, 2);
+            d.evaluate(
+                &mut Uniform(SmallRng::seed_from_u64(1)),
+                &mut planners,
+                seed,
+            )
+            .unwrap()
+            .expect("the domain evaluates itself")
         };
         let evaluated = run(5);
         let metric = |k: &str| evaluated.metrics.iter().find(|m| m.0 == k).map(|m| m.1);

@@ -10,7 +10,7 @@ use std::{
 use abi_stable::{
     prefix_type::PrefixTypeTrait,
     sabi_trait::TD_Opaque,
-    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2},
+    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2, Tuple3},
 };
 
 use super::{
@@ -329,12 +329,13 @@ impl FfiDomain for DomainAdapter {
     fn evaluate(
         &self,
         generator: FfiGeneratorMut<'_>,
-        workers: u64,
+        planners: FfiPlannersMut<'_>,
         seed: u64,
     ) -> RResult<ROption<RString>, RString> {
         guard("evaluating", || {
             let mut generator = LentGenerator(generator);
-            match self.0.evaluate(&mut generator, workers as usize, seed)? {
+            let mut planners = LentPlanners(planners);
+            match self.0.evaluate(&mut generator, &mut planners, seed)? {
                 Some(evaluated) => Ok(ROption::RSome(json(&evaluated)?)),
                 None => Ok(ROption::RNone),
             }
@@ -369,6 +370,39 @@ impl crate::Generator for LentGenerator<'_> {
             .into_result()
             .map_err(|e| Error::new(e.into_string()))?;
         params.iter().map(parameters_from_ffi).collect()
+    }
+}
+
+/// The host's planners, lent to the domain's evaluation.
+struct LentPlanners<'a>(FfiPlannersMut<'a>);
+
+impl crate::Planners for LentPlanners<'_> {
+    fn plan(&mut self, calls: &[crate::PlannerCall]) -> Vec<Result<Outcome>> {
+        let sent = (calls.iter())
+            .map(|c| {
+                Tuple3(
+                    RProblem::from(&c.problem),
+                    parameters_to_ffi(&c.parameters),
+                    c.seed,
+                )
+            })
+            .collect();
+        let results = self.0.plan(sent);
+        if results.len() != calls.len() {
+            let why = format!(
+                "the host answered {} planner calls with {} results",
+                calls.len(),
+                results.len()
+            );
+            return calls.iter().map(|_| Err(Error::new(why.clone()))).collect();
+        }
+        (results.into_iter())
+            .map(|r| {
+                r.into_result()
+                    .map(|o| Outcome::from(&o))
+                    .map_err(|e| Error::new(e.into_string()))
+            })
+            .collect()
     }
 }
 

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use abi_stable::{
     library::{lib_header_from_path, LibraryError},
-    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2},
+    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2, Tuple3},
 };
 
 use super::{
@@ -198,12 +198,15 @@ impl Domain for RemoteDomain {
     fn evaluate(
         &self,
         generator: &mut dyn crate::Generator,
-        workers: usize,
+        planners: &mut dyn crate::Planners,
         seed: u64,
     ) -> Result<Option<crate::Evaluated>> {
         let mut adapter = GeneratorAdapter(generator);
         let lent = FfiGenerator_TO::from_ptr(&mut adapter, abi_stable::sabi_trait::TD_Opaque);
-        let json = from_ffi(self.ffi.evaluate(lent, workers as u64, seed))?;
+        let mut planners = PlannersAdapter(planners);
+        let lent_planners =
+            FfiPlanners_TO::from_ptr(&mut planners, abi_stable::sabi_trait::TD_Opaque);
+        let json = from_ffi(self.ffi.evaluate(lent, lent_planners, seed))?;
         self.optional_json(json, "evaluation")
     }
 }
@@ -258,6 +261,46 @@ impl FfiGenerator for GeneratorAdapter<'_> {
             Ok(Ok(params)) => RResult::ROk(params),
             Ok(Err(e)) => RResult::RErr(RString::from(e.message())),
             Err(_) => RResult::RErr(RString::from("the generator panicked")),
+        }
+    }
+}
+
+/// The host's [`crate::Planners`] lent to a plugin's evaluation; a panic in them is
+/// reported to the plugin as failed calls rather than unwinding through the boundary.
+struct PlannersAdapter<'a>(&'a mut dyn crate::Planners);
+
+impl FfiPlanners for PlannersAdapter<'_> {
+    fn plan(
+        &mut self,
+        calls: RVec<Tuple3<RProblem, RVec<RTensor>, u64>>,
+    ) -> RVec<RResult<ROutcome, RString>> {
+        let count = calls.len();
+        let run = || -> Result<Vec<Result<Outcome>>> {
+            let calls = (calls.iter())
+                .map(|Tuple3(problem, parameters, seed)| {
+                    Ok(crate::PlannerCall {
+                        problem: Problem::try_from(problem)?,
+                        parameters: parameters_from_ffi(parameters)?,
+                        seed: *seed,
+                    })
+                })
+                .collect::<Result<Vec<_>>>()?;
+            Ok(self.0.plan(&calls))
+        };
+        let failed = |why: &str| {
+            (0..count)
+                .map(|_| RResult::RErr(RString::from(why)))
+                .collect()
+        };
+        match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
+            Ok(Ok(results)) => (results.into_iter())
+                .map(|r| match r {
+                    Ok(o) => RResult::ROk(ROutcome::from(&o)),
+                    Err(e) => RResult::RErr(RString::from(e.message())),
+                })
+                .collect(),
+            Ok(Err(e)) => failed(e.message()),
+            Err(_) => failed("the host's planners panicked"),
         }
     }
 }

@@ -26,8 +26,8 @@ pub use export::{root_module_constructor, PluginDefinition, PluginExport};
 pub use file_check::check_library_file;
 pub use import::PluginLibrary;
 pub use objects::{
-    FfiAlgorithm, FfiAlgorithmBox, FfiDomain, FfiDomainBox, FfiPlanner, FfiPlannerBox,
-    FfiProblemSet, FfiProblemSetBox,
+    FfiAlgorithm, FfiAlgorithmBox, FfiDomain, FfiDomainBox, FfiGenerator, FfiGeneratorMut,
+    FfiPlanner, FfiPlannerBox, FfiPlanners, FfiPlannersMut, FfiProblemSet, FfiProblemSetBox,
 };
 pub use types::{parameters_from_ffi, parameters_to_ffi, ROutcome, RProblem, RRecord, RTensor};
 

@@ -7,7 +7,7 @@
 
 use abi_stable::{
     sabi_trait,
-    std_types::{RBox, ROption, RResult, RStr, RString, RVec, Tuple2},
+    std_types::{RBox, ROption, RResult, RStr, RString, RVec, Tuple2, Tuple3},
     RMut,
 };
 
@@ -39,10 +39,10 @@ pub trait FfiDomain: Send + Sync {
     fn evaluate(
         &self,
         generator: FfiGeneratorMut<'_>,
-        workers: u64,
+        planners: FfiPlannersMut<'_>,
         seed: u64,
     ) -> RResult<ROption<RString>, RString> {
-        let _ = (generator, workers, seed);
+        let _ = (generator, planners, seed);
         RResult::ROk(ROption::RNone)
     }
 
@@ -69,6 +69,20 @@ pub trait FfiGenerator {
 
 /// A borrowed [`FfiGenerator`] object.
 pub type FfiGeneratorMut<'a> = FfiGenerator_TO<'a, RMut<'a, ()>>;
+
+/// The host's [`crate::Planners`] lent across the boundary for one evaluation.
+#[sabi_trait]
+pub trait FfiPlanners {
+    /// See [`crate::Planners::plan`]: each call is (problem, parameters, seed).
+    #[sabi(last_prefix_field)]
+    fn plan(
+        &mut self,
+        calls: RVec<Tuple3<RProblem, RVec<RTensor>, u64>>,
+    ) -> RVec<RResult<ROutcome, RString>>;
+}
+
+/// A borrowed [`FfiPlanners`] object.
+pub type FfiPlannersMut<'a> = FfiPlanners_TO<'a, RMut<'a, ()>>;
 
 /// A [`crate::ProblemSet`] at the boundary.
 #[sabi_trait]
