@@ -105,6 +105,12 @@ impl RunConfig {
         }
         if let Some(broker) = &self.broker {
             limits::seconds("--broker-timeout", broker.timeout_s)?;
+            if broker.run.is_empty() || crate::broker::token(&broker.run) != broker.run {
+                return Err(Error::new(format!(
+                    "the broker run id '{}' is not one subject token (letters, digits, '-' and '_')",
+                    broker.run
+                )));
+            }
         }
         Ok(())
     }

@@ -352,6 +352,20 @@ impl Dispatcher {
             },
         };
         let payload = encode(&message);
+        let limit = self.client.server_info().max_payload;
+        if limit > 0 && payload.len() > limit {
+            // Every call of this domain is about as large: the run cannot go on.
+            let error = Error::new(format!(
+                "a planner call of {} bytes is larger than the broker's max_payload of {limit}: raise max_payload in the server's configuration",
+                payload.len()
+            ));
+            self.link
+                .fatal
+                .lock()
+                .expect("not poisoned")
+                .get_or_insert(error.clone());
+            return Err(error);
+        }
         let (sender, receiver) = mpsc::channel();
         self.ledger
             .lock()

@@ -167,6 +167,7 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
     let done = Arc::new(AtomicU64::new(0));
     let shared = Arc::new(Shared {
         name: name.clone(),
+        max_payload: client.server_info().max_payload,
         js,
         served: served.clone(),
         settings: settings.clone(),
@@ -224,6 +225,8 @@ async fn stop_signal() {
 /// What every slot of a worker shares.
 struct Shared {
     name: String,
+    /// The largest message the server takes.
+    max_payload: usize,
     js: jetstream::Context,
     served: Vec<Served>,
     settings: WorkerSettings,
@@ -424,13 +427,21 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             }
         }
     };
-    let result = ResultMessage {
+    let mut result = ResultMessage {
         call: call.call.clone(),
         worker: shared.name.clone(),
         duration_s: started.elapsed().as_secs_f64(),
         outcome,
     };
-    let payload = encode(&result);
+    let mut payload = encode(&result);
+    let limit = shared.max_payload;
+    if limit > 0 && payload.len() > limit {
+        result.outcome = Err(format!(
+            "the outcome of {} bytes is larger than the broker's max_payload of {limit}: raise max_payload in the server's configuration",
+            payload.len()
+        ));
+        payload = encode(&result);
+    }
     // Stored by the server before the call is acknowledged; the call id makes a
     // result published twice one result.
     loop {
