@@ -4,25 +4,17 @@
 //! Each target links at most one plugin crate: every plugin defines the same exported
 //! root-module symbol, so two plugin rlibs cannot be linked into one binary.
 
-use opof_sdk::{AlgorithmFactory, DomainInfo, FeatureKind, FeatureSpec, ParameterSpace};
+use opof_sdk::{AlgorithmFactory, DomainInfo, ParameterSpace};
 
 /// A domain with an interval and a simplex space.
 pub fn domain() -> DomainInfo {
-    DomainInfo {
-        spec: "Fuzz".into(),
-        description: String::new(),
-        parameters: vec![
+    opof_sdk::testing::toy_domain(
+        vec![
             ParameterSpace::Interval { count: 2 },
             ParameterSpace::Simplex { count: 1, dim: 3 },
         ],
-        features: vec![FeatureSpec {
-            name: "x".into(),
-            kind: FeatureKind::Flat { len: 1 },
-        }],
-        objective_range: [-1.0, 0.0],
-        defaults: None,
-        references: Vec::new(),
-    }
+        [-1.0, 0.0],
+    )
 }
 
 /// Loads `state` into a fresh `A` made from `spec`: it must load, or be refused with

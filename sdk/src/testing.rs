@@ -47,3 +47,23 @@ impl Planners for ThreadPlanners<'_> {
         })
     }
 }
+
+/// A domain's info for an algorithm's own tests: the spec `Toy`, the given parameter
+/// spaces and objective range, and one flat feature `x` of length 1.
+pub fn toy_domain(
+    parameters: Vec<crate::ParameterSpace>,
+    objective_range: [f64; 2],
+) -> crate::DomainInfo {
+    crate::DomainInfo {
+        spec: "Toy".into(),
+        description: String::new(),
+        parameters,
+        features: vec![crate::FeatureSpec {
+            name: "x".into(),
+            kind: crate::FeatureKind::Flat { len: 1 },
+        }],
+        objective_range,
+        defaults: None,
+        references: Vec::new(),
+    }
+}

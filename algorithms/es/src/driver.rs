@@ -341,24 +341,16 @@ mod tests {
 mod algorithm_tests {
     use super::*;
     use crate::{cmaes::CmaEs, mmes::Mmes};
-    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace};
+    use opof_sdk::{Outcome, ParameterSpace};
 
     fn domain() -> DomainInfo {
-        DomainInfo {
-            spec: "Toy".into(),
-            description: String::new(),
-            parameters: vec![
+        opof_sdk::testing::toy_domain(
+            vec![
                 ParameterSpace::Interval { count: 2 },
                 ParameterSpace::Simplex { count: 1, dim: 3 },
             ],
-            features: vec![FeatureSpec {
-                name: "x".into(),
-                kind: FeatureKind::Flat { len: 1 },
-            }],
-            objective_range: [-5.0, 0.0],
-            defaults: None,
-            references: Vec::new(),
-        }
+            [-5.0, 0.0],
+        )
     }
 
     fn create<S: Strategy + std::fmt::Debug>(spec: &str) -> Es<S> {

@@ -579,24 +579,16 @@ impl Algorithm for Gc {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace};
+    use opof_sdk::{Outcome, ParameterSpace};
 
     fn domain() -> DomainInfo {
-        DomainInfo {
-            spec: "Toy".into(),
-            description: String::new(),
-            parameters: vec![
+        opof_sdk::testing::toy_domain(
+            vec![
                 ParameterSpace::Interval { count: 2 },
                 ParameterSpace::Simplex { count: 1, dim: 3 },
             ],
-            features: vec![FeatureSpec {
-                name: "x".into(),
-                kind: FeatureKind::Flat { len: 1 },
-            }],
-            objective_range: [-1.0, 0.0],
-            defaults: None,
-            references: Vec::new(),
-        }
+            [-1.0, 0.0],
+        )
     }
 
     fn gc(spec: &str) -> Gc {

@@ -138,21 +138,13 @@ impl Algorithm for RandomSearch {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace, Tensor};
+    use opof_sdk::{Outcome, ParameterSpace, Tensor};
 
     fn domain() -> DomainInfo {
-        DomainInfo {
-            spec: "Toy".into(),
-            description: String::new(),
-            parameters: vec![ParameterSpace::Simplex { count: 1, dim: 4 }],
-            features: vec![FeatureSpec {
-                name: "x".into(),
-                kind: FeatureKind::Flat { len: 1 },
-            }],
-            objective_range: [-1.0, 0.0],
-            defaults: None,
-            references: Vec::new(),
-        }
+        opof_sdk::testing::toy_domain(
+            vec![ParameterSpace::Simplex { count: 1, dim: 4 }],
+            [-1.0, 0.0],
+        )
     }
 
     fn create(spec: &str) -> RandomSearch {

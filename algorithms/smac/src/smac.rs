@@ -290,21 +290,10 @@ impl Algorithm for Smac {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use opof_sdk::{FeatureKind, FeatureSpec, Outcome, ParameterSpace};
+    use opof_sdk::{Outcome, ParameterSpace};
 
     fn domain() -> DomainInfo {
-        DomainInfo {
-            spec: "Toy".into(),
-            description: String::new(),
-            parameters: vec![ParameterSpace::Interval { count: 3 }],
-            features: vec![FeatureSpec {
-                name: "x".into(),
-                kind: FeatureKind::Flat { len: 1 },
-            }],
-            objective_range: [-3.0, 0.0],
-            defaults: None,
-            references: Vec::new(),
-        }
+        opof_sdk::testing::toy_domain(vec![ParameterSpace::Interval { count: 3 }], [-3.0, 0.0])
     }
 
     fn smac(spec: &str) -> Smac {

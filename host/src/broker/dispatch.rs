@@ -109,26 +109,18 @@ impl Dispatcher {
         let url = settings.url.clone();
         let events = {
             let link = link.clone();
-            move |event: async_nats::Event| match event {
-                async_nats::Event::Disconnected => {
-                    let mut down = link.down_since.lock().expect("not poisoned");
-                    if down.is_none() {
+            move |event: async_nats::Event| {
+                let mut down = link.down_since.lock().expect("not poisoned");
+                match event {
+                    async_nats::Event::Disconnected if down.is_none() => {
                         eprintln!("warning: lost the broker at {url}: waiting for it to return");
                         *down = Some(Instant::now());
                     }
-                }
-                async_nats::Event::Connected => {
-                    if link
-                        .down_since
-                        .lock()
-                        .expect("not poisoned")
-                        .take()
-                        .is_some()
-                    {
+                    async_nats::Event::Connected if down.take().is_some() => {
                         eprintln!("the broker at {url} is back: continuing");
                     }
+                    _ => {}
                 }
-                _ => {}
             }
         };
         let session = format!(

@@ -323,13 +323,16 @@ async fn slot(
     }
 }
 
-/// A slot's isolated planners, by (library, spec, timeout), least recently used first.
+/// What a slot's isolated planner is for: the library, the domain spec, the timeout.
+type PlannerKey = (PathBuf, String, Option<Duration>);
+
+/// A slot's isolated planners, by key, least recently used first.
 #[derive(Default)]
-struct Planners(Vec<((PathBuf, String, Option<Duration>), Box<dyn Planner>)>);
+struct Planners(Vec<(PlannerKey, Box<dyn Planner>)>);
 
 impl Planners {
     /// The planner for a key, started if the slot has none.
-    fn take(&mut self, key: &(PathBuf, String, Option<Duration>)) -> Result<Box<dyn Planner>> {
+    fn take(&mut self, key: &PlannerKey) -> Result<Box<dyn Planner>> {
         if let Some(i) = self.0.iter().position(|(k, _)| k == key) {
             return Ok(self.0.remove(i).1);
         }
@@ -338,7 +341,7 @@ impl Planners {
     }
 
     /// Keeps a planner for its key's next call.
-    fn keep(&mut self, key: (PathBuf, String, Option<Duration>), planner: Box<dyn Planner>) {
+    fn keep(&mut self, key: PlannerKey, planner: Box<dyn Planner>) {
         if self.0.len() == PLANNERS_PER_SLOT {
             self.0.remove(0);
         }

@@ -270,10 +270,7 @@ impl FfiGenerator for GeneratorAdapter<'_> {
 struct PlannersAdapter<'a>(&'a mut dyn crate::Planners);
 
 impl FfiPlanners for PlannersAdapter<'_> {
-    fn plan(
-        &mut self,
-        calls: RVec<Tuple3<RProblem, RVec<RTensor>, u64>>,
-    ) -> RVec<RResult<ROutcome, RString>> {
+    fn plan(&mut self, calls: RVec<RPlannerCall>) -> RVec<RResult<ROutcome, RString>> {
         let count = calls.len();
         let run = || -> Result<Vec<Result<Outcome>>> {
             let calls = (calls.iter())

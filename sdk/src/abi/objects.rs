@@ -70,15 +70,15 @@ pub trait FfiGenerator {
 /// A borrowed [`FfiGenerator`] object.
 pub type FfiGeneratorMut<'a> = FfiGenerator_TO<'a, RMut<'a, ()>>;
 
+/// A [`crate::PlannerCall`] at the boundary: problem, parameters, seed.
+pub type RPlannerCall = Tuple3<RProblem, RVec<RTensor>, u64>;
+
 /// The host's [`crate::Planners`] lent across the boundary for one evaluation.
 #[sabi_trait]
 pub trait FfiPlanners {
     /// See [`crate::Planners::plan`]: each call is (problem, parameters, seed).
     #[sabi(last_prefix_field)]
-    fn plan(
-        &mut self,
-        calls: RVec<Tuple3<RProblem, RVec<RTensor>, u64>>,
-    ) -> RVec<RResult<ROutcome, RString>>;
+    fn plan(&mut self, calls: RVec<RPlannerCall>) -> RVec<RResult<ROutcome, RString>>;
 }
 
 /// A borrowed [`FfiPlanners`] object.
