@@ -40,6 +40,7 @@ start_workers() { # processes slots-each
     done
     for i in $(seq "$1"); do
         for _ in $(seq 200); do grep -q "slot(s) for" "$work/worker-$i.log" && break; sleep 0.05; done
+        grep -q "slot(s) for" "$work/worker-$i.log" || { cat "$work/worker-$i.log" >&2; exit 1; }
     done
 }
 stop_workers() {
@@ -53,14 +54,17 @@ print(v)' "$1"; }
 
 echo "# Brokered planner calls"
 echo
-echo "$(date -u +%Y-%m-%d), $(nproc) cores, $(uname -m), nats-server $("$server" --version | grep -o 'v[0-9.]*'), commit $(git -C "$root" rev-parse --short HEAD)"
+echo "$(date -u +%Y-%m-%d), $(nproc) cores, $(uname -m), nats-server $("$server" --version | grep -oE 'v[0-9]+\.[0-9.]+'), commit $(git -C "$root" rev-parse --short HEAD)"
 echo "Command: \`scripts/bench-broker.sh $seconds\`"
 echo
 echo "## Throughput: a planner that sleeps 50 ms"
 echo
-echo "| slots | worker processes | calls | calls/s | ideal | of ideal | overhead ms/call |"
+echo "In flight: the slots and an eighth more, waiting at the server. The last column is"
+echo "the time a call spends outside the planner, waiting at the server for a slot included."
+echo
+echo "| slots | worker processes | calls | calls/s | ideal | of ideal | outside the planner, ms/call |"
 echo "|---:|---:|---:|---:|---:|---:|---:|"
-for setting in "1 1" "4 1" "1 4" "16 2" "16 4" "64 4" "64 1"; do
+for setting in "1 1" "4 1" "4 4" "16 2" "16 4" "64 4" "64 1"; do
     read -r slots processes <<<"$setting"
     start_workers "$processes" $((slots / processes))
     calls=$((slots * 20 * seconds))

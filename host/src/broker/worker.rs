@@ -464,7 +464,9 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
         }
         tokio::time::sleep(Duration::from_millis(200)).await;
     }
-    let _ = message.double_ack().await;
+    // A lost acknowledgement only makes the server deliver the call again, and the
+    // host drops the second result: no need to wait for the server's word here.
+    let _ = message.ack().await;
     planners
 }
 
