@@ -59,6 +59,8 @@ struct Ledger {
     sequences: HashMap<u64, String>,
     stats: BrokerStats,
     overhead_s: f64,
+    /// When the last result (or the first call) came, for the warning of workers gone.
+    heard: Option<Instant>,
 }
 
 /// What a waiting call hears.
@@ -210,9 +212,27 @@ impl Dispatcher {
             self.settings.timeout,
         );
         let url = self.settings.url.clone();
+        let wanted = format!("{}@{}", self.target.plugin, self.target.version);
         self.runtime.spawn(async move {
             loop {
                 tokio::time::sleep(POLL).await;
+                {
+                    // Calls waiting and no result for a whole timeout: say so (once per
+                    // silence), and keep waiting; workers may come back.
+                    let mut ledger = ledger.lock().expect("not poisoned");
+                    let waiting = ledger.waiting.len();
+                    match ledger.heard {
+                        Some(heard) if waiting > 0 && heard.elapsed() >= timeout => {
+                            eprintln!(
+                                "warning: no result from the workers for {} s ({waiting} calls waiting): are workers with {wanted} running?",
+                                timeout.as_secs_f64()
+                            );
+                            ledger.heard = Some(Instant::now());
+                        }
+                        None if waiting > 0 => ledger.heard = Some(Instant::now()),
+                        _ => {}
+                    }
+                }
                 let down = *link.down_since.lock().expect("not poisoned");
                 if down.is_some_and(|since| since.elapsed() >= timeout) {
                     let error = Error::new(format!(
@@ -454,6 +474,7 @@ fn complete(ledger: &Mutex<Ledger>, result: ResultMessage) {
         Some(sender) => {
             ledger.sequences.retain(|_, id| *id != result.call);
             ledger.stats.calls += 1;
+            ledger.heard = Some(Instant::now());
             let _ = sender.send(Reply {
                 outcome: result.outcome,
                 duration_s: result.duration_s,

@@ -163,6 +163,20 @@ pub fn place(
     })
 }
 
+/// How many calls to keep in flight: `--workers` if given, else the CPUs, or for a
+/// brokered run the slots of the workers that answer (which must include one with the
+/// run's plugin, or the run does not start).
+pub fn window(workers: Option<usize>, dispatcher: Option<&Dispatcher>) -> Result<usize> {
+    match (workers, dispatcher) {
+        (workers, Some(dispatcher)) => {
+            let slots = dispatcher.wait_for_workers()?;
+            Ok(workers.unwrap_or_else(|| crate::broker::in_flight(slots)))
+        }
+        (Some(workers), None) => Ok(workers),
+        (None, None) => Ok(default_workers()),
+    }
+}
+
 /// The name of the plugin the library at `path` holds.
 pub fn plugin_name(path: &std::path::Path) -> Result<String> {
     Ok(opof_sdk::abi::PluginLibrary::open(path)?

@@ -51,11 +51,7 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
             version: &version,
         }),
     )?;
-    let workers = match (workers, &placement.dispatcher) {
-        (Some(w), _) => w,
-        (None, Some(dispatcher)) => crate::broker::in_flight(dispatcher.wait_for_workers()?),
-        (None, None) => super::default_workers(),
-    };
+    let workers = super::window(workers, placement.dispatcher.as_deref())?;
     let bar = progress::calls_bar(quiet, "probe");
     let report = engine::probe(
         domain.as_ref(),

@@ -72,11 +72,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
             _ => None,
         },
     )?;
-    let workers = match (args.workers, &placement.dispatcher) {
-        (Some(w), _) => w,
-        (None, Some(dispatcher)) => crate::broker::in_flight(dispatcher.wait_for_workers()?),
-        (None, None) => super::default_workers(),
-    };
+    let workers = super::window(args.workers, placement.dispatcher.as_deref())?;
     let config = RunConfig {
         domain: domain.info().spec,
         algorithm: algorithm.info().spec,
