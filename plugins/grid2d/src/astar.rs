@@ -1,4 +1,4 @@
-//! The Maze2D planner: A* with one heuristic value per cell (§6).
+//! The Maze2D planner: A* with one heuristic value per cell (`docs/original/grid2d.md` §6).
 
 use std::{cmp::Reverse, collections::BinaryHeap};
 

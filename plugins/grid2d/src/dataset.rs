@@ -56,7 +56,8 @@ pub fn generated(
 }
 
 /// `count` instances per split as the original's dataset script made them on a pool
-/// of `workers` processes (spec §3.2): worker `w` of a split makes every `workers`-th
+/// of `workers` processes (`docs/original/grid2d.md` §3.2): worker `w` of a split makes
+/// every `workers`-th
 /// instance, starting at `w`, with its own instance stream `(data_seed, split, w)`,
 /// while every worker of both splits draws from one shared candidate stream
 /// `(data_seed, "points")`. That replay is what makes the shipped splits repeat

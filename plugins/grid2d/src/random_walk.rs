@@ -1,4 +1,5 @@
-//! The RandomWalk2D planner: a walk with fixed direction probabilities (§5).
+//! The RandomWalk2D planner: a walk with fixed direction probabilities
+//! (`docs/original/grid2d.md` §5).
 
 use opof_sdk::{
     bail,
