@@ -1,5 +1,5 @@
 //! `cmaes[sigma=0.3, ...]`: (μ/μ_w, λ)-CMA-ES (Hansen) with IPOP restarts, per the
-//! spec's §5.3, on the unit-cube encoding.
+//! `docs/original/algorithms.md` §5.3, on the unit-cube encoding.
 //!
 //! The first run starts at the cube's centre; each restart doubles λ and starts at a
 //! uniform point. A point outside the cube is evaluated clipped, and its cost is

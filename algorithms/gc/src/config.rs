@@ -1,4 +1,5 @@
-//! The spec of `gc[...]`: every hyperparameter of §3.1, with the original's defaults.
+//! The spec of `gc[...]`: every hyperparameter of `docs/original/algorithms.md` §3.1,
+//! with the original's defaults.
 
 use opof_sdk::{bail, Args, Result, Signature, Value};
 

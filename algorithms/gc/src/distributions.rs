@@ -1,5 +1,5 @@
 //! Reparameterized samplers and entropies of the Beta, Dirichlet and Power Spherical
-//! distributions (`spec/algorithms.md` §2.4): samples carry gradients to their
+//! distributions (`docs/original/algorithms.md` §2.4): samples carry gradients to their
 //! parameters, so the generator learns through the critic.
 //!
 //! libtorch's `_sample_dirichlet` has no autograd derivative. As PyTorch's `Dirichlet`

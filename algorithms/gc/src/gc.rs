@@ -1,4 +1,4 @@
-//! `Gc`: the Generator-Critic algorithm (§3) behind the SDK's ask/tell interface.
+//! `Gc`: the Generator-Critic algorithm (`docs/original/algorithms.md` §3) behind the SDK's ask/tell interface.
 //!
 //! `propose` samples the generator (no gradient) for the waiting workers' problems;
 //! `observe` appends each result to the replay buffer and, once it holds `min_buffer`
@@ -10,7 +10,7 @@
 //! distributions centred on the domain's default parameters ([`Head::centred_on`],
 //! [`FcResNet::start_at`]).
 //!
-//! The original's bugs (§3.11) are fixed: a step whose gradient is not finite is
+//! The original's bugs (`docs/original/algorithms.md` §3.11) are fixed: a step whose gradient is not finite is
 //! skipped (1); the temperature is not updated from a non-finite entropy (2); an
 //! optional hard clamp bounds `log_alpha` (3); `min_buffer > max_buffer` is refused
 //! (11); the buffer is a ring (10).
@@ -266,7 +266,7 @@ impl Gc {
         let params = rows.narrow(1, features_len as i64, self.param_len as i64);
         let y = rows.select(1, (features_len + self.param_len) as i64);
 
-        // Critic: maximum likelihood of the objectives (§3.5).
+        // Critic: maximum likelihood of the objectives (`docs/original/algorithms.md` §3.5).
         self.critic.params.zero_grad();
         let (loc, scale) = self.criticise(&features, items, &params);
         let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
@@ -283,7 +283,7 @@ impl Gc {
             );
         }
 
-        // Generator: the critic's predicted mean plus the entropy bonus (§3.6). The
+        // Generator: the critic's predicted mean plus the entropy bonus (`docs/original/algorithms.md` §3.6). The
         // critic's weights are constants here: no gradient is computed for them.
         self.generator.params.zero_grad();
         let (values, entropy) = self.sample(&features, items, Draw::Sample);
@@ -304,7 +304,7 @@ impl Gc {
         }
         self.critic.params.set_requires_grad(true);
 
-        // Temperatures (§3.7), skipped when the entropy is not finite (quirk 2, fixed).
+        // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is not finite (`docs/original/algorithms.md` §3.11, fixed).
         let entropy = entropy.detach();
         self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
         temperature_step(
@@ -388,7 +388,7 @@ fn temperature_step(
 }
 
 /// Takes an Adam step of `net` with its clipped gradients; skips it (and counts it)
-/// when the gradient is not finite (quirk 1, fixed).
+/// when the gradient is not finite (`docs/original/algorithms.md` §3.11, fixed).
 fn step_net(net: &mut Net, adam: &mut Adam, skipped: &mut u64) {
     match clipped(net.params.flat_grad(), MAX_GRAD_NORM) {
         Some(grad) => {
