@@ -304,7 +304,8 @@ impl Gc {
         }
         self.critic.params.set_requires_grad(true);
 
-        // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is not finite (`docs/original/algorithms.md` §3.11, fixed).
+        // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is
+        // not finite (a quirk of the original, fixed: §3.11 there).
         let entropy = entropy.detach();
         self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
         temperature_step(
