@@ -1,5 +1,6 @@
 //! `mmes[sigma=3.0]`: the mixture-model evolution strategy (He, Zheng & Zhou 2021) as
-//! PyPop7 implements it and OPOF's PyPop baseline runs it (`docs/original/algorithms.md` §5.1, §5.2), restarts
+//! PyPop7 implements it and OPOF's PyPop baseline runs it (`docs/original/algorithms.md`
+//! §5.1, §5.2), restarts
 //! included.
 //!
 //! Kept from PyPop: the uniform initial mean, `σ₀ = 3`, the one evaluation of each new

@@ -1,4 +1,5 @@
-//! `Gc`: the Generator-Critic algorithm (`docs/original/algorithms.md` §3) behind the SDK's ask/tell interface.
+//! `Gc`: the Generator-Critic algorithm (`docs/original/algorithms.md` §3) behind the SDK's
+//! ask/tell interface.
 //!
 //! `propose` samples the generator (no gradient) for the waiting workers' problems;
 //! `observe` appends each result to the replay buffer and, once it holds `min_buffer`
@@ -10,7 +11,8 @@
 //! distributions centred on the domain's default parameters ([`Head::centred_on`],
 //! [`FcResNet::start_at`]).
 //!
-//! The original's bugs (`docs/original/algorithms.md` §3.11) are fixed: a step whose gradient is not finite is
+//! The original's bugs (`docs/original/algorithms.md` §3.11) are fixed: a step whose
+//! gradient is not finite is
 //! skipped (1); the temperature is not updated from a non-finite entropy (2); an
 //! optional hard clamp bounds `log_alpha` (3); `min_buffer > max_buffer` is refused
 //! (11); the buffer is a ring (10).
@@ -283,7 +285,8 @@ impl Gc {
             );
         }
 
-        // Generator: the critic's predicted mean plus the entropy bonus (`docs/original/algorithms.md` §3.6). The
+        // Generator: the critic's predicted mean plus the entropy bonus
+        // (`docs/original/algorithms.md` §3.6). The
         // critic's weights are constants here: no gradient is computed for them.
         self.generator.params.zero_grad();
         let (values, entropy) = self.sample(&features, items, Draw::Sample);

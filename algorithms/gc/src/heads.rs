@@ -1,4 +1,5 @@
-//! The generator's output heads, one per parameter space (`docs/original/algorithms.md` §2.1–2.3): how many raw
+//! The generator's output heads, one per parameter space (`docs/original/algorithms.md`
+//! §2.1–2.3): how many raw
 //! outputs each consumes, how they become a sample and its entropy, and the entropy
 //! each aims at.
 

@@ -1,4 +1,5 @@
-//! The replay buffer (`docs/original/algorithms.md` §3.4): a FIFO ring of `(features, parameters, objective)` rows,
+//! The replay buffer (`docs/original/algorithms.md` §3.4): a FIFO ring of `(features,
+//! parameters, objective)` rows,
 //! sampled uniformly with replacement.
 
 use opof_sdk::rand::Rng;

@@ -1,4 +1,5 @@
-//! SMAC3's acquisition maximizer (`docs/original/algorithms.md` §4.2): a sorted random search plus a local
+//! SMAC3's acquisition maximizer (`docs/original/algorithms.md` §4.2): a sorted random
+//! search plus a local
 //! search (one-exchange neighbourhoods with plateau walks) from the most promising
 //! evaluated configurations, merged into one list, best expected improvement first.
 
