@@ -441,6 +441,25 @@ impl Dispatcher {
     }
 }
 
+impl Drop for Dispatcher {
+    /// Removes the session's results consumer from the server (a later session of the
+    /// run makes its own), waiting a few seconds at most for a broker that is away.
+    fn drop(&mut self) {
+        let Some(run) = self.prefix.split('.').next().map(str::to_string) else {
+            return;
+        };
+        let js = self.js.clone();
+        self.runtime.block_on(async move {
+            let cleared = async {
+                if let Ok(stream) = js.get_stream(RESULTS_STREAM).await {
+                    let _ = stream.delete_consumer(&format!("results-{run}")).await;
+                }
+            };
+            let _ = tokio::time::timeout(Duration::from_secs(3), cleared).await;
+        });
+    }
+}
+
 impl PlannerSource for Arc<Dispatcher> {
     fn planner(&self) -> Result<Box<dyn Planner>> {
         Ok(Box::new(BrokeredPlanner(self.clone())))
