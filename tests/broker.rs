@@ -249,6 +249,12 @@ fn wait_for_checkpoint(dir: &Path, host: &mut Child) {
 fn a_brokered_run_gives_the_same_results_as_a_local_one() {
     let nats = Nats::start(&[]);
     let _worker = Worker::start(&nats.url(), 1, &[]);
+    let listed: serde_json::Value =
+        serde_json::from_str(&ok(&["workers", "--broker", &nats.url(), "--json"])).unwrap();
+    assert_eq!(listed.as_array().unwrap().len(), 1, "{listed}");
+    assert_eq!(listed[0]["slots"], 1);
+    let plugins = listed[0]["plugins"].as_array().unwrap();
+    assert!(plugins.iter().any(|p| p[0] == "opof-grid2d"), "{listed}");
     let dir = tempfile::tempdir().unwrap();
     let (local, brokered) = (dir.path().join("local"), dir.path().join("brokered"));
     let domain = "RandomWalk2D[5, count=40]";

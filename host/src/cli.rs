@@ -202,6 +202,17 @@ enum Command {
         #[arg(long)]
         verbose: bool,
     },
+    /// List the brokered workers that answer: their slots and domain plugins.
+    Workers {
+        /// The broker: nats://HOST:PORT.
+        #[arg(long, value_name = "URL")]
+        broker: String,
+        #[command(flatten)]
+        auth: AuthArgs,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// A planner worker process of `--isolate` (started by opof-host itself).
     #[command(name = "planner-process", hide = true)]
     PlannerProcess {
@@ -469,6 +480,31 @@ pub fn run(args: Vec<String>) -> Result<String> {
             commands::eval::run(&plugins(), source, workers(w), seed, json)
         }
         Some(Command::Plot { dirs, out }) => commands::plot::run(&dirs, &out),
+        Some(Command::Workers { broker, auth, json }) => {
+            let settings = auth.settings(broker, 10.0)?;
+            let hellos = crate::broker::dispatch::list_workers(&settings)?;
+            if json {
+                return Ok(serde_json::to_string(&hellos).expect("plain data") + "\n");
+            }
+            let slots: usize = hellos.iter().map(|h| h.slots).sum();
+            let mut out = format!(
+                "{} worker(s), {slots} slot(s) on {}\n",
+                hellos.len(),
+                settings.url
+            );
+            for hello in &hellos {
+                let plugins: Vec<String> = (hello.plugins.iter())
+                    .map(|(p, v)| format!("{p}@{v}"))
+                    .collect();
+                out.push_str(&format!(
+                    "  {}: {} slot(s), {}\n",
+                    hello.worker,
+                    hello.slots,
+                    plugins.join(", ")
+                ));
+            }
+            Ok(out)
+        }
         Some(Command::PlannerProcess { library, domain }) => {
             crate::isolate::worker::serve(&library, &domain)
         }

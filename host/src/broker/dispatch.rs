@@ -250,28 +250,7 @@ impl Dispatcher {
 
     /// Asks the workers who is there, for `wait`; returns every answer.
     pub fn ping(&self, wait: Duration) -> Vec<Hello> {
-        let client = self.client.clone();
-        self.runtime.block_on(async move {
-            let inbox = client.new_inbox();
-            let Ok(mut replies) = client.subscribe(inbox.clone()).await else {
-                return Vec::new();
-            };
-            if client
-                .publish_with_reply(PING_SUBJECT, inbox, bytes::Bytes::new())
-                .await
-                .is_err()
-            {
-                return Vec::new();
-            }
-            let mut hellos = Vec::new();
-            let deadline = tokio::time::Instant::now() + wait;
-            while let Ok(Some(reply)) = tokio::time::timeout_at(deadline, replies.next()).await {
-                if let Ok(hello) = decode::<Hello>(&reply.payload) {
-                    hellos.push(hello);
-                }
-            }
-            hellos
-        })
+        self.runtime.block_on(ping(&self.client, wait))
     }
 
     /// Waits, up to the broker timeout, until workers that have the run's plugin at
@@ -484,6 +463,43 @@ impl Planner for BrokeredPlanner {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
         self.0.call(problem, parameters, seed)
     }
+}
+
+/// Asks the workers who is there, and collects the answers that come within `wait`.
+pub async fn ping(client: &async_nats::Client, wait: Duration) -> Vec<Hello> {
+    let inbox = client.new_inbox();
+    let Ok(mut replies) = client.subscribe(inbox.clone()).await else {
+        return Vec::new();
+    };
+    if client
+        .publish_with_reply(PING_SUBJECT, inbox, bytes::Bytes::new())
+        .await
+        .is_err()
+    {
+        return Vec::new();
+    }
+    let mut hellos = Vec::new();
+    let deadline = tokio::time::Instant::now() + wait;
+    while let Ok(Some(reply)) = tokio::time::timeout_at(deadline, replies.next()).await {
+        if let Ok(hello) = decode::<Hello>(&reply.payload) {
+            hellos.push(hello);
+        }
+    }
+    hellos
+}
+
+/// The workers that answer on the broker within a second, for `opof-host workers`.
+pub fn list_workers(settings: &BrokerSettings) -> Result<Vec<Hello>> {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .map_err(|e| Error::new(format!("cannot start the broker client: {e}")))?;
+    runtime.block_on(async {
+        let client = settings.connect("opof-host workers", |_| {}).await?;
+        let mut hellos = ping(&client, Duration::from_secs(1)).await;
+        hellos.sort_by(|a, b| a.worker.cmp(&b.worker));
+        Ok(hellos)
+    })
 }
 
 /// Hands a result to its waiting call: the first for a call id wins.
