@@ -229,6 +229,18 @@ fn recorded_calls(dir: &Path) -> BTreeMap<u64, usize> {
     calls
 }
 
+/// Starts `opof-host ARGS` (a run into `out`) with its stderr sent to `stderr`, and
+/// waits for the run's first checkpoint.
+fn start_run(args: &[&str], out: &Path, stderr: Stdio) -> Child {
+    let mut host = command(args)
+        .stdout(Stdio::null())
+        .stderr(stderr)
+        .spawn()
+        .unwrap();
+    wait_for_checkpoint(out, &mut host);
+    host
+}
+
 /// Waits until the run in `dir` has a checkpoint.
 fn wait_for_checkpoint(dir: &Path, host: &mut Child) {
     let deadline = Instant::now() + Duration::from_secs(60);
@@ -293,19 +305,15 @@ fn a_worker_killed_mid_call_loses_nothing() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let url = nats.url();
-    let mut host = command(&train_args(
+    let args = train_args(
         "Faulty[every=0, sleep_ms=100]",
         "60",
         &out,
         Some(&url),
         "20",
         None,
-    ))
-    .stdout(Stdio::null())
-    .stderr(Stdio::null())
-    .spawn()
-    .unwrap();
-    wait_for_checkpoint(&out, &mut host);
+    );
+    let mut host = start_run(&args, &out, Stdio::null());
     std::thread::sleep(Duration::from_millis(300));
     doomed.kill();
     assert!(host.wait().unwrap().success());
@@ -328,19 +336,15 @@ fn a_host_killed_mid_run_resumes_with_nothing_lost_or_counted_twice() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let url = nats.url();
-    let mut host = command(&train_args(
+    let args = train_args(
         "Faulty[every=0, sleep_ms=50]",
         "80",
         &out,
         Some(&url),
         "20",
         None,
-    ))
-    .stdout(Stdio::null())
-    .stderr(Stdio::null())
-    .spawn()
-    .unwrap();
-    wait_for_checkpoint(&out, &mut host);
+    );
+    let mut host = start_run(&args, &out, Stdio::null());
     std::thread::sleep(Duration::from_millis(400));
     host.kill().unwrap();
     host.wait().unwrap();
@@ -373,19 +377,15 @@ fn the_host_waits_for_a_broker_that_goes_away_and_stops_after_its_timeout() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
     let url = nats.url();
-    let mut host = command(&train_args(
+    let args = train_args(
         "Faulty[every=0, sleep_ms=50]",
         "80",
         &out,
         Some(&url),
         "20",
         None,
-    ))
-    .stdout(Stdio::null())
-    .stderr(Stdio::piped())
-    .spawn()
-    .unwrap();
-    wait_for_checkpoint(&out, &mut host);
+    );
+    let host = start_run(&args, &out, Stdio::piped());
     nats.stop();
     std::thread::sleep(Duration::from_secs(2));
     nats.restart();
@@ -406,12 +406,7 @@ fn the_host_waits_for_a_broker_that_goes_away_and_stops_after_its_timeout() {
         "2",
         None,
     );
-    let mut host = command(&args)
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    wait_for_checkpoint(&out, &mut host);
+    let host = start_run(&args, &out, Stdio::piped());
     nats.stop();
     let out_of_time = host.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out_of_time.stderr);

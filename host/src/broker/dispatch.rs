@@ -85,6 +85,8 @@ pub struct Dispatcher {
     client: async_nats::Client,
     target: Target,
     subject: String,
+    /// The run's id on the broker.
+    run: String,
     /// The prefix of this session's call ids: `<run>.<session>.`.
     prefix: String,
     next: AtomicU64,
@@ -101,12 +103,7 @@ impl Dispatcher {
     /// same run left there (calls not yet taken, results not yet read: a resumed run
     /// issues its calls again), and starts reading results.
     pub fn connect(settings: &BrokerSettings, run: &str, target: Target) -> Result<Arc<Self>> {
-        let runtime = tokio::runtime::Builder::new_multi_thread()
-            .worker_threads(2)
-            .thread_name("opof-broker")
-            .enable_all()
-            .build()
-            .map_err(|e| Error::new(format!("cannot start the broker client's threads: {e}")))?;
+        let runtime = super::runtime("opof-broker")?;
         let link = Arc::new(Link::default());
         let url = settings.url.clone();
         let events = {
@@ -144,6 +141,7 @@ impl Dispatcher {
         })?;
         let dispatcher = Arc::new(Dispatcher {
             subject: call_subject(&target.plugin, &target.version, run),
+            run: run.to_string(),
             prefix: format!("{run}.{session}."),
             runtime,
             js,
@@ -326,12 +324,7 @@ impl Dispatcher {
         );
         let message = CallMessage {
             call: id.clone(),
-            run: self
-                .prefix
-                .split('.')
-                .next()
-                .unwrap_or_default()
-                .to_string(),
+            run: self.run.clone(),
             plugin: self.target.plugin.clone(),
             version: self.target.version.clone(),
             domain: self.target.spec.clone(),
@@ -424,9 +417,7 @@ impl Drop for Dispatcher {
     /// Removes the session's results consumer from the server (a later session of the
     /// run makes its own), waiting a few seconds at most for a broker that is away.
     fn drop(&mut self) {
-        let Some(run) = self.prefix.split('.').next().map(str::to_string) else {
-            return;
-        };
+        let run = self.run.clone();
         let js = self.js.clone();
         self.runtime.block_on(async move {
             let cleared = async {

@@ -162,6 +162,25 @@ pub fn in_flight(slots: usize) -> usize {
     (slots + slots.div_ceil(8)).min(crate::limits::MAX_WORKERS)
 }
 
+/// The tokio runtime of a broker client: two threads, named `name`.
+pub fn runtime(name: &str) -> Result<tokio::runtime::Runtime> {
+    tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .thread_name(name)
+        .enable_all()
+        .build()
+        .map_err(|e| Error::new(format!("cannot start the broker client's threads: {e}")))
+}
+
+/// This machine's name, or `fallback` where it has none to read.
+pub fn host_name(fallback: &str) -> String {
+    std::fs::read_to_string("/etc/hostname")
+        .map(|h| h.trim().to_string())
+        .ok()
+        .filter(|h| !h.is_empty())
+        .unwrap_or_else(|| fallback.to_string())
+}
+
 /// `text` as one subject token: letters, digits, `-` and `_`, every other character
 /// written as `_` (a version's dots would split the subject).
 pub fn token(text: &str) -> String {

@@ -89,19 +89,8 @@ pub fn serve(plugins: &Plugins, settings: WorkerSettings) -> Result<String> {
             "this worker found no domain plugin to serve: install one, or add its directory with --plugin-dir",
         ));
     }
-    let name = format!(
-        "{}-{}",
-        std::fs::read_to_string("/etc/hostname")
-            .map(|h| h.trim().to_string())
-            .unwrap_or_else(|_| "worker".into()),
-        std::process::id()
-    );
-    let runtime = tokio::runtime::Builder::new_multi_thread()
-        .worker_threads(2)
-        .thread_name("opof-worker")
-        .enable_all()
-        .build()
-        .map_err(|e| Error::new(format!("cannot start the worker's threads: {e}")))?;
+    let name = format!("{}-{}", super::host_name("worker"), std::process::id());
+    let runtime = super::runtime("opof-worker")?;
     runtime.block_on(run(name, served, settings))
 }
 

@@ -188,7 +188,7 @@ pub fn plugin_name(path: &std::path::Path) -> Result<String> {
 /// A new run's id on the broker: unique to this machine, process and moment.
 pub fn new_run_id() -> String {
     use sha2::Digest;
-    let host = std::fs::read_to_string("/etc/hostname").unwrap_or_default();
+    let host = crate::broker::host_name("");
     let now = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_nanos());
