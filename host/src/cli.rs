@@ -223,7 +223,7 @@ enum Command {
         #[arg(long)]
         domain: String,
     },
-    /// Package, install, list and remove plugins in the registry.
+    /// Package, publish, find, install, update and remove plugins; trust publishers.
     #[command(subcommand)]
     Plugin(PluginCommand),
 }
@@ -238,13 +238,63 @@ enum PluginCommand {
         #[arg(long, default_value = ".")]
         out: PathBuf,
     },
-    /// Verify a package and install it into the registry.
+    /// Install a package file, or a plugin by name from an index (signature checked).
     Install {
-        /// The package made by `plugin pack`.
-        archive: PathBuf,
+        /// A package made by `plugin pack`, or NAME[@VERSION] to take from the index.
+        what: String,
         /// Replace an installed package of the same name and version.
         #[arg(long)]
         force: bool,
+        #[command(flatten)]
+        index: IndexArgs,
+    },
+    /// Install the newest version in the index of every installed plugin (or of those
+    /// named).
+    Update {
+        /// Plugins to update (all when none is named).
+        plugins: Vec<String>,
+        #[command(flatten)]
+        index: IndexArgs,
+    },
+    /// List an index's plugins whose names or descriptions contain TEXT.
+    Search {
+        /// What to look for (all plugins when left out).
+        text: Option<String>,
+        /// The index: an http(s):// URL, a file:// URL or a directory [default:
+        /// OPOF_INDEX, or "index" in opof-rs/config.json].
+        #[arg(long, value_name = "URL")]
+        index: Option<String>,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Add a package to an index directory (created if needed), signed with --key.
+    Publish {
+        /// The package made by `plugin pack`.
+        archive: PathBuf,
+        /// The index directory (what a web server or object store then serves).
+        #[arg(long, value_name = "DIR")]
+        index: PathBuf,
+        /// The publisher's secret key (made by `plugin keygen`).
+        #[arg(long, value_name = "KEYFILE")]
+        key: Option<PathBuf>,
+    },
+    /// Make a publisher's signing key: NAME.key (secret) and NAME.pub (for users).
+    Keygen {
+        /// The publisher's name (letters, digits, '-', '_', '.', '@').
+        name: String,
+        /// The directory to write the two files to.
+        #[arg(long, default_value = ".")]
+        out: PathBuf,
+    },
+    /// Trust a publisher's public key for installs into this registry; with no file,
+    /// list the trusted keys.
+    Trust {
+        /// The publisher's NAME.pub.
+        key: Option<PathBuf>,
+        /// Stop trusting the key with this id.
+        #[arg(long, value_name = "ID", conflicts_with = "key")]
+        remove: Option<String>,
     },
     /// List the installed plugins.
     List {
@@ -257,6 +307,28 @@ enum PluginCommand {
         /// NAME or NAME@VERSION (`grid2d@0.1`).
         plugin: String,
     },
+}
+
+/// Where `plugin install` and `plugin update` take plugins from.
+#[derive(Args, Debug)]
+struct IndexArgs {
+    /// The index: an http(s):// URL, a file:// URL or a directory [default: OPOF_INDEX,
+    /// or "index" in opof-rs/config.json].
+    #[arg(long, value_name = "URL")]
+    index: Option<String>,
+    /// Install packages that no trusted key signed.
+    #[arg(long)]
+    allow_unsigned: bool,
+}
+
+impl IndexArgs {
+    fn from(&self, quiet: bool) -> commands::plugin::FromIndex<'_> {
+        commands::plugin::FromIndex {
+            index: self.index.as_deref(),
+            allow_unsigned: self.allow_unsigned,
+            quiet,
+        }
+    }
 }
 
 #[derive(Args, Debug, Default)]
@@ -557,8 +629,23 @@ pub fn run(args: Vec<String>) -> Result<String> {
         ),
         Some(Command::Plugin(command)) => match command {
             PluginCommand::Pack { library, out } => commands::plugin::pack(&library, &out),
-            PluginCommand::Install { archive, force } => {
-                commands::plugin::install(registry.as_ref(), &archive, force)
+            PluginCommand::Install { what, force, index } => {
+                commands::plugin::install(registry.as_ref(), &what, force, &index.from(cli.quiet))
+            }
+            PluginCommand::Update { plugins, index } => {
+                commands::plugin::update(registry.as_ref(), &plugins, &index.from(cli.quiet))
+            }
+            PluginCommand::Search { text, index, json } => {
+                commands::plugin::search(index.as_deref(), text.as_deref().unwrap_or(""), json)
+            }
+            PluginCommand::Publish {
+                archive,
+                index,
+                key,
+            } => commands::plugin::publish(&index, &archive, key.as_deref()),
+            PluginCommand::Keygen { name, out } => commands::plugin::keygen(&name, &out),
+            PluginCommand::Trust { key, remove } => {
+                commands::plugin::trust(registry.as_ref(), key.as_deref(), remove.as_deref())
             }
             PluginCommand::List { json } => commands::plugin::list(registry.as_ref(), json),
             PluginCommand::Remove { plugin } => {

@@ -12,6 +12,7 @@ pub mod cli;
 pub mod commands;
 pub mod discovery;
 pub mod engine;
+pub mod file_lock;
 pub mod isolate;
 pub mod limits;
 pub mod plot;

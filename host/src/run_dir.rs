@@ -333,18 +333,9 @@ impl RunDir {
     /// lock is the operating system's (`flock`): it is released when its process
     /// ends, however it ends.
     pub fn lock(&self) -> Result<RunLock> {
-        use std::os::fd::AsRawFd;
         let path = self.path.join("lock");
-        let mut file = std::fs::OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(&path)
-            .map_err(|e| io_error("open", &path, e))?;
-        // SAFETY: flock on a descriptor this function owns (through `file`).
-        let taken = unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) } == 0;
-        if !taken {
+        let taken = crate::file_lock::try_lock(&path).map_err(|e| io_error("open", &path, e))?;
+        let Some(mut file) = taken else {
             let holder = std::fs::read_to_string(&path).unwrap_or_default();
             let holder = match holder.trim() {
                 "" => "another process".to_string(),
@@ -354,7 +345,7 @@ impl RunDir {
                 "{} is in use by {holder} (an opof-host train or resume of this run): wait for it to end or stop it",
                 self.path.display()
             )));
-        }
+        };
         let written = file
             .set_len(0)
             .and_then(|()| write!(file, "{}", std::process::id()))

@@ -5,7 +5,10 @@
 //! or where `--registry DIR` or `OPOF_REGISTRY` say. Discovery loads the newest version
 //! of every installed plugin; `NAME@VERSION:Spec` pins another.
 
+pub mod fetch;
+pub mod index;
 pub mod package;
+pub mod signing;
 
 use std::path::{Path, PathBuf};
 

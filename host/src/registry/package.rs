@@ -154,9 +154,17 @@ pub fn pack(path: &Path, out_dir: &Path) -> Result<PathBuf> {
     Ok(archive)
 }
 
-/// Reads and checks the package at `path` (entries, format, target, SDK version,
-/// checksum). Loading the library itself is left to the registry.
+/// Reads and checks the package at `path` for this host (entries, format, target, SDK
+/// version, checksum). Loading the library itself is left to the registry.
 pub fn read(path: &Path) -> Result<Package> {
+    let package = open(path)?;
+    package.check_host(path)?;
+    Ok(package)
+}
+
+/// Reads the package at `path` and checks what holds on any host: its entries, format
+/// and checksum (a package for another target or SDK is read, for publishing).
+pub fn open(path: &Path) -> Result<Package> {
     let shown = path.display();
     let corrupt = |what: String| {
         Error::new(format!(
@@ -218,19 +226,6 @@ pub fn read(path: &Path) -> Result<Package> {
     if let Some((extra, _)) = files.first() {
         return Err(corrupt(format!("unexpected entry '{extra}'")));
     }
-    let plugin = &manifest.plugin;
-    if manifest.target != HOST_TARGET {
-        return Err(Error::new(format!(
-            "{shown} holds {} {} built for {}, but this host runs on {HOST_TARGET}: install a package built for {HOST_TARGET}",
-            plugin.plugin, plugin.version, manifest.target
-        )));
-    }
-    if !sdk_compatible(&plugin.sdk_version, SDK_VERSION) {
-        return Err(Error::new(format!(
-            "{shown} holds {} {} built against opof-sdk {}, but this host uses opof-sdk {SDK_VERSION}: rebuild and pack it against opof-sdk {SDK_VERSION}",
-            plugin.plugin, plugin.version, plugin.sdk_version
-        )));
-    }
     let actual = sha256_hex(&library);
     if actual != manifest.sha256 {
         return Err(Error::new(format!(
@@ -239,6 +234,27 @@ pub fn read(path: &Path) -> Result<Package> {
         )));
     }
     Ok(Package { manifest, library })
+}
+
+impl Package {
+    /// Refuses a package built for another target or an incompatible SDK.
+    pub fn check_host(&self, path: &Path) -> Result<()> {
+        let (shown, manifest) = (path.display(), &self.manifest);
+        let plugin = &manifest.plugin;
+        if manifest.target != HOST_TARGET {
+            return Err(Error::new(format!(
+                "{shown} holds {} {} built for {}, but this host runs on {HOST_TARGET}: install a package built for {HOST_TARGET}",
+                plugin.plugin, plugin.version, manifest.target
+            )));
+        }
+        if !sdk_compatible(&plugin.sdk_version, SDK_VERSION) {
+            return Err(Error::new(format!(
+                "{shown} holds {} {} built against opof-sdk {}, but this host uses opof-sdk {SDK_VERSION}: rebuild and pack it against opof-sdk {SDK_VERSION}",
+                plugin.plugin, plugin.version, plugin.sdk_version
+            )));
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]
