@@ -2,7 +2,7 @@
 
 mod support;
 
-use support::{arg, fails, library, ok};
+use support::{arg, command, fails, library, ok, output};
 
 #[test]
 fn list_shows_both_domains_and_random_search_with_their_libraries() {
@@ -110,6 +110,31 @@ fn a_library_path_names_its_default_and_path_colon_spec_names_one_entry() {
         err.contains("plugin opof-grid2d has no domain 'Nope'"),
         "{err}"
     );
+}
+
+#[test]
+fn bare_library_file_names_are_looked_up_from_any_directory() {
+    // `libgrid2d.so` finds libopof_grid2d.so among the plugins found; a file of that
+    // name in the current directory is taken from there (not from the loader's path).
+    let elsewhere = tempfile::tempdir().unwrap();
+    let (prefix, suffix) = (std::env::consts::DLL_PREFIX, std::env::consts::DLL_SUFFIX);
+    let short = format!("{prefix}grid2d{suffix}");
+    let probe = |domain: &str| {
+        let mut command = command(&["probe", "--domain", domain, "--calls", "50", "--json"]);
+        command.current_dir(elsewhere.path());
+        let out = output(command);
+        assert!(out.success, "{domain}: {}", out.stderr);
+        serde_json::from_str::<serde_json::Value>(&out.stdout).unwrap()
+    };
+    assert_eq!(probe(&short)["domain"], "RandomWalk2D[5]");
+    assert_eq!(probe(&format!("{short}:Maze2D[7]"))["domain"], "Maze2D[7]");
+    let long = library("grid2d");
+    let file = long.file_name().unwrap().to_str().unwrap();
+    assert_eq!(probe(file)["domain"], "RandomWalk2D[5]");
+    std::fs::copy(&long, elsewhere.path().join(file)).unwrap();
+    assert_eq!(probe(file)["domain"], "RandomWalk2D[5]");
+    let err = fails(&["probe", "--domain", &format!("{prefix}nothing{suffix}")]);
+    assert!(err.contains("no plugin library"), "{err}");
 }
 
 #[test]

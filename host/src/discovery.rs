@@ -151,7 +151,9 @@ impl Plugins {
     }
 
     /// Resolves a `--domain` or `--algo` argument: a library path (its default), a
-    /// `path:Name[args]`, or a `Name[args]` looked up in every plugin found.
+    /// `path:Name[args]`, a library's bare file name (`libsbmp.so`, looked up among the
+    /// plugins found), `NAME@VERSION[:Name[args]]` of an installed plugin, or a
+    /// `Name[args]` looked up in every plugin found.
     pub fn resolve(&self, kind: Kind, argument: &str) -> Result<Resolved> {
         if let Some((pin, spec)) = split_pinned_argument(argument) {
             let (name, version) = pin;
@@ -166,6 +168,17 @@ impl Plugins {
                 &match spec {
                     Some(spec) => format!("{}:{spec}", installed.library().display()),
                     None => installed.library().display().to_string(),
+                },
+            );
+        }
+        if let Some((file, spec)) = split_bare_library(argument) {
+            let library = self.by_file_name(file)?;
+            let path = library.path().display().to_string();
+            return self.resolve(
+                kind,
+                &match spec {
+                    Some(spec) => format!("{path}:{spec}"),
+                    None => path,
                 },
             );
         }
@@ -234,6 +247,38 @@ impl Plugins {
         }
     }
 
+    /// The library found whose file is called `file`, or `file` with `opof_` after its
+    /// prefix (`libsbmp.so` finds `libopof_sbmp.so`).
+    fn by_file_name(&self, file: &str) -> Result<&PluginLibrary> {
+        let prefix = std::env::consts::DLL_PREFIX;
+        let long = match file.strip_prefix(prefix) {
+            Some(rest) if !rest.starts_with("opof_") => format!("{prefix}opof_{rest}"),
+            _ => file.to_string(),
+        };
+        let named = |l: &&PluginLibrary| {
+            let name = l.path().file_name().and_then(|n| n.to_str());
+            name == Some(file) || name == Some(long.as_str())
+        };
+        if let Some(found) = self.libraries.iter().find(named) {
+            return Ok(found);
+        }
+        let also = match long == file {
+            true => String::new(),
+            false => format!(" or {long}"),
+        };
+        let skipped = self.skipped.iter().find(|(path, _)| {
+            let name = path.file_name().and_then(|n| n.to_str());
+            name == Some(file) || name == Some(long.as_str())
+        });
+        Err(match skipped {
+            Some((_, why)) => Error::new(format!("{file}: {why}")),
+            None => Error::new(format!(
+                "no plugin library {file}{also} among the {} libraries found (opof-host list shows them): build it with cargo build --release, give its path, or add its directory with --plugin-dir",
+                self.libraries.len()
+            )),
+        })
+    }
+
     /// The first library found that provides `name` of this kind.
     fn find(&self, kind: Kind, name: &str) -> Option<&PluginLibrary> {
         self.libraries
@@ -273,6 +318,21 @@ fn split_pinned_argument(argument: &str) -> Option<((&str, &str), Option<&str>)>
         Some((pin, spec)) => parse_pin(pin).map(|p| (p, Some(spec))),
         None => parse_pin(argument).map(|p| (p, None)),
     }
+}
+
+/// Splits `FILE`, or `FILE:Name[args]`, when `FILE` is a library's bare file name
+/// (`libsbmp.so`) and no such file is in the current directory: a name to look up
+/// among the plugins found.
+fn split_bare_library(argument: &str) -> Option<(&str, Option<&str>)> {
+    let (file, spec) = match argument.split_once(':') {
+        Some((file, spec)) => (file, Some(spec)),
+        None => (argument, None),
+    };
+    let bare = file.ends_with(std::env::consts::DLL_SUFFIX)
+        && file.starts_with(std::env::consts::DLL_PREFIX)
+        && !file.contains(['/', '\\', '[', ' '])
+        && !Path::new(file).exists();
+    bare.then_some((file, spec))
 }
 
 /// Splits `path`, or `path:Name[args]`, when it names an existing file; `None` for a
@@ -326,5 +386,15 @@ mod tests {
             None
         );
         assert!(split_library_argument("missing/libfoo.so").is_some());
+        let so = std::env::consts::DLL_SUFFIX;
+        let bare = format!("libabsent_here{so}");
+        assert_eq!(split_bare_library(&bare), Some((bare.as_str(), None)));
+        let pinned = format!("{bare}:Maze2D[5]");
+        assert_eq!(
+            split_bare_library(&pinned),
+            Some((bare.as_str(), Some("Maze2D[5]")))
+        );
+        assert_eq!(split_bare_library("Maze2D[5]"), None);
+        assert_eq!(split_bare_library(&format!("dir/{bare}")), None);
     }
 }

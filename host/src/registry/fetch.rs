@@ -118,14 +118,15 @@ impl Location {
                 let path = dir.join(file);
                 let file = match std::fs::File::open(&path) {
                     Ok(file) => file,
-                    Err(e) if e.kind() == std::io::ErrorKind::NotFound => return match dir.is_dir()
-                    {
-                        true => Ok(None),
-                        false => Err(Error::new(format!(
+                    Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                        return match dir.is_dir() {
+                            true => Ok(None),
+                            false => Err(Error::new(format!(
                             "the index directory {} does not exist: check --index or OPOF_INDEX",
                             dir.display()
                         ))),
-                    },
+                        }
+                    }
                     Err(e) => return Err(Error::new(format!("cannot read {shown}: {e}"))),
                 };
                 file.take(limit + 1)

@@ -285,7 +285,7 @@ impl TrustedKeys {
             true => std::fs::remove_file(&path)
                 .map_err(|e| Error::new(format!("cannot remove {}: {e}", path.display()))),
             false => Err(Error::new(format!(
-                "no trusted key has id '{id}' (see opof-host plugin trust --list)"
+                "no trusted key has id '{id}' (opof-host plugin trust lists them)"
             ))),
         }
     }
@@ -383,7 +383,7 @@ mod tests {
         assert_eq!(trusted.judge(&said, &[]).unwrap(), Verdict::Unsigned);
         let by_lab = lab.sign(&said);
         assert!(matches!(
-            trusted.judge(&said, &[by_lab.clone()]).unwrap(),
+            trusted.judge(&said, std::slice::from_ref(&by_lab)).unwrap(),
             Verdict::Untrusted(_)
         ));
         trusted.add(&lab_pub).unwrap();
