@@ -1,5 +1,5 @@
-//! Problem lists: generated deterministically from a seed, or read from a JSON Lines
-//! file of the user's own instances.
+//! Problem lists: generated deterministically from a seed, read from a JSON Lines file
+//! of the user's own instances, or read from the original package's instance files.
 
 use std::{
     io::{BufRead, Read},
@@ -12,7 +12,10 @@ use opof_sdk::{
     seed, Error, Problem, Result, Split,
 };
 
-use crate::grid::{Grid, GridLine};
+use crate::{
+    grid::{Grid, GridLine},
+    pickle,
+};
 
 /// The `train` and `test` problems of a domain instance.
 pub struct Lists {
@@ -186,6 +189,89 @@ pub fn read_lines(mut input: impl BufRead, size: usize) -> Result<Lists> {
         }
     }
     Ok(lists)
+}
+
+/// The original package's instances of one domain and size: the files
+/// `DIR/datasets/FOLDER/SIZE/{train,test}/*.pt` in name order (`docs/original/grid2d.md`
+/// §3.3), where DIR is what `scripts/fetch-original.sh` prints and FOLDER is
+/// `random_walk2d` or `maze2d`.
+pub fn original(dir: &Path, folder: &str, size: usize) -> Result<Lists> {
+    let list = |split: Split| -> Result<Vec<Problem>> {
+        let split_dir = dir
+            .join("datasets")
+            .join(folder)
+            .join(size.to_string())
+            .join(split.as_str());
+        let entries = std::fs::read_dir(&split_dir).map_err(|e| {
+            Error::new(format!(
+                "cannot read {} ({e}): give original= the folder plugins/grid2d/scripts/fetch-original.sh prints (the original has sizes 5, 11, 15, ..., 51)",
+                split_dir.display()
+            ))
+        })?;
+        let mut files: Vec<std::path::PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.extension().is_some_and(|x| x == "pt"))
+            .collect();
+        files.sort();
+        if files.is_empty() {
+            bail!("{} holds no instance file (*.pt)", split_dir.display());
+        }
+        if files.len() > MAX_INSTANCES {
+            bail!(
+                "{} holds more than {MAX_INSTANCES} instances",
+                split_dir.display()
+            );
+        }
+        files
+            .iter()
+            .enumerate()
+            .map(|(i, file)| {
+                original_instance(file, size)
+                    .map(|grid| grid.to_problem(i as u64))
+                    .map_err(|e| e.context(file.display()))
+            })
+            .collect()
+    };
+    Ok(Lists {
+        train: list(Split::Train)?,
+        test: list(Split::Test)?,
+    })
+}
+
+/// One original instance file as a grid of `size`.
+fn original_instance(file: &Path, size: usize) -> Result<Grid> {
+    let mut bytes = Vec::new();
+    std::fs::File::open(file)
+        .and_then(|f| {
+            f.take(pickle::MAX_FILE_BYTES as u64 + 1)
+                .read_to_end(&mut bytes)
+        })
+        .map_err(|e| Error::new(format!("cannot read it ({e})")))?;
+    let read = pickle::instance(&bytes)?;
+    if read.shape != [size, size] {
+        bail!(
+            "a board of {}×{} in a domain of size {size}",
+            read.shape[0],
+            read.shape[1]
+        );
+    }
+    let cell = |p: [i64; 2]| -> Result<[usize; 2]> {
+        match (usize::try_from(p[0]), usize::try_from(p[1])) {
+            (Ok(r), Ok(c)) => Ok([r, c]),
+            _ => bail!("a start or goal off the board"),
+        }
+    };
+    Grid::from_line(&GridLine {
+        size,
+        obstacles: read
+            .board
+            .chunks(size)
+            .map(|row| row.iter().map(|&v| u8::from(v != 0)).collect())
+            .collect(),
+        start: cell(read.start)?,
+        goal: cell(read.goal)?,
+        split: None,
+    })
 }
 
 #[cfg(test)]

@@ -23,6 +23,7 @@ struct Source {
     count: usize,
     data_seed: u64,
     data: Option<PathBuf>,
+    original: Option<PathBuf>,
 }
 
 fn with_source(signature: Signature) -> Signature {
@@ -42,6 +43,11 @@ fn with_source(signature: Signature) -> Signature {
             Value::None,
             "a JSON Lines file of instances to use instead of generated ones",
         )
+        .optional(
+            "original",
+            Value::None,
+            "the folder of the original package's files (scripts/fetch-original.sh): plan on its own train and test instances",
+        )
 }
 
 impl Source {
@@ -53,10 +59,18 @@ impl Source {
                 dataset::MAX_INSTANCES
             );
         }
+        let path = |key: &str| -> Result<Option<PathBuf>> {
+            Ok(args.get::<Option<String>>(key)?.map(PathBuf::from))
+        };
+        let (data, original) = (path("data")?, path("original")?);
+        if data.is_some() && original.is_some() {
+            bail!("data= and original= both name the instances: give one");
+        }
         Ok(Source {
             count,
             data_seed: args.get("data_seed")?,
-            data: args.get::<Option<String>>("data")?.map(PathBuf::from),
+            data,
+            original,
         })
     }
 
@@ -78,9 +92,10 @@ impl Source {
         stream: &str,
         generate: impl Fn(&mut opof_sdk::rand::rngs::SmallRng) -> Grid,
     ) -> Result<Lists> {
-        match &self.data {
-            Some(path) => dataset::from_file(path, size),
-            None => self
+        match (&self.data, &self.original) {
+            (Some(path), _) => dataset::from_file(path, size),
+            (_, Some(dir)) => dataset::original(dir, stream, size),
+            (None, None) => self
                 .check_generated(size)
                 .map(|()| dataset::generated(self.count, self.data_seed, stream, generate)),
         }
@@ -222,10 +237,12 @@ impl DomainFactory for Maze2D {
         }
         let source = Source::from_args(args)?;
         let pool: usize = args.get("pool")?;
-        let lists = match (pool, &source.data) {
+        let lists = match (pool, source.data.is_some() || source.original.is_some()) {
             (0, _) => source.lists(size, "maze2d", |rng| generate::maze(size, rng))?,
-            (_, Some(_)) => bail!("pool shapes generated instances: drop it when reading data="),
-            (workers, None) => source.check_generated(size).map(|()| {
+            (_, true) => {
+                bail!("pool shapes generated instances: drop it when reading data= or original=")
+            }
+            (workers, false) => source.check_generated(size).map(|()| {
                 dataset::pooled(
                     source.count,
                     source.data_seed,

@@ -9,8 +9,9 @@
 //!   value per cell (`Interval(size²)`); objective `−expansions / n_free`.
 //!
 //! Both use `size² + 4` features (the board, then start and goal) and 1000 `train` and
-//! 1000 `test` instances generated from a seed, or instances read from a JSON Lines
-//! file (`data=path`). This crate is a plugin library; it holds no engine code.
+//! 1000 `test` instances generated from a seed, instances read from a JSON Lines file
+//! (`data=path`), or the original package's own instances (`original=DIR`, fetched by
+//! `scripts/fetch-original.sh`). This crate is a plugin library; it holds no engine code.
 
 pub mod astar;
 pub mod dataset;
@@ -18,6 +19,7 @@ pub mod domains;
 pub mod generate;
 pub mod grid;
 pub mod paper;
+pub mod pickle;
 pub mod random_walk;
 pub mod render;
 
