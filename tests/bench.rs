@@ -104,3 +104,80 @@ fn a_failing_pair_is_reported_and_the_others_kept() {
         "{line}"
     );
 }
+
+#[test]
+fn seeds_give_a_mean_with_its_interval_and_one_band_per_algorithm() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("bench");
+    let args = [
+        "bench",
+        "--quick",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--algo",
+        "random[batch=20]",
+        "--algo",
+        "smac",
+        "--seeds",
+        "3",
+        "--seed",
+        "4",
+        "--workers",
+        "1",
+        "--out",
+        arg(&out),
+    ];
+    ok(&args);
+    let first = json(&out.join("bench.json"));
+    for row in first.as_array().unwrap() {
+        let seeds = row["seeds"].as_array().unwrap();
+        let seed_numbers: Vec<u64> = seeds.iter().map(|s| s["seed"].as_u64().unwrap()).collect();
+        assert_eq!(seed_numbers, [4, 5, 6]);
+        let ours: Vec<f64> = seeds.iter().map(|s| s["ours"].as_f64().unwrap()).collect();
+        let mean = ours.iter().sum::<f64>() / 3.0;
+        assert!(
+            (row["ours"].as_f64().unwrap() - mean).abs() < 1e-12,
+            "{row}"
+        );
+        // Student's t with 2 degrees of freedom.
+        let sd = (ours.iter().map(|o| (o - mean).powi(2)).sum::<f64>() / 2.0).sqrt();
+        let half = 4.303 * sd / 3f64.sqrt();
+        assert!(
+            (row["interval"].as_f64().unwrap() - half).abs() < 1e-12,
+            "{row}"
+        );
+        // Each seed its own run, with its own seed.
+        for s in seeds {
+            let run = std::path::Path::new(s["run"].as_str().unwrap());
+            assert!(
+                run.ends_with(format!("{}-seed{}", run_stem(row), s["seed"])),
+                "{}",
+                run.display()
+            );
+            assert_eq!(json(&run.join("config.json"))["seed"], s["seed"]);
+        }
+    }
+    let table = std::fs::read_to_string(out.join("bench.md")).unwrap();
+    assert!(table.contains("seeds 4 to 6"), "{table}");
+    let smac = table
+        .lines()
+        .find(|l| l.starts_with("| RandomWalk2D[5] | smac |"))
+        .unwrap();
+    let cells: Vec<&str> = smac.split('|').map(str::trim).collect();
+    assert!(cells[5].parse::<f64>().is_ok() && cells[6] == "3", "{smac}");
+    assert!(out.join("plots/RandomWalk2D_5.png").is_file());
+    // Again: every seed's run is reused.
+    ok(&args);
+    assert_eq!(json(&out.join("bench.json")), first);
+    let line = fails(&["bench", "--seeds", "0", "--out", arg(&out)]);
+    assert!(line.contains("--seeds must be between 1 and"), "{line}");
+}
+
+/// `DOMAIN-ALGORITHM` of a row's run directories, as the bench names them.
+fn run_stem(row: &serde_json::Value) -> String {
+    let first = std::path::Path::new(row["run"].as_str().unwrap());
+    let name = first.file_name().unwrap().to_str().unwrap();
+    name.rsplit_once("-seed")
+        .map_or(name, |(stem, _)| stem)
+        .to_string()
+}

@@ -167,9 +167,16 @@ enum Command {
         /// Workers of every run [default: the paper's, at most OPOF_CONCURRENCY or the CPUs].
         #[arg(long)]
         workers: Option<usize>,
-        /// Seed of every run.
+        /// Seed of the first run of each pair.
         #[arg(long, default_value_t = 0)]
         seed: u64,
+        /// Runs per pair (seeds SEED, SEED+1, ...): the table gives their mean with its
+        /// 95 % interval.
+        #[arg(long, default_value_t = 1)]
+        seeds: u64,
+        /// Bound every run by this much wall time too (evaluations included).
+        #[arg(long)]
+        minutes: Option<f64>,
         /// The bench directory (runs/, plots/, bench.md, bench.json).
         #[arg(long, default_value = "bench")]
         out: PathBuf,
@@ -610,6 +617,8 @@ pub fn run(args: Vec<String>) -> Result<String> {
             quick,
             workers,
             seed,
+            seeds,
+            minutes,
             out,
         }) => commands::bench::run(
             &plugins(),
@@ -623,6 +632,8 @@ pub fn run(args: Vec<String>) -> Result<String> {
                 },
                 workers,
                 seed,
+                seeds,
+                time_limit_s: minutes.map(minutes_to_seconds).transpose()?,
                 out,
             },
             cli.quiet,

@@ -15,6 +15,9 @@ pub const MAX_WORKERS: usize = 1024;
 /// The longest duration the host takes (`--minutes`, `--call-timeout`): a year.
 pub const MAX_SECONDS: f64 = 365.0 * 24.0 * 3600.0;
 
+/// The most seeds a bench runs per pair: each is a whole training run.
+pub const MAX_BENCH_SEEDS: u64 = 100;
+
 /// The largest magnitude of an objective or metric a planner may return; a larger one
 /// (or a non-finite one) makes the call fail. Sums and squares of that many values stay
 /// finite, so means and spreads over any run are numbers, and every file that holds

@@ -13,13 +13,57 @@ use plotters::{
     style::{register_font, FontStyle},
 };
 
-/// One run's curve.
+/// One run's curve, or the mean of several with the band they span.
 #[derive(Clone, Debug)]
 pub struct Curve {
     /// The legend entry.
     pub label: String,
     /// `(planner calls, wall seconds, test objective)` of each evaluation.
     pub points: Vec<(f64, f64, f64)>,
+    /// The lowest and highest objective of the runs at each point, when the curve is
+    /// their mean.
+    pub band: Option<Vec<(f64, f64)>>,
+}
+
+impl Curve {
+    /// The curve of one run's evaluations.
+    pub fn of_run(label: String, evals: &[Evaluation]) -> Curve {
+        Curve {
+            label,
+            points: (evals.iter())
+                .map(|e| (e.calls as f64, e.wall_s, e.objective))
+                .collect(),
+            band: None,
+        }
+    }
+
+    /// The mean of several runs' evaluations, point by point up to the shortest run,
+    /// with the band from the lowest to the highest objective among them.
+    pub fn of_seeds(label: String, runs: &[&[Evaluation]]) -> Curve {
+        let len = runs.iter().map(|r| r.len()).min().unwrap_or(0);
+        let n = runs.len().max(1) as f64;
+        let mut points = Vec::with_capacity(len);
+        let mut band = Vec::with_capacity(len);
+        for i in 0..len {
+            let at: Vec<&Evaluation> = runs.iter().map(|r| &r[i]).collect();
+            let mean = |f: fn(&Evaluation) -> f64| at.iter().map(|e| f(e)).sum::<f64>() / n;
+            points.push((
+                mean(|e| e.calls as f64),
+                mean(|e| e.wall_s),
+                mean(|e| e.objective),
+            ));
+            let objectives = at.iter().map(|e| e.objective);
+            band.push((
+                objectives.clone().fold(f64::INFINITY, f64::min),
+                objectives.fold(f64::NEG_INFINITY, f64::max),
+            ));
+        }
+        Curve {
+            label,
+            points,
+            band: Some(band),
+        }
+    }
 }
 
 /// A horizontal reference line.
@@ -142,11 +186,15 @@ impl Axis {
 impl Figure {
     /// The objective range to show: every point and level, with a margin.
     fn y_range(&self) -> (f64, f64) {
+        let bands = (self.curves.iter())
+            .flat_map(|c| c.band.iter().flatten())
+            .flat_map(|&(lo, hi)| [lo, hi]);
         let values = (self
             .curves
             .iter()
             .flat_map(|c| c.points.iter().map(|p| p.2)))
         .chain(self.levels.iter().map(|l| l.objective))
+        .chain(bands)
         .filter(|v| v.is_finite());
         let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
             (lo.min(v), hi.max(v))
@@ -220,6 +268,25 @@ impl Figure {
             }
             for (i, curve) in self.curves.iter().enumerate() {
                 let color = CURVE_COLORS[i % CURVE_COLORS.len()];
+                if let Some(band) = &curve.band {
+                    // The polygon along the highs, then back along the lows.
+                    let edge = |pick: fn(&(f64, f64)) -> f64| {
+                        (curve.points.iter().zip(band))
+                            .filter(|(p, b)| x(p).is_finite() && pick(b).is_finite())
+                            .map(|(p, b)| (x(p), pick(b)))
+                            .collect::<Vec<_>>()
+                    };
+                    let mut outline = edge(|b| b.1);
+                    outline.extend(edge(|b| b.0).into_iter().rev());
+                    if outline.len() >= 3 {
+                        chart
+                            .draw_series(std::iter::once(Polygon::new(
+                                outline,
+                                color.mix(0.18).filled(),
+                            )))
+                            .map_err(fail)?;
+                    }
+                }
                 let points = curve
                     .points
                     .iter()
@@ -354,15 +421,23 @@ pub fn runs_figure(runs: &[RunLine<'_>]) -> Figure {
             figure.levels.push(level);
         }
     }
-    figure.curves = runs
-        .iter()
-        .map(|r| Curve {
-            label: r.label.clone(),
-            points: r
-                .evals
-                .iter()
-                .map(|e| (e.calls as f64, e.wall_s, e.objective))
-                .collect(),
+    figure.curves = (runs.iter())
+        .map(|r| Curve::of_run(r.label.clone(), r.evals))
+        .collect();
+    figure
+}
+
+/// The figure of groups of runs (the seeds of each algorithm): one mean curve with its
+/// band per group, the baselines and published figures of each group's first run.
+pub fn bands_figure(groups: &[Vec<RunLine<'_>>]) -> Figure {
+    let firsts: Vec<RunLine<'_>> = groups.iter().filter_map(|g| g.first().cloned()).collect();
+    let mut figure = runs_figure(&firsts);
+    figure.curves = (groups.iter())
+        .filter(|g| !g.is_empty())
+        .map(|g| {
+            let evals: Vec<&[Evaluation]> = g.iter().map(|r| r.evals).collect();
+            let label = format!("{} ({} seeds, mean and range)", g[0].label, g.len());
+            Curve::of_seeds(label, &evals)
         })
         .collect();
     figure

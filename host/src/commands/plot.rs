@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use opof_sdk::{Error, Result};
 
 use crate::{
-    plot::{runs_figure, RunLine},
+    plot::{bands_figure, runs_figure, RunLine},
     run_dir::{RunConfig, RunDir, Summary},
 };
 
@@ -37,35 +37,56 @@ fn labels(runs: &[(PathBuf, RunConfig, Summary)]) -> Vec<String> {
         .collect()
 }
 
+type Run = (PathBuf, RunConfig, Summary);
+
+fn read(dirs: &[PathBuf]) -> Result<Vec<Run>> {
+    dirs.iter()
+        .map(|dir| {
+            let run = RunDir::open(dir)?;
+            Ok((dir.clone(), run.read_config()?, run.read_summary()?))
+        })
+        .collect()
+}
+
+fn line((_, config, summary): &Run, label: String) -> RunLine<'_> {
+    RunLine {
+        label,
+        domain: &config.domain,
+        evals: &summary.evals,
+        baseline: summary.baseline.as_ref().map(|b| b.objective),
+        defaults: summary.defaults.as_ref().map(|b| b.objective),
+        references: &config.references,
+    }
+}
+
+fn written(stem: &Path) -> String {
+    format!(
+        "{}\n{}\n",
+        stem.with_extension("svg").display(),
+        stem.with_extension("png").display()
+    )
+}
+
 /// Draws the runs in `dirs` to `STEM.svg` and `STEM.png`; returns what it wrote.
 pub fn run(dirs: &[PathBuf], stem: &Path) -> Result<String> {
     if dirs.is_empty() {
         return Err(Error::new("plot needs at least one run directory"));
     }
-    let runs = dirs
-        .iter()
-        .map(|dir| {
-            let run = RunDir::open(dir)?;
-            Ok((dir.clone(), run.read_config()?, run.read_summary()?))
-        })
-        .collect::<Result<Vec<_>>>()?;
-    let labels = labels(&runs);
-    let lines: Vec<RunLine> = runs
-        .iter()
-        .zip(labels)
-        .map(|((_, config, summary), label)| RunLine {
-            label,
-            domain: &config.domain,
-            evals: &summary.evals,
-            baseline: summary.baseline.as_ref().map(|b| b.objective),
-            defaults: summary.defaults.as_ref().map(|b| b.objective),
-            references: &config.references,
-        })
+    let runs = read(dirs)?;
+    let lines: Vec<RunLine> = (runs.iter().zip(labels(&runs)))
+        .map(|(run, label)| line(run, label))
         .collect();
     runs_figure(&lines).write(stem)?;
-    Ok(format!(
-        "{}\n{}\n",
-        stem.with_extension("svg").display(),
-        stem.with_extension("png").display()
-    ))
+    Ok(written(stem))
+}
+
+/// Draws groups of runs (the seeds of each algorithm) as one band each, to
+/// `STEM.svg` and `STEM.png`; returns what it wrote.
+pub fn bands(groups: &[Vec<PathBuf>], stem: &Path) -> Result<String> {
+    let runs: Vec<Vec<Run>> = groups.iter().map(|g| read(g)).collect::<Result<_>>()?;
+    let lines: Vec<Vec<RunLine>> = (runs.iter())
+        .map(|g| g.iter().map(|r| line(r, r.1.algorithm.clone())).collect())
+        .collect();
+    bands_figure(&lines).write(stem)?;
+    Ok(written(stem))
 }

@@ -4,8 +4,13 @@
 //! sets the paper's figure beside ours (the mean of the last 5 evaluations, as the
 //! paper reports), with the calls, the wall time and one plot per domain.
 //!
-//! A bench directory can be run again: finished runs are reused and unfinished or
-//! shorter ones resumed, so an interrupted bench continues where it stopped.
+//! With `--seeds N` every pair runs N times (seeds S, S+1, ...), and the table gives
+//! the mean across seeds with its 95 % interval; the plots draw one band per
+//! algorithm. A bench directory can be run again: finished runs are reused and
+//! unfinished or shorter ones resumed, so an interrupted bench continues where it
+//! stopped.
+
+mod stats;
 
 use std::{
     fmt::Write as _,
@@ -68,25 +73,108 @@ pub struct BenchArgs {
     pub scale: f64,
     /// `--workers`, instead of the paper's (capped by the CPUs).
     pub workers: Option<usize>,
-    /// The seed of every run.
+    /// The seed of the first run of each pair.
     pub seed: u64,
+    /// Runs per pair, with seeds `seed`, `seed + 1`, ...
+    pub seeds: u64,
+    /// A wall-time bound of every run, in seconds, besides its calls.
+    pub time_limit_s: Option<f64>,
     /// The bench directory.
     pub out: PathBuf,
 }
 
-/// One row of the table.
+/// One row of the table: a pair, over its seeds.
 #[derive(Serialize)]
 struct Row {
     domain: String,
     algorithm: String,
     paper: Option<Reference>,
+    /// The mean across seeds of each run's mean of its last evaluations.
     ours: Option<f64>,
+    /// The half-width of the 95 % interval of `ours`, with two seeds or more.
+    interval: Option<f64>,
+    /// Uniform random parameters, the mean across seeds.
     baseline: Option<f64>,
+    /// The domain's default parameters, where it declares them.
+    defaults: Option<f64>,
+    /// Training calls of a run (the most among the seeds).
     calls: u64,
     workers: usize,
+    /// Wall time of a run, the mean across seeds.
+    wall_s: f64,
+    /// The first seed's run directory.
+    run: String,
+    error: Option<String>,
+    seeds: Vec<SeedRun>,
+}
+
+/// One run of a pair.
+#[derive(Serialize)]
+struct SeedRun {
+    seed: u64,
+    ours: Option<f64>,
+    baseline: Option<f64>,
+    defaults: Option<f64>,
+    calls: u64,
     wall_s: f64,
     run: String,
     error: Option<String>,
+}
+
+impl Row {
+    /// The row of a pair whose domain could not be opened.
+    fn failed(domain: &str, algorithm: &str, error: String) -> Row {
+        Row {
+            domain: domain.to_string(),
+            algorithm: algorithm.to_string(),
+            paper: None,
+            ours: None,
+            interval: None,
+            baseline: None,
+            defaults: None,
+            calls: 0,
+            workers: 0,
+            wall_s: 0.0,
+            run: String::new(),
+            error: Some(error),
+            seeds: Vec::new(),
+        }
+    }
+
+    /// The row of a pair from its runs.
+    fn from_runs(
+        domain: &str,
+        algorithm: String,
+        paper: Option<Reference>,
+        workers: usize,
+        runs: Vec<SeedRun>,
+    ) -> Row {
+        let values =
+            |f: fn(&SeedRun) -> Option<f64>| -> Vec<f64> { runs.iter().filter_map(f).collect() };
+        let ours = values(|r| r.ours);
+        let error = runs
+            .iter()
+            .find_map(|r| r.error.as_ref().map(|e| format!("seed {}: {e}", r.seed)));
+        let walls: Vec<f64> = runs.iter().map(|r| r.wall_s).collect();
+        Row {
+            domain: domain.to_string(),
+            algorithm,
+            paper,
+            ours: stats::mean(&ours),
+            interval: stats::interval_95(&ours),
+            baseline: stats::mean(&values(|r| r.baseline)),
+            defaults: stats::mean(&values(|r| r.defaults)),
+            calls: runs.iter().map(|r| r.calls).max().unwrap_or(0),
+            workers,
+            wall_s: stats::mean(&walls).unwrap_or(0.0),
+            run: runs.first().map_or_else(String::new, |r| r.run.clone()),
+            error: match runs.len() {
+                1 => runs[0].error.clone(),
+                _ => error,
+            },
+            seeds: runs,
+        }
+    }
 }
 
 /// The budget and workers of `algorithm` on a domain with `references`, at `scale`.
@@ -120,7 +208,27 @@ fn last_mean(evals: &[(u64, f64)]) -> Option<f64> {
     (!tail.is_empty()).then(|| tail.iter().sum::<f64>() / tail.len() as f64)
 }
 
-/// Trains (or reuses, or resumes) one pair; the row says how it went.
+/// The run directory of a pair and seed: `runs/DOMAIN-ALGORITHM`, with `-seedS` for
+/// every seed but 0.
+fn run_dir(out: &Path, domain: &str, algorithm: &str, seed: u64) -> PathBuf {
+    let seed = match seed {
+        0 => String::new(),
+        s => format!("-seed{s}"),
+    };
+    out.join("runs").join(format!(
+        "{}-{}{seed}",
+        path_safe(domain),
+        path_safe(algorithm)
+    ))
+}
+
+/// Whether a run is done: finished with its calls, or with its time used up.
+fn is_done(summary: &crate::run_dir::Summary, calls: u64, time_limit_s: Option<f64>) -> bool {
+    let out_of_time = time_limit_s.is_some_and(|limit| summary.wall_s >= limit);
+    summary.status == "finished" && (summary.calls >= calls || out_of_time)
+}
+
+/// Trains (or reuses, or resumes) every seed of one pair; the row says how it went.
 fn bench_pair(
     plugins: &Plugins,
     args: &BenchArgs,
@@ -131,33 +239,57 @@ fn bench_pair(
 ) -> Row {
     let name = Spec::parse(algorithm).map_or_else(|_| algorithm.to_string(), |s| s.name);
     let (paper, calls, workers) = budget(references, &name, args.scale, args.workers);
-    let dir = args
-        .out
-        .join("runs")
-        .join(format!("{}-{}", path_safe(domain), path_safe(algorithm)));
-    let mut row = Row {
-        domain: domain.to_string(),
-        algorithm: algorithm.to_string(),
-        paper,
+    let mut canonical = algorithm.to_string();
+    let runs: Vec<SeedRun> = (0..args.seeds.max(1))
+        .map(|k| {
+            let seed = args.seed + k;
+            let run = bench_seed(
+                plugins, args, domain, algorithm, seed, calls, workers, quiet,
+            );
+            if let Some(name) = run.1 {
+                canonical = name;
+            }
+            run.0
+        })
+        .collect();
+    Row::from_runs(domain, canonical, paper, workers, runs)
+}
+
+/// Trains (or reuses, or resumes) one run; returns it and the algorithm's canonical
+/// spec once a summary exists.
+#[allow(clippy::too_many_arguments)]
+fn bench_seed(
+    plugins: &Plugins,
+    args: &BenchArgs,
+    domain: &str,
+    algorithm: &str,
+    seed: u64,
+    calls: u64,
+    workers: usize,
+    quiet: bool,
+) -> (SeedRun, Option<String>) {
+    let dir = run_dir(&args.out, domain, algorithm, seed);
+    let mut run = SeedRun {
+        seed,
         ours: None,
         baseline: None,
+        defaults: None,
         calls,
-        workers,
         wall_s: 0.0,
         run: dir.display().to_string(),
         error: None,
     };
     let done = RunDir::open(&dir).and_then(|run| run.read_summary());
-    let to_calls = super::train::Extension {
+    let extension = || super::train::Extension {
         calls: Some(calls),
-        time_limit_s: None,
+        time_limit_s: args.time_limit_s,
         password: None,
     };
     let result = match done {
-        Ok(summary) if summary.status == "finished" && summary.calls >= calls => Ok(()),
-        Ok(_) => super::train::resume(plugins, &dir, to_calls, quiet).map(drop),
+        Ok(summary) if is_done(&summary, calls, args.time_limit_s) => Ok(()),
+        Ok(_) => super::train::resume(plugins, &dir, extension(), quiet).map(drop),
         Err(_) if dir.join("config.json").is_file() => {
-            super::train::resume(plugins, &dir, to_calls, quiet).map(drop)
+            super::train::resume(plugins, &dir, extension(), quiet).map(drop)
         }
         Err(_) => super::train::train(
             plugins,
@@ -166,9 +298,9 @@ fn bench_pair(
                 algorithm,
                 calls,
                 workers: Some(workers),
-                seed: args.seed,
+                seed,
                 eval_every: eval_every(calls),
-                time_limit_s: None,
+                time_limit_s: args.time_limit_s,
                 out: Some(dir.clone()),
                 command: vec![
                     "opof-host".into(),
@@ -183,19 +315,20 @@ fn bench_pair(
         .map(drop),
     };
     if let Err(e) = result {
-        row.error = Some(e.to_string());
+        run.error = Some(e.to_string());
     }
-    if let Ok(summary) = RunDir::open(&dir).and_then(|run| run.read_summary()) {
-        let objectives: Vec<(u64, f64)> = (summary.evals.iter())
-            .map(|e| (e.calls, e.objective))
-            .collect();
-        row.algorithm = summary.algorithm;
-        row.ours = last_mean(&objectives);
-        row.baseline = summary.baseline.map(|b| b.objective);
-        row.calls = summary.calls;
-        row.wall_s = summary.wall_s;
-    }
-    row
+    let Ok(summary) = RunDir::open(&dir).and_then(|run| run.read_summary()) else {
+        return (run, None);
+    };
+    let objectives: Vec<(u64, f64)> = (summary.evals.iter())
+        .map(|e| (e.calls, e.objective))
+        .collect();
+    run.ours = last_mean(&objectives);
+    run.baseline = summary.baseline.map(|b| b.objective);
+    run.defaults = summary.defaults.map(|b| b.objective);
+    run.calls = summary.calls;
+    run.wall_s = summary.wall_s;
+    (run, Some(summary.algorithm))
 }
 
 /// Runs the bench; writes `bench.md`, `bench.json` and the plots into `args.out`.
@@ -204,6 +337,13 @@ pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
         return Err(Error::new(format!(
             "--scale must be a positive fraction of the paper's budgets, got {}",
             args.scale
+        )));
+    }
+    if !(1..=crate::limits::MAX_BENCH_SEEDS).contains(&args.seeds) {
+        return Err(Error::new(format!(
+            "--seeds must be between 1 and {}, got {}",
+            crate::limits::MAX_BENCH_SEEDS,
+            args.seeds
         )));
     }
     let or_default = |given: &[String], default: &[&str]| match given.is_empty() {
@@ -222,18 +362,7 @@ pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
             Ok(info) => info,
             Err(e) => {
                 for algorithm in &algorithms {
-                    rows.push(Row {
-                        domain: domain_argument.clone(),
-                        algorithm: algorithm.clone(),
-                        paper: None,
-                        ours: None,
-                        baseline: None,
-                        calls: 0,
-                        workers: 0,
-                        wall_s: 0.0,
-                        run: String::new(),
-                        error: Some(e.to_string()),
-                    });
+                    rows.push(Row::failed(domain_argument, algorithm, e.to_string()));
                 }
                 continue;
             }
@@ -249,14 +378,22 @@ pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
                 quiet,
             ));
         }
-        let dirs: Vec<PathBuf> = rows[first..]
+        let drawn: Vec<Vec<PathBuf>> = rows[first..]
             .iter()
-            .filter(|r| r.ours.is_some())
-            .map(|r| PathBuf::from(&r.run))
+            .map(|r| {
+                (r.seeds.iter())
+                    .filter(|s| s.ours.is_some())
+                    .map(|s| PathBuf::from(&s.run))
+                    .collect::<Vec<_>>()
+            })
+            .filter(|dirs| !dirs.is_empty())
             .collect();
-        if !dirs.is_empty() {
+        if !drawn.is_empty() {
             let stem = args.out.join("plots").join(path_safe(&info.spec));
-            super::plot::run(&dirs, &stem)?;
+            match args.seeds > 1 {
+                true => super::plot::bands(&drawn, &stem)?,
+                false => super::plot::run(&drawn.concat(), &stem)?,
+            };
             plots.push((info.spec.clone(), stem));
         }
     }
@@ -289,34 +426,47 @@ fn duration(seconds: f64) -> String {
 fn table(args: &BenchArgs, rows: &[Row], plots: &[(String, PathBuf)]) -> String {
     let number = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("{v:.3}"));
     let mut out = String::from("# opof-rs bench\n\n");
+    let seeds = match args.seeds {
+        1 => format!("seed {}", args.seed),
+        n => format!("seeds {} to {}", args.seed, args.seed + n - 1),
+    };
+    let time = args.time_limit_s.map_or(String::new(), |s| {
+        format!(", at most {} per run", duration(s))
+    });
     let _ = writeln!(
         out,
-        "Budgets at {} of the paper's (seed {}, {} CPUs, {}). A run evaluates every \
+        "Budgets at {} of the paper's{time} ({seeds}, {} CPUs, {}). A run evaluates every \
          {PAPER_EVAL_EVERY} calls, as the paper did, or at most {MAX_EVALUATIONS} times. \
-         \"ours\" is the mean test objective of its last {LAST} evaluations, as the paper \
-         reports; \"uniform random\" is uniform random parameters on the same test \
-         problems. Paper times are training hours on a 24-thread CPU and an RTX 3060.\n",
+         \"ours\" is the mean test objective of a run's last {LAST} evaluations, as the \
+         paper reports, averaged over the seeds, with the half-width of its 95 % interval \
+         across seeds (Student's t); \"uniform random\" and \"defaults\" are uniform random \
+         and the planner's default parameters on the same test problems. Calls and wall \
+         time are those of one run. Paper times are training hours on a 24-thread CPU and \
+         an RTX 3060.\n",
         args.scale,
-        args.seed,
         super::default_workers(),
         crate::registry::HOST_TARGET,
     );
-    out.push_str("| domain | algorithm | paper | ours | uniform random | calls | workers | wall | paper time |\n");
-    out.push_str("|---|---|---|---|---|---|---|---|---|\n");
+    out.push_str("| domain | algorithm | paper | ours | ± 95 % | seeds | uniform random | defaults | calls | workers | wall | paper time |\n");
+    out.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for row in rows {
         let paper = row.paper.as_ref();
         let ours = match &row.error {
             Some(e) => format!("failed: {}", e.replace('|', "\\|")),
             None => number(row.ours),
         };
+        let finished = row.seeds.iter().filter(|s| s.ours.is_some()).count();
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             row.domain,
             row.algorithm,
             number(paper.map(|p| p.objective)),
             ours,
+            number(row.interval),
+            finished,
             number(row.baseline),
+            number(row.defaults),
             row.calls,
             row.workers,
             duration(row.wall_s),
