@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
 use crate::{
-    adam::{clipped, Adam},
+    adam::Adam,
     config::{self, Config, LOG_ALPHA_MAX, LOG_ALPHA_MIN},
     heads::{softplus_pos, Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
@@ -98,6 +98,7 @@ impl AlgorithmFactory for Gc {
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
         let config = Config::from_args(args)?;
         tch::set_num_threads(config.threads as i32);
+        crate::allocator::keep_freed_memory();
         let _rng = rng::seeded(seed::derive(seed, "gc/init", 0));
         let heads = domain
             .parameters
@@ -269,7 +270,6 @@ impl Gc {
         let y = rows.select(1, (features_len + self.param_len) as i64);
 
         // Critic: maximum likelihood of the objectives (`docs/original/algorithms.md` §3.5).
-        self.critic.params.zero_grad();
         let (loc, scale) = self.criticise(&features, items, &params);
         let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
             - scale.log()
@@ -277,10 +277,10 @@ impl Gc {
         let ll = log_prob.mean(Kind::Float);
         self.last.critic_ll = ll.double_value(&[]);
         if self.last.critic_ll.is_finite() {
-            (-&ll).backward();
             step_net(
                 &mut self.critic,
                 &mut self.critic_adam,
+                -&ll,
                 &mut self.last.skipped_steps,
             );
         }
@@ -288,7 +288,6 @@ impl Gc {
         // Generator: the critic's predicted mean plus the entropy bonus
         // (`docs/original/algorithms.md` §3.6). The
         // critic's weights are constants here: no gradient is computed for them.
-        self.generator.params.zero_grad();
         let (values, entropy) = self.sample(&features, items, Draw::Sample);
         let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
         self.critic.params.set_requires_grad(false);
@@ -298,10 +297,10 @@ impl Gc {
         let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
         self.last.perf = perf.mean(Kind::Float).double_value(&[]);
         if finite(&perf) && finite(&dual) {
-            (-(&perf + &dual)).mean(Kind::Float).backward();
             step_net(
                 &mut self.generator,
                 &mut self.generator_adam,
+                (-(&perf + &dual)).mean(Kind::Float),
                 &mut self.last.skipped_steps,
             );
         }
@@ -391,15 +390,14 @@ fn temperature_step(
     true
 }
 
-/// Takes an Adam step of `net` with its clipped gradients; skips it (and counts it)
-/// when the gradient is not finite (`docs/original/algorithms.md` §3.11, fixed).
-fn step_net(net: &mut Net, adam: &mut Adam, skipped: &mut u64) {
-    match clipped(net.params.flat_grad(), MAX_GRAD_NORM) {
-        Some(grad) => {
-            let update = adam.update(&grad);
-            net.params.subtract(&update);
-        }
-        None => *skipped += 1,
+/// Takes an Adam step of `net` on the gradients of `loss`, clipped; skips it (and
+/// counts it) when the gradient is not finite (`docs/original/algorithms.md` §3.11,
+/// fixed). The gradients are computed for `net`'s parameters alone and handed to the
+/// optimizer, never accumulated into the parameters' `.grad`, so no step zeroes them.
+fn step_net(net: &mut Net, adam: &mut Adam, loss: Tensor, skipped: &mut u64) {
+    let grads = Tensor::run_backward(&[loss], net.params.tensors(), false, false);
+    if !adam.step_params(&mut net.params, &grads, MAX_GRAD_NORM) {
+        *skipped += 1;
     }
 }
 

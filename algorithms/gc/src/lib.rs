@@ -10,6 +10,7 @@
 //! the planners, batches the requests and checkpoints what `save` returns.
 
 pub mod adam;
+pub mod allocator;
 pub mod config;
 pub mod distributions;
 pub mod gc;

@@ -74,30 +74,14 @@ impl Params {
         Tensor::cat(&parts, 0)
     }
 
-    /// All gradients concatenated (zeros where a tensor received none).
-    pub fn flat_grad(&self) -> Tensor {
-        let parts: Vec<Tensor> = self
-            .tensors
-            .iter()
-            .map(|t| {
-                let g = t.grad();
-                if g.defined() {
-                    g.view([-1])
-                } else {
-                    t.zeros_like().view([-1])
-                }
-            })
-            .collect();
-        Tensor::cat(&parts, 0)
+    /// The parameter tensors, in declaration order.
+    pub fn tensors(&self) -> &[Tensor] {
+        &self.tensors
     }
 
-    /// Subtracts a flat update from the parameters.
-    pub fn subtract(&mut self, update: &Tensor) {
-        let _guard = tch::no_grad_guard();
-        for (t, s) in self.tensors.iter_mut().zip(&self.layout) {
-            let numel: i64 = s.shape.iter().product();
-            *t -= update.narrow(0, s.offset, numel).view(s.shape.as_slice());
-        }
+    /// Each parameter tensor with its offset in [`flat`](Self::flat)'s layout.
+    pub fn tensors_with_offsets(&self) -> impl Iterator<Item = (usize, &Tensor)> {
+        (self.layout.iter().zip(&self.tensors)).map(|(s, t)| (s.offset as usize, t))
     }
 
     /// Overwrites the parameters with a flat tensor of [`len`](Self::len) values.
@@ -121,13 +105,6 @@ impl Params {
     pub fn set_requires_grad(&mut self, on: bool) {
         for t in &self.tensors {
             let _ = t.set_requires_grad(on);
-        }
-    }
-
-    /// Clears the gradients.
-    pub fn zero_grad(&mut self) {
-        for t in &mut self.tensors {
-            t.zero_grad();
         }
     }
 }
@@ -412,7 +389,7 @@ mod tests {
     }
 
     #[test]
-    fn gradients_of_every_layer_land_in_the_flat_tensor() {
+    fn every_layer_has_a_gradient_and_a_place_in_the_flat_layout() {
         let mut p = Params::default();
         let net = FcResNet::new(
             &mut p,
@@ -425,16 +402,21 @@ mod tests {
             },
         );
         p.finish();
-        net.forward(&p, &Tensor::ones([5, 3], (Kind::Float, tch::Device::Cpu)))
-            .sum(Kind::Float)
-            .backward();
-        assert_eq!(p.flat_grad().size(), vec![p.len() as i64]);
-        let before = p.flat();
-        p.subtract(&Tensor::ones(
-            [p.len() as i64],
-            (Kind::Float, tch::Device::Cpu),
-        ));
-        assert!(((before - p.flat()) - 1.0).abs().max().double_value(&[]) < 1e-6);
+        let loss = net
+            .forward(&p, &Tensor::ones([5, 3], (Kind::Float, tch::Device::Cpu)))
+            .sum(Kind::Float);
+        let grads = Tensor::run_backward(&[loss], p.tensors(), false, false);
+        assert!(grads
+            .iter()
+            .zip(p.tensors())
+            .all(|(g, t)| g.size() == t.size()));
+        let offsets: Vec<usize> = p.tensors_with_offsets().map(|(o, _)| o).collect();
+        assert_eq!(offsets[0], 0);
+        assert_eq!(
+            offsets[1],
+            4 * 3,
+            "the first bias follows its 4 × 3 weights"
+        );
         p.set_requires_grad(false);
         assert!(!p.tensors[0].requires_grad());
         p.set_requires_grad(true);
