@@ -90,3 +90,45 @@ fn gc_runs_resume_exactly() {
     assert_eq!(objectives(&w), objectives(&s));
     assert_eq!(w["diagnostics"], s["diagnostics"]);
 }
+
+#[test]
+fn the_default_workers_leave_the_learner_its_thread() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = |out: &std::path::Path, workers: Option<&str>| {
+        let mut args = vec![
+            "train",
+            "--domain",
+            "RandomWalk2D[5]",
+            "--algo",
+            SMALL,
+            "--calls",
+            "40",
+            "--eval-every",
+            "40",
+            "--out",
+            arg(out),
+        ];
+        if let Some(w) = workers {
+            args.extend(["--workers", w]);
+        }
+        let mut command = support::command(&args);
+        command.env("OPOF_CONCURRENCY", "3");
+        let done = support::output(command);
+        assert!(done.success, "{}", done.stderr);
+        json(&out.join("summary.json"))
+    };
+    // GC's learner keeps one thread busy: of 3 CPUs, 2 go to planners.
+    let summary = run(&dir.path().join("default"), None);
+    assert_eq!(summary["threads"]["cpus"], 3);
+    assert_eq!(summary["threads"]["workers"], 2);
+    assert_eq!(summary["threads"]["learner"], 1);
+    assert!(summary["threads"].get("note").is_none(), "{summary}");
+    assert_eq!(diagnostic(&summary, "steps_per_result"), 1.0);
+    // Asked for more, the run says that they share the CPUs.
+    let summary = run(&dir.path().join("crowded"), Some("3"));
+    let note = summary["threads"]["note"].as_str().unwrap();
+    assert!(
+        note.contains("3 planner workers and 1 learner thread(s) share 3 CPUs"),
+        "{note}"
+    );
+}

@@ -37,6 +37,11 @@ pub struct RunConfig {
     pub seed: u64,
     /// Planner worker threads.
     pub workers: usize,
+    /// The threads the algorithm's learner keeps busy ([`AlgorithmInfo::threads`]).
+    ///
+    /// [`AlgorithmInfo::threads`]: opof_sdk::AlgorithmInfo::threads
+    #[serde(default)]
+    pub learner_threads: usize,
     /// The budget in training planner calls.
     pub calls: u64,
     /// Training calls between evaluations.
@@ -180,6 +185,10 @@ pub struct Summary {
     /// Training calls per second of wall time over the whole run.
     #[serde(default, deserialize_with = "number::f64_or_nan")]
     pub calls_per_s: f64,
+    /// The CPUs, planner workers and learner threads of the run, and a note when the
+    /// workers and the learner want more CPUs than there are (local runs).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub threads: Option<ThreadUse>,
     /// How the broker carried the calls of this session, for brokered runs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub broker: Option<crate::broker::dispatch::BrokerStats>,
@@ -235,8 +244,45 @@ impl Summary {
                 w if w > 0.0 => state.calls as f64 / w,
                 _ => 0.0,
             },
+            threads: ThreadUse::of(config),
             broker,
         }
+    }
+}
+
+/// How a local run used the machine's CPUs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ThreadUse {
+    /// The CPUs available to the host.
+    pub cpus: usize,
+    /// Planner workers.
+    pub workers: usize,
+    /// Threads the learner keeps busy.
+    pub learner: usize,
+    /// Set when workers and learner together want more CPUs than there are.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+impl ThreadUse {
+    /// The use of `config`'s run on this machine; `None` for a brokered run, whose
+    /// planners run elsewhere.
+    pub fn of(config: &RunConfig) -> Option<ThreadUse> {
+        if config.broker.is_some() {
+            return None;
+        }
+        let cpus = crate::commands::cpus();
+        let (workers, learner) = (config.workers, config.learner_threads);
+        Some(ThreadUse {
+            cpus,
+            workers,
+            learner,
+            note: (workers + learner > cpus).then(|| {
+                format!(
+                    "{workers} planner workers and {learner} learner thread(s) share {cpus} CPUs: the learner and the planners slow each other down (the default leaves the learner's threads free)"
+                )
+            }),
+        })
     }
 }
 

@@ -93,6 +93,11 @@ pub struct AlgorithmInfo {
     /// Whether `generate` depends on the problem (GC) or returns one fixed
     /// parameter value for every problem (SMAC, evolution strategies, random search).
     pub conditional: bool,
+    /// The threads its learner keeps busy while a run trains (GC: its libtorch
+    /// threads), which the host leaves free of planner workers by default; 0 for an
+    /// algorithm whose `propose` and `observe` take little time next to planning.
+    #[serde(default)]
+    pub threads: usize,
 }
 
 /// What a plugin library provides, read by the host before anything is created.

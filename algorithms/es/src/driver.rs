@@ -194,6 +194,7 @@ impl<S: Strategy> Algorithm for Es<S> {
             spec: self.state.spec.clone(),
             description: S::signature().doc,
             conditional: false,
+            threads: 0,
         }
     }
 

@@ -326,7 +326,15 @@ impl Gc {
             ("recent_objective".to_string(), self.buffer.recent_mean(100)),
         ];
         if self.counters.steps > 0 {
+            // Results since the buffer first held `min_buffer`, the one that started
+            // training included.
+            let trained_on = self.counters.results + 1
+                - self.config.min_buffer.min(self.counters.results as usize) as u64;
             d.extend([
+                (
+                    "steps_per_result".to_string(),
+                    self.counters.steps as f64 / trained_on.max(1) as f64,
+                ),
                 ("critic_log_likelihood".to_string(), self.last.critic_ll),
                 ("predicted_objective".to_string(), self.last.perf),
                 ("entropy".to_string(), self.last.entropy),
@@ -431,6 +439,7 @@ impl Algorithm for Gc {
             spec: self.spec.clone(),
             description: config::signature().doc,
             conditional: true,
+            threads: self.config.threads,
         }
     }
 
@@ -650,9 +659,16 @@ mod tests {
         assert_eq!(value(&d, "steps"), 0.0);
         let d = round(&mut alg, 1, 63);
         assert_eq!(value(&d, "steps"), 1.0);
+        assert_eq!(value(&d, "steps_per_result"), 1.0);
         for r in 0..150 {
             round(&mut alg, 8, 64 + 8 * r);
         }
+        let d = alg.diagnostics();
+        assert_eq!(value(&d, "steps_per_result"), 1.0, "one step per result");
+        let mut half = gc("gc[latent=8, blocks=1, min_buffer=10, updates=0.5]");
+        let d = round(&mut half, 110, 0);
+        assert_eq!(value(&d, "steps"), 50.0);
+        assert!((value(&d, "steps_per_result") - 50.0 / 101.0).abs() < 1e-12);
         // The generator's first interval value now follows the feature.
         let ps = problems(200, 0);
         let generated = alg.generate(&ps, 0).unwrap();

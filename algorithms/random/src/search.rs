@@ -89,6 +89,7 @@ impl Algorithm for RandomSearch {
             spec: self.spec.clone(),
             description: Self::signature().doc,
             conditional: false,
+            threads: 0,
         }
     }
 

@@ -217,6 +217,7 @@ impl Algorithm for Smac {
             spec: self.state.spec.clone(),
             description: Self::signature().doc,
             conditional: false,
+            threads: 0,
         }
     }
 

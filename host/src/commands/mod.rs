@@ -28,14 +28,20 @@ pub fn algorithm_seed(run_seed: u64) -> u64 {
     seed::derive(run_seed, "algorithm", 0)
 }
 
-/// The number of workers when `--workers` is not given: `OPOF_CONCURRENCY` (as in the
-/// original), else the number of CPUs.
-pub fn default_workers() -> usize {
+/// The CPUs the host may use: `OPOF_CONCURRENCY` (as in the original), else the
+/// number of CPUs.
+pub fn cpus() -> usize {
     std::env::var("OPOF_CONCURRENCY")
         .ok()
         .and_then(|v| v.parse().ok())
         .filter(|&n| n > 0)
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+}
+
+/// The number of workers when `--workers` is not given and no learner needs CPUs of
+/// its own: [`cpus`].
+pub fn default_workers() -> usize {
+    cpus()
 }
 
 /// A domain created from a `--domain` argument, with the library it came from.
@@ -163,17 +169,22 @@ pub fn place(
     })
 }
 
-/// How many calls to keep in flight: `--workers` if given, else the CPUs, or for a
-/// brokered run the slots of the workers that answer (which must include one with the
-/// run's plugin, or the run does not start).
-pub fn window(workers: Option<usize>, dispatcher: Option<&Dispatcher>) -> Result<usize> {
+/// How many calls to keep in flight: `--workers` if given, else the CPUs the
+/// learner's `learner_threads` leave (at least one), or for a brokered run the slots of
+/// the workers that answer (which must include one with the run's plugin, or the run
+/// does not start).
+pub fn window(
+    workers: Option<usize>,
+    dispatcher: Option<&Dispatcher>,
+    learner_threads: usize,
+) -> Result<usize> {
     match (workers, dispatcher) {
         (workers, Some(dispatcher)) => {
             let slots = dispatcher.wait_for_workers()?;
             Ok(workers.unwrap_or_else(|| crate::broker::in_flight(slots)))
         }
         (Some(workers), None) => Ok(workers),
-        (None, None) => Ok(default_workers()),
+        (None, None) => Ok(cpus().saturating_sub(learner_threads).max(1)),
     }
 }
 

@@ -51,7 +51,7 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
             version: &version,
         }),
     )?;
-    let workers = super::window(workers, placement.dispatcher.as_deref())?;
+    let workers = super::window(workers, placement.dispatcher.as_deref(), 0)?;
     let bar = progress::calls_bar(quiet, "probe");
     let report = engine::probe(
         domain.as_ref(),

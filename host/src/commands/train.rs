@@ -72,7 +72,12 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
             _ => None,
         },
     )?;
-    let workers = super::window(args.workers, placement.dispatcher.as_deref())?;
+    let learner_threads = algorithm.info().threads;
+    let workers = super::window(
+        args.workers,
+        placement.dispatcher.as_deref(),
+        learner_threads,
+    )?;
     let config = RunConfig {
         domain: domain.info().spec,
         algorithm: algorithm.info().spec,
@@ -80,6 +85,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         algorithm_library,
         seed: args.seed,
         workers,
+        learner_threads,
         calls: args.calls,
         eval_every: args.eval_every,
         time_limit_s: args.time_limit_s,
