@@ -1,5 +1,5 @@
 //! The cost of building one planner call's 8 macro-actions from a `Sphere(8, 6)`
-//! parameter (spec §5), which runs outside DESPOT's time budget.
+//! parameter (`docs/original/pomdp.md` §5), which runs outside DESPOT's time budget.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use opof_pomdp::macro_action::curve_headings;

@@ -1,7 +1,7 @@
-//! DESPOT (Ye, Somani, Hsu, Lee, JAIR 2017) as the POMDP domain configures it (spec §6):
-//! K determinized scenarios, a random-action default policy for lower bounds, the task's
-//! heuristic for upper bounds, λ = 0 (no pruning), trials guided by the weighted excess
-//! uncertainty, and backups that only tighten the bounds.
+//! DESPOT (Ye, Somani, Hsu, Lee, JAIR 2017) as the POMDP domain configures it
+//! (`docs/original/pomdp.md` §6): K determinized scenarios, a random-action default policy
+//! for lower bounds, the task's heuristic for upper bounds, λ = 0 (no pruning), trials
+//! guided by the weighted excess uncertainty, and backups that only tighten the bounds.
 //!
 //! The model is any [`Model`]: a determinized step on a macro-action index. The search
 //! is deterministic given its seed when it runs a fixed number of trials.
@@ -214,7 +214,7 @@ impl<M: Model> Search<'_, M> {
         (value, action)
     }
 
-    /// A V-node with its bounds initialized (spec §6.3).
+    /// A V-node with its bounds initialized (`docs/original/pomdp.md` §6.3).
     fn new_vnode(
         &mut self,
         particles: Vec<Particle<M::State>>,

@@ -1,9 +1,10 @@
 //! `POMDPMacro[task, length, trials, particles, episodes]`: the domain the host loads.
 //! Each planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
 //! learned `Sphere(8, 6)` parameter (plus stop in LightDark); the objective is DESPOT's
-//! root lower bound. Training problems follow episodes: each worker's set steps its
-//! episode with the macro-action its planner chose (spec §9). Evaluation runs closed-loop
-//! episodes and reports their mean undiscounted return (spec §10), the paper's measure.
+//! root lower bound. Training problems follow episodes: each worker's set steps its episode
+//! with the macro-action its planner chose (`docs/original/pomdp.md` §9). Evaluation runs
+//! closed-loop episodes and reports their mean undiscounted return
+//! (`docs/original/pomdp.md` §10), the paper's measure.
 
 use std::{marker::PhantomData, time::Duration};
 
@@ -26,7 +27,7 @@ pub const PLANNING_TIME: Duration = Duration::from_millis(100);
 /// The seed of the evaluation episodes, the same for every run.
 const TEST_SEED: u64 = 0x7e57;
 
-/// Episodes of an evaluation (spec §10).
+/// Episodes of an evaluation (`docs/original/pomdp.md` §10).
 pub const EPISODES: usize = 50;
 
 /// The two tasks.
@@ -206,10 +207,11 @@ impl Domain for PomdpMacro {
         }))
     }
 
-    /// Closed-loop episodes (spec §10): the generator is called at every macro step of
-    /// every running episode (batched), DESPOT plans with its macro-actions and the
-    /// chosen one is executed. All the episodes run to their end, so unlike the
-    /// original (the first 50 of more to finish) short episodes are not favoured.
+    /// Closed-loop episodes (`docs/original/pomdp.md` §10): the generator is called at
+    /// every macro step of every running episode (batched), DESPOT plans with its
+    /// macro-actions and the chosen one is executed. All the episodes run to their end, so
+    /// unlike the original (the first 50 of more to finish) short episodes are not
+    /// favoured.
     fn evaluate(
         &self,
         generator: &mut dyn Generator,
@@ -386,7 +388,8 @@ impl<T: PomdpTask> Episode<T> {
     }
 }
 
-/// The metrics of spec §10 over finished episodes; `objective` = mean `reward`.
+/// The metrics of `docs/original/pomdp.md` §10 over finished episodes; `objective` = mean
+/// `reward`.
 fn summarize<T: PomdpTask>(episodes: &[Episode<T>]) -> Evaluated {
     let n = episodes.len().max(1) as f64;
     let mean = |f: &dyn Fn(&Episode<T>) -> f64| episodes.iter().map(f).sum::<f64>() / n;
@@ -421,8 +424,8 @@ fn summarize<T: PomdpTask>(episodes: &[Episode<T>]) -> Evaluated {
     }
 }
 
-/// The progressive problem set (spec §9): a fresh episode, then the same episode
-/// stepped with each planner call's chosen macro-action until it ends.
+/// The progressive problem set (`docs/original/pomdp.md` §9): a fresh episode, then the
+/// same episode stepped with each planner call's chosen macro-action until it ends.
 struct Episodes<T: PomdpTask> {
     rng: SmallRng,
     settings: Settings,

@@ -1,6 +1,6 @@
-//! An episode as the learner sees it: the problem instance (task parameters, true
-//! state, belief) and its encoding, its start (spec §7.3), and one environment step with
-//! the planner's chosen macro-action (spec §7.2).
+//! An episode as the learner sees it: the problem instance (task parameters, true state,
+//! belief) and its encoding, its start (`docs/original/pomdp.md` §7.3), and one environment
+//! step with the planner's chosen macro-action (`docs/original/pomdp.md` §7.2).
 
 use opof_sdk::{bail, rand::rngs::SmallRng, Problem, Result, Tensor};
 
@@ -20,7 +20,7 @@ pub struct Instance<T: PomdpTask> {
     pub belief: Belief<T>,
 }
 
-/// What one environment step did (spec §7.2).
+/// What one environment step did (`docs/original/pomdp.md` §7.2).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Stepped {
     /// The episode is over: the state is terminal or the belief thinks so.
@@ -84,7 +84,8 @@ impl<T: PomdpTask> Instance<T> {
         })
     }
 
-    /// An instance from its problem; every state decodes live (spec §2.4).
+    /// An instance from its problem; every state decodes live (`docs/original/pomdp.md`
+    /// §2.4).
     pub fn from_problem(problem: &Problem) -> Result<Self> {
         let name = T::NAME;
         let (payload, width) = (&problem.payload, T::PARTICLE_FLOATS);
@@ -119,9 +120,9 @@ impl<T: PomdpTask> Instance<T> {
         })
     }
 
-    /// Executes `actions` on the true state and updates the belief with each
-    /// observation, while the belief has a live particle (spec §7.2). The step cap is
-    /// the task's own.
+    /// Executes `actions` on the true state and updates the belief with each observation,
+    /// while the belief has a live particle (`docs/original/pomdp.md` §7.2). The step cap
+    /// is the task's own.
     pub fn step(&mut self, actions: &[T::Action], rng: &mut SmallRng) -> Stepped {
         self.belief.resample_non_terminal(rng);
         let executed = execute_macro(&self.task, &self.state, actions, usize::MAX, rng);
@@ -180,7 +181,10 @@ mod tests {
         let back = Instance::<LightDark>::from_problem(&problem).unwrap();
         assert_eq!(back.task, instance.task);
         assert_eq!(back.state.position, instance.state.position);
-        assert!(!back.state.terminal, "flags are not encoded (spec §2.4)");
+        assert!(
+            !back.state.terminal,
+            "flags are not encoded (docs/original/pomdp.md §2.4)"
+        );
         assert_eq!(back.belief.particles().len(), 200);
         for (b, p) in back
             .belief

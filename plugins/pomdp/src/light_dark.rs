@@ -1,6 +1,6 @@
-//! The `LightDark` task (spec §3): a point robot moves in steps of 0.5 on an open plane
-//! toward a goal it must declare with `stop`; it sees its position, noisily, only inside
-//! a vertical strip of light.
+//! The `LightDark` task (`docs/original/pomdp.md` §3): a point robot moves in steps of 0.5
+//! on an open plane toward a goal it must declare with `stop`; it sees its position,
+//! noisily, only inside a vertical strip of light.
 
 use opof_sdk::rand::{rngs::SmallRng, Rng};
 use rand_distr::{Distribution, Normal};
@@ -61,7 +61,8 @@ impl State {
         [self.step as f32, self.position[0], self.position[1]]
     }
 
-    /// A state from `[step, x, y]`: always live (spec §2.4, the lost-flags quirk).
+    /// A state from `[step, x, y]`: always live (`docs/original/pomdp.md` §2.4, the
+    /// lost-flags quirk).
     pub fn decode(encoded: [f32; 3]) -> State {
         State {
             step: decode_step(encoded[0]),
@@ -84,7 +85,8 @@ pub enum Action {
 /// An observation: the noisy position in the light, `None` in the dark.
 pub type Observation = Option<[f32; 2]>;
 
-/// The cell an observation branches to in DESPOT (spec §3.7); the dark has its own.
+/// The cell an observation branches to in DESPOT (`docs/original/pomdp.md` §3.7); the dark
+/// has its own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum ObservationCell {
     /// No observation.
@@ -94,9 +96,9 @@ pub enum ObservationCell {
 }
 
 impl LightDark {
-    /// Draws task parameters (spec §3.2): start mean, goal and light uniform in
-    /// `[−4, 4]`, redrawn until the start is 4 from the goal and both are 4 from the
-    /// light horizontally. Returns them with the number of draws it took.
+    /// Draws task parameters (`docs/original/pomdp.md` §3.2): start mean, goal and light
+    /// uniform in `[−4, 4]`, redrawn until the start is 4 from the goal and both are 4 from
+    /// the light horizontally. Returns them with the number of draws it took.
     pub fn random(rng: &mut SmallRng) -> (LightDark, u32) {
         let mut draws = 0;
         loop {
@@ -129,7 +131,7 @@ impl LightDark {
         distance(position, self.goal)
     }
 
-    /// `log p(observation | state)` (spec §3.6).
+    /// `log p(observation | state)` (`docs/original/pomdp.md` §3.6).
     pub fn log_likelihood(&self, observation: &Observation, state: &State) -> f32 {
         match (self.in_light(state.position), observation) {
             (true, Some([x, y])) => {
@@ -152,7 +154,7 @@ impl LightDark {
         ])
     }
 
-    /// DESPOT's branch of an observation (spec §3.7).
+    /// DESPOT's branch of an observation (`docs/original/pomdp.md` §3.7).
     pub fn cell(observation: &Observation) -> ObservationCell {
         match observation {
             None => ObservationCell::Dark,
@@ -162,8 +164,8 @@ impl LightDark {
         }
     }
 
-    /// The upper bound of a particle's value (spec §3.8), with the original's
-    /// `(1 − n)` denominator kept (a looser, still valid bound).
+    /// The upper bound of a particle's value (`docs/original/pomdp.md` §3.8), with the
+    /// original's `(1 − n)` denominator kept (a looser, still valid bound).
     pub fn upper_bound(&self, state: &State) -> f64 {
         if state.terminal {
             return 0.0;

@@ -1,7 +1,7 @@
-//! Macro-actions from the learned joint control vector (spec §5): each of the 8 rows of
-//! the `Sphere(8, 6)` parameter gives a cubic Bezier curve from the robot's position,
-//! stretched until it cuts into exactly `L` chords of unit length, whose directions are
-//! the macro-action's headings.
+//! Macro-actions from the learned joint control vector (`docs/original/pomdp.md` §5): each
+//! of the 8 rows of the `Sphere(8, 6)` parameter gives a cubic Bezier curve from the
+//! robot's position, stretched until it cuts into exactly `L` chords of unit length, whose
+//! directions are the macro-action's headings.
 //!
 //! The original walks the curve with a parameter step of `1e-5` accumulated in `f32`, and
 //! every chord starts where the previous one ended, so all the parameters it visits lie
@@ -91,8 +91,9 @@ impl Curve {
         ]
     }
 
-    /// Cuts the curve, scaled by `scale`, into at most `n` successive chords of length
-    /// just under 1 (spec §5.3); a chord that would end at or after `t = 1` is dropped.
+    /// Cuts the curve, scaled by `scale`, into at most `n` successive chords of length just
+    /// under 1 (`docs/original/pomdp.md` §5.3); a chord that would end at or after `t = 1`
+    /// is dropped.
     pub fn discretize(&self, scale: f32, n: usize) -> Vec<[f32; 2]> {
         let curve = self.scaled(scale);
         let (taus, widest) = walk();
@@ -232,9 +233,9 @@ impl Curve {
         n as f32 * shortest_chord > scale * arc
     }
 
-    /// The curve cut into exactly `n` chords (spec §5.4), and the stretch factor used.
-    /// The bisection visits the original's scales; a scale whose curve is provably too
-    /// short for `n` chords is decided without walking it.
+    /// The curve cut into exactly `n` chords (`docs/original/pomdp.md` §5.4), and the
+    /// stretch factor used. The bisection visits the original's scales; a scale whose curve
+    /// is provably too short for `n` chords is decided without walking it.
     pub fn stretch(&self, n: usize) -> (Vec<[f32; 2]>, f32) {
         let (arc, speed) = (self.arc_length_bound(), self.global_speed_bound());
         // The chords at the current `hi`, which always reaches `n` chords.
@@ -265,7 +266,7 @@ impl Curve {
         (chords, hi)
     }
 
-    /// The `n` headings of the curve's macro-action (spec §5.5).
+    /// The `n` headings of the curve's macro-action (`docs/original/pomdp.md` §5.5).
     pub fn headings(&self, n: usize) -> Vec<f32> {
         self.stretch(n).0.iter().map(|[x, y]| y.atan2(*x)).collect()
     }
@@ -369,7 +370,7 @@ mod tests {
         }
     }
 
-    /// The original's walk, one step at a time (spec §5.3).
+    /// The original's walk, one step at a time (`docs/original/pomdp.md` §5.3).
     fn discretize_step_by_step(curve: &Curve, scale: f32, n: usize) -> Vec<[f32; 2]> {
         let curve = curve.scaled(scale);
         let mut t = 0.0f32;

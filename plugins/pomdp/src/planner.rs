@@ -1,6 +1,6 @@
-//! One OPOF planner call on a belief (spec §7.1): the macro-actions of the learned
-//! parameters, K scenarios drawn from the belief, and DESPOT over the macro-actions.
-//! The objective handed to the optimizer is DESPOT's root lower bound.
+//! One OPOF planner call on a belief (`docs/original/pomdp.md` §7.1): the macro-actions of
+//! the learned parameters, K scenarios drawn from the belief, and DESPOT over the
+//! macro-actions. The objective handed to the optimizer is DESPOT's root lower bound.
 
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 
@@ -15,7 +15,7 @@ use crate::{
 pub const XI: f64 = 0.95;
 
 /// DESPOT's tree depth and per-level discount for macro-actions of `length`
-/// (spec §6.1): `ceil(SEARCH_DEPTH / L)` levels, `γ^L` each.
+/// (`docs/original/pomdp.md` §6.1): `ceil(SEARCH_DEPTH / L)` levels, `γ^L` each.
 pub fn levels(search_depth: usize, length: usize) -> (usize, f64) {
     (search_depth.div_ceil(length), GAMMA.powi(length as i32))
 }
@@ -58,8 +58,8 @@ impl<T: PomdpTask> Model for MacroModel<'_, T> {
 }
 
 /// Plans on a belief with the macro-actions of `parameters` (48 floats). The belief is
-/// bootstrapped first (every decoded particle is live; spec §2.4), then the scenarios
-/// are drawn from it.
+/// bootstrapped first (every decoded particle is live; `docs/original/pomdp.md` §2.4), then
+/// the scenarios are drawn from it.
 pub fn solve<T: PomdpTask>(
     task: &T,
     belief: &Belief<T>,

@@ -1,6 +1,6 @@
-//! SVG pictures of a decision point (spec §11, drawn as vector graphics instead of BGR
-//! frames): the world, a sample of the belief, the true state and, with parameters, the
-//! macro-actions drawn from the robot.
+//! SVG pictures of a decision point (`docs/original/pomdp.md` §11, drawn as vector graphics
+//! instead of BGR frames): the world, a sample of the belief, the true state and, with
+//! parameters, the macro-actions drawn from the robot.
 
 use std::fmt::Write as _;
 

@@ -45,7 +45,7 @@ pub trait Task {
     fn sample_prior(&self, rng: &mut SmallRng) -> Self::State;
 }
 
-/// What executing a macro-action did (spec §2.2).
+/// What executing a macro-action did (`docs/original/pomdp.md` §2.2).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Executed<S, O> {
     /// The state after each executed primitive step; the last is the final state.
@@ -152,9 +152,9 @@ pub fn log_normal(v: f32, mean: f32, sd: f32) -> f32 {
     -HALF_LN_TAU - sd.ln() - (v - mean).powi(2) / (2.0 * sd * sd)
 }
 
-/// The tasks' upper-bound heuristic for a live particle that needs at least `steps`
-/// more primitive steps to succeed (spec §3.8, §4.9), with the original's `(1 − n)`
-/// denominator kept (a looser, still valid bound).
+/// The tasks' upper-bound heuristic for a live particle that needs at least `steps` more
+/// primitive steps to succeed (`docs/original/pomdp.md` §3.8, §4.9), with the original's
+/// `(1 − n)` denominator kept (a looser, still valid bound).
 pub fn optimistic_value(steps: f64, step_reward: f64, goal_reward: f64) -> f64 {
     if steps <= 1.0 {
         return goal_reward;
