@@ -1,6 +1,6 @@
-//! Audits a folder of the original's problems with a collision model (spec §5.3): how
-//! many starts, goals, basis waypoints and motions it rejects, which pairs collide, and
-//! the smallest clearance.
+//! Audits a folder of the original's problems with a collision model
+//! (`docs/original/sbmp.md` §5.3): how many starts, goals, basis waypoints and motions it
+//! rejects, which pairs collide, and the smallest clearance.
 //!
 //! ```text
 //! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes | --robot=FILE.urdf] [--bullet]

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""OMPL as a reference oracle for our planners (spec §14.5), on our own problems.
+"""OMPL as a reference oracle for our planners (docs/original/sbmp.md §14.5), on our
+own problems.
 
 Draws the generator's candidate problems (scene, start, IK goal; before the LBKPIECE1
 solve that accepts them), plans each with OMPL's planner through its Python bindings

@@ -86,7 +86,8 @@ def main():
     def valid(x):
         return lib.oracle_valid(vector(*x), dim) == 1
 
-    # The experience library: the first 50 basis files, sorted by name (spec §8.3).
+    # The experience library: the first 50 basis files, sorted by name
+    # (docs/original/sbmp.md §8.3).
     bases = [yaml.safe_load(open(p)) for p in
              sorted(glob.glob(str(root / "datasets" / args.env / "basis*.yaml")))[:50]]
     budget = BUDGET[args.planner][args.env]

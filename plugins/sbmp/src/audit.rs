@@ -1,6 +1,6 @@
-//! What a collision model says of a dataset's problems (spec §5.3): the original
-//! accepted every start, goal and basis waypoint as valid and every consecutive pair of
-//! waypoints as a valid motion, so a faithful model must too, and the smallest
+//! What a collision model says of a dataset's problems (`docs/original/sbmp.md` §5.3): the
+//! original accepted every start, goal and basis waypoint as valid and every consecutive
+//! pair of waypoints as a valid motion, so a faithful model must too, and the smallest
 //! clearance over those states shows the original's effective margin.
 
 use std::collections::BTreeMap;
@@ -23,7 +23,8 @@ pub struct Audit {
     pub invalid_waypoints: usize,
     /// Motions between consecutive basis waypoints looked at.
     pub motions: usize,
-    /// Those motions the model rejects at the validity resolution (spec §7.4).
+    /// Those motions the model rejects at the validity resolution (`docs/original/sbmp.md`
+    /// §7.4).
     pub invalid_motions: usize,
     /// The smallest distance of the robot's moving links to the scene over all starts
     /// and goals (metres).

@@ -1,6 +1,7 @@
-//! Problem instances: generated the way the original made its datasets (spec §3.4), one
-//! instance per (data seed, split, index) so that any instance can be made on its own,
-//! or read from a folder of the original's YAML files (spec §4).
+//! Problem instances: generated the way the original made its datasets
+//! (`docs/original/sbmp.md` §3.4), one instance per (data seed, split, index) so that any
+//! instance can be made on its own, or read from a folder of the original's YAML files
+//! (`docs/original/sbmp.md` §4).
 
 use std::{
     collections::HashMap,
@@ -50,7 +51,8 @@ pub struct Solved {
     pub rejected: Rejected,
 }
 
-/// Candidate problems rejected while making one (spec §3.4's rejection scheme).
+/// Candidate problems rejected while making one (`docs/original/sbmp.md` §3.4's rejection
+/// scheme).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Rejected {
     /// Scenes without a valid start in 100 draws.
@@ -79,7 +81,7 @@ pub struct Maker {
     pub interpolate: bool,
 }
 
-/// Start draws per scene, IK attempts per start (spec §3.4).
+/// Start draws per scene, IK attempts per start (`docs/original/sbmp.md` §3.4).
 const START_DRAWS: usize = 100;
 const IK_ATTEMPTS: usize = 100;
 

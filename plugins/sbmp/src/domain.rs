@@ -1,6 +1,6 @@
 //! `SBMPHyp[env, planner, ...]`: the domain the host loads. A planner call decodes the
-//! learned parameters (spec §9), plans from the problem's start to its goal in its
-//! scene, and scores the result (spec §11).
+//! learned parameters (`docs/original/sbmp.md` §9), plans from the problem's start to its
+//! goal in its scene, and scores the result (`docs/original/sbmp.md` §11).
 
 use nalgebra::Isometry3;
 use std::{
@@ -38,7 +38,7 @@ pub enum PlannerKind {
     Lbkpiece1,
 }
 
-/// Which release of the original the domain follows (spec §0).
+/// Which release of the original the domain follows (`docs/original/sbmp.md` §0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Profile {
     /// v0.2.0: the paper's. RRTConnect learns its range too; time budgets.
@@ -69,9 +69,9 @@ fn iterations(env: Env, planner: PlannerKind) -> u64 {
     }
 }
 
-/// The OPOF paper's Table 2 for the paper profile under its time budgets (spec §13):
-/// (env, planner, GC objective, GC hours, SMAC objective, SMAC hours), 100K calls on 16
-/// workers.
+/// The OPOF paper's Table 2 for the paper profile under its time budgets
+/// (`docs/original/sbmp.md` §13): (env, planner, GC objective, GC hours, SMAC objective,
+/// SMAC hours), 100K calls on 16 workers.
 const PAPER_TABLE: [(Env, PlannerKind, f64, f64, f64, f64); 6] = [
     (Env::Cage, PlannerKind::RrtConnect, -0.473, 1.1, -0.604, 3.0),
     (Env::Cage, PlannerKind::Lbkpiece1, -0.695, 1.5, -0.619, 2.3),
@@ -447,8 +447,8 @@ impl DomainFactory for SbmpHyp {
     }
 }
 
-/// The robot of `SBMPHyp[env, ..., original=DIR]`: the original package's own
-/// description of the environment's robot, set up as ours (spec §2.2). `original`
+/// The robot of `SBMPHyp[env, ..., original=DIR]`: the original package's own description
+/// of the environment's robot, set up as ours (`docs/original/sbmp.md` §2.2). `original`
 /// replaces `data`, `robot` and the arguments that describe a robot file; the package's
 /// Bookshelf data was made with the package's shelf (`profile=package`).
 fn original_robot(args: &Args, env: Env, dir: &Path, profile: Profile) -> Result<RobotSource> {

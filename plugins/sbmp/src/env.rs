@@ -1,5 +1,5 @@
-//! The three environments (spec §3): their obstacles, randomization, inverse-kinematics
-//! targets and scene features.
+//! The three environments (`docs/original/sbmp.md` §3): their obstacles, randomization,
+//! inverse-kinematics targets and scene features.
 
 use std::f64::consts::PI;
 
@@ -21,7 +21,8 @@ pub enum Env {
     Table,
 }
 
-/// Which release of the original the geometry follows (spec §0; only Bookshelf differs).
+/// Which release of the original the geometry follows (`docs/original/sbmp.md` §0; only
+/// Bookshelf differs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Geometry {
     /// v0.2.0, the paper's: shelves at z 0.70 / 1.00 / 1.30 / 1.60.
@@ -205,7 +206,7 @@ fn cylinder(object: &'static str, at: &Isometry3<f64>, radius: f64, height: f64)
 }
 
 /// The convex hull of two z cylinders (32-gons), as the original's single-object OBJ
-/// collides (spec §3.3).
+/// collides (`docs/original/sbmp.md` §3.3).
 fn bar_pair(object: &'static str, at: &Isometry3<f64>, bars: [[f64; 2]; 2]) -> Obstacle {
     let mut points = Vec::with_capacity(128);
     for [x, y] in bars {
@@ -309,7 +310,7 @@ impl Env {
         })
     }
 
-    /// A random scene (`rand_scene`, spec §3).
+    /// A random scene (`rand_scene`, `docs/original/sbmp.md` §3).
     pub fn random_scene<R: Rng + ?Sized>(self, rng: &mut R, geometry: Geometry) -> Scene {
         let objects = match self {
             Env::Cage => {
@@ -354,7 +355,8 @@ impl Env {
         Scene { objects }
     }
 
-    /// One inverse-kinematics target per end effector (`rand_target`, spec §3).
+    /// One inverse-kinematics target per end effector (`rand_target`,
+    /// `docs/original/sbmp.md` §3).
     pub fn targets<R: Rng + ?Sized>(self, scene: &Scene, rng: &mut R) -> Vec<Isometry3<f64>> {
         match self {
             Env::Cage => {
@@ -384,8 +386,8 @@ impl Env {
         }
     }
 
-    /// The scene features (spec §3; Table's are the bar groups' z, always 0, unless
-    /// `table_y` asks for the intended y offsets).
+    /// The scene features (`docs/original/sbmp.md` §3; Table's are the bar groups' z,
+    /// always 0, unless `table_y` asks for the intended y offsets).
     pub fn scene_features(self, scene: &Scene, table_y: bool) -> Vec<f32> {
         match self {
             Env::Table => {

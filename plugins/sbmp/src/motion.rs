@@ -1,5 +1,5 @@
-//! Motion validation at the state-validity resolution (spec §7.4): a straight motion is
-//! valid if its states every 1% of each joint's extent are.
+//! Motion validation at the state-validity resolution (`docs/original/sbmp.md` §7.4): a
+//! straight motion is valid if its states every 1% of each joint's extent are.
 
 use crate::{collision::Validity, space::Space};
 
@@ -31,8 +31,9 @@ pub fn check_motion(space: &Space, checker: &mut dyn Validity, a: &[f64], b: &[f
     true
 }
 
-/// Checks the motion `a → b` in order from `a`; on failure returns the fraction of the
-/// last valid point and that state (spec §7.4, OMPL's checkMotion with last valid).
+/// Checks the motion `a → b` in order from `a`; on failure returns the fraction of the last
+/// valid point and that state (`docs/original/sbmp.md` §7.4, OMPL's checkMotion with last
+/// valid).
 pub fn check_motion_last_valid(
     space: &Space,
     checker: &mut dyn Validity,

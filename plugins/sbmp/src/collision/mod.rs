@@ -1,5 +1,5 @@
-//! State validity (spec §5): joint limits, then robot–environment and robot self
-//! collisions with parry3d.
+//! State validity (`docs/original/sbmp.md` §5): joint limits, then robot–environment and
+//! robot self collisions with parry3d.
 //!
 //! Only pairs whose answer can change are tested: robot links that never move are not
 //! tested against the scene, and links rigidly attached to each other (no planning

@@ -1,6 +1,6 @@
-//! LBKPIECE1 (spec §8.4, §8.5): lazy bi-directional KPIECE on a 2-D grid of a linear
-//! projection. Each tree keeps its motions in grid cells scored by importance; new
-//! motions are checked only when the two trees meet in a cell.
+//! LBKPIECE1 (`docs/original/sbmp.md` §8.4, §8.5): lazy bi-directional KPIECE on a 2-D grid
+//! of a linear projection. Each tree keeps its motions in grid cells scored by importance;
+//! new motions are checked only when the two trees meet in a cell.
 
 use std::collections::HashMap;
 
@@ -220,8 +220,8 @@ struct Projection {
 }
 
 impl Projection {
-    /// Cell sizes from 100 uniform samples (spec §8.5): the projected range widened by
-    /// 5% each side, over 20.
+    /// Cell sizes from 100 uniform samples (`docs/original/sbmp.md` §8.5): the projected
+    /// range widened by 5% each side, over 20.
     fn infer<R: Rng + ?Sized>(space: &Space, rows: [Vec<f64>; 2], rng: &mut R) -> Self {
         let mut lo = [f64::INFINITY; 2];
         let mut hi = [f64::NEG_INFINITY; 2];

@@ -1,5 +1,5 @@
-//! The two planners with OMPL 1.5.2 semantics (spec §7, §8), and what they share: the
-//! termination condition, the query and the result.
+//! The two planners with OMPL 1.5.2 semantics (`docs/original/sbmp.md` §7, §8), and what
+//! they share: the termination condition, the query and the result.
 
 pub mod experience;
 pub mod lbkpiece;
@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use crate::{collision::Validity, space::Space};
 
-/// When a planner call stops (spec §7.5).
+/// When a planner call stops (`docs/original/sbmp.md` §7.5).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Budget {
     /// Wall-clock time, counted from before planner setup (the paper profile).
@@ -120,7 +120,7 @@ pub fn check_ends(query: &mut Query, stop: &mut Termination) -> Option<Solution>
 }
 
 /// The interpolated path: between consecutive waypoints the interior points at the
-/// validity resolution (spec §7.4).
+/// validity resolution (`docs/original/sbmp.md` §7.4).
 pub fn interpolate_path(space: &Space, path: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let mut out = Vec::new();
     for w in path.windows(2) {

@@ -1,6 +1,7 @@
-//! RRTConnect (spec §8.1): two trees grown alternately towards random samples, each new
-//! node pulling the other tree towards it until they connect. Exact nearest neighbours
-//! by a linear scan; no intermediate states; the path is returned unsmoothed.
+//! RRTConnect (`docs/original/sbmp.md` §8.1): two trees grown alternately towards random
+//! samples, each new node pulling the other tree towards it until they connect. Exact
+//! nearest neighbours by a linear scan; no intermediate states; the path is returned
+//! unsmoothed.
 
 use opof_sdk::rand::Rng;
 

@@ -1,6 +1,6 @@
 //! The paper's three robots as shipped with this crate (`robots/*.urdf`, `*.srdf`):
 //! kinematics from their public descriptions, one primitive per collision mesh, and
-//! the planning setup of spec §2.2.
+//! the planning setup of `docs/original/sbmp.md` §2.2.
 
 use nalgebra::Isometry3;
 use opof_sdk::Result;
@@ -37,7 +37,8 @@ impl Builtin {
         }
     }
 
-    /// The planning setup: group, held joints, placement, end effectors (spec §2.2).
+    /// The planning setup: group, held joints, placement, end effectors
+    /// (`docs/original/sbmp.md` §2.2).
     pub fn setup(self) -> Setup {
         let names = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
         match self {
