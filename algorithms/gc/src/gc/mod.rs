@@ -17,12 +17,11 @@
 //! optional hard clamp bounds `log_alpha` (3); `min_buffer > max_buffer` is refused
 //! (11); the buffer is a ring (10).
 
-use std::io::Cursor;
+mod checkpoint;
+mod train;
 
 use opof_sdk::{
-    bail,
-    rand::{rngs::SmallRng, SeedableRng},
-    seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
+    bail, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
     Parameters, Problem, Record, Result, Signature, Tensor as SdkTensor,
 };
 use serde::{Deserialize, Serialize};
@@ -30,15 +29,13 @@ use tch::{Kind, Tensor};
 
 use crate::{
     adam::Adam,
-    config::{self, Config, LOG_ALPHA_MAX, LOG_ALPHA_MIN},
+    config::{self, Config},
     heads::{softplus_pos, Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
     replay::Replay,
     rng,
 };
 
-const MAX_GRAD_NORM: f64 = 1.0;
-const CHECKPOINT_MAGIC: &[u8; 8] = b"OPOFGC01";
 /// Problems per forward pass in `generate`.
 const GENERATE_CHUNK: usize = 1024;
 
@@ -250,75 +247,6 @@ impl Gc {
             .collect()
     }
 
-    fn train_step(&mut self) {
-        let step = self.counters.steps;
-        self.counters.steps += 1;
-        let _rng = rng::seeded(seed::derive(self.seed, "gc/step", step));
-        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/batch", step));
-        let batch = self.config.batch;
-        // Both networks encode the same items of each set this step; only those are
-        // read from the buffer.
-        let items = self.config.set_items;
-        let mut columns = self.generator.encoder.kept_columns(items, &mut rng);
-        let features_len: usize = columns.iter().map(|c| c.len()).sum();
-        // Then the parameters and the objective.
-        columns.push(self.feature_len..self.buffer.all_columns().end);
-        let rows = Tensor::from_slice(&self.buffer.sample(batch, &columns, &mut rng))
-            .view([batch as i64, (features_len + self.param_len + 1) as i64]);
-        let features = rows.narrow(1, 0, features_len as i64);
-        let params = rows.narrow(1, features_len as i64, self.param_len as i64);
-        let y = rows.select(1, (features_len + self.param_len) as i64);
-
-        // Critic: maximum likelihood of the objectives (`docs/original/algorithms.md` §3.5).
-        let (loc, scale) = self.criticise(&features, items, &params);
-        let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
-            - scale.log()
-            - 0.5 * (2.0 * std::f64::consts::PI).ln();
-        let ll = log_prob.mean(Kind::Float);
-        self.last.critic_ll = ll.double_value(&[]);
-        if self.last.critic_ll.is_finite() {
-            step_net(
-                &mut self.critic,
-                &mut self.critic_adam,
-                -&ll,
-                &mut self.last.skipped_steps,
-            );
-        }
-
-        // Generator: the critic's predicted mean plus the entropy bonus
-        // (`docs/original/algorithms.md` §3.6). The
-        // critic's weights are constants here: no gradient is computed for them.
-        let (values, entropy) = self.sample(&features, items, Draw::Sample);
-        let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
-        self.critic.params.set_requires_grad(false);
-        let (perf, _) = self.criticise(&features, items, &Tensor::cat(&flat, 1));
-        let alpha = self.log_alpha.exp().detach();
-        let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
-        let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
-        self.last.perf = perf.mean(Kind::Float).double_value(&[]);
-        if finite(&perf) && finite(&dual) {
-            step_net(
-                &mut self.generator,
-                &mut self.generator_adam,
-                (-(&perf + &dual)).mean(Kind::Float),
-                &mut self.last.skipped_steps,
-            );
-        }
-        self.critic.params.set_requires_grad(true);
-
-        // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is
-        // not finite (a quirk of the original, fixed: §3.11 there).
-        let entropy = entropy.detach();
-        self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
-        temperature_step(
-            &mut self.log_alpha,
-            &mut self.alpha_adam,
-            &entropy,
-            &self.target_entropy,
-            self.config.alpha_clamp,
-        );
-    }
-
     fn diagnostics(&self) -> Diagnostics {
         let mut d = vec![
             ("buffer".to_string(), self.buffer.len() as f64),
@@ -347,90 +275,6 @@ impl Gc {
         }
         d
     }
-
-    /// Every tensor of the state, by name: both networks' parameters (flat copies)
-    /// and Adam moments, the temperatures and theirs. All but the network parameters
-    /// share storage with the state, so `copy_` into them restores it; `load` assigns
-    /// the parameters back.
-    fn named_tensors(&self) -> Vec<(String, Tensor)> {
-        let mut out = Vec::new();
-        let (generator, critic) = (self.generator.params.flat(), self.critic.params.flat());
-        for (name, param, adam) in [
-            ("generator", &generator, &self.generator_adam),
-            ("critic", &critic, &self.critic_adam),
-            ("log_alpha", &self.log_alpha, &self.alpha_adam),
-        ] {
-            out.push((name.to_string(), param.detach()));
-            out.push((format!("{name}.adam_m"), adam.m.shallow_clone()));
-            out.push((format!("{name}.adam_v"), adam.v.shallow_clone()));
-        }
-        out
-    }
-}
-
-/// One Adam step of the temperatures `log_alpha` on `L = mean_{b,k} log_alpha_k ·
-/// (H_{b,k} − H*_k)`: a temperature falls while its entropy is above target. A
-/// gradient whose descent would push a temperature further outside [−50, 20] is
-/// dropped (soft bounds, as the original; Adam's momentum can still carry it out),
-/// and `clamp` bounds it hard. Nothing happens, and `false` is returned, when the
-/// entropy is not finite: the original then turned `log_alpha` NaN for good.
-fn temperature_step(
-    log_alpha: &mut Tensor,
-    adam: &mut Adam,
-    entropy: &Tensor,
-    target: &Tensor,
-    clamp: bool,
-) -> bool {
-    if entropy.isfinite().all().int64_value(&[]) != 1 {
-        return false;
-    }
-    let k = target.size()[0] as f64;
-    let g = (entropy - target).mean_dim([0].as_slice(), false, Kind::Float) / k;
-    let outward_low = g.gt(0.0).logical_and(&log_alpha.lt(LOG_ALPHA_MIN));
-    let outward_high = g.lt(0.0).logical_and(&log_alpha.gt(LOG_ALPHA_MAX));
-    let g = g.masked_fill(&outward_low.logical_or(&outward_high), 0.0);
-    adam.step(log_alpha, &g);
-    if clamp {
-        let _guard = tch::no_grad_guard();
-        let clamped = log_alpha.clamp(LOG_ALPHA_MIN, LOG_ALPHA_MAX);
-        log_alpha.copy_(&clamped);
-    }
-    true
-}
-
-/// Takes an Adam step of `net` on the gradients of `loss`, clipped; skips it (and
-/// counts it) when the gradient is not finite (`docs/original/algorithms.md` §3.11,
-/// fixed). The gradients are computed for `net`'s parameters alone and handed to the
-/// optimizer, never accumulated into the parameters' `.grad`, so no step zeroes them.
-fn step_net(net: &mut Net, adam: &mut Adam, loss: Tensor, skipped: &mut u64) {
-    let grads = Tensor::run_backward(&[loss], net.params.tensors(), false, false);
-    if !adam.step_params(&mut net.params, &grads, MAX_GRAD_NORM) {
-        *skipped += 1;
-    }
-}
-
-/// What a checkpoint header holds.
-#[derive(Serialize, Deserialize)]
-struct Header {
-    spec: String,
-    feature_len: usize,
-    param_len: usize,
-    counters: Counters,
-    last: Last,
-    adam_steps: [i64; 3],
-    buffer: bool,
-}
-
-fn section(out: &mut Vec<u8>, bytes: &[u8]) {
-    out.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
-    out.extend_from_slice(bytes);
-}
-
-fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
-    let len = u64::from_le_bytes(bytes.get(..8)?.try_into().ok()?) as usize;
-    let data = bytes.get(8..8 + len)?;
-    *bytes = &bytes[8 + len..];
-    Some(data)
 }
 
 impl Algorithm for Gc {
@@ -506,90 +350,18 @@ impl Algorithm for Gc {
     }
 
     fn save(&self) -> Result<Vec<u8>> {
-        let header = Header {
-            spec: self.spec.clone(),
-            feature_len: self.feature_len,
-            param_len: self.param_len,
-            counters: self.counters.clone(),
-            last: self.last.clone(),
-            adam_steps: [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t],
-            buffer: self.config.save_buffer,
-        };
-        let mut tensors = Vec::new();
-        Tensor::save_multi_to_stream(&self.named_tensors(), Cursor::new(&mut tensors))
-            .map_err(|e| Error::new(format!("cannot save gc's tensors: {e}")))?;
-        let mut out = CHECKPOINT_MAGIC.to_vec();
-        section(&mut out, &serde_json::to_vec(&header).expect("plain data"));
-        section(&mut out, &tensors);
-        section(
-            &mut out,
-            &if self.config.save_buffer {
-                self.buffer.to_bytes()
-            } else {
-                Vec::new()
-            },
-        );
-        Ok(out)
+        self.save_state()
     }
 
     fn load(&mut self, state: &[u8]) -> Result<()> {
-        let bad = || Error::new("not a gc checkpoint, or a damaged one");
-        let mut rest = state
-            .strip_prefix(CHECKPOINT_MAGIC.as_slice())
-            .ok_or_else(bad)?;
-        let header: Header =
-            serde_json::from_slice(read_section(&mut rest).ok_or_else(bad)?).map_err(|_| bad())?;
-        if header.spec != self.spec
-            || header.feature_len != self.feature_len
-            || header.param_len != self.param_len
-        {
-            bail!(
-                "the checkpoint is of {} with {} features and {} parameters; this is {} with {} and {}",
-                header.spec, header.feature_len, header.param_len, self.spec, self.feature_len, self.param_len
-            );
-        }
-        let tensors =
-            Tensor::load_multi_from_stream(Cursor::new(read_section(&mut rest).ok_or_else(bad)?))
-                .map_err(|e| Error::new(format!("cannot read gc's tensors: {e}")))?;
-        let buffer = read_section(&mut rest).ok_or_else(bad)?;
-        let mut stored: std::collections::HashMap<String, Tensor> = tensors.into_iter().collect();
-        let _guard = tch::no_grad_guard();
-        // Check every tensor before changing anything, so a bad checkpoint leaves the
-        // algorithm as it was.
-        let mut targets = Vec::new();
-        for (name, target) in self.named_tensors() {
-            let source = stored
-                .remove(&name)
-                .ok_or_else(|| Error::new(format!("the gc checkpoint lacks {name}")))?;
-            if source.size() != target.size() {
-                bail!(
-                    "the gc checkpoint's {name} has shape {:?}, expected {:?}",
-                    source.size(),
-                    target.size()
-                );
-            }
-            targets.push((name, target, source));
-        }
-        for (name, mut target, source) in targets {
-            match name.as_str() {
-                "generator" => self.generator.params.assign(&source),
-                "critic" => self.critic.params.assign(&source),
-                _ => target.copy_(&source),
-            }
-        }
-        if header.buffer {
-            self.buffer.load_bytes(buffer).ok_or_else(bad)?;
-        }
-        [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t] = header.adam_steps;
-        self.counters = header.counters;
-        self.last = header.last;
-        Ok(())
+        self.load_state(state)
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use super::{train::temperature_step, *};
+    use crate::config::LOG_ALPHA_MIN;
     use opof_sdk::{Outcome, ParameterSpace};
 
     fn domain() -> DomainInfo {

@@ -1,0 +1,143 @@
+//! GC's saved state: a private format, `OPOFGC01` and three length-prefixed sections
+//! (a JSON header with the spec, shapes and counters; libtorch's tensor archive of both
+//! networks, their Adam moments and the temperatures; the replay buffer, or nothing).
+//! A checkpoint is checked whole before anything is changed, so a bad one leaves the
+//! algorithm as it was.
+
+use std::io::Cursor;
+
+use opof_sdk::{bail, Error, Result};
+use serde::{Deserialize, Serialize};
+use tch::Tensor;
+
+use super::{Counters, Gc, Last};
+
+const CHECKPOINT_MAGIC: &[u8; 8] = b"OPOFGC01";
+
+/// What a checkpoint header holds.
+#[derive(Serialize, Deserialize)]
+struct Header {
+    spec: String,
+    feature_len: usize,
+    param_len: usize,
+    counters: Counters,
+    last: Last,
+    adam_steps: [i64; 3],
+    buffer: bool,
+}
+
+fn section(out: &mut Vec<u8>, bytes: &[u8]) {
+    out.extend_from_slice(&(bytes.len() as u64).to_le_bytes());
+    out.extend_from_slice(bytes);
+}
+
+fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
+    let len = u64::from_le_bytes(bytes.get(..8)?.try_into().ok()?) as usize;
+    let data = bytes.get(8..8 + len)?;
+    *bytes = &bytes[8 + len..];
+    Some(data)
+}
+
+impl Gc {
+    /// Every tensor of the state, by name: both networks' parameters (flat copies)
+    /// and Adam moments, the temperatures and theirs. All but the network parameters
+    /// share storage with the state, so `copy_` into them restores it; `load` assigns
+    /// the parameters back.
+    fn named_tensors(&self) -> Vec<(String, Tensor)> {
+        let mut out = Vec::new();
+        let (generator, critic) = (self.generator.params.flat(), self.critic.params.flat());
+        for (name, param, adam) in [
+            ("generator", &generator, &self.generator_adam),
+            ("critic", &critic, &self.critic_adam),
+            ("log_alpha", &self.log_alpha, &self.alpha_adam),
+        ] {
+            out.push((name.to_string(), param.detach()));
+            out.push((format!("{name}.adam_m"), adam.m.shallow_clone()));
+            out.push((format!("{name}.adam_v"), adam.v.shallow_clone()));
+        }
+        out
+    }
+
+    /// The state as checkpoint bytes.
+    pub(super) fn save_state(&self) -> Result<Vec<u8>> {
+        let header = Header {
+            spec: self.spec.clone(),
+            feature_len: self.feature_len,
+            param_len: self.param_len,
+            counters: self.counters.clone(),
+            last: self.last.clone(),
+            adam_steps: [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t],
+            buffer: self.config.save_buffer,
+        };
+        let mut tensors = Vec::new();
+        Tensor::save_multi_to_stream(&self.named_tensors(), Cursor::new(&mut tensors))
+            .map_err(|e| Error::new(format!("cannot save gc's tensors: {e}")))?;
+        let mut out = CHECKPOINT_MAGIC.to_vec();
+        section(&mut out, &serde_json::to_vec(&header).expect("plain data"));
+        section(&mut out, &tensors);
+        section(
+            &mut out,
+            &if self.config.save_buffer {
+                self.buffer.to_bytes()
+            } else {
+                Vec::new()
+            },
+        );
+        Ok(out)
+    }
+
+    /// Restores a state [`Gc::save_state`] wrote for the same spec and shapes.
+    pub(super) fn load_state(&mut self, state: &[u8]) -> Result<()> {
+        let bad = || Error::new("not a gc checkpoint, or a damaged one");
+        let mut rest = state
+            .strip_prefix(CHECKPOINT_MAGIC.as_slice())
+            .ok_or_else(bad)?;
+        let header: Header =
+            serde_json::from_slice(read_section(&mut rest).ok_or_else(bad)?).map_err(|_| bad())?;
+        if header.spec != self.spec
+            || header.feature_len != self.feature_len
+            || header.param_len != self.param_len
+        {
+            bail!(
+                "the checkpoint is of {} with {} features and {} parameters; this is {} with {} and {}",
+                header.spec, header.feature_len, header.param_len, self.spec, self.feature_len, self.param_len
+            );
+        }
+        let tensors =
+            Tensor::load_multi_from_stream(Cursor::new(read_section(&mut rest).ok_or_else(bad)?))
+                .map_err(|e| Error::new(format!("cannot read gc's tensors: {e}")))?;
+        let buffer = read_section(&mut rest).ok_or_else(bad)?;
+        let mut stored: std::collections::HashMap<String, Tensor> = tensors.into_iter().collect();
+        let _guard = tch::no_grad_guard();
+        // Check every tensor before changing anything, so a bad checkpoint leaves the
+        // algorithm as it was.
+        let mut targets = Vec::new();
+        for (name, target) in self.named_tensors() {
+            let source = stored
+                .remove(&name)
+                .ok_or_else(|| Error::new(format!("the gc checkpoint lacks {name}")))?;
+            if source.size() != target.size() {
+                bail!(
+                    "the gc checkpoint's {name} has shape {:?}, expected {:?}",
+                    source.size(),
+                    target.size()
+                );
+            }
+            targets.push((name, target, source));
+        }
+        for (name, mut target, source) in targets {
+            match name.as_str() {
+                "generator" => self.generator.params.assign(&source),
+                "critic" => self.critic.params.assign(&source),
+                _ => target.copy_(&source),
+            }
+        }
+        if header.buffer {
+            self.buffer.load_bytes(buffer).ok_or_else(bad)?;
+        }
+        [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t] = header.adam_steps;
+        self.counters = header.counters;
+        self.last = header.last;
+        Ok(())
+    }
+}

@@ -1,0 +1,132 @@
+//! One training step of GC: the critic, the generator and the temperatures
+//! (`docs/original/algorithms.md` §3.5 to §3.7), on a batch from the replay buffer.
+
+use opof_sdk::{
+    rand::{rngs::SmallRng, SeedableRng},
+    seed,
+};
+use tch::{Kind, Tensor};
+
+use super::{Gc, Net};
+use crate::{
+    adam::Adam,
+    config::{LOG_ALPHA_MAX, LOG_ALPHA_MIN},
+    heads::Draw,
+    rng,
+};
+
+/// The global L2 norm gradients are clipped to.
+const MAX_GRAD_NORM: f64 = 1.0;
+
+impl Gc {
+    /// One step on a batch drawn from the buffer, seeded by the step counter.
+    pub(super) fn train_step(&mut self) {
+        let step = self.counters.steps;
+        self.counters.steps += 1;
+        let _rng = rng::seeded(seed::derive(self.seed, "gc/step", step));
+        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/batch", step));
+        let batch = self.config.batch;
+        // Both networks encode the same items of each set this step; only those are
+        // read from the buffer.
+        let items = self.config.set_items;
+        let mut columns = self.generator.encoder.kept_columns(items, &mut rng);
+        let features_len: usize = columns.iter().map(|c| c.len()).sum();
+        // Then the parameters and the objective.
+        columns.push(self.feature_len..self.buffer.all_columns().end);
+        let rows = Tensor::from_slice(&self.buffer.sample(batch, &columns, &mut rng))
+            .view([batch as i64, (features_len + self.param_len + 1) as i64]);
+        let features = rows.narrow(1, 0, features_len as i64);
+        let params = rows.narrow(1, features_len as i64, self.param_len as i64);
+        let y = rows.select(1, (features_len + self.param_len) as i64);
+
+        // Critic: maximum likelihood of the objectives (`docs/original/algorithms.md` §3.5).
+        let (loc, scale) = self.criticise(&features, items, &params);
+        let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
+            - scale.log()
+            - 0.5 * (2.0 * std::f64::consts::PI).ln();
+        let ll = log_prob.mean(Kind::Float);
+        self.last.critic_ll = ll.double_value(&[]);
+        if self.last.critic_ll.is_finite() {
+            step_net(
+                &mut self.critic,
+                &mut self.critic_adam,
+                -&ll,
+                &mut self.last.skipped_steps,
+            );
+        }
+
+        // Generator: the critic's predicted mean plus the entropy bonus
+        // (`docs/original/algorithms.md` §3.6). The
+        // critic's weights are constants here: no gradient is computed for them.
+        let (values, entropy) = self.sample(&features, items, Draw::Sample);
+        let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
+        self.critic.params.set_requires_grad(false);
+        let (perf, _) = self.criticise(&features, items, &Tensor::cat(&flat, 1));
+        let alpha = self.log_alpha.exp().detach();
+        let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
+        let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
+        self.last.perf = perf.mean(Kind::Float).double_value(&[]);
+        if finite(&perf) && finite(&dual) {
+            step_net(
+                &mut self.generator,
+                &mut self.generator_adam,
+                (-(&perf + &dual)).mean(Kind::Float),
+                &mut self.last.skipped_steps,
+            );
+        }
+        self.critic.params.set_requires_grad(true);
+
+        // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is
+        // not finite (a quirk of the original, fixed: §3.11 there).
+        let entropy = entropy.detach();
+        self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
+        temperature_step(
+            &mut self.log_alpha,
+            &mut self.alpha_adam,
+            &entropy,
+            &self.target_entropy,
+            self.config.alpha_clamp,
+        );
+    }
+}
+
+/// One Adam step of the temperatures `log_alpha` on `L = mean_{b,k} log_alpha_k ·
+/// (H_{b,k} − H*_k)`: a temperature falls while its entropy is above target. A
+/// gradient whose descent would push a temperature further outside [−50, 20] is
+/// dropped (soft bounds, as the original; Adam's momentum can still carry it out),
+/// and `clamp` bounds it hard. Nothing happens, and `false` is returned, when the
+/// entropy is not finite: the original then turned `log_alpha` NaN for good.
+pub(super) fn temperature_step(
+    log_alpha: &mut Tensor,
+    adam: &mut Adam,
+    entropy: &Tensor,
+    target: &Tensor,
+    clamp: bool,
+) -> bool {
+    if entropy.isfinite().all().int64_value(&[]) != 1 {
+        return false;
+    }
+    let k = target.size()[0] as f64;
+    let g = (entropy - target).mean_dim([0].as_slice(), false, Kind::Float) / k;
+    let outward_low = g.gt(0.0).logical_and(&log_alpha.lt(LOG_ALPHA_MIN));
+    let outward_high = g.lt(0.0).logical_and(&log_alpha.gt(LOG_ALPHA_MAX));
+    let g = g.masked_fill(&outward_low.logical_or(&outward_high), 0.0);
+    adam.step(log_alpha, &g);
+    if clamp {
+        let _guard = tch::no_grad_guard();
+        let clamped = log_alpha.clamp(LOG_ALPHA_MIN, LOG_ALPHA_MAX);
+        log_alpha.copy_(&clamped);
+    }
+    true
+}
+
+/// Takes an Adam step of `net` on the gradients of `loss`, clipped; skips it (and
+/// counts it) when the gradient is not finite (`docs/original/algorithms.md` §3.11,
+/// fixed). The gradients are computed for `net`'s parameters alone and handed to the
+/// optimizer, never accumulated into the parameters' `.grad`, so no step zeroes them.
+fn step_net(net: &mut Net, adam: &mut Adam, loss: Tensor, skipped: &mut u64) {
+    let grads = Tensor::run_backward(&[loss], net.params.tensors(), false, false);
+    if !adam.step_params(&mut net.params, &grads, MAX_GRAD_NORM) {
+        *skipped += 1;
+    }
+}
