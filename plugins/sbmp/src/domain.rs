@@ -29,71 +29,8 @@ use crate::{
     robot::{source::RobotSource, Setup},
 };
 
-/// Which planner the parameters drive.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum PlannerKind {
-    /// RRTConnect with the experience sampler.
-    RrtConnect,
-    /// LBKPIECE1 with a learned projection.
-    Lbkpiece1,
-}
-
-/// Which release of the original the domain follows (`docs/original/sbmp.md` §0).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Profile {
-    /// v0.2.0: the paper's. RRTConnect learns its range too; time budgets.
-    Paper,
-    /// v0.3.0: RRTConnect's range fixed per robot; iteration budgets.
-    Package,
-}
-
-/// The time budget of an environment in the paper profile.
-fn seconds(env: Env) -> f64 {
-    match env {
-        Env::Cage => 1.0,
-        Env::Bookshelf => 2.0,
-        Env::Table => 3.0,
-    }
-}
-
-/// The iteration budget of the package profile.
-fn iterations(env: Env, planner: PlannerKind) -> u64 {
-    let base = match env {
-        Env::Cage => 1000,
-        Env::Bookshelf => 3000,
-        Env::Table => 5000,
-    };
-    match planner {
-        PlannerKind::RrtConnect => base,
-        PlannerKind::Lbkpiece1 => 2 * base,
-    }
-}
-
-/// The OPOF paper's Table 2 for the paper profile under its time budgets
-/// (`docs/original/sbmp.md` §13): (env, planner, GC objective, GC hours, SMAC objective,
-/// SMAC hours), 100K calls on 16 workers.
-const PAPER_TABLE: [(Env, PlannerKind, f64, f64, f64, f64); 6] = [
-    (Env::Cage, PlannerKind::RrtConnect, -0.473, 1.1, -0.604, 3.0),
-    (Env::Cage, PlannerKind::Lbkpiece1, -0.695, 1.5, -0.619, 2.3),
-    (
-        Env::Bookshelf,
-        PlannerKind::RrtConnect,
-        -1.21,
-        2.4,
-        -1.31,
-        4.9,
-    ),
-    (
-        Env::Bookshelf,
-        PlannerKind::Lbkpiece1,
-        -1.09,
-        2.2,
-        -1.04,
-        3.6,
-    ),
-    (Env::Table, PlannerKind::RrtConnect, -1.24, 2.7, -2.05, 6.4),
-    (Env::Table, PlannerKind::Lbkpiece1, -2.88, 6.1, -2.92, 8.1),
-];
+use crate::profile::{self, iterations, package_range, seconds};
+pub use crate::profile::{PlannerKind, Profile};
 
 /// What every problem set and planner of a domain shares.
 struct Shared {
@@ -207,24 +144,10 @@ impl Shared {
     /// The paper's figures, for the paper profile under its time budget (the only
     /// setting they were measured in).
     fn paper_references(&self) -> Vec<Reference> {
-        if self.profile != Profile::Paper || !matches!(self.budget, Budget::Time(_)) {
-            return Vec::new();
+        match self.profile == Profile::Paper && matches!(self.budget, Budget::Time(_)) {
+            true => profile::paper_references(self.env, self.planner),
+            false => Vec::new(),
         }
-        PAPER_TABLE
-            .iter()
-            .filter(|row| row.0 == self.env && row.1 == self.planner)
-            .flat_map(|&(_, _, gc, gc_hours, smac, smac_hours)| {
-                [("gc", gc, gc_hours), ("smac", smac, smac_hours)]
-            })
-            .map(|(algorithm, objective, hours)| Reference {
-                source: "OPOF paper, Table 2".into(),
-                algorithm: algorithm.into(),
-                objective,
-                calls: 100_000,
-                workers: 16,
-                hours: Some(hours),
-            })
-            .collect()
     }
 
     /// The planner's default settings as a point of [`spaces`](Self::spaces): OMPL's
@@ -739,15 +662,6 @@ impl Planner for SbmpPlanner {
         outcome.artifact =
             Some(serde_json::to_vec(&solution.path).map_err(|e| Error::new(e.to_string()))?);
         Ok(outcome)
-    }
-}
-
-/// The package profile's fixed RRTConnect range (0 means OMPL's automatic range).
-fn package_range(env: Env) -> f64 {
-    match env {
-        Env::Cage => 0.0,
-        Env::Bookshelf => 0.7611,
-        Env::Table => 0.5,
     }
 }
 

@@ -11,6 +11,7 @@ pub mod domain;
 pub mod env;
 pub mod motion;
 pub mod planner;
+pub mod profile;
 pub mod render;
 pub mod robot;
 pub mod space;
