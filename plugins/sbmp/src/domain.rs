@@ -29,8 +29,11 @@ use crate::{
     robot::{source::RobotSource, Setup},
 };
 
-use crate::profile::{self, iterations, package_range, seconds};
 pub use crate::profile::{PlannerKind, Profile};
+use crate::{
+    parameters,
+    profile::{self, iterations, package_range, seconds},
+};
 
 /// What every problem set and planner of a domain shares.
 struct Shared {
@@ -158,9 +161,7 @@ impl Shared {
     /// rows, so the second joint is the second).
     fn defaults(&self) -> Parameters {
         let d = self.maker.space.dim();
-        // A setting `lo + (hi − lo) · p` as its p.
-        let unit = |value: f64, lo: f64, hi: f64| ((value - lo) / (hi - lo)).clamp(0.0, 1.0) as f32;
-        let auto_range = unit(0.2 * self.maker.space.max_extent(), 0.01, 5.0);
+        let auto_range = parameters::RANGE.encode(0.2 * self.maker.space.max_extent());
         let weights = || {
             let k = self.experiences;
             opof_sdk::Tensor::new(vec![1, k], vec![1.0 / k as f32; k])
@@ -175,8 +176,9 @@ impl Shared {
             (PlannerKind::RrtConnect, Profile::Package) => vec![weights()],
             (PlannerKind::Lbkpiece1, _) => {
                 let ompl = lbkpiece::Settings::defaults(d);
-                let [border, valid] = [ompl.border_fraction, ompl.min_valid_path_fraction]
-                    .map(|v| unit(v, 0.001, 1.0));
+                let border = parameters::BORDER_FRACTION.encode(ompl.border_fraction);
+                let valid =
+                    parameters::MIN_VALID_PATH_FRACTION.encode(ompl.min_valid_path_fraction);
                 let projection = ompl
                     .projection
                     .concat()
@@ -621,7 +623,7 @@ impl Planner for SbmpPlanner {
         let solution = match s.planner {
             PlannerKind::RrtConnect => {
                 let (range, weights) = match s.profile {
-                    Profile::Paper => (0.01 + 4.99 * p[0].data[0] as f64, &p[1]),
+                    Profile::Paper => (parameters::RANGE.decode(p[0].data[0]), &p[1]),
                     Profile::Package => (package_range(s.env), &p[0]),
                 };
                 let weights: Vec<f64> = weights.row(0).iter().map(|&w| w as f64).collect();
@@ -633,10 +635,17 @@ impl Planner for SbmpPlanner {
             PlannerKind::Lbkpiece1 => {
                 let h = &p[0].data;
                 let w: Vec<f64> = p[1].data.iter().map(|&v| v as f64).collect();
+                let [range, border_fraction, min_valid_path_fraction] = parameters::LBKPIECE1
+                    .iter()
+                    .zip(h)
+                    .map(|(setting, &p)| setting.decode(p))
+                    .collect::<Vec<_>>()
+                    .try_into()
+                    .map_err(|_| Error::new("LBKPIECE1 needs three settings"))?;
                 let settings = lbkpiece::Settings {
-                    range: 0.01 + 4.99 * h[0] as f64,
-                    border_fraction: 0.001 + 0.999 * h[1] as f64,
-                    min_valid_path_fraction: 0.001 + 0.999 * h[2] as f64,
+                    range,
+                    border_fraction,
+                    min_valid_path_fraction,
                     projection: [w[..d].to_vec(), w[d..].to_vec()],
                 };
                 lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng)
@@ -710,12 +719,12 @@ mod tests {
         let paper = domain("SBMPHyp[Cage, RRTConnect]").unwrap().info();
         let p = paper.defaults.unwrap();
         // OMPL's automatic range for the UR5: a fifth of 6π.
-        assert!((0.01 + 4.99 * p.0[0].data[0] as f64 - 3.7699).abs() < 1e-4);
+        assert!((parameters::RANGE.decode(p.0[0].data[0]) - 3.7699).abs() < 1e-4);
         assert!(p.0[1].data.iter().all(|&w| (w - 0.02).abs() < 1e-7));
         let lbkpiece = domain("SBMPHyp[Cage, LBKPIECE1]").unwrap().info();
         let h = &lbkpiece.defaults.unwrap().0[0].data;
-        assert!((0.001 + 0.999 * h[1] as f64 - 0.9).abs() < 1e-6);
-        assert!((0.001 + 0.999 * h[2] as f64 - 0.5).abs() < 1e-6);
+        assert!((parameters::BORDER_FRACTION.decode(h[1]) - 0.9).abs() < 1e-6);
+        assert!((parameters::MIN_VALID_PATH_FRACTION.decode(h[2]) - 0.5).abs() < 1e-6);
     }
 
     #[test]

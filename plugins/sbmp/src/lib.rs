@@ -10,6 +10,7 @@ pub mod dataset;
 pub mod domain;
 pub mod env;
 pub mod motion;
+pub mod parameters;
 pub mod planner;
 pub mod profile;
 pub mod render;
