@@ -1,10 +1,10 @@
-//! `SBMPHyp[env, planner, ...]`: the domain the host loads. A planner call decodes the
-//! learned parameters (`docs/original/sbmp.md` §9), plans from the problem's start to its
-//! goal in its scene, and scores the result (`docs/original/sbmp.md` §11).
+//! `SBMPHyp[env, planner, ...]`: the domain the host loads. This module holds its
+//! arguments, its problem lists and what every call shares; `call` is one planner call
+//! (the settings decoded, the planner run, the result scored), `robots` the choice of
+//! the robot it plans for.
 
-use nalgebra::Isometry3;
 use std::{
-    path::{Path, PathBuf},
+    path::PathBuf,
     sync::{Arc, OnceLock},
     time::Duration,
 };
@@ -21,18 +21,21 @@ use crate::{
     collision::Contacts,
     dataset::{original_problems, Cache, Folder, Instance, List, Maker, Solved},
     env::{Env, Geometry},
-    planner::{
-        experience::{ExperienceSampler, Library},
-        lbkpiece, rrt_connect, Budget, Query, Termination,
-    },
+    planner::{experience::Library, lbkpiece, Budget},
     render,
-    robot::{source::RobotSource, Setup},
+    robot::source::RobotSource,
 };
+
+mod call;
+mod robots;
+
+use call::SbmpPlanner;
+use robots::{original_robot, robot_source};
 
 pub use crate::profile::{PlannerKind, Profile};
 use crate::{
     parameters,
-    profile::{self, iterations, package_range, seconds},
+    profile::{self, iterations, seconds},
 };
 
 /// What every problem set and planner of a domain shares.
@@ -372,87 +375,6 @@ impl DomainFactory for SbmpHyp {
     }
 }
 
-/// The robot of `SBMPHyp[env, ..., original=DIR]`: the original package's own description
-/// of the environment's robot, set up as ours (`docs/original/sbmp.md` §2.2). `original`
-/// replaces `data`, `robot` and the arguments that describe a robot file; the package's
-/// Bookshelf data was made with the package's shelf (`profile=package`).
-fn original_robot(args: &Args, env: Env, dir: &Path, profile: Profile) -> Result<RobotSource> {
-    let given = [
-        ("data", args.get::<Option<String>>("data")?.is_some()),
-        ("robot", args.get::<Option<String>>("robot")?.is_some()),
-        ("srdf", args.get::<Option<String>>("srdf")?.is_some()),
-        ("group", args.get::<Option<Vec<String>>>("group")?.is_some()),
-        ("tips", args.get::<Option<Vec<String>>>("tips")?.is_some()),
-        ("base", args.get::<Option<Vec<f64>>>("base")?.is_some()),
-    ];
-    if let Some((name, _)) = given.iter().find(|(_, g)| *g) {
-        bail!("original=DIR brings its own data and robot: leave out {name}=");
-    }
-    if env == Env::Bookshelf && profile == Profile::Paper {
-        bail!("the original package's Bookshelf problems stand on its lowered shelf: add profile=package");
-    }
-    if !original_problems(dir, env).is_dir() {
-        bail!(
-            "{} is not the unpacked opof_sbmp package (no datasets/{} in it): run plugins/sbmp/scripts/fetch-original.sh and pass the folder it prints",
-            dir.display(),
-            env.name()
-        );
-    }
-    Ok(RobotSource::original(env.robot(), dir))
-}
-
-/// The robot of `SBMPHyp[env, ..., robot=FILE, srdf=, group=, tips=, base=]`: the
-/// environment's own without `robot=`; else the file, set up as the environment's robot
-/// except where the arguments say otherwise (a given `group` holds no other joint).
-fn robot_source(args: &Args, env: Env) -> Result<RobotSource> {
-    let srdf: Option<String> = args.get("srdf")?;
-    let group: Option<Vec<String>> = args.get("group")?;
-    let tips: Option<Vec<String>> = args.get("tips")?;
-    let base: Option<Vec<f64>> = args.get("base")?;
-    let Some(urdf) = args.get::<Option<String>>("robot")? else {
-        if srdf.is_some() || group.is_some() || tips.is_some() || base.is_some() {
-            bail!("srdf, group, tips and base describe a robot file: pass robot=FILE.urdf too");
-        }
-        return Ok(RobotSource::Builtin(env.robot()));
-    };
-    let own = env.robot().setup();
-    let base = match base.as_deref() {
-        None => own.base,
-        Some(&[x, y, z]) => Isometry3::translation(x, y, z),
-        Some(&[x, y, z, roll, pitch, yaw]) => {
-            crate::robot::urdf::pose([x, y, z], [roll, pitch, yaw])
-        }
-        Some(other) => bail!(
-            "base takes [x, y, z] or [x, y, z, roll, pitch, yaw], got {} numbers",
-            other.len()
-        ),
-    };
-    let end_effectors = tips.unwrap_or(own.end_effectors.clone());
-    if end_effectors.len() != own.end_effectors.len() {
-        bail!(
-            "{} has IK targets for {} link(s), but tips names {}",
-            env.name(),
-            own.end_effectors.len(),
-            end_effectors.len()
-        );
-    }
-    let setup = Setup {
-        held: if group.is_some() {
-            Vec::new()
-        } else {
-            own.held
-        },
-        group: group.unwrap_or(own.group),
-        base,
-        end_effectors,
-    };
-    Ok(RobotSource::File {
-        urdf: urdf.into(),
-        srdf: srdf.map(Into::into),
-        setup,
-    })
-}
-
 impl SbmpHyp {
     /// Draws `problem` with the path of `outcome` (if any) through `draw`.
     fn picture<T>(
@@ -587,90 +509,6 @@ impl ProblemSet for Generated {
     fn get(&self, index: usize) -> Option<Problem> {
         let solved = self.shared.problem(List::Train, index).ok()?;
         self.shared.to_problem(index, &solved).ok()
-    }
-}
-
-/// One planner call per problem.
-struct SbmpPlanner {
-    shared: Arc<Shared>,
-}
-
-impl Planner for SbmpPlanner {
-    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
-        let s = &self.shared;
-        let spaces = s.spaces();
-        parameters.validate(&spaces)?;
-        let instance: Instance = serde_json::from_slice(&problem.payload)
-            .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
-        let d = s.maker.space.dim();
-        if instance.start.len() != d || instance.goal.len() != d {
-            bail!("the problem's start and goal need {d} joints");
-        }
-        let mut rng = SmallRng::seed_from_u64(seed);
-        let mut checker = s.maker.checker(&instance.scene)?;
-        let mut start = instance.start.clone();
-        let mut goal = instance.goal.clone();
-        s.maker.space.wrap(&mut start);
-        s.maker.space.wrap(&mut goal);
-        let mut stop = Termination::new(s.budget);
-        let mut query = Query {
-            space: &s.maker.space,
-            checker: &mut checker,
-            start,
-            goal,
-        };
-        let p = &parameters.0;
-        let solution = match s.planner {
-            PlannerKind::RrtConnect => {
-                let (range, weights) = match s.profile {
-                    Profile::Paper => (parameters::RANGE.decode(p[0].data[0]), &p[1]),
-                    Profile::Package => (package_range(s.env), &p[0]),
-                };
-                let weights: Vec<f64> = weights.row(0).iter().map(|&w| w as f64).collect();
-                let sampler = ExperienceSampler::new(s.library()?, &weights, s.sigma, false)?;
-                rrt_connect::solve(&mut query, range, &mut stop, &mut rng, |space, r, out| {
-                    sampler.sample(space, r, out)
-                })
-            }
-            PlannerKind::Lbkpiece1 => {
-                let h = &p[0].data;
-                let w: Vec<f64> = p[1].data.iter().map(|&v| v as f64).collect();
-                let [range, border_fraction, min_valid_path_fraction] = parameters::LBKPIECE1
-                    .iter()
-                    .zip(h)
-                    .map(|(setting, &p)| setting.decode(p))
-                    .collect::<Vec<_>>()
-                    .try_into()
-                    .map_err(|_| Error::new("LBKPIECE1 needs three settings"))?;
-                let settings = lbkpiece::Settings {
-                    range,
-                    border_fraction,
-                    min_valid_path_fraction,
-                    projection: [w[..d].to_vec(), w[d..].to_vec()],
-                };
-                lbkpiece::solve(&mut query, &settings, &mut stop, &mut rng)
-            }
-        };
-        let seconds = (stop.elapsed() * 1000.0).round() / 1000.0;
-        let objective = match (s.budget, solution.success) {
-            (Budget::Time(_), true) => -seconds,
-            (Budget::Time(t), false) => -t.as_secs_f64(),
-            (Budget::Iterations(b), true) => -(solution.iterations as f64) / b as f64,
-            (Budget::Iterations(_), false) => -1.0,
-        };
-        let length = solution.length(&s.maker.space);
-        let mut outcome = Outcome::new(objective)
-            .with_metric("success", if solution.success { 1.0 } else { 0.0 })
-            .with_metric("iterations", solution.iterations as f64)
-            .with_metric("checks", checker.checks() as f64);
-        if solution.success {
-            outcome = outcome
-                .with_metric("time", seconds)
-                .with_metric("length", length);
-        }
-        outcome.artifact =
-            Some(serde_json::to_vec(&solution.path).map_err(|e| Error::new(e.to_string()))?);
-        Ok(outcome)
     }
 }
 
