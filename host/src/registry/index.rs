@@ -185,7 +185,12 @@ impl Index {
                 ))),
             };
         };
-        let index: Index = serde_json::from_slice(&bytes).map_err(|e| {
+        Index::parse(&bytes, &shown)
+    }
+
+    /// Reads an index document's bytes; `shown` names where they came from.
+    pub fn parse(bytes: &[u8], shown: &str) -> Result<Index> {
+        let index: Index = serde_json::from_slice(bytes).map_err(|e| {
             Error::new(format!(
                 "{shown} is not an opof plugin index ({e}): check the index address"
             ))
