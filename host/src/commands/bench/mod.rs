@@ -389,7 +389,8 @@ pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
             .filter(|dirs| !dirs.is_empty())
             .collect();
         if !drawn.is_empty() {
-            let stem = args.out.join("plots").join(path_safe(&info.spec));
+            // Dots would be taken for the start of an extension.
+            let stem = (args.out.join("plots")).join(path_safe(&info.spec).replace('.', "_"));
             match args.seeds > 1 {
                 true => super::plot::bands(&drawn, &stem)?,
                 false => super::plot::run(&drawn.concat(), &stem)?,
