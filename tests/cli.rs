@@ -8,11 +8,13 @@ use support::{arg, command, fails, library, ok, output};
 fn list_shows_both_domains_and_random_search_with_their_libraries() {
     let text = ok(&["list"]);
     assert!(
-        text.contains("RandomWalk2D[size, bounce=false, count=1000, data_seed=0, data=none]"),
+        text.contains(
+            "RandomWalk2D[size, bounce=false, count=1000, data_seed=0, data=none, original=none]"
+        ),
         "{text}"
     );
     assert!(
-        text.contains("Maze2D[size, pool=0, count=1000, data_seed=0, data=none]"),
+        text.contains("Maze2D[size, pool=0, count=1000, data_seed=0, data=none, original=none]"),
         "{text}"
     );
     assert!(text.contains("random[batch=50]"), "{text}");

@@ -49,20 +49,14 @@ impl PluginLibrary {
     /// Each library is opened through its own header, so any number of plugins load
     /// side by side.
     pub fn open(path: &Path) -> Result<Self> {
-        // The dynamic loader searches its own library path for a name without a
-        // directory; a relative path given here means the current directory.
-        let absolute;
-        let path = match path.is_relative() {
-            true => {
-                absolute = std::path::absolute(path)
-                    .map_err(|e| Error::new(format!("cannot locate {}: {e}", path.display())))?;
-                absolute.as_path()
-            }
-            false => path,
-        };
         let shown = path.display();
         super::check_library_file(path)?;
-        let header = lib_header_from_path(path).map_err(|e| describe(path, e))?;
+        // The dynamic loader searches its own library path for a name without a
+        // directory; a relative path given here means the current directory. Messages
+        // name the path as it was given.
+        let absolute = std::path::absolute(path)
+            .map_err(|e| Error::new(format!("cannot locate {shown}: {e}")))?;
+        let header = lib_header_from_path(&absolute).map_err(|e| describe(path, e))?;
         let module = header
             .init_root_module::<PluginModRef>()
             .map_err(|e| describe(path, e))?;
@@ -73,7 +67,7 @@ impl PluginLibrary {
             ))
         })?;
         Ok(PluginLibrary {
-            path: path.to_path_buf(),
+            path: absolute,
             manifest,
             module,
         })
