@@ -8,7 +8,7 @@ use opof_sdk::{Error, Result, Split};
 
 use crate::{
     broker::BrokerSettings,
-    commands::{self, default_workers},
+    commands::{self, cpus},
     discovery::{search_dirs, Plugins},
     registry::Registry,
 };
@@ -495,7 +495,7 @@ pub fn run(args: Vec<String>) -> Result<String> {
         }
         found
     };
-    let workers = |w: Option<usize>| w.unwrap_or_else(default_workers);
+    let workers = |w: Option<usize>| w.unwrap_or_else(cpus);
     match cli.command {
         Some(Command::List { json }) => Ok(commands::list::run(&discover(), json)),
         Some(Command::Probe {

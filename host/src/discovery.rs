@@ -255,21 +255,18 @@ impl Plugins {
             Some(rest) if !rest.starts_with("opof_") => format!("{prefix}opof_{rest}"),
             _ => file.to_string(),
         };
-        let named = |l: &&PluginLibrary| {
-            let name = l.path().file_name().and_then(|n| n.to_str());
+        let named = |path: &Path| {
+            let name = path.file_name().and_then(|n| n.to_str());
             name == Some(file) || name == Some(long.as_str())
         };
-        if let Some(found) = self.libraries.iter().find(named) {
+        if let Some(found) = self.libraries.iter().find(|l| named(l.path())) {
             return Ok(found);
         }
         let also = match long == file {
             true => String::new(),
             false => format!(" or {long}"),
         };
-        let skipped = self.skipped.iter().find(|(path, _)| {
-            let name = path.file_name().and_then(|n| n.to_str());
-            name == Some(file) || name == Some(long.as_str())
-        });
+        let skipped = self.skipped.iter().find(|(path, _)| named(path));
         Err(match skipped {
             Some((_, why)) => Error::new(format!("{file}: {why}")),
             None => Error::new(format!(

@@ -38,12 +38,6 @@ pub fn cpus() -> usize {
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
-/// The number of workers when `--workers` is not given and no learner needs CPUs of
-/// its own: [`cpus`].
-pub fn default_workers() -> usize {
-    cpus()
-}
-
 /// A domain created from a `--domain` argument, with the library it came from.
 pub fn open_domain(
     plugins: &Plugins,

@@ -222,10 +222,9 @@ pub fn search(index: Option<&str>, text: &str, json: bool) -> Result<String> {
     let location = index::locate(index)?;
     let index = Index::fetch(&location)?;
     let mut found = index.search(text);
-    let version = |r: &Release| Version::parse(&r.manifest.plugin.version).ok();
     found.sort_by(|a, b| {
         (a.manifest.plugin.plugin.cmp(&b.manifest.plugin.plugin))
-            .then_with(|| version(b).cmp(&version(a)))
+            .then_with(|| b.version().cmp(&a.version()))
     });
     let rows: Vec<Found> = found
         .iter()

@@ -11,10 +11,7 @@
 //! the publishers' signatures. `opof-host plugin publish` writes an index directory;
 //! `plugin search | install | update` read one over HTTP(S) or from a path.
 
-use std::{
-    io::Write,
-    path::{Path, PathBuf},
-};
+use std::path::{Path, PathBuf};
 
 use opof_sdk::{abi::SDK_VERSION, Error, Result};
 use semver::Version;
@@ -100,7 +97,8 @@ impl Release {
         }
     }
 
-    fn version(&self) -> Option<Version> {
+    /// Its version, if it is a semantic version.
+    pub fn version(&self) -> Option<Version> {
         Version::parse(&self.manifest.plugin.version).ok()
     }
 
@@ -353,24 +351,15 @@ pub fn publish(
     };
     let target = dir.join(&release.file);
     if !target.is_file() || outcome == Published::Added {
-        write_atomic(&target, &bytes).map_err(|e| io("write", &target, e))?;
+        crate::run_dir::write_atomic(&target, &bytes)?;
     }
     if outcome != Published::Unchanged {
         let mut json = serde_json::to_vec_pretty(&index).expect("plain data");
         json.push(b'\n');
         let path = dir.join(INDEX_FILE);
-        write_atomic(&path, &json).map_err(|e| io("write", &path, e))?;
+        crate::run_dir::write_atomic(&path, &json)?;
     }
     Ok((release, outcome))
-}
-
-/// Writes `bytes` to a temporary file beside `path`, then renames it into place.
-fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let temp = path.with_extension(format!("tmp-{}", std::process::id()));
-    let mut file = std::fs::File::create(&temp)?;
-    file.write_all(bytes)?;
-    file.sync_all()?;
-    std::fs::rename(&temp, path)
 }
 
 #[cfg(test)]

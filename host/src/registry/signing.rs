@@ -16,7 +16,7 @@ use ed25519_dalek::{Signature, Signer, SigningKey, Verifier, VerifyingKey};
 use opof_sdk::{Error, Result};
 use serde::{Deserialize, Serialize};
 
-use super::package::sha256_hex;
+use super::package::{hex, sha256_hex};
 
 /// The first word of a public key file.
 const PUBLIC_TAG: &str = "opof-ed25519";
@@ -66,10 +66,6 @@ pub enum Verdict {
 /// The statement a publisher signs for one package.
 pub fn statement(plugin: &str, version: &str, target: &str, archive_sha256: &str) -> String {
     format!("{STATEMENT_TAG}\n{plugin}\n{version}\n{target}\n{archive_sha256}\n")
-}
-
-fn hex(bytes: &[u8]) -> String {
-    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 fn unhex<const N: usize>(text: &str) -> Option<[u8; N]> {

@@ -191,7 +191,7 @@ fn budget(
     let like = paper.as_ref().or(references.first());
     let full = like.map_or(DEFAULT_CALLS, |r| r.calls);
     let calls = ((full as f64 * scale).round() as u64).max(MIN_CALLS);
-    let cpus = super::default_workers();
+    let cpus = super::cpus();
     let workers = workers.unwrap_or_else(|| like.map_or(cpus, |r| r.workers.min(cpus)));
     (paper, calls, workers.max(1))
 }
@@ -445,7 +445,7 @@ fn table(args: &BenchArgs, rows: &[Row], plots: &[(String, PathBuf)]) -> String 
          time are those of one run. Paper times are training hours on a 24-thread CPU and \
          an RTX 3060.\n",
         args.scale,
-        super::default_workers(),
+        super::cpus(),
         crate::registry::HOST_TARGET,
     );
     out.push_str("| domain | algorithm | paper | ours | ± 95 % | seeds | uniform random | defaults | calls | workers | wall | paper time |\n");
