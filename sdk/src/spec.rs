@@ -147,6 +147,15 @@ pub struct Arg {
     pub value: Value,
 }
 
+impl fmt::Display for Arg {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match &self.key {
+            Some(key) => write!(f, "{key}={}", self.value),
+            None => write!(f, "{}", self.value),
+        }
+    }
+}
+
 /// A parsed spec string, not yet checked against a signature.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Spec {
@@ -369,6 +378,9 @@ pub struct Signature {
     pub doc: String,
     /// The parameters, in positional order.
     pub params: Vec<Param>,
+    /// What further arguments are, if the signature takes them ([`Signature::rest`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rest: Option<String>,
 }
 
 impl Signature {
@@ -378,6 +390,7 @@ impl Signature {
             name: name.into(),
             doc: doc.into(),
             params: Vec::new(),
+            rest: None,
         }
     }
 
@@ -406,15 +419,34 @@ impl Signature {
         self
     }
 
+    /// Takes further arguments after the declared ones, positional or keyword, which
+    /// [`Args::rest`] hands on unbound: for a domain that runs another's code with its
+    /// own signature (`py[module:Class, 11, bounce=true]`). `doc` says what they are.
+    pub fn rest(mut self, doc: impl Into<String>) -> Self {
+        self.rest = Some(doc.into());
+        self
+    }
+
     /// Checks `spec` against this signature: the name, positional arguments in
-    /// order, keywords by name, required ones present, none twice.
+    /// order, keywords by name, required ones present, none twice. With
+    /// [`rest`](Self::rest), arguments beyond the declared ones are kept, in order, in
+    /// [`Args::rest`].
     pub fn bind(&self, spec: &Spec) -> Result<Args> {
         if spec.name != self.name {
             crate::bail!("expected a spec for {}, got '{}'", self.name, spec.name);
         }
         let mut values: Vec<Option<Value>> = vec![None; self.params.len()];
+        let mut rest = Vec::new();
         let mut positional = 0;
         for arg in &spec.args {
+            let declared = match &arg.key {
+                None => positional < self.params.len(),
+                Some(key) => self.params.iter().any(|p| &p.name == key),
+            };
+            if !declared && self.rest.is_some() {
+                rest.push(arg.clone());
+                continue;
+            }
             let index = match &arg.key {
                 None => {
                     if positional >= self.params.len() {
@@ -466,6 +498,7 @@ impl Signature {
         Ok(Args {
             name: self.name.clone(),
             args: bound,
+            rest,
         })
     }
 
@@ -478,20 +511,19 @@ impl Signature {
 impl fmt::Display for Signature {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.name)?;
-        if self.params.is_empty() {
+        if self.params.is_empty() && self.rest.is_none() {
             return Ok(());
         }
-        f.write_str("[")?;
-        for (i, p) in self.params.iter().enumerate() {
-            if i > 0 {
-                f.write_str(", ")?;
-            }
-            match &p.default {
-                None => f.write_str(&p.name)?,
-                Some(d) => write!(f, "{}={d}", p.name)?,
-            }
+        let mut parts: Vec<String> = (self.params.iter())
+            .map(|p| match &p.default {
+                None => p.name.clone(),
+                Some(d) => format!("{}={d}", p.name),
+            })
+            .collect();
+        if self.rest.is_some() {
+            parts.push("...".into());
         }
-        f.write_str("]")
+        write!(f, "[{}]", parts.join(", "))
     }
 }
 
@@ -508,6 +540,7 @@ struct BoundArg {
 pub struct Args {
     name: String,
     args: Vec<BoundArg>,
+    rest: Vec<Arg>,
 }
 
 impl Args {
@@ -533,9 +566,34 @@ impl Args {
         })
     }
 
+    /// The arguments beyond the declared ones, as written, for a signature that takes
+    /// them ([`Signature::rest`]); empty otherwise.
+    pub fn rest(&self) -> &[Arg] {
+        &self.rest
+    }
+
     /// The canonical form: required parameters positionally, then the keyword
-    /// parameters that differ from their defaults, in signature order.
+    /// parameters that differ from their defaults, in signature order, then the
+    /// [`rest`](Self::rest) as written.
     pub fn canonical(&self) -> String {
+        self.canonical_with(self.rest.iter().map(Arg::to_string).collect())
+    }
+
+    /// The canonical form with `rest` in place of the further arguments: for a domain
+    /// that binds them to a signature of its own and writes that binding's canonical
+    /// arguments instead ([`Args::canonical_args`]).
+    pub fn canonical_with(&self, rest: Vec<String>) -> String {
+        let mut parts = self.canonical_args();
+        parts.extend(rest);
+        if parts.is_empty() {
+            self.name.clone()
+        } else {
+            format!("{}[{}]", self.name, parts.join(", "))
+        }
+    }
+
+    /// The declared arguments of the canonical form, each as written there.
+    pub fn canonical_args(&self) -> Vec<String> {
         let mut parts = Vec::new();
         for a in &self.args {
             if a.required {
@@ -544,11 +602,7 @@ impl Args {
                 parts.push(format!("{}={}", a.name, a.value));
             }
         }
-        if parts.is_empty() {
-            self.name.clone()
-        } else {
-            format!("{}[{}]", self.name, parts.join(", "))
-        }
+        parts
     }
 }
 
@@ -600,6 +654,13 @@ impl FromValue for bool {
             Value::Bool(b) => Some(*b),
             _ => None,
         }
+    }
+}
+
+impl FromValue for Value {
+    const EXPECTED: &'static str = "a value";
+    fn from_value(value: &Value) -> Option<Self> {
+        Some(value.clone())
     }
 }
 
@@ -760,5 +821,26 @@ mod tests {
                 .unwrap(),
             None
         );
+    }
+
+    #[test]
+    fn a_signature_with_a_rest_keeps_what_it_does_not_declare() {
+        let s = Signature::new("py", "a Python domain")
+            .required("class", "MODULE:CLASS")
+            .rest("the class's own arguments");
+        assert_eq!(s.to_string(), "py[class, ...]");
+        let args = s.parse("py[grid:Walk, 11, bounce=true]").unwrap();
+        assert_eq!(args.get::<String>("class").unwrap(), "grid:Walk");
+        let rest: Vec<String> = args.rest().iter().map(|a| a.to_string()).collect();
+        assert_eq!(rest, ["11", "bounce=true"]);
+        assert_eq!(args.canonical(), "py[grid:Walk, 11, bounce=true]");
+        assert_eq!(args.canonical_with(vec!["12".into()]), "py[grid:Walk, 12]");
+        let json = serde_json::to_string(&s).unwrap();
+        assert_eq!(serde_json::from_str::<Signature>(&json).unwrap(), s);
+        // Without a rest, the same arguments are refused.
+        let plain = Signature::new("py", "").required("class", "");
+        assert!(plain.parse("py[grid:Walk, 11]").is_err());
+        assert!(plain.parse("py[grid:Walk, bounce=true]").is_err());
+        assert!(plain.to_string() == "py[class]");
     }
 }

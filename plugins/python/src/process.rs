@@ -1,0 +1,161 @@
+//! One Python worker process: started with the bundled `opof_rs` package on its path,
+//! spoken to in [`Frame`]s, killed when dropped.
+
+use std::{
+    io::{BufRead, BufReader, BufWriter, Write},
+    os::unix::process::CommandExt,
+    path::PathBuf,
+    process::{Child, ChildStdin, ChildStdout, Command, Stdio},
+    sync::{mpsc, Arc, Mutex},
+    time::Duration,
+};
+
+use opof_sdk::{Error, Result};
+
+use crate::{package, wire::Frame};
+
+/// The interpreter the workers run: `OPOF_PYTHON` (the `python` of a virtual
+/// environment, say), else `python3` on the `PATH`.
+pub fn interpreter() -> PathBuf {
+    std::env::var_os("OPOF_PYTHON")
+        .filter(|v| !v.is_empty())
+        .map_or_else(|| PathBuf::from("python3"), PathBuf::from)
+}
+
+/// A running worker.
+pub struct PythonProcess {
+    child: Child,
+    input: BufWriter<ChildStdin>,
+    output: BufReader<ChildStdout>,
+    /// The last line the process wrote to standard error (everything it writes there
+    /// is passed on to ours).
+    last_error_line: Arc<Mutex<String>>,
+    stderr_done: mpsc::Receiver<()>,
+    alive: bool,
+}
+
+impl PythonProcess {
+    /// Starts `python -m opof_rs._worker`.
+    pub fn start() -> Result<Self> {
+        let python = interpreter();
+        let package = package::bundled()?;
+        let mut path = std::ffi::OsString::from(package);
+        if let Some(user) = std::env::var_os("PYTHONPATH").filter(|p| !p.is_empty()) {
+            path.push(":");
+            path.push(user);
+        }
+        let mut command = Command::new(&python);
+        command
+            .args(["-m", "opof_rs._worker"])
+            .env("PYTHONPATH", path)
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped());
+        // SAFETY: prctl is async-signal-safe and touches no memory of the parent. It
+        // asks the kernel to kill the worker when the thread that started it ends
+        // (with its process, or when a host that timed a call out kills it), so that
+        // a planner stuck in Python never outlives the run.
+        unsafe {
+            command.pre_exec(|| {
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+                Ok(())
+            });
+        }
+        let mut child = command.spawn().map_err(|e| {
+            Error::new(format!(
+                "cannot start the Python interpreter {} ({e}): install python3 with NumPy, or set OPOF_PYTHON to your environment's python",
+                python.display()
+            ))
+        })?;
+        let (last_error_line, stderr_done) = pass_on_stderr(&mut child);
+        Ok(PythonProcess {
+            input: BufWriter::new(child.stdin.take().expect("piped")),
+            output: BufReader::new(child.stdout.take().expect("piped")),
+            child,
+            last_error_line,
+            stderr_done,
+            alive: true,
+        })
+    }
+
+    /// Whether the process still answers: false once it died or broke the protocol.
+    pub fn is_alive(&self) -> bool {
+        self.alive
+    }
+
+    /// Sends a request and reads the reply. A reply that reports a Python error is an
+    /// `Err` with that error and leaves the process usable; a process that died or
+    /// sent garbage is an `Err` saying so, and [`is_alive`](Self::is_alive) turns false.
+    pub fn call(&mut self, request: &Frame) -> Result<Frame> {
+        if !self.alive {
+            return Err(Error::new("the Python worker process is gone"));
+        }
+        let reply = match request.write(&mut self.input) {
+            Ok(()) => Frame::read(&mut self.output),
+            Err(_) => Ok(None),
+        };
+        match reply {
+            Ok(Some(frame)) => frame.check(),
+            Ok(None) => {
+                self.alive = false;
+                Err(self.death())
+            }
+            Err(e) => {
+                self.alive = false;
+                let _ = self.child.kill();
+                Err(e)
+            }
+        }
+    }
+
+    /// Why the process ended: its exit status and the last line it wrote to standard
+    /// error (the Python traceback's, if it raised).
+    fn death(&mut self) -> Error {
+        let status = self.child.wait();
+        let _ = self.stderr_done.recv_timeout(Duration::from_secs(2));
+        let last = self
+            .last_error_line
+            .lock()
+            .map(|l| l.clone())
+            .unwrap_or_default();
+        let status = match status {
+            Ok(s) => s.to_string(),
+            Err(e) => format!("its status is unknown: {e}"),
+        };
+        if last.is_empty() {
+            Error::new(format!("the Python worker process ended ({status})"))
+        } else {
+            Error::new(format!(
+                "the Python worker process ended ({status}): {last}"
+            ))
+        }
+    }
+}
+
+impl Drop for PythonProcess {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Copies the child's standard error to ours line by line, keeping the last line.
+fn pass_on_stderr(child: &mut Child) -> (Arc<Mutex<String>>, mpsc::Receiver<()>) {
+    let last = Arc::new(Mutex::new(String::new()));
+    let (done, finished) = mpsc::channel();
+    if let Some(stderr) = child.stderr.take() {
+        let last = Arc::clone(&last);
+        std::thread::spawn(move || {
+            for line in BufReader::new(stderr).lines().map_while(|l| l.ok()) {
+                let _ = writeln!(std::io::stderr(), "{line}");
+                if !line.trim().is_empty() {
+                    if let Ok(mut slot) = last.lock() {
+                        *slot = line.trim().to_string();
+                    }
+                }
+            }
+            let _ = done.send(());
+        });
+    }
+    (last, finished)
+}

@@ -1,0 +1,235 @@
+//! The frames the plugin and its Python worker processes exchange (the other end is
+//! `python/opof_rs/_worker.py`).
+//!
+//! A frame is a little-endian `u32`, the length of a JSON header, the header, then the
+//! binary blobs whose lengths the header lists under `"blobs"`. Tensors travel as
+//! `{"shape": [...], "blob": i}` with their values as little-endian `f32` in blob `i`;
+//! a problem's payload is a blob of its own. A reply has `"ok"`, and `"error"` (the
+//! last line of the Python traceback) when the request failed.
+
+use std::io::{Read, Write};
+
+use opof_sdk::{bail, Error, Outcome, Problem, Result, Tensor};
+use serde_json::{json, Value as Json};
+
+/// The protocol version both ends check in their first exchange.
+pub const PROTOCOL: u32 = 1;
+
+/// The largest header accepted: far above any real one, so that a corrupt length
+/// cannot make the plugin allocate without bound.
+const MAX_HEADER: usize = 64 << 20;
+
+/// The largest blob accepted.
+const MAX_BLOB: u64 = 1 << 32;
+
+/// A frame: its header and blobs.
+#[derive(Debug, Default, PartialEq)]
+pub struct Frame {
+    /// The JSON header (without `"blobs"` on the way out: [`Frame::write`] adds it).
+    pub header: Json,
+    /// The blobs, in order.
+    pub blobs: Vec<Vec<u8>>,
+}
+
+impl Frame {
+    /// A request with no blobs yet.
+    pub fn request(header: Json) -> Self {
+        Frame {
+            header,
+            blobs: Vec::new(),
+        }
+    }
+
+    /// Adds a blob and returns its index.
+    pub fn blob(&mut self, bytes: Vec<u8>) -> usize {
+        self.blobs.push(bytes);
+        self.blobs.len() - 1
+    }
+
+    /// Adds a tensor's values as a blob and returns its JSON reference.
+    pub fn tensor(&mut self, tensor: &Tensor) -> Json {
+        let bytes = tensor.data.iter().flat_map(|v| v.to_le_bytes()).collect();
+        json!({"shape": tensor.shape, "blob": self.blob(bytes)})
+    }
+
+    /// Adds a problem (its features and payload as blobs) and returns its JSON form.
+    pub fn problem(&mut self, problem: &Problem) -> Json {
+        let features: Vec<Json> = problem.features.iter().map(|t| self.tensor(t)).collect();
+        json!({
+            "id": problem.id,
+            "features": features,
+            "payload": self.blob(problem.payload.clone()),
+        })
+    }
+
+    /// Writes the frame.
+    pub fn write(&self, out: &mut impl Write) -> std::io::Result<()> {
+        let mut header = self.header.clone();
+        if let Json::Object(map) = &mut header {
+            let lengths = self.blobs.iter().map(|b| json!(b.len())).collect();
+            map.insert("blobs".into(), Json::Array(lengths));
+        }
+        let text = serde_json::to_vec(&header).map_err(std::io::Error::other)?;
+        out.write_all(&(text.len() as u32).to_le_bytes())?;
+        out.write_all(&text)?;
+        for blob in &self.blobs {
+            out.write_all(blob)?;
+        }
+        out.flush()
+    }
+
+    /// Reads a frame; `Ok(None)` at the end of the stream before a frame begins.
+    pub fn read(input: &mut impl Read) -> Result<Option<Frame>> {
+        let mut length = [0u8; 4];
+        let mut filled = 0;
+        while filled < 4 {
+            match input.read(&mut length[filled..]) {
+                Ok(0) if filled == 0 => return Ok(None),
+                Ok(0) => bail!("the Python worker's reply is cut short"),
+                Ok(n) => filled += n,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+                Err(e) => bail!("cannot read from the Python worker: {e}"),
+            }
+        }
+        let length = u32::from_le_bytes(length) as usize;
+        if length > MAX_HEADER {
+            bail!("the Python worker sent a header of {length} bytes: is something else writing to its standard output?");
+        }
+        let mut text = vec![0; length];
+        read_all(input, &mut text)?;
+        let header: Json = serde_json::from_slice(&text).map_err(|e| {
+            Error::new(format!("the Python worker sent a header that is not JSON ({e}): is something else writing to its standard output?"))
+        })?;
+        let mut blobs = Vec::new();
+        for length in header["blobs"].as_array().into_iter().flatten() {
+            let length = length
+                .as_u64()
+                .filter(|&n| n <= MAX_BLOB)
+                .ok_or_else(|| Error::new("the Python worker sent a bad blob length"))?;
+            let mut blob = vec![0; length as usize];
+            read_all(input, &mut blob)?;
+            blobs.push(blob);
+        }
+        Ok(Some(Frame { header, blobs }))
+    }
+
+    /// The header's `"error"` as an `Err` if the request failed.
+    pub fn check(self) -> Result<Frame> {
+        match self.header["ok"].as_bool() {
+            Some(true) => Ok(self),
+            _ => Err(Error::new(
+                self.header["error"]
+                    .as_str()
+                    .unwrap_or("the Python worker sent a reply without \"ok\""),
+            )),
+        }
+    }
+
+    /// The tensor a JSON reference of this frame points at.
+    pub fn read_tensor(&self, reference: &Json) -> Result<Tensor> {
+        let bad = || Error::new(format!("the Python worker sent a bad tensor {reference}"));
+        let shape: Vec<usize> =
+            serde_json::from_value(reference["shape"].clone()).map_err(|_| bad())?;
+        let bytes = self.blob_at(&reference["blob"]).ok_or_else(bad)?;
+        if bytes.len() % 4 != 0 {
+            return Err(bad());
+        }
+        let data = (bytes.chunks_exact(4))
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect();
+        Tensor::new(shape, data)
+    }
+
+    /// The problem a JSON form of this frame describes.
+    pub fn read_problem(&self, problem: &Json) -> Result<Problem> {
+        let bad = || Error::new("the Python worker sent a bad problem");
+        let features = (problem["features"].as_array().ok_or_else(bad)?)
+            .iter()
+            .map(|t| self.read_tensor(t))
+            .collect::<Result<_>>()?;
+        Ok(Problem {
+            id: problem["id"].as_u64().ok_or_else(bad)?,
+            features,
+            payload: self.blob_at(&problem["payload"]).ok_or_else(bad)?.to_vec(),
+        })
+    }
+
+    /// The outcome of a `plan` reply.
+    pub fn read_outcome(&self) -> Result<Outcome> {
+        let objective = self.header["objective"]
+            .as_f64()
+            .ok_or_else(|| Error::new("the Python worker's reply has no objective"))?;
+        if !objective.is_finite() {
+            bail!("the Python planner's objective is {objective}, not a finite number");
+        }
+        let metrics = serde_json::from_value(self.header["metrics"].clone())
+            .map_err(|_| Error::new("the Python worker's metrics are not [name, value] pairs"))?;
+        Ok(Outcome {
+            objective,
+            metrics,
+            artifact: None,
+        })
+    }
+
+    fn blob_at(&self, index: &Json) -> Option<&[u8]> {
+        self.blobs.get(index.as_u64()? as usize).map(Vec::as_slice)
+    }
+}
+
+fn read_all(input: &mut impl Read, buffer: &mut [u8]) -> Result<()> {
+    input
+        .read_exact(buffer)
+        .map_err(|e| Error::new(format!("the Python worker's reply is cut short ({e})")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frames_round_trip_with_their_blobs() {
+        let mut frame = Frame::request(json!({"op": "plan", "seed": 7}));
+        let problem = Problem {
+            id: 3,
+            features: vec![Tensor::new(vec![2, 2], vec![1.0, -2.5, 0.0, 4.0]).unwrap()],
+            payload: vec![9, 8, 7],
+        };
+        let wire = frame.problem(&problem);
+        frame.header["problem"] = wire.clone();
+        let mut bytes = Vec::new();
+        frame.write(&mut bytes).unwrap();
+        let back = Frame::read(&mut bytes.as_slice()).unwrap().unwrap();
+        assert_eq!(back.header["seed"], 7);
+        assert_eq!(back.header["blobs"], json!([16, 3]));
+        assert_eq!(back.read_problem(&back.header["problem"]).unwrap(), problem);
+        assert_eq!(Frame::read(&mut &[][..]).unwrap(), None);
+    }
+
+    #[test]
+    fn damaged_frames_are_errors() {
+        let mut bytes = Vec::new();
+        Frame::request(json!({"ok": true}))
+            .write(&mut bytes)
+            .unwrap();
+        for cut in 1..bytes.len() {
+            assert!(Frame::read(&mut &bytes[..cut]).is_err(), "cut at {cut}");
+        }
+        let huge = (u32::MAX).to_le_bytes();
+        assert!(Frame::read(&mut &huge[..]).is_err());
+        let text = b"hello world";
+        let mut framed = (text.len() as u32).to_le_bytes().to_vec();
+        framed.extend_from_slice(text);
+        let e = Frame::read(&mut framed.as_slice()).unwrap_err().to_string();
+        assert!(e.contains("not JSON"), "{e}");
+    }
+
+    #[test]
+    fn replies_carry_errors_and_outcomes() {
+        let failed = Frame::request(json!({"ok": false, "error": "ValueError: no"}));
+        assert_eq!(failed.check().unwrap_err().to_string(), "ValueError: no");
+        let planned =
+            Frame::request(json!({"ok": true, "objective": -0.5, "metrics": [["steps", 3.0]]}));
+        let outcome = planned.check().unwrap().read_outcome().unwrap();
+        assert_eq!(outcome, Outcome::new(-0.5).with_metric("steps", 3.0));
+    }
+}
