@@ -29,7 +29,8 @@ pub struct ProbeReport {
     pub workers: usize,
     /// Wall-clock seconds of the calls.
     pub wall_s: f64,
-    /// Process CPU seconds of the calls (all threads).
+    /// CPU seconds of the calls: this process's threads and the processes it started
+    /// (isolated workers, a plugin's own planner processes).
     pub cpu_s: f64,
     /// Calls per wall-clock second.
     pub calls_per_s: f64,
@@ -106,7 +107,7 @@ pub fn probe(
         })
         .collect();
     progress.set_length(calls);
-    let cpu = cpu_time::ProcessTime::try_now().ok();
+    let cpu = super::cpu::tree_seconds();
     let wall = Instant::now();
     let tallies = pool.split(calls as usize, |w, planner, range| {
         let mut t = Tally {
@@ -145,9 +146,10 @@ pub fn probe(
     if let Some(e) = pool.fatal() {
         return Err(e);
     }
-    let cpu_s = cpu
-        .and_then(|c| c.try_elapsed().ok())
-        .map_or(f64::NAN, |d| d.as_secs_f64());
+    let cpu_s = match (cpu, super::cpu::tree_seconds()) {
+        (Some(before), Some(after)) => after - before,
+        _ => f64::NAN,
+    };
     progress.finish_and_clear();
     let mut total = Tally {
         n: 0,

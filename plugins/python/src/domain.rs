@@ -30,6 +30,7 @@ impl Setup {
                 json!({"op": "hello", "protocol": PROTOCOL, "class": self.class}),
             ))
             .map_err(|e| self.load_error(e))?;
+        process.pass_on_stderr();
         Ok((process, hello))
     }
 

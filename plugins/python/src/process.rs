@@ -27,9 +27,8 @@ pub struct PythonProcess {
     child: Child,
     input: BufWriter<ChildStdin>,
     output: BufReader<ChildStdout>,
-    /// The last line the process wrote to standard error (everything it writes there
-    /// is passed on to ours).
-    last_error_line: Arc<Mutex<String>>,
+    /// What the process wrote to standard error.
+    stderr: Arc<Mutex<Stderr>>,
     stderr_done: mpsc::Receiver<()>,
     alive: bool,
 }
@@ -67,15 +66,27 @@ impl PythonProcess {
                 python.display()
             ))
         })?;
-        let (last_error_line, stderr_done) = pass_on_stderr(&mut child);
+        let (stderr, stderr_done) = pass_on_stderr(&mut child);
         Ok(PythonProcess {
             input: BufWriter::new(child.stdin.take().expect("piped")),
             output: BufReader::new(child.stdout.take().expect("piped")),
             child,
-            last_error_line,
+            stderr,
             stderr_done,
             alive: true,
         })
+    }
+
+    /// Passes what the process writes to standard error on to ours from now on, with
+    /// what it held back so far. Until then it is held: a worker that fails to start
+    /// is reported in one line, not with its traceback.
+    pub fn pass_on_stderr(&self) {
+        if let Ok(mut stderr) = self.stderr.lock() {
+            stderr.passing = true;
+            for line in stderr.held.drain(..) {
+                let _ = writeln!(std::io::stderr(), "{line}");
+            }
+        }
     }
 
     /// Whether the process still answers: false once it died or broke the protocol.
@@ -113,10 +124,8 @@ impl PythonProcess {
     fn death(&mut self) -> Error {
         let status = self.child.wait();
         let _ = self.stderr_done.recv_timeout(Duration::from_secs(2));
-        let last = self
-            .last_error_line
-            .lock()
-            .map(|l| l.clone())
+        let last = (self.stderr.lock())
+            .map(|s| s.last.clone())
             .unwrap_or_default();
         let status = match status {
             Ok(s) => s.to_string(),
@@ -139,23 +148,38 @@ impl Drop for PythonProcess {
     }
 }
 
-/// Copies the child's standard error to ours line by line, keeping the last line.
-fn pass_on_stderr(child: &mut Child) -> (Arc<Mutex<String>>, mpsc::Receiver<()>) {
-    let last = Arc::new(Mutex::new(String::new()));
+/// A worker's standard error: its last line, and the lines held back until the worker
+/// is ready ([`PythonProcess::pass_on_stderr`]).
+#[derive(Default)]
+struct Stderr {
+    last: String,
+    held: Vec<String>,
+    passing: bool,
+}
+
+/// The most lines held back from a worker that is not ready yet.
+const MAX_HELD_LINES: usize = 1000;
+
+/// Reads the child's standard error line by line on a thread of its own.
+fn pass_on_stderr(child: &mut Child) -> (Arc<Mutex<Stderr>>, mpsc::Receiver<()>) {
+    let state = Arc::new(Mutex::new(Stderr::default()));
     let (done, finished) = mpsc::channel();
     if let Some(stderr) = child.stderr.take() {
-        let last = Arc::clone(&last);
+        let state = Arc::clone(&state);
         std::thread::spawn(move || {
             for line in BufReader::new(stderr).lines().map_while(|l| l.ok()) {
-                let _ = writeln!(std::io::stderr(), "{line}");
+                let Ok(mut s) = state.lock() else { break };
                 if !line.trim().is_empty() {
-                    if let Ok(mut slot) = last.lock() {
-                        *slot = line.trim().to_string();
-                    }
+                    s.last = line.trim().to_string();
+                }
+                if s.passing {
+                    let _ = writeln!(std::io::stderr(), "{line}");
+                } else if s.held.len() < MAX_HELD_LINES {
+                    s.held.push(line);
                 }
             }
             let _ = done.send(());
         });
     }
-    (last, finished)
+    (state, finished)
 }

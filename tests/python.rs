@@ -1,0 +1,328 @@
+//! Domains written in Python (`py[MODULE:CLASS, ...]`, the opof-python plugin): the
+//! example RandomWalk2D trains by name with random search and GC and plays the same
+//! walk as the Rust plugin; a Python planner that raises, returns NaN or the wrong
+//! type, ends its process or hangs costs failed calls, not the run; import errors and
+//! bad classes are one-line errors before the run starts.
+
+mod support;
+
+use std::{
+    path::{Path, PathBuf},
+    process::Command,
+};
+
+use support::{arg, json, objectives, one_error_line, output, Output};
+
+/// The interpreter of these tests: `OPOF_PYTHON`, else Debian's python3, else the
+/// `python3` on the PATH; it must have NumPy (`.ci/run` installs python3-numpy).
+fn python() -> PathBuf {
+    let candidates = (std::env::var_os("OPOF_PYTHON")
+        .map(PathBuf::from)
+        .into_iter())
+    .chain(["/usr/bin/python3", "python3"].map(PathBuf::from));
+    for candidate in candidates {
+        let imports = Command::new(&candidate)
+            .args(["-c", "import numpy"])
+            .output()
+            .is_ok_and(|o| o.status.success());
+        if imports {
+            return candidate;
+        }
+    }
+    panic!("no python3 with NumPy: install Debian's python3-numpy, or set OPOF_PYTHON")
+}
+
+fn repository() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
+}
+
+/// `opof-host ARGS` with the Python example and fixtures importable.
+fn command(args: &[&str]) -> Command {
+    let mut command = support::command(args);
+    let path = std::env::join_paths([
+        repository().join("examples/python-domain"),
+        repository().join("tests/fixtures/python"),
+    ])
+    .unwrap();
+    command.env("OPOF_PYTHON", python()).env("PYTHONPATH", path);
+    command
+}
+
+fn ok(args: &[&str]) -> Output {
+    let out = output(command(args));
+    assert!(out.success, "opof-host {args:?} failed:\n{}", out.stderr);
+    out
+}
+
+fn fails(args: &[&str]) -> String {
+    one_error_line(args, output(command(args)))
+}
+
+const WALK: &str = "py[random_walk:RandomWalk2D, 5, count=50]";
+
+#[test]
+fn the_python_walk_trains_by_name_with_random_search_and_gc() {
+    for algo in ["random", "gc[latent=32, blocks=1, batch=8, min_buffer=10]"] {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("run");
+        ok(&[
+            "train",
+            "--domain",
+            WALK,
+            "--algo",
+            algo,
+            "--calls",
+            "300",
+            "--eval-every",
+            "150",
+            "--workers",
+            "2",
+            "--out",
+            arg(&dir),
+        ]);
+        let summary = json(&dir.join("summary.json"));
+        assert_eq!(summary["status"], "finished", "{algo}");
+        assert_eq!(summary["calls"], 300, "{algo}");
+        assert_eq!(summary["failed_calls"], 0, "{algo}");
+        assert_eq!(summary["domain"], WALK, "{algo}");
+        let evals = objectives(&summary);
+        assert!(evals.len() >= 2, "{algo}: {evals:?}");
+        assert!(
+            evals.iter().all(|v| (-1.0..0.0).contains(v)),
+            "{algo}: {evals:?}"
+        );
+        // The run's generator evaluates again, through the same Python planners.
+        let report = ok(&["eval", arg(&dir), "--json"]).stdout;
+        let report: serde_json::Value = serde_json::from_str(&report).unwrap();
+        assert_eq!(report["problems"], 50, "{algo}");
+    }
+}
+
+/// `count` RandomWalk2D instances of size 5 with 2 obstacles, in the Rust plugin's JSON
+/// Lines format, drawn by a small generator of the test's own.
+fn instances(count: usize) -> String {
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut draw = move |n: u64| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state % n) as usize
+    };
+    let mut lines = String::new();
+    for _ in 0..count {
+        let mut cells: Vec<usize> = Vec::new();
+        while cells.len() < 4 {
+            let cell = draw(25);
+            if !cells.contains(&cell) {
+                cells.push(cell);
+            }
+        }
+        let mut rows = vec![vec![0u8; 5]; 5];
+        for &cell in &cells[2..] {
+            rows[cell / 5][cell % 5] = 1;
+        }
+        let at = |cell: usize| [cell / 5, cell % 5];
+        lines += &serde_json::json!({
+            "size": 5, "obstacles": rows, "start": at(cells[0]), "goal": at(cells[1]),
+        })
+        .to_string();
+        lines.push('\n');
+    }
+    lines
+}
+
+#[test]
+fn the_python_walk_scores_as_the_rust_walk_on_the_same_instances() {
+    let tmp = tempfile::tempdir().unwrap();
+    let data = tmp.path().join("instances.jsonl");
+    std::fs::write(&data, instances(100)).unwrap();
+    let probe = |domain: String| -> serde_json::Value {
+        let out = ok(&[
+            "probe",
+            "--domain",
+            &domain,
+            "--calls",
+            "20000",
+            "--workers",
+            "2",
+            "--json",
+        ]);
+        serde_json::from_str(&out.stdout).unwrap()
+    };
+    let data = arg(&data);
+    let rust = probe(format!("RandomWalk2D[5, data=\"{data}\"]"));
+    let python = probe(format!("py[random_walk:RandomWalk2D, 5, data=\"{data}\"]"));
+    // The same problems and parameters call for call; only the walks' random numbers
+    // differ, so the means agree within sampling error.
+    let mean = |r: &serde_json::Value| r["objective_mean"].as_f64().unwrap();
+    let se = |r: &serde_json::Value| r["objective_stderr"].as_f64().unwrap();
+    let bound = 4.0 * (se(&rust).powi(2) + se(&python).powi(2)).sqrt();
+    assert!(
+        (mean(&rust) - mean(&python)).abs() < bound,
+        "Rust {} vs Python {} (bound {bound})",
+        mean(&rust),
+        mean(&python)
+    );
+    let reached = |r: &serde_json::Value| r["metrics"]["reached"].as_f64().unwrap();
+    assert!((reached(&rust) - reached(&python)).abs() < 0.02);
+    assert_eq!(python["failures"], 0);
+}
+
+fn train_faulty(
+    dir: &Path,
+    mode: &str,
+    every: u32,
+    calls: &str,
+    extra: &[&str],
+) -> serde_json::Value {
+    let domain = format!("py[faulty_planners:Faulty, mode={mode}, every={every}]");
+    let mut args = vec![
+        "train",
+        "--domain",
+        &domain,
+        "--algo",
+        "random[batch=10]",
+        "--calls",
+        calls,
+        "--eval-every",
+        "50",
+        "--workers",
+        "1",
+        "--out",
+        arg(dir),
+    ];
+    args.extend_from_slice(extra);
+    ok(&args);
+    json(&dir.join("summary.json"))
+}
+
+#[test]
+fn a_python_planner_that_fails_costs_the_call_and_the_run_goes_on() {
+    for (mode, reason) in [
+        ("raise", "RuntimeError: planner failed on call 5"),
+        ("nan", "ValueError: the planner's objective is nan, not a finite number"),
+        ("wrong_type", "TypeError: the planner returned str; return a number, a dict with 'objective' or an opof_rs.Outcome"),
+        ("exit", "the Python worker process ended (exit status: 7)"),
+    ] {
+        let tmp = tempfile::tempdir().unwrap();
+        let summary = train_faulty(&tmp.path().join("run"), mode, 5, "100", &[]);
+        assert_eq!(summary["status"], "finished", "{mode}");
+        assert_eq!(summary["calls"], 100, "{mode}");
+        // Every fifth call of the worker's planner (a new process counts afresh).
+        assert_eq!(summary["failed_calls"], 20, "{mode}");
+        assert_eq!(summary["failures"][0][1], reason, "{mode}");
+        // Evaluation plans the 20 test problems on the same kind of planner.
+        assert_eq!(summary["final"]["metrics"]["failures"], 4.0, "{mode}");
+    }
+}
+
+/// The processes of this user that run the worker module with `marker` in their
+/// environment.
+fn workers_with(marker: &str) -> usize {
+    let Ok(entries) = std::fs::read_dir("/proc") else {
+        return 0;
+    };
+    entries
+        .filter_map(|e| e.ok())
+        .filter(|e| {
+            let cmdline = std::fs::read(e.path().join("cmdline")).unwrap_or_default();
+            let environ = std::fs::read(e.path().join("environ")).unwrap_or_default();
+            let has =
+                |bytes: &[u8], text: &str| bytes.windows(text.len()).any(|w| w == text.as_bytes());
+            has(&cmdline, "opof_rs._worker") && has(&environ, marker)
+        })
+        .count()
+}
+
+#[test]
+fn a_hanging_python_planner_is_stopped_at_the_call_timeout_and_leaves_no_process() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let marker = format!("OPOF_TEST_MARKER={}", tmp.path().display());
+    let domain = "py[faulty_planners:Faulty, mode=hang, every=10]";
+    let args = [
+        "train",
+        "--domain",
+        domain,
+        "--algo",
+        "random[batch=10]",
+        "--calls",
+        "30",
+        "--eval-every",
+        "50",
+        "--workers",
+        "1",
+        "--out",
+        arg(&dir),
+        "--isolate",
+        "--call-timeout",
+        "2",
+    ];
+    let mut command = command(&args);
+    command.env("OPOF_TEST_MARKER", tmp.path());
+    let out = output(command);
+    assert!(out.success, "{}", out.stderr);
+    let summary = json(&dir.join("summary.json"));
+    assert_eq!(summary["status"], "finished");
+    assert_eq!(summary["failed_calls"], 3);
+    assert_eq!(
+        summary["failures"][0][1],
+        "the planner took longer than the call timeout of 2 s: its worker process was killed and is restarted"
+    );
+    // The killed workers' Python processes went with them.
+    let mut left = workers_with(&marker);
+    for _ in 0..50 {
+        if left == 0 {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        left = workers_with(&marker);
+    }
+    assert_eq!(left, 0, "Python worker processes outlived the run");
+}
+
+#[test]
+fn bad_python_domains_are_one_line_errors_before_the_run_starts() {
+    let probe = |domain: &str| fails(&["probe", "--domain", domain, "--calls", "10"]);
+    let line = probe("py[no_such_module:Walk]");
+    assert!(
+        line.contains("cannot load the Python domain no_such_module:Walk: ModuleNotFoundError: No module named 'no_such_module'"),
+        "{line}"
+    );
+    let line = probe("py[random_walk:Nope]");
+    assert!(
+        line.contains("ValueError: module random_walk has no class Nope"),
+        "{line}"
+    );
+    let line = probe("py[random_walk:Grid]");
+    assert!(
+        line.contains("TypeError: random_walk:Grid is not a subclass of opof_rs.Domain"),
+        "{line}"
+    );
+    let line = probe("py[random_walk]");
+    assert!(line.contains("'random_walk' is not MODULE:CLASS"), "{line}");
+    // The class's own arguments are bound to its signature as a Rust domain's are.
+    let line = probe("py[random_walk:RandomWalk2D]");
+    assert!(
+        line.contains("RandomWalk2D needs its parameter 'size'"),
+        "{line}"
+    );
+    let line = probe("py[random_walk:RandomWalk2D, 5, colour=3]");
+    assert!(
+        line.contains("RandomWalk2D has no parameter 'colour'"),
+        "{line}"
+    );
+    let line = probe("py[random_walk:RandomWalk2D, 1]");
+    assert!(
+        line.contains("ValueError: RandomWalk2D needs 2 <= size <= 255, got 1"),
+        "{line}"
+    );
+    // An interpreter that cannot start, or lacks NumPy, is named.
+    let mut missing = command(&["probe", "--domain", WALK]);
+    missing.env("OPOF_PYTHON", "/no/such/python3");
+    let line = one_error_line(&[], output(missing));
+    assert!(
+        line.contains("cannot start the Python interpreter /no/such/python3"),
+        "{line}"
+    );
+}
