@@ -326,3 +326,156 @@ fn bad_python_domains_are_one_line_errors_before_the_run_starts() {
         "{line}"
     );
 }
+
+/// The `opof_rs` package as a wheel lays it out: the Python sources and the compiled
+/// `_native` module cargo built for these tests. Its folder goes on PYTHONPATH.
+fn python_package() -> &'static Path {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("python-package");
+        let package = dir.join("opof_rs");
+        std::fs::create_dir_all(&package).unwrap();
+        for entry in std::fs::read_dir(repository().join("python/opof_rs")).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "py") {
+                std::fs::copy(&path, package.join(path.file_name().unwrap())).unwrap();
+            }
+        }
+        let native =
+            support::plugin_dir().join(format!("libpyopof{}", std::env::consts::DLL_SUFFIX));
+        std::fs::copy(&native, package.join("_native.abi3.so")).unwrap_or_else(|e| {
+            panic!(
+                "{}: {e}: run the tests with cargo test --workspace",
+                native.display()
+            )
+        });
+        dir
+    })
+}
+
+/// Runs a Python script with the built `opof_rs` importable; returns what it printed.
+fn run_python(script: &str, args: &[&str]) -> String {
+    let out = Command::new(python())
+        .arg("-c")
+        .arg(script)
+        .args(args)
+        .env("PYTHONPATH", python_package())
+        .env_remove("OPOF_PLUGIN_PATH")
+        .env("OPOF_REGISTRY", support::plugin_dir().join("no-registry"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "python failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+const GENERATE: &str = r#"
+import json, sys
+import numpy as np
+import opof_rs
+
+source, plugins, problems = sys.argv[1], sys.argv[2], json.load(open(sys.argv[3]))
+g = opof_rs.Generator.load(source, plugin_dirs=[plugins])
+batch = [[np.array(f, dtype=np.float32) for f in p] for p in problems]
+sets = g.generate_batch(batch, seed=5)
+one = g.generate(batch[0], seed=5)
+print(json.dumps({
+    "domain": g.domain, "algorithm": g.algorithm, "calls": g.calls,
+    "parameter_shapes": g.parameter_shapes,
+    "batch": [[a.tolist() for a in s] for s in sets],
+    "one": [a.tolist() for a in one],
+}))
+"#;
+
+#[test]
+fn a_trained_generator_gives_the_same_parameters_from_python() {
+    use opof_sdk::{abi::PluginLibrary, Split};
+    for algo in ["gc[latent=32, blocks=1, batch=8, min_buffer=10]", "cmaes"] {
+        let tmp = tempfile::tempdir().unwrap();
+        let dir = tmp.path().join("run");
+        let domain = "RandomWalk2D[5, count=50]";
+        support::ok(&[
+            "train",
+            "--domain",
+            domain,
+            "--algo",
+            algo,
+            "--calls",
+            "300",
+            "--eval-every",
+            "150",
+            "--out",
+            arg(&dir),
+        ]);
+        // The same generator restored in this process, straight from the plugins.
+        let config = json(&dir.join("config.json"));
+        let library =
+            |key: &str| PluginLibrary::open(Path::new(config[key].as_str().unwrap())).unwrap();
+        let domain = library("domain_library").create_domain(domain).unwrap();
+        let info = domain.info();
+        let run = opof_host::run_dir::RunDir::open(&dir).unwrap();
+        let checkpoint_file = run.checkpoints().pop().unwrap();
+        let checkpoint = opof_host::checkpoint::Checkpoint::read(&checkpoint_file).unwrap();
+        let seed = opof_host::commands::algorithm_seed(config["seed"].as_u64().unwrap());
+        let mut algorithm = library("algorithm_library")
+            .create_algorithm(config["algorithm"].as_str().unwrap(), &info, seed)
+            .unwrap();
+        algorithm.load(&checkpoint.algorithm_state).unwrap();
+        let set = domain.problem_set(Split::Test, 0).unwrap();
+        let problems: Vec<_> = (0..8).map(|i| set.get(i).unwrap()).collect();
+        let expected = algorithm.generate(&problems, 5).unwrap();
+        let features: Vec<Vec<Vec<f32>>> = (problems.iter())
+            .map(|p| p.features.iter().map(|t| t.data.clone()).collect())
+            .collect();
+        let file = tmp.path().join("features.json");
+        std::fs::write(&file, serde_json::to_string(&features).unwrap()).unwrap();
+        // From a run directory and from the checkpoint file alone.
+        for source in [dir.clone(), checkpoint_file.clone()] {
+            let plugins = support::plugin_dir();
+            let printed = run_python(GENERATE, &[arg(&source), arg(&plugins), arg(&file)]);
+            let got: serde_json::Value = serde_json::from_str(&printed).unwrap();
+            assert_eq!(got["domain"], info.spec, "{algo}");
+            assert_eq!(got["calls"], 300, "{algo}");
+            assert_eq!(
+                got["parameter_shapes"],
+                serde_json::json!([[1, 4]]),
+                "{algo}"
+            );
+            for (i, parameters) in expected.iter().enumerate() {
+                let row: Vec<f32> = serde_json::from_value(got["batch"][i][0][0].clone()).unwrap();
+                assert_eq!(row, parameters.0[0].data, "{algo}: problem {i}");
+            }
+            // One problem alone is a batch of one: the first row of the same draw.
+            let first = algorithm.generate(&problems[..1], 5).unwrap();
+            let one: Vec<f32> = serde_json::from_value(got["one"][0][0].clone()).unwrap();
+            assert_eq!(one, first[0].0[0].data, "{algo}");
+        }
+    }
+}
+
+#[test]
+fn a_generator_explains_what_it_cannot_load_or_read() {
+    let script = r#"
+import sys
+import numpy as np
+import opof_rs
+try:
+    opof_rs.Generator.load(sys.argv[1])
+except RuntimeError as e:
+    print("load:", e)
+"#;
+    let tmp = tempfile::tempdir().unwrap();
+    let missing = tmp.path().join("no-run");
+    let printed = run_python(script, &[arg(&missing)]);
+    assert!(
+        printed.starts_with("load: cannot read checkpoint"),
+        "{printed}"
+    );
+    let empty = tmp.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    let printed = run_python(script, &[arg(&empty)]);
+    assert!(printed.starts_with("load: "), "{printed}");
+}

@@ -27,6 +27,10 @@ pub struct Header {
     pub versions: Option<Versions>,
     /// The host's state when the checkpoint was taken.
     pub host: HostState,
+    /// The domain's info (parameter spaces, feature layout), so that the generator
+    /// can be restored and used without the domain's plugin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub domain_info: Option<opof_sdk::DomainInfo>,
 }
 
 impl Header {
@@ -174,6 +178,7 @@ mod tests {
                 algorithm: "random".into(),
                 versions: Some(versions("0.1.0")),
                 host: HostState::default(),
+                domain_info: None,
             },
             algorithm_state: vec![1, 2, 3],
         }

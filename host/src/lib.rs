@@ -21,3 +21,4 @@ pub mod record;
 pub mod registry;
 pub mod run_dir;
 pub mod state;
+pub mod trained;

@@ -412,6 +412,7 @@ impl RunSink for DirSink<'_> {
                 algorithm: self.config.algorithm.clone(),
                 versions: Some(self.config.versions.clone()),
                 host: state.clone(),
+                domain_info: Some(self.domain.info()),
             },
             algorithm_state: algorithm.save().map_err(|e| {
                 e.context(format!(

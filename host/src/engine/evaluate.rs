@@ -156,7 +156,7 @@ impl Evaluator {
 
 /// `algorithm.generate` with its answer checked: one parameter set per problem, each
 /// fitting the space.
-fn checked_generate(
+pub fn checked_generate(
     algorithm: &dyn Algorithm,
     info: &DomainInfo,
     problems: &[Problem],

@@ -8,7 +8,7 @@ mod probe;
 mod source;
 mod train;
 
-pub use evaluate::{Evaluator, DYNAMIC_TEST_PROBLEMS};
+pub use evaluate::{checked_generate, Evaluator, DYNAMIC_TEST_PROBLEMS};
 pub use pool::Pool;
 pub use probe::{probe, ProbeReport};
 pub use source::PlannerSource;
