@@ -9,8 +9,9 @@ use std::{path::PathBuf, sync::Arc};
 use criterion::{criterion_group, criterion_main, Criterion};
 use opof_sbmp::{
     collision::{Checker, Contacts, RobotShapes, SELF_ALLOWANCE},
-    dataset::{original_problems, Folder, Maker},
-    env::{Env, Geometry},
+    dataset::{original_problems, Basis, Folder, World},
+    env::Env,
+    release::Release,
     robot::source::RobotSource,
 };
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
@@ -20,12 +21,8 @@ fn checks(c: &mut Criterion) {
         let robot = Arc::new(env.robot().robot().unwrap());
         let shapes = Arc::new(RobotShapes::new(robot.clone(), SELF_ALLOWANCE));
         let mut rng = SmallRng::seed_from_u64(1);
-        let scene = env.random_scene(&mut rng, Geometry::Paper);
-        let checker = Checker::new(
-            shapes,
-            &env.obstacles(&scene, Geometry::Paper).unwrap(),
-            0.0,
-        );
+        let scene = env.random_scene(&mut rng, Release::Paper);
+        let checker = Checker::new(shapes, &env.obstacles(&scene, Release::Paper).unwrap(), 0.0);
         let states: Vec<Vec<f64>> = (0..1024)
             .map(|_| robot.random_configuration(&mut rng))
             .collect();
@@ -41,10 +38,11 @@ fn original_checks(c: &mut Criterion) {
     for env in [Env::Cage, Env::Bookshelf, Env::Table] {
         let source = RobotSource::original(env.robot(), &dir);
         for (rule, contacts) in [("exact", Contacts::default()), ("bullet", Contacts::Bullet)] {
-            let maker =
-                Maker::from_source(env, Geometry::Package, &source, false, contacts).unwrap();
+            let world =
+                World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts)
+                    .unwrap();
             let folder =
-                Folder::read(&original_problems(&dir, env), env, maker.robot().dof()).unwrap();
+                Folder::read(&original_problems(&dir, env), env, world.robot().dof()).unwrap();
             let problem = &folder.train[0];
             // The solution path at a hundred states per segment: consecutive checks
             // close together, as a planner's motion checks are.
@@ -61,7 +59,7 @@ fn original_checks(c: &mut Criterion) {
                     })
                 })
                 .collect();
-            let checker = maker.checker(&problem.instance.scene).unwrap();
+            let checker = world.checker(&problem.instance.scene).unwrap();
             let name = format!("valid along a path/{:?} hulls, {rule}", env.robot());
             bench_states(c, &name, checker, &path);
         }

@@ -19,8 +19,9 @@ use std::path::Path;
 use opof_sbmp::{
     audit::Audit,
     collision::Contacts,
-    dataset::{original_problems, Folder, Maker},
-    env::{Env, Geometry},
+    dataset::{original_problems, Basis, Folder, World},
+    env::Env,
+    release::Release,
     robot::source::RobotSource,
 };
 
@@ -63,10 +64,10 @@ fn run(
     } else {
         RobotSource::Builtin(env.robot())
     };
-    let maker = Maker::from_source(env, Geometry::Package, &source, false, contacts)?;
-    let d = maker.robot().dof();
+    let world = World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts)?;
+    let d = world.robot().dof();
     let problems = Folder::read(&original_problems(dir, env), env, d)?.into_all();
-    let audit = Audit::of(&maker, &problems, problems.len())?;
+    let audit = Audit::of(&world, &problems, problems.len())?;
     println!("{audit}");
     Ok(())
 }

@@ -15,9 +15,10 @@ use std::{
 
 use opof_sbmp::{
     collision::{Checker, Contacts},
-    dataset::{original_problems, Folder, Instance, Maker},
-    env::{Env, Geometry, Obstacle},
+    dataset::{original_problems, Basis, Folder, Instance, World},
+    env::{Env, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
+    release::Release,
     robot::source::RobotSource,
     space::Component,
 };
@@ -25,7 +26,7 @@ use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 
 /// The current problem and what checks it.
 struct Current {
-    maker: Arc<Maker>,
+    world: Arc<World>,
     instance: Instance,
     obstacles: Vec<Obstacle>,
     checker: Checker,
@@ -33,20 +34,21 @@ struct Current {
 
 static CURRENT: Mutex<Option<Current>> = Mutex::new(None);
 
-/// One maker per environment, made on first use (loading the robot and finding its
+/// One world per environment, made on first use (loading the robot and finding its
 /// always-colliding self pairs is the same work for every candidate).
-static MAKERS: Mutex<Vec<Arc<Maker>>> = Mutex::new(Vec::new());
+static WORLDS: Mutex<Vec<Arc<World>>> = Mutex::new(Vec::new());
 
-/// The maker of `env`'s problems with its built-in robot (paper geometry).
-fn maker(env: Env) -> Option<Arc<Maker>> {
-    let mut makers = MAKERS.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(m) = makers.iter().find(|m| m.env == env) {
+/// The world of `env`'s problems with its built-in robot (paper geometry).
+fn world(env: Env) -> Option<Arc<World>> {
+    let mut worlds = WORLDS.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(m) = worlds.iter().find(|m| m.env == env) {
         return Some(m.clone());
     }
     let source = RobotSource::Builtin(env.robot());
     let exact = Contacts::default();
-    let m = Arc::new(Maker::from_source(env, Geometry::Paper, &source, false, exact).ok()?);
-    makers.push(m.clone());
+    let m =
+        Arc::new(World::from_source(env, Release::Paper, &source, Basis::Waypoints, exact).ok()?);
+    worlds.push(m.clone());
     Some(m)
 }
 
@@ -120,19 +122,19 @@ pub unsafe extern "C" fn oracle_candidate(
     let (env, skip) = (text(env), text(skip));
     let made = catch_unwind(|| -> Option<Option<Current>> {
         let env = Env::parse(&env).ok()?;
-        let maker = maker(env)?;
-        if maker.space.dim() != dim {
+        let world = world(env)?;
+        if world.space.dim() != dim {
             return None;
         }
-        let Some(instance) = maker.candidate(seed).ok()? else {
+        let Some(instance) = world.candidate(seed).ok()? else {
             return Some(None);
         };
         let skipped: Vec<&str> = skip.split(',').map(str::trim).collect();
-        let mut obstacles = env.obstacles(&instance.scene, Geometry::Paper).ok()?;
+        let mut obstacles = env.obstacles(&instance.scene, Release::Paper).ok()?;
         obstacles.retain(|o| !skipped.contains(&o.object));
-        let checker = Checker::new(maker.shapes.clone(), &obstacles, 0.0);
+        let checker = Checker::new(world.shapes.clone(), &obstacles, 0.0);
         Some(Some(Current {
-            maker,
+            world,
             instance,
             obstacles,
             checker,
@@ -142,11 +144,11 @@ pub unsafe extern "C" fn oracle_candidate(
     unsafe { make_current(made, start, goal, dim) }
 }
 
-/// The original package's problems of one environment, read once, with the maker of
+/// The original package's problems of one environment, read once, with the world of
 /// its own robot (the package's URDF and SRDF, meshes as convex hulls).
 struct Original {
     dir: String,
-    maker: Arc<Maker>,
+    world: Arc<World>,
     problems: Vec<Instance>,
 }
 
@@ -158,15 +160,16 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
     let mut originals = ORIGINALS.lock().unwrap_or_else(|e| e.into_inner());
     if let Some(o) = originals
         .iter()
-        .find(|o| o.maker.env == env && o.dir == dir && o.maker.shapes.contacts() == contacts)
+        .find(|o| o.world.env == env && o.dir == dir && o.world.shapes.contacts() == contacts)
     {
         return Some(o.clone());
     }
     let root = std::path::Path::new(dir);
     let source = RobotSource::original(env.robot(), root);
-    let maker =
-        Arc::new(Maker::from_source(env, Geometry::Package, &source, false, contacts).ok()?);
-    let d = maker.robot().dof();
+    let world = Arc::new(
+        World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts).ok()?,
+    );
+    let d = world.robot().dof();
     let problems = Folder::read(&original_problems(root, env), env, d)
         .ok()?
         .into_all()
@@ -175,7 +178,7 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
         .collect();
     let o = Arc::new(Original {
         dir: dir.to_owned(),
-        maker,
+        world,
         problems,
     });
     originals.push(o.clone());
@@ -223,16 +226,16 @@ pub unsafe extern "C" fn oracle_original(
             Contacts::Exact { allowance: 0.0 }
         };
         let original = original(env, &dir, contacts)?;
-        if original.maker.space.dim() != dim {
+        if original.world.space.dim() != dim {
             return None;
         }
         let Some(instance) = original.problems.get(index).cloned() else {
             return Some(None);
         };
-        let obstacles = env.obstacles(&instance.scene, Geometry::Package).ok()?;
-        let checker = Checker::new(original.maker.shapes.clone(), &obstacles, margin);
+        let obstacles = env.obstacles(&instance.scene, Release::Package).ok()?;
+        let checker = Checker::new(original.world.shapes.clone(), &obstacles, margin);
         Some(Some(Current {
-            maker: original.maker.clone(),
+            world: original.world.clone(),
             instance,
             obstacles,
             checker,
@@ -251,7 +254,7 @@ pub unsafe extern "C" fn oracle_original(
 #[no_mangle]
 pub unsafe extern "C" fn oracle_space(lo: *mut f64, hi: *mut f64, dim: usize) -> i32 {
     let bounds = with_current(None, |c| {
-        let components = c.maker.space.components();
+        let components = c.world.space.components();
         (components.len() == dim).then(|| {
             components
                 .iter()
@@ -285,7 +288,7 @@ pub unsafe extern "C" fn oracle_valid(q: *const f64, dim: usize) -> i32 {
     // SAFETY: the caller passes `dim` readable doubles.
     let q = unsafe { std::slice::from_raw_parts(q, dim) };
     with_current(0, |c| {
-        (q.len() == c.maker.space.dim() && c.checker.valid(q)) as i32
+        (q.len() == c.world.space.dim() && c.checker.valid(q)) as i32
     })
 }
 
@@ -302,8 +305,8 @@ pub extern "C" fn oracle_checks() -> i64 {
 #[no_mangle]
 pub extern "C" fn oracle_plan(planner: u32, iterations: u64, seed: u64) -> i64 {
     with_current(-2, |c| {
-        let mut checker = Checker::new(c.maker.shapes.clone(), &c.obstacles, 0.0);
-        let space = &c.maker.space;
+        let mut checker = Checker::new(c.world.shapes.clone(), &c.obstacles, 0.0);
+        let space = &c.world.space;
         let mut query = Query {
             space,
             checker: &mut checker,

@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::{dataset::Maker, dataset::Solved, motion::check_motion};
+use crate::{dataset::Solved, dataset::World, motion::check_motion};
 use opof_sdk::Result;
 
 /// Counts of states and motions a model rejects among a dataset's problems.
@@ -38,9 +38,9 @@ pub struct Audit {
 }
 
 impl Audit {
-    /// Checks every start and goal of `problems` with `maker`'s robot and geometry, and
+    /// Checks every start and goal of `problems` with `world`'s robot and geometry, and
     /// the bases of the first `with_bases` problems.
-    pub fn of(maker: &Maker, problems: &[Solved], with_bases: usize) -> Result<Audit> {
+    pub fn of(world: &World, problems: &[Solved], with_bases: usize) -> Result<Audit> {
         let mut audit = Audit {
             problems: problems.len(),
             scene_clearance: f64::INFINITY,
@@ -49,7 +49,7 @@ impl Audit {
         };
         for (k, solved) in problems.iter().enumerate() {
             let instance = &solved.instance;
-            let mut checker = maker.checker(&instance.scene)?;
+            let mut checker = world.checker(&instance.scene)?;
             for (q, invalid) in [
                 (&instance.start, &mut audit.invalid_starts),
                 (&instance.goal, &mut audit.invalid_goals),
@@ -78,7 +78,7 @@ impl Audit {
             }
             for pair in solved.basis.windows(2) {
                 audit.motions += 1;
-                let ok = check_motion(&maker.space, &mut checker, &pair[0], &pair[1]);
+                let ok = check_motion(&world.space, &mut checker, &pair[0], &pair[1]);
                 audit.invalid_motions += usize::from(!ok);
             }
         }

@@ -12,7 +12,7 @@ pub mod env;
 pub mod motion;
 pub mod parameters;
 pub mod planner;
-pub mod profile;
+pub mod release;
 pub mod render;
 pub mod robot;
 pub mod space;

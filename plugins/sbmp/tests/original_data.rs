@@ -15,8 +15,9 @@ use std::path::PathBuf;
 use opof_sbmp::{
     audit::Audit,
     collision::Contacts,
-    dataset::{original_problems, Folder, Maker},
-    env::{Env, Geometry},
+    dataset::{original_problems, Basis, Folder, World},
+    env::Env,
+    release::Release,
     robot::source::RobotSource,
 };
 
@@ -33,12 +34,13 @@ fn original() -> PathBuf {
 fn audit(env: Env, with_bases: usize, contacts: Contacts) -> Audit {
     let dir = original();
     let source = RobotSource::original(env.robot(), &dir);
-    let maker = Maker::from_source(env, Geometry::Package, &source, false, contacts).unwrap();
-    let d = maker.robot().dof();
+    let world =
+        World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts).unwrap();
+    let d = world.robot().dof();
     let folder = Folder::read(&original_problems(&dir, env), env, d).unwrap();
     assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
     let problems = folder.into_all();
-    Audit::of(&maker, &problems, with_bases).unwrap()
+    Audit::of(&world, &problems, with_bases).unwrap()
 }
 
 fn check(env: Env, with_bases: usize, contacts: Contacts) {
@@ -84,9 +86,16 @@ fn the_originals_cage_problems_are_valid_under_bullets_contact_rule() {
 /// `contacts` says.
 fn candidate_radii(scenes: u64, contacts: Contacts) -> Vec<f64> {
     let source = RobotSource::original(Env::Cage.robot(), &original());
-    let maker = Maker::from_source(Env::Cage, Geometry::Paper, &source, false, contacts).unwrap();
+    let world = World::from_source(
+        Env::Cage,
+        Release::Paper,
+        &source,
+        Basis::Waypoints,
+        contacts,
+    )
+    .unwrap();
     (0..scenes)
-        .filter_map(|seed| maker.candidate(seed).unwrap())
+        .filter_map(|seed| world.candidate(seed).unwrap())
         .map(|instance| {
             let at = instance.scene.objects[0].1.translation.vector;
             at.x.hypot(at.y)

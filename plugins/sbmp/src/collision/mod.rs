@@ -517,13 +517,14 @@ mod tests {
 
     use super::*;
     use crate::{
-        env::{Env, Geometry, Scene},
+        env::{Env, Scene},
+        release::Release,
         robot::builtin::Builtin,
     };
 
     fn checker(env: Env, scene: &Scene) -> Checker {
         let robot = Arc::new(env.robot().robot().unwrap());
-        let obstacles = env.obstacles(scene, Geometry::Paper).unwrap();
+        let obstacles = env.obstacles(scene, Release::Paper).unwrap();
         Checker::new(
             Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
             &obstacles,

@@ -10,39 +10,39 @@ use opof_sdk::{
     Error, Outcome, Parameters, Planner, Problem, Result,
 };
 
-use super::{PlannerKind, Profile, Shared};
+use super::{PlannerKind, Release, Setting};
 use crate::{
     dataset::Instance,
     parameters,
     planner::{experience::ExperienceSampler, lbkpiece, rrt_connect, Budget, Query, Termination},
-    profile::package_range,
+    release::package_range,
 };
 
 /// One planner call per problem.
 pub(super) struct SbmpPlanner {
-    pub(super) shared: Arc<Shared>,
+    pub(super) setting: Arc<Setting>,
 }
 
 impl Planner for SbmpPlanner {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
-        let s = &self.shared;
+        let s = &self.setting;
         let spaces = s.spaces();
         parameters.validate(&spaces)?;
         let instance: Instance = serde_json::from_slice(&problem.payload)
             .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
-        let d = s.maker.space.dim();
+        let d = s.world.space.dim();
         if instance.start.len() != d || instance.goal.len() != d {
             bail!("the problem's start and goal need {d} joints");
         }
         let mut rng = SmallRng::seed_from_u64(seed);
-        let mut checker = s.maker.checker(&instance.scene)?;
+        let mut checker = s.world.checker(&instance.scene)?;
         let mut start = instance.start.clone();
         let mut goal = instance.goal.clone();
-        s.maker.space.wrap(&mut start);
-        s.maker.space.wrap(&mut goal);
+        s.world.space.wrap(&mut start);
+        s.world.space.wrap(&mut goal);
         let mut stop = Termination::new(s.budget);
         let mut query = Query {
-            space: &s.maker.space,
+            space: &s.world.space,
             checker: &mut checker,
             start,
             goal,
@@ -51,8 +51,8 @@ impl Planner for SbmpPlanner {
         let solution = match s.planner {
             PlannerKind::RrtConnect => {
                 let (range, weights) = match s.profile {
-                    Profile::Paper => (parameters::RANGE.decode(p[0].data[0]), &p[1]),
-                    Profile::Package => (package_range(s.env), &p[0]),
+                    Release::Paper => (parameters::RANGE.decode(p[0].data[0]), &p[1]),
+                    Release::Package => (package_range(s.env), &p[0]),
                 };
                 let weights: Vec<f64> = weights.row(0).iter().map(|&w| w as f64).collect();
                 let sampler = ExperienceSampler::new(s.library()?, &weights, s.sigma, false)?;
@@ -86,7 +86,7 @@ impl Planner for SbmpPlanner {
             (Budget::Iterations(b), true) => -(solution.iterations as f64) / b as f64,
             (Budget::Iterations(_), false) => -1.0,
         };
-        let length = solution.length(&s.maker.space);
+        let length = solution.length(&s.world.space);
         let mut outcome = Outcome::new(objective)
             .with_metric("success", if solution.success { 1.0 } else { 0.0 })
             .with_metric("iterations", solution.iterations as f64)

@@ -19,8 +19,8 @@ use opof_sdk::{
 
 use crate::{
     collision::Contacts,
-    dataset::{original_problems, Cache, Folder, Instance, List, Maker, Solved},
-    env::{Env, Geometry},
+    dataset::{original_problems, Basis, Cache, Folder, Instance, Solved, World},
+    env::Env,
     planner::{experience::Library, lbkpiece, Budget},
     render,
     robot::source::RobotSource,
@@ -32,19 +32,20 @@ mod robots;
 use call::SbmpPlanner;
 use robots::{original_robot, robot_source};
 
-pub use crate::profile::{PlannerKind, Profile};
+pub use crate::release::{PlannerKind, Release};
 use crate::{
     parameters,
-    profile::{self, iterations, seconds},
+    release::{self, iterations, seconds},
 };
 
-/// What every problem set and planner of a domain shares.
-struct Shared {
+/// A domain's setting, shared by its problem sets and planners: the environment, the
+/// planner and its budget, the world problems are made in, and where they come from.
+struct Setting {
     env: Env,
     planner: PlannerKind,
-    profile: Profile,
+    profile: Release,
     budget: Budget,
-    maker: Maker,
+    world: World,
     key: String,
     data_seed: u64,
     train: usize,
@@ -55,22 +56,22 @@ struct Shared {
     library: OnceLock<std::result::Result<Library, String>>,
 }
 
-impl Shared {
-    fn problem(&self, list: List, index: usize) -> Result<Arc<Solved>> {
+impl Setting {
+    fn problem(&self, split: Split, index: usize) -> Result<Arc<Solved>> {
         match &self.folder {
             Some(folder) => {
-                let solved = match list {
-                    List::Train => &folder.train,
-                    List::Test => &folder.test,
+                let solved = match split {
+                    Split::Train => &folder.train,
+                    Split::Test => &folder.test,
                 };
                 Ok(Arc::new(solved[index].clone()))
             }
-            None => Cache::global().get(&self.key, &self.maker, self.data_seed, list, index),
+            None => Cache::global().get(&self.key, &self.world, self.data_seed, split, index),
         }
     }
 
-    /// Makes problems `0..n` of `list` on all cores (each once per process).
-    fn prepare(&self, list: List, n: usize) -> Result<()> {
+    /// Makes problems `0..n` of `split` on all cores (each once per process).
+    fn prepare(&self, split: Split, n: usize) -> Result<()> {
         if self.folder.is_some() {
             return Ok(());
         }
@@ -85,7 +86,7 @@ impl Shared {
                             if i >= n {
                                 return Ok(());
                             }
-                            self.problem(list, i)?;
+                            self.problem(split, i)?;
                         }
                     })
                 })
@@ -101,10 +102,10 @@ impl Shared {
     fn library(&self) -> Result<Library> {
         self.library
             .get_or_init(|| {
-                self.prepare(List::Train, self.experiences)
+                self.prepare(Split::Train, self.experiences)
                     .and_then(|()| {
                         (0..self.experiences)
-                            .map(|i| self.problem(List::Train, i).map(|s| s.basis.clone()))
+                            .map(|i| self.problem(Split::Train, i).map(|s| s.basis.clone()))
                             .collect::<Result<Vec<_>>>()
                     })
                     .map(Arc::new)
@@ -116,7 +117,7 @@ impl Shared {
 
     fn to_problem(&self, index: usize, solved: &Solved) -> Result<Problem> {
         let i = &solved.instance;
-        let mut features = self.maker.env.scene_features(&i.scene, false);
+        let mut features = self.world.env.scene_features(&i.scene, false);
         features.extend(i.start.iter().map(|&v| v as f32));
         features.extend(i.goal.iter().map(|&v| v as f32));
         Ok(Problem {
@@ -127,16 +128,16 @@ impl Shared {
     }
 
     fn spaces(&self) -> Vec<ParameterSpace> {
-        let d = self.maker.space.dim();
+        let d = self.world.space.dim();
         match (self.planner, self.profile) {
-            (PlannerKind::RrtConnect, Profile::Paper) => vec![
+            (PlannerKind::RrtConnect, Release::Paper) => vec![
                 ParameterSpace::Interval { count: 1 },
                 ParameterSpace::Simplex {
                     count: 1,
                     dim: self.experiences,
                 },
             ],
-            (PlannerKind::RrtConnect, Profile::Package) => vec![ParameterSpace::Simplex {
+            (PlannerKind::RrtConnect, Release::Package) => vec![ParameterSpace::Simplex {
                 count: 1,
                 dim: self.experiences,
             }],
@@ -150,8 +151,8 @@ impl Shared {
     /// The paper's figures, for the paper profile under its time budget (the only
     /// setting they were measured in).
     fn paper_references(&self) -> Vec<Reference> {
-        match self.profile == Profile::Paper && matches!(self.budget, Budget::Time(_)) {
-            true => profile::paper_references(self.env, self.planner),
+        match self.profile == Release::Paper && matches!(self.budget, Budget::Time(_)) {
+            true => release::paper_references(self.env, self.planner),
             false => Vec::new(),
         }
     }
@@ -163,8 +164,8 @@ impl Shared {
     /// of SO(2) joints projects onto its first component; the parameter space needs two
     /// rows, so the second joint is the second).
     fn defaults(&self) -> Parameters {
-        let d = self.maker.space.dim();
-        let auto_range = parameters::RANGE.encode(0.2 * self.maker.space.max_extent());
+        let d = self.world.space.dim();
+        let auto_range = parameters::RANGE.encode(0.2 * self.world.space.max_extent());
         let weights = || {
             let k = self.experiences;
             opof_sdk::Tensor::new(vec![1, k], vec![1.0 / k as f32; k])
@@ -175,8 +176,8 @@ impl Shared {
             opof_sdk::Tensor::new(vec![n, 1], values).expect("an n × 1 tensor of n values")
         };
         Parameters(match (self.planner, self.profile) {
-            (PlannerKind::RrtConnect, Profile::Paper) => vec![column(vec![auto_range]), weights()],
-            (PlannerKind::RrtConnect, Profile::Package) => vec![weights()],
+            (PlannerKind::RrtConnect, Release::Paper) => vec![column(vec![auto_range]), weights()],
+            (PlannerKind::RrtConnect, Release::Package) => vec![weights()],
             (PlannerKind::Lbkpiece1, _) => {
                 let ompl = lbkpiece::Settings::defaults(d);
                 let border = parameters::BORDER_FRACTION.encode(ompl.border_fraction);
@@ -197,7 +198,7 @@ impl Shared {
 /// `SBMPHyp[env, planner]`.
 pub struct SbmpHyp {
     spec: String,
-    shared: Arc<Shared>,
+    setting: Arc<Setting>,
 }
 
 impl DomainFactory for SbmpHyp {
@@ -273,15 +274,15 @@ impl DomainFactory for SbmpHyp {
             other => bail!("SBMPHyp has no planner '{other}': use RRTConnect or LBKPIECE1"),
         };
         let profile = match args.get::<String>("profile")?.as_str() {
-            "paper" => Profile::Paper,
-            "package" => Profile::Package,
+            "paper" => Release::Paper,
+            "package" => Release::Package,
             other => bail!("unknown profile '{other}': use paper or package"),
         };
         let budget = match (args.get::<String>("budget")?.as_str(), profile) {
-            ("time", _) | ("default", Profile::Paper) => {
+            ("time", _) | ("default", Release::Paper) => {
                 Budget::Time(Duration::from_secs_f64(seconds(env)))
             }
-            ("iterations", _) | ("default", Profile::Package) => {
+            ("iterations", _) | ("default", Release::Package) => {
                 Budget::Iterations(iterations(env, planner))
             }
             (other, _) => bail!("unknown budget '{other}': use time, iterations or default"),
@@ -298,10 +299,7 @@ impl DomainFactory for SbmpHyp {
             positive("test")?,
             positive("experiences")?,
         );
-        let geometry = match profile {
-            Profile::Paper => Geometry::Paper,
-            Profile::Package => Geometry::Package,
-        };
+        let geometry = profile;
         let original = args.get::<Option<String>>("original")?.map(PathBuf::from);
         let source = match &original {
             Some(dir) => original_robot(args, env, dir, profile)?,
@@ -342,23 +340,27 @@ impl DomainFactory for SbmpHyp {
             None => Contacts::default(),
             Some(other) => bail!("unknown contacts '{other}': use exact or bullet"),
         };
-        let maker = Maker::with_contacts(
+        let world = World::with_contacts(
             env,
             geometry,
             robot,
             source.description()?,
-            profile == Profile::Package && env == Env::Bookshelf,
+            if profile == Release::Package && env == Env::Bookshelf {
+                Basis::Interpolated
+            } else {
+                Basis::Waypoints
+            },
             contacts,
         );
         Ok(SbmpHyp {
             spec: args.canonical(),
-            shared: Arc::new(Shared {
+            setting: Arc::new(Setting {
                 env,
                 planner,
                 profile,
                 budget,
-                key: maker.fingerprint(data_seed),
-                maker,
+                key: world.fingerprint(data_seed),
+                world,
                 data_seed,
                 train,
                 test,
@@ -383,7 +385,7 @@ impl SbmpHyp {
         outcome: Option<&Outcome>,
         draw: impl FnOnce(&render::Picture<'_>) -> T,
     ) -> Result<T> {
-        let s = &self.shared;
+        let s = &self.setting;
         let instance: Instance = serde_json::from_slice(&problem.payload)
             .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
         let path: Vec<Vec<f64>> = outcome
@@ -392,9 +394,9 @@ impl SbmpHyp {
             .transpose()
             .map_err(|e| Error::new(format!("not an SBMPHyp path: {e}")))?
             .unwrap_or_default();
-        let obstacles = s.env.obstacles(&instance.scene, s.maker.geometry)?;
+        let obstacles = s.env.obstacles(&instance.scene, s.world.geometry)?;
         Ok(draw(&render::Picture {
-            robot: s.maker.robot(),
+            robot: s.world.robot(),
             obstacles: &obstacles,
             start: &instance.start,
             goal: &instance.goal,
@@ -405,8 +407,8 @@ impl SbmpHyp {
 
 impl Domain for SbmpHyp {
     fn info(&self) -> DomainInfo {
-        let s = &self.shared;
-        let dim = s.env.scene_feature_len() + 2 * s.maker.space.dim();
+        let s = &self.setting;
+        let dim = s.env.scene_feature_len() + 2 * s.world.space.dim();
         DomainInfo {
             spec: self.spec.clone(),
             description: Self::signature().doc,
@@ -425,16 +427,16 @@ impl Domain for SbmpHyp {
     }
 
     fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>> {
-        let s = &self.shared;
-        let (list, n) = match split {
-            Split::Train => (List::Train, s.train),
-            Split::Test => (List::Test, s.test),
+        let s = &self.setting;
+        let n = match split {
+            Split::Train => s.train,
+            Split::Test => s.test,
         };
-        if list == List::Test || s.folder.is_some() {
+        if split == Split::Test || s.folder.is_some() {
             // Made up front (in parallel): evaluation visits them all.
-            s.prepare(list, n)?;
+            s.prepare(split, n)?;
             let problems = (0..n)
-                .map(|i| s.problem(list, i).and_then(|p| s.to_problem(i, &p)))
+                .map(|i| s.problem(split, i).and_then(|p| s.to_problem(i, &p)))
                 .collect::<Result<Vec<_>>>()?;
             return Ok(Box::new(ProblemList::new(problems, split, seed)));
         }
@@ -442,7 +444,7 @@ impl Domain for SbmpHyp {
         let mut rng = SmallRng::seed_from_u64(seed);
         order.shuffle(&mut rng);
         Ok(Box::new(Generated {
-            shared: self.shared.clone(),
+            setting: self.setting.clone(),
             order,
             cursor: 0,
             rng,
@@ -451,7 +453,7 @@ impl Domain for SbmpHyp {
 
     fn planner(&self) -> Result<Box<dyn Planner>> {
         Ok(Box::new(SbmpPlanner {
-            shared: self.shared.clone(),
+            setting: self.setting.clone(),
         }))
     }
 
@@ -484,7 +486,7 @@ impl Domain for SbmpHyp {
 
 /// Training problems made when first visited, in an order reshuffled every pass.
 struct Generated {
-    shared: Arc<Shared>,
+    setting: Arc<Setting>,
     order: Vec<usize>,
     cursor: usize,
     rng: SmallRng,
@@ -498,8 +500,8 @@ impl ProblemSet for Generated {
         }
         let index = self.order[self.cursor];
         self.cursor += 1;
-        let solved = self.shared.problem(List::Train, index)?;
-        self.shared.to_problem(index, &solved)
+        let solved = self.setting.problem(Split::Train, index)?;
+        self.setting.to_problem(index, &solved)
     }
 
     fn len(&self) -> Option<usize> {
@@ -507,8 +509,8 @@ impl ProblemSet for Generated {
     }
 
     fn get(&self, index: usize) -> Option<Problem> {
-        let solved = self.shared.problem(List::Train, index).ok()?;
-        self.shared.to_problem(index, &solved).ok()
+        let solved = self.setting.problem(Split::Train, index).ok()?;
+        self.setting.to_problem(index, &solved).ok()
     }
 }
 
@@ -588,9 +590,9 @@ mod tests {
     #[test]
     fn budgets_follow_the_profiles() {
         let paper = domain("SBMPHyp[Bookshelf, RRTConnect]").unwrap();
-        assert_eq!(paper.shared.budget, Budget::Time(Duration::from_secs(2)));
+        assert_eq!(paper.setting.budget, Budget::Time(Duration::from_secs(2)));
         let package = domain("SBMPHyp[Cage, LBKPIECE1, profile=package]").unwrap();
-        assert_eq!(package.shared.budget, Budget::Iterations(2000));
+        assert_eq!(package.setting.budget, Budget::Iterations(2000));
         assert_eq!(package.info().objective_range, [-1.0, 0.0]);
     }
 
@@ -648,7 +650,7 @@ mod tests {
         };
         let srdf = format!(", srdf=\"{}\"", dir.path().join("ur5.srdf").display());
         let d = domain(&spec(&srdf)).unwrap();
-        let robot = d.shared.maker.robot();
+        let robot = d.setting.world.robot();
         let base = &robot.links[robot.link("base_link").unwrap()];
         assert!(base.colliders[0].shape.as_convex_polyhedron().is_some());
         assert!(!robot.disabled.is_empty(), "the SRDF's pairs");
@@ -657,14 +659,14 @@ mod tests {
                 .unwrap();
         assert_eq!(d.info().parameters, own.info().parameters);
         assert_eq!(d.info().features, own.info().features);
-        assert_ne!(d.shared.key, own.shared.key, "its own generated problems");
+        assert_ne!(d.setting.key, own.setting.key, "its own generated problems");
         // Its problems are generated with it, and it plans.
         let set = d.problem_set(Split::Test, 0).unwrap();
         let problem = set.get(0).unwrap();
         let outcome = d
             .planner()
             .unwrap()
-            .plan(&problem, &d.shared.defaults(), 0)
+            .plan(&problem, &d.setting.defaults(), 0)
             .unwrap();
         assert!(
             (-1.0..0.0).contains(&outcome.objective),

@@ -2,6 +2,7 @@
 //! their budgets, and the paper's figures for the release it measured them with.
 
 use opof_sdk::Reference;
+use serde::{Deserialize, Serialize};
 
 use crate::env::Env;
 
@@ -14,9 +15,11 @@ pub enum PlannerKind {
     Lbkpiece1,
 }
 
-/// Which release of the original the domain follows (`docs/original/sbmp.md` §0).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Profile {
+/// Which release of the original the domain follows (`docs/original/sbmp.md` §0): its
+/// parameters and budgets, and its geometry (only Bookshelf's differs: v0.3.0 lowers
+/// the shelves by 0.175 m from the paper's z 0.70 / 1.00 / 1.30 / 1.60).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum Release {
     /// v0.2.0: the paper's. RRTConnect learns its range too; time budgets.
     Paper,
     /// v0.3.0: RRTConnect's range fixed per robot; iteration budgets.

@@ -1,26 +1,22 @@
-//! Problem instances: generated the way the original made its datasets
-//! (`docs/original/sbmp.md` §3.4), one instance per (data seed, split, index) so that any
-//! instance can be made on its own, or read from a folder of the original's YAML files
-//! (`docs/original/sbmp.md` §4).
+//! The world problems are made in and planned in: the environment, its robot, the
+//! collision tables and the configuration space; and the making of a problem
+//! (`docs/original/sbmp.md` §3.4).
 
-use std::{
-    collections::HashMap,
-    path::{Path, PathBuf},
-    sync::{Arc, Mutex, OnceLock},
-};
+use std::sync::Arc;
 
-use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
+use nalgebra::{Isometry3, UnitQuaternion};
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Error, Result,
+    Result,
 };
-use serde::{Deserialize, Serialize};
 
+use super::{Instance, Rejected, Solved};
 use crate::{
     collision::{Checker, Contacts, RobotShapes},
-    env::{Env, Geometry, Scene},
+    env::{Env, Scene},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
+    release::Release,
     robot::{
         ik::IkSettings,
         source::{fnv1a, RobotSource},
@@ -29,46 +25,12 @@ use crate::{
     space::Space,
 };
 
-/// A motion-planning problem: a scene, a start and a goal configuration.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Instance {
-    /// Where the objects are.
-    pub scene: Scene,
-    /// Start configuration, planning-group order.
-    pub start: Vec<f64>,
-    /// Goal configuration.
-    pub goal: Vec<f64>,
-}
-
-/// An instance with the solution path that made it acceptable (its `basis`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct Solved {
-    /// The problem.
-    pub instance: Instance,
-    /// A solution path, start to goal.
-    pub basis: Vec<Vec<f64>>,
-    /// How many candidates were rejected on the way (zero for read problems).
-    pub rejected: Rejected,
-}
-
-/// Candidate problems rejected while making one (`docs/original/sbmp.md` §3.4's rejection
-/// scheme).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct Rejected {
-    /// Scenes without a valid start in 100 draws.
-    pub no_start: u32,
-    /// Scenes whose targets no IK attempt reached validly.
-    pub no_goal: u32,
-    /// Problems LBKPIECE1 did not solve in its budget.
-    pub unsolved: u32,
-}
-
 /// What generating a problem needs: the environment, its robot and checker tables.
-pub struct Maker {
+pub struct World {
     /// The environment.
     pub env: Env,
     /// Its geometry release.
-    pub geometry: Geometry,
+    pub geometry: Release,
     /// The robot's collision tables.
     pub shapes: Arc<RobotShapes>,
     /// Everything that decides the robot model ([`RobotSource::description`](crate::robot::source::RobotSource::description)).
@@ -77,8 +39,17 @@ pub struct Maker {
     pub space: Space,
     /// LBKPIECE1 iterations allowed for the solve that accepts a problem.
     pub solve_iterations: u64,
-    /// Whether bases are interpolated at the validity resolution (the package's Bookshelf).
-    pub interpolate: bool,
+    /// How the solution path that accepts a problem is kept.
+    pub basis: Basis,
+}
+
+/// How a generated problem's basis (the solution path that accepted it) is kept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Basis {
+    /// The planner's waypoints.
+    Waypoints,
+    /// Interpolated at the validity resolution, as the package's Bookshelf keeps them.
+    Interpolated,
 }
 
 /// Start draws per scene, IK attempts per start (`docs/original/sbmp.md` §3.4).
@@ -89,50 +60,50 @@ const IK_ATTEMPTS: usize = 100;
 /// the stand-in for the paper version's 5 s budget, which would depend on the machine.
 pub const ACCEPT_ITERATIONS: u64 = 50_000;
 
-impl Maker {
-    /// The maker of `env`'s problems with `robot` (described by `robot_description`,
-    /// see [`Maker::robot_description`]), its shapes colliding by the default rule
+impl World {
+    /// The world of `env`'s problems with `robot` (described by `robot_description`,
+    /// see [`World::robot_description`]), its shapes colliding by the default rule
     /// ([`Contacts::default`]), accepting within [`ACCEPT_ITERATIONS`].
     pub fn new(
         env: Env,
-        geometry: Geometry,
+        geometry: Release,
         robot: Arc<Robot>,
         robot_description: String,
-        interpolate: bool,
-    ) -> Maker {
+        basis: Basis,
+    ) -> World {
         let exact = Contacts::default();
-        Self::with_contacts(env, geometry, robot, robot_description, interpolate, exact)
+        Self::with_contacts(env, geometry, robot, robot_description, basis, exact)
     }
 
-    /// As [`Maker::new`], shapes colliding as `contacts` says.
+    /// As [`World::new`], shapes colliding as `contacts` says.
     pub fn with_contacts(
         env: Env,
-        geometry: Geometry,
+        geometry: Release,
         robot: Arc<Robot>,
         robot_description: String,
-        interpolate: bool,
+        basis: Basis,
         contacts: Contacts,
-    ) -> Maker {
+    ) -> World {
         let space = robot.space();
-        Maker {
+        World {
             env,
             geometry,
             shapes: Arc::new(RobotShapes::with_contacts(robot, contacts)),
             robot_description,
             space,
             solve_iterations: ACCEPT_ITERATIONS,
-            interpolate,
+            basis,
         }
     }
 
-    /// As [`Maker::with_contacts`], with the robot of `source` (loaded and described).
+    /// As [`World::with_contacts`], with the robot of `source` (loaded and described).
     pub fn from_source(
         env: Env,
-        geometry: Geometry,
+        geometry: Release,
         source: &RobotSource,
-        interpolate: bool,
+        basis: Basis,
         contacts: Contacts,
-    ) -> Result<Maker> {
+    ) -> Result<World> {
         let robot = Arc::new(source.load()?);
         let description = source.description()?;
         Ok(Self::with_contacts(
@@ -140,7 +111,7 @@ impl Maker {
             geometry,
             robot,
             description,
-            interpolate,
+            basis,
             contacts,
         ))
     }
@@ -150,7 +121,7 @@ impl Maker {
         self.shapes.robot()
     }
 
-    /// A name for everything that decides what [`Maker::make`] makes: the generator's
+    /// A name for everything that decides what [`World::make`] makes: the generator's
     /// version, the environment, geometry, robot model, budget and the data seed.
     pub fn fingerprint(&self, data_seed: u64) -> String {
         let contacts = match self.shapes.contacts() {
@@ -162,7 +133,8 @@ impl Maker {
             self.robot_description,
             self.geometry,
             self.solve_iterations,
-            self.interpolate,
+            // Written as the flag it replaced, so that cached problems keep their keys.
+            self.basis == Basis::Interpolated,
             contacts
         );
         format!(
@@ -203,7 +175,7 @@ impl Maker {
                 rejected.unsolved += 1;
                 continue;
             }
-            let basis = if self.interpolate {
+            let basis = if self.basis == Basis::Interpolated {
                 interpolate_path(&self.space, &solution.path)
             } else {
                 solution.path
@@ -220,7 +192,7 @@ impl Maker {
         )
     }
 
-    /// The first candidate that [`Maker::make`] draws from `seed`, before LBKPIECE1
+    /// The first candidate that [`World::make`] draws from `seed`, before LBKPIECE1
     /// decides whether to accept it: `None` when its scene has no valid start or its
     /// targets no valid goal (then `make` goes on to the next scene).
     pub fn candidate(&self, seed: u64) -> Result<Option<Instance>> {
@@ -346,304 +318,26 @@ fn on_target(pose: &Isometry3<f64>, target: &Isometry3<f64>, tolerance: f64, ang
         && angle_between(&pose.rotation, &target.rotation) <= angle
 }
 
-/// Which list of problems.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum List {
-    /// Training problems.
-    Train,
-    /// Test problems.
-    Test,
-}
-
-/// Generated problems shared by every planner and problem set of the process: a
-/// problem is made once per (maker key, list, index).
-#[derive(Default)]
-pub struct Cache {
-    made: Mutex<HashMap<(String, List, usize), Arc<Slot>>>,
-}
-
-/// One problem, made once (or the error of making it).
-type Slot = OnceLock<Result<Arc<Solved>, String>>;
-
-impl Cache {
-    /// The process-wide cache.
-    pub fn global() -> &'static Cache {
-        static CACHE: OnceLock<Cache> = OnceLock::new();
-        CACHE.get_or_init(Cache::default)
-    }
-
-    /// Problem `index` of `list`, made by `maker` from `data_seed` if not yet made.
-    /// `key` is the maker's [fingerprint](Maker::fingerprint) for `data_seed`: it names
-    /// the problems in memory and their folder on disk.
-    pub fn get(
-        &self,
-        key: &str,
-        maker: &Maker,
-        data_seed: u64,
-        list: List,
-        index: usize,
-    ) -> Result<Arc<Solved>> {
-        let slot = {
-            let mut made = self.made.lock().unwrap_or_else(|p| p.into_inner());
-            made.entry((key.to_owned(), list, index))
-                .or_default()
-                .clone()
-        };
-        let stream = match list {
-            List::Train => "sbmp/train",
-            List::Test => "sbmp/test",
-        };
-        slot.get_or_init(|| {
-            let file = disk_dir().map(|d| {
-                d.join(key)
-                    .join(format!("{stream}-{index}.json").replace('/', "-"))
-            });
-            if let Some(solved) = file.as_deref().and_then(read_cached) {
-                return Ok(Arc::new(solved));
-            }
-            let solved = maker
-                .make(seed::derive(data_seed, stream, index as u64))
-                .map_err(|e| e.message().to_owned())?;
-            if let Some(file) = &file {
-                write_cached(file, &solved);
-            }
-            Ok(Arc::new(solved))
-        })
-        .clone()
-        .map_err(Error::new)
-    }
-}
-
-/// Where generated problems are kept between processes: `OPOF_SBMP_CACHE`, else the
-/// user's cache folder (`~/.cache/opof-rs/sbmp`); `OPOF_SBMP_CACHE=` (empty) turns it off.
-pub fn disk_dir() -> Option<std::path::PathBuf> {
-    match std::env::var_os("OPOF_SBMP_CACHE") {
-        Some(v) if v.is_empty() => None,
-        Some(v) => Some(v.into()),
-        None => dirs::cache_dir().map(|d| d.join("opof-rs").join("sbmp")),
-    }
-}
-
-/// A problem as the disk cache stores it.
-#[derive(Serialize, Deserialize)]
-struct Stored {
-    instance: Instance,
-    basis: Vec<Vec<f64>>,
-}
-
-/// A cached problem, or `None` when the file is missing or unreadable (it is then made
-/// again and rewritten).
-fn read_cached(file: &Path) -> Option<Solved> {
-    let stored: Stored = serde_json::from_slice(&std::fs::read(file).ok()?).ok()?;
-    Some(Solved {
-        instance: stored.instance,
-        basis: stored.basis,
-        rejected: Rejected::default(),
-    })
-}
-
-/// Writes a problem to the cache (atomically: a temporary file renamed); a cache that
-/// cannot be written is skipped.
-fn write_cached(file: &Path, solved: &Solved) {
-    let stored = Stored {
-        instance: solved.instance.clone(),
-        basis: solved.basis.clone(),
-    };
-    let (Some(dir), Ok(bytes)) = (file.parent(), serde_json::to_vec(&stored)) else {
-        return;
-    };
-    let tmp = file.with_extension(format!("tmp{}", std::process::id()));
-    if std::fs::create_dir_all(dir).is_ok() && std::fs::write(&tmp, bytes).is_ok() {
-        let _ = std::fs::rename(&tmp, file);
-    }
-}
-
-/// Problems read from a folder of the original's files.
-pub struct Folder {
-    /// Training problems with their bases, in file order.
-    pub train: Vec<Solved>,
-    /// Test problems.
-    pub test: Vec<Solved>,
-}
-
-impl Folder {
-    /// Reads `dir` in the paper's layout (`train/` and `test/`, the first 100 test
-    /// files) or the package's (one folder, files 000–899 train and 900–999 test).
-    pub fn read(dir: &Path, env: Env, d: usize) -> Result<Folder> {
-        if dir.join("train").is_dir() {
-            let train = read_list(&dir.join("train"), env, d, None)?;
-            let test = read_list(&dir.join("test"), env, d, Some(100))?;
-            Ok(Folder { train, test })
-        } else {
-            let mut all = read_list(dir, env, d, None)?;
-            if all.len() < 2 {
-                bail!(
-                    "{} holds {} problems: a package-layout folder needs at least 2",
-                    dir.display(),
-                    all.len()
-                );
-            }
-            let cut = (all.len() * 9 / 10).max(1);
-            let test = all.split_off(cut);
-            Ok(Folder { train: all, test })
-        }
-    }
-}
-
-impl Folder {
-    /// Every problem: the training problems, then the test problems.
-    pub fn into_all(self) -> Vec<Solved> {
-        self.train.into_iter().chain(self.test).collect()
-    }
-}
-
-/// Where the unpacked original package at `dir` keeps `env`'s problems.
-pub fn original_problems(dir: &Path, env: Env) -> PathBuf {
-    dir.join("datasets").join(env.name())
-}
-
-fn read_list(dir: &Path, env: Env, d: usize, most: Option<usize>) -> Result<Vec<Solved>> {
-    let mut indices: Vec<String> = std::fs::read_dir(dir)
-        .map_err(|e| {
-            Error::new(format!(
-                "cannot read the dataset folder {}: {e}",
-                dir.display()
-            ))
-        })?
-        .filter_map(|e| e.ok())
-        .filter_map(|e| {
-            let name = e.file_name().to_string_lossy().into_owned();
-            name.strip_prefix("task")
-                .and_then(|n| n.strip_suffix(".yaml"))
-                .map(str::to_owned)
-        })
-        .collect();
-    indices.sort();
-    if let Some(most) = most {
-        indices.truncate(most);
-    }
-    if indices.is_empty() {
-        bail!("{} has no taskNNN.yaml files", dir.display());
-    }
-    indices
-        .iter()
-        .map(|n| read_problem(dir, n, env, d))
-        .collect()
-}
-
-fn yaml(path: &Path) -> Result<serde_norway::Value> {
-    let text = crate::robot::urdf::read_text(path)?;
-    serde_norway::from_str(&text)
-        .map_err(|e| Error::new(format!("{}: not YAML: {e}", path.display())))
-}
-
-fn floats(
-    v: &serde_norway::Value,
-    len: usize,
-    what: &str,
-) -> std::result::Result<Vec<f64>, String> {
-    let list = v
-        .as_sequence()
-        .ok_or_else(|| format!("{what} is not a list"))?;
-    let out: Vec<f64> = list
-        .iter()
-        .map(|x| {
-            x.as_f64()
-                .ok_or_else(|| format!("{what} holds a non-number"))
-        })
-        .collect::<std::result::Result<_, _>>()?;
-    if out.len() != len {
-        return Err(format!("{what} has {} numbers, expected {len}", out.len()));
-    }
-    Ok(out)
-}
-
-fn pose_of(v: &serde_norway::Value, what: &str) -> std::result::Result<Isometry3<f64>, String> {
-    let p = floats(&v["position"], 3, &format!("{what}.position"))?;
-    let q = floats(&v["orientation"], 4, &format!("{what}.orientation"))?;
-    let rotation = UnitQuaternion::from_quaternion(Quaternion::new(q[3], q[0], q[1], q[2]));
-    Ok(Isometry3::from_parts(
-        Translation3::new(p[0], p[1], p[2]),
-        rotation,
-    ))
-}
-
-fn read_problem(dir: &Path, n: &str, env: Env, d: usize) -> Result<Solved> {
-    let file = |kind: &str| dir.join(format!("{kind}{n}.yaml"));
-    let bad = |kind: &str, e: String| Error::new(format!("{}: {e}", file(kind).display()));
-    let task = yaml(&file("task"))?;
-    let start = floats(&task["start"], d, "start").map_err(|e| bad("task", e))?;
-    let goal = floats(&task["goal"], d, "goal").map_err(|e| bad("task", e))?;
-    let scene_yaml = yaml(&file("scene"))?;
-    let objects = match env {
-        Env::Bookshelf => {
-            let mut o = vec![(
-                "bookshelf".to_string(),
-                pose_of(&scene_yaml["bookshelf"], "bookshelf").map_err(|e| bad("scene", e))?,
-            )];
-            let cans = scene_yaml["cans"]
-                .as_sequence()
-                .filter(|c| c.len() == 9)
-                .ok_or_else(|| bad("scene", "cans must be a list of 9 poses".into()))?;
-            for (i, c) in cans.iter().enumerate() {
-                o.push((
-                    format!("can{i}"),
-                    pose_of(c, "can").map_err(|e| bad("scene", e))?,
-                ));
-            }
-            o
-        }
-        _ => env
-            .objects()
-            .into_iter()
-            .map(|name| {
-                pose_of(&scene_yaml[name.as_str()], &name)
-                    .map(|p| (name, p))
-                    .map_err(|e| bad("scene", e))
-            })
-            .collect::<Result<_>>()?,
-    };
-    let basis_yaml = yaml(&file("basis"))?;
-    let basis = basis_yaml
-        .as_sequence()
-        .ok_or_else(|| bad("basis", "not a list of waypoints".into()))?
-        .iter()
-        .map(|w| floats(w, d, "a waypoint").map_err(|e| bad("basis", e)))
-        .collect::<Result<Vec<_>>>()?;
-    if basis.is_empty() {
-        return Err(bad("basis", "no waypoints".into()));
-    }
-    Ok(Solved {
-        instance: Instance {
-            scene: Scene { objects },
-            start,
-            goal,
-        },
-        basis,
-        rejected: Rejected::default(),
-    })
-}
-
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use opof_sdk::rand::Rng;
 
-    pub(crate) fn maker(env: Env) -> Maker {
+    pub(crate) fn world(env: Env) -> World {
         let source = crate::robot::source::RobotSource::Builtin(env.robot());
         let robot = Arc::new(source.load().unwrap());
-        Maker::new(
+        World::new(
             env,
-            Geometry::Paper,
+            Release::Paper,
             robot,
             source.description().unwrap(),
-            false,
+            Basis::Waypoints,
         )
     }
 
     #[test]
     fn a_candidate_is_the_first_problem_make_draws() {
-        let m = maker(Env::Cage);
+        let m = world(Env::Cage);
         let (mut first_accepted, mut first_rejected) = (false, false);
         for seed in 0..8 {
             let made = m.make(seed).unwrap();
@@ -667,22 +361,7 @@ mod tests {
         );
     }
 
-    #[test]
-    fn the_disk_cache_gives_back_what_was_made() {
-        let dir = tempfile::tempdir().unwrap();
-        let m = maker(Env::Cage);
-        let solved = m.make(7).unwrap();
-        let file = dir.path().join(m.fingerprint(0)).join("p.json");
-        write_cached(&file, &solved);
-        let back = read_cached(&file).unwrap();
-        assert_eq!(back.instance, solved.instance);
-        assert_eq!(back.basis, solved.basis);
-        std::fs::write(&file, b"{ not json").unwrap();
-        assert!(read_cached(&file).is_none(), "a corrupt file is made again");
-        assert_ne!(m.fingerprint(0), m.fingerprint(1));
-    }
-
-    /// [`Maker::goal`] without the shortcut: every arm solved in every attempt.
+    /// [`World::goal`] without the shortcut: every arm solved in every attempt.
     fn goal_solving_every_arm(
         robot: &Robot,
         checker: &mut Checker,
@@ -712,7 +391,7 @@ mod tests {
 
     #[test]
     fn skipping_the_second_arm_after_a_miss_changes_no_goal() {
-        let m = maker(Env::Table);
+        let m = world(Env::Table);
         let robot = m.robot().clone();
         // Seed 11's first scene has a goal, seed 12's none in 100 attempts.
         for (seed, has_goal) in [(11, true), (12, false)] {
@@ -738,7 +417,7 @@ mod tests {
     #[test]
     fn generated_problems_are_valid_and_reach_their_targets() {
         for env in [Env::Cage, Env::Bookshelf] {
-            let m = maker(env);
+            let m = world(env);
             for s in 0..2 {
                 let solved = m.make(s).unwrap();
                 let i = &solved.instance;
