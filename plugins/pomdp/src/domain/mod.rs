@@ -6,20 +6,26 @@
 //! closed-loop episodes and reports their mean undiscounted return
 //! (`docs/original/pomdp.md` §10), the paper's measure.
 
-use std::{marker::PhantomData, time::Duration};
+use std::time::Duration;
 
 use opof_sdk::{
-    bail,
-    rand::{rngs::SmallRng, SeedableRng},
-    seed, Args, Domain, DomainFactory, DomainInfo, Error, Evaluated, FeatureKind, FeatureSpec,
-    Generator, Outcome, ParameterSpace, Parameters, Planner, PlannerCall, Planners, Problem,
-    ProblemSet, Record, Reference, Result, Signature, Split, Value,
+    bail, seed, Args, Domain, DomainFactory, DomainInfo, Evaluated, FeatureKind, FeatureSpec,
+    Generator, Outcome, ParameterSpace, Parameters, Planner, Planners, Problem, ProblemSet,
+    Reference, Result, Signature, Split, Value,
 };
 
 use crate::{
-    belief::PARTICLES, despot::Budget, episode::Instance, light_dark::LightDark, planner::solve,
+    belief::PARTICLES, despot::Budget, episode::Instance, light_dark::LightDark,
     puck_push::PuckPush, render::Render, task::PomdpTask,
 };
+
+mod call;
+mod evaluation;
+mod training;
+
+use call::DespotPlanner;
+use evaluation::evaluate_episodes;
+use training::Episodes;
 
 /// The planning time of a call in the original.
 pub const PLANNING_TIME: Duration = Duration::from_millis(100);
@@ -266,276 +272,13 @@ fn paper_references(task: TaskKind, length: usize) -> Vec<Reference> {
         .collect()
 }
 
-fn evaluate_episodes<T: PomdpTask>(
-    settings: Settings,
-    generator: &mut dyn Generator,
-    planners: &mut dyn Planners,
-    seed: u64,
-) -> Result<Evaluated> {
-    let mut episodes: Vec<Episode<T>> = (0..settings.episodes as u64)
-        .map(|i| {
-            let mut rng = SmallRng::seed_from_u64(seed::derive(TEST_SEED, "episode", i));
-            let instance = Instance::start(settings.particles, &mut rng);
-            Episode::new(instance, rng)
-        })
-        .collect();
-    let mut round = 0u64;
-    loop {
-        let running: Vec<usize> = (0..episodes.len()).filter(|&i| !episodes[i].done).collect();
-        if running.is_empty() {
-            break;
-        }
-        let problems = running
-            .iter()
-            .map(|&i| episodes[i].instance.to_problem(i as u64))
-            .collect::<Result<Vec<_>>>()?;
-        let parameters = generator.generate(&problems)?;
-        if parameters.len() != problems.len() {
-            bail!(
-                "the generator answered {} problems with {} parameter sets",
-                problems.len(),
-                parameters.len()
-            );
-        }
-        let round_seed = seed::derive(seed, "eval/round", round);
-        // The domain's planner, on the host's workers: each call seeded as the
-        // round's j-th.
-        let calls: Vec<PlannerCall> = (problems.iter().zip(&parameters).enumerate())
-            .map(|(j, (problem, parameters))| PlannerCall {
-                problem: problem.clone(),
-                parameters: parameters.clone(),
-                seed: seed::derive(round_seed, "call", j as u64),
-            })
-            .collect();
-        let plans = planners.plan(&calls);
-        if plans.len() != calls.len() {
-            bail!(
-                "the host answered {} planner calls with {} results",
-                calls.len(),
-                plans.len()
-            );
-        }
-        for ((&i, parameters), plan) in running.iter().zip(&parameters).zip(plans) {
-            episodes[i].advance(parameters, plan?, settings.length)?;
-        }
-        round += 1;
-    }
-    Ok(summarize(&episodes))
-}
-
-/// The macro-action a planner result chose, among those of its parameters.
-fn chosen_macro<T: PomdpTask>(
-    parameters: &Parameters,
-    outcome: &Outcome,
-    length: usize,
-) -> Result<Vec<T::Action>> {
-    let action = outcome
-        .artifact
-        .as_deref()
-        .and_then(|a| a.first().copied())
-        .ok_or_else(|| Error::new("a POMDPMacro result lacks its chosen action"))?;
-    let curves = parameters
-        .0
-        .first()
-        .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
-    let mut macros = T::macros(&curves.data, length)?;
-    let count = macros.len();
-    if action as usize >= count {
-        bail!("action {action} is not one of the {count} macro-actions");
-    }
-    Ok(macros.swap_remove(action as usize))
-}
-
-/// One evaluation episode and what it has gathered.
-struct Episode<T: PomdpTask> {
-    instance: Instance<T>,
-    rng: SmallRng,
-    done: bool,
-    reward: f64,
-    steps: usize,
-    max_nodes: f64,
-    min_belief_error: f64,
-    failure: bool,
-}
-
-impl<T: PomdpTask> Episode<T> {
-    fn new(instance: Instance<T>, rng: SmallRng) -> Self {
-        Episode {
-            instance,
-            rng,
-            done: false,
-            reward: 0.0,
-            steps: 0,
-            max_nodes: 0.0,
-            min_belief_error: f64::INFINITY,
-            failure: false,
-        }
-    }
-
-    /// Executes the macro-action the planner chose.
-    fn advance(&mut self, parameters: &Parameters, plan: Outcome, length: usize) -> Result<()> {
-        let chosen = chosen_macro::<T>(parameters, &plan, length)?;
-        let stepped = self.instance.step(&chosen, &mut self.rng);
-        self.reward += stepped.reward;
-        self.steps += stepped.steps;
-        self.max_nodes = self.max_nodes.max(plan.metric("num_nodes").unwrap_or(0.0));
-        self.min_belief_error = self.min_belief_error.min(stepped.min_belief_error);
-        if stepped.terminal {
-            self.done = true;
-            self.failure = stepped.failure;
-        }
-        Ok(())
-    }
-}
-
-/// The metrics of `docs/original/pomdp.md` §10 over finished episodes; `objective` = mean
-/// `reward`.
-fn summarize<T: PomdpTask>(episodes: &[Episode<T>]) -> Evaluated {
-    let n = episodes.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&Episode<T>) -> f64| episodes.iter().map(f).sum::<f64>() / n;
-    let reward = mean(&|e| e.reward);
-    let mut metrics = vec![
-        ("reward".to_string(), reward),
-        (
-            "success".to_string(),
-            mean(&|e| if e.failure { 0.0 } else { 1.0 }),
-        ),
-        ("num_nodes".to_string(), mean(&|e| e.max_nodes)),
-    ];
-    let errors: Vec<f64> = (episodes.iter())
-        .map(|e| e.min_belief_error)
-        .filter(|v| v.is_finite())
-        .collect();
-    if !errors.is_empty() {
-        let error = errors.iter().sum::<f64>() / errors.len() as f64;
-        metrics.push(("min_belief_error".into(), error));
-    }
-    let successes: Vec<f64> = (episodes.iter())
-        .filter(|e| !e.failure)
-        .map(|e| e.steps as f64)
-        .collect();
-    if !successes.is_empty() {
-        let steps = successes.iter().sum::<f64>() / successes.len() as f64;
-        metrics.push(("steps".into(), steps));
-    }
-    Evaluated {
-        objective: reward,
-        metrics,
-    }
-}
-
-/// The progressive problem set (`docs/original/pomdp.md` §9): a fresh episode, then the
-/// same episode stepped with each planner call's chosen macro-action until it ends.
-struct Episodes<T: PomdpTask> {
-    rng: SmallRng,
-    settings: Settings,
-    episode: u64,
-    step: u64,
-    task: PhantomData<T>,
-}
-
-impl<T: PomdpTask> Episodes<T> {
-    fn new(settings: Settings, seed: u64) -> Self {
-        Episodes {
-            rng: SmallRng::seed_from_u64(seed),
-            settings,
-            episode: 0,
-            step: 0,
-            task: PhantomData,
-        }
-    }
-
-    fn fresh(&mut self) -> Result<Problem> {
-        self.episode += 1;
-        self.step = 0;
-        let instance = Instance::<T>::start(self.settings.particles, &mut self.rng);
-        instance.to_problem(self.episode << 16)
-    }
-
-    /// The next instance of the episode `record` planned, or `None` when it ended.
-    fn advance(&mut self, record: &Record) -> Result<Option<Problem>> {
-        let Ok(outcome) = &record.outcome else {
-            return Ok(None);
-        };
-        let chosen = chosen_macro::<T>(&record.parameters, outcome, self.settings.length)?;
-        let mut instance = Instance::<T>::from_problem(&record.problem)?;
-        let stepped = instance.step(&chosen, &mut self.rng);
-        if stepped.terminal {
-            return Ok(None);
-        }
-        self.step += 1;
-        Ok(Some(instance.to_problem((self.episode << 16) | self.step)?))
-    }
-}
-
-impl<T: PomdpTask> ProblemSet for Episodes<T> {
-    fn next(&mut self, previous: Option<&Record>) -> Result<Problem> {
-        match previous {
-            Some(record) => match self.advance(record)? {
-                Some(next) => Ok(next),
-                None => self.fresh(),
-            },
-            None => self.fresh(),
-        }
-    }
-
-    fn len(&self) -> Option<usize> {
-        None
-    }
-}
-
-/// DESPOT on the problem's belief.
-struct DespotPlanner<T> {
-    length: usize,
-    budget: Budget,
-    task: PhantomData<T>,
-}
-
-impl<T> Clone for DespotPlanner<T> {
-    fn clone(&self) -> Self {
-        *self
-    }
-}
-
-impl<T> Copy for DespotPlanner<T> {}
-
-impl<T: PomdpTask> DespotPlanner<T> {
-    fn new(settings: Settings) -> Self {
-        DespotPlanner {
-            length: settings.length,
-            budget: settings.budget,
-            task: PhantomData,
-        }
-    }
-}
-
-impl<T: PomdpTask> Planner for DespotPlanner<T> {
-    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
-        let instance = Instance::<T>::from_problem(problem)?;
-        let curves = parameters
-            .0
-            .first()
-            .ok_or_else(|| Error::new("POMDPMacro takes one Sphere(8, 6) parameter"))?;
-        let decision = solve(
-            &instance.task,
-            &instance.belief,
-            &curves.data,
-            self.length,
-            self.budget,
-            seed,
-        )?;
-        let mut outcome = Outcome::new(decision.value)
-            .with_metric("depth", decision.depth as f64)
-            .with_metric("num_nodes", decision.nodes as f64)
-            .with_metric("trials", decision.trials as f64);
-        outcome.artifact = Some(vec![decision.action as u8]);
-        Ok(outcome)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use opof_sdk::{
+        rand::{rngs::SmallRng, SeedableRng},
+        Record,
+    };
 
     fn domain(spec: &str) -> PomdpMacro {
         PomdpMacro::create(&PomdpMacro::signature().parse(spec).unwrap()).unwrap()
