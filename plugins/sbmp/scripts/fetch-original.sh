@@ -2,7 +2,7 @@
 # Downloads the original OPOF motion-planning package (opof-sbmp 0.3.0, PyPI) and unpacks
 # its datasets (1000 Cage, Bookshelf and Table problems each) and robot descriptions
 # (URDF, SRDF, collision meshes) into one folder, for SBMPHyp[..., original=DIR], and
-# its compiled planners (ompl_core, for scripts/original_planner.py). Nothing of it is
+# its compiled planners (ompl_core, for tools/sbmp/scripts/original_planner.py). Nothing of it is
 # installed: only the files are kept.
 #
 #   plugins/sbmp/scripts/fetch-original.sh [DIR]

@@ -4,7 +4,6 @@
 //! fractions and projection) moving a UR5, a Fetch or a Baxter from a start to a goal
 //! configuration among obstacles; the objective rewards fast success.
 
-pub mod audit;
 pub mod collision;
 pub mod dataset;
 pub mod domain;

@@ -8,7 +8,6 @@
 //! either in a [`source::RobotSource`].
 
 pub mod builtin;
-pub mod fit;
 pub mod ik;
 pub mod kinematics;
 pub mod source;

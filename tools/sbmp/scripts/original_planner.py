@@ -9,8 +9,8 @@ the package profile's iteration budgets and objective (-iterations / budget, -1 
 unsolved), and prints the objective, success rate and seconds per call:
 
     plugins/sbmp/scripts/fetch-original.sh /tmp/opof_sbmp
-    cargo build --release -p opof-sbmp --example ompl_oracle
-    /tmp/ompl/bin/python plugins/sbmp/scripts/original_planner.py \
+    cargo build --release -p opof-sbmp-tools --example ompl_oracle
+    /tmp/ompl/bin/python tools/sbmp/scripts/original_planner.py \
         --original /tmp/opof_sbmp --env Cage --planner RRTConnect --problems 50
 
 (`/tmp/ompl` as in ompl_oracle.py, with numpy and pyyaml: `pip install numpy pyyaml`;

@@ -2,7 +2,7 @@
 //! (the `ompl` Python package) can plan them with exactly our collision model and be
 //! compared with ours: `scripts/ompl_oracle.py` loads this library with `ctypes`.
 //!
-//! Built with `cargo build --release -p opof-sbmp --example ompl_oracle` (a `cdylib`,
+//! Built with `cargo build --release -p opof-sbmp-tools --example ompl_oracle` (a `cdylib`,
 //! `target/release/examples/libompl_oracle.so`). One problem is current at a time; every
 //! function returns a negative value (or 0 for validity) on bad input instead of
 //! panicking across the boundary.

@@ -7,19 +7,19 @@
 //! none (`docs/original/sbmp.md` §3.4's truncated distribution).
 //!
 //! Needs the original package's files, which the project does not ship:
-//! `OPOF_SBMP_ORIGINAL=$(plugins/sbmp/scripts/fetch-original.sh) cargo test -p opof-sbmp
-//! --test original_data -- --ignored` (`.ci/run` does so).
+//! `OPOF_SBMP_ORIGINAL=$(plugins/sbmp/scripts/fetch-original.sh) cargo test -p
+//! opof-sbmp-tools --test original_data -- --ignored` (`.ci/run` does so).
 
 use std::path::PathBuf;
 
 use opof_sbmp::{
-    audit::Audit,
     collision::Contacts,
     dataset::{original_problems, Basis, Folder, World},
     env::Env,
     release::Release,
     robot::source::RobotSource,
 };
+use opof_sbmp_tools::audit::Audit;
 
 /// The unpacked package, from `OPOF_SBMP_ORIGINAL`.
 fn original() -> PathBuf {

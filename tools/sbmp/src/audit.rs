@@ -5,7 +5,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::{dataset::Solved, dataset::World, motion::check_motion};
+use opof_sbmp::{dataset::Solved, dataset::World, motion::check_motion};
 use opof_sdk::Result;
 
 /// Counts of states and motions a model rejects among a dataset's problems.

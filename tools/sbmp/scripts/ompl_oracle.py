@@ -8,9 +8,9 @@ and with ours, both with our validity check (loaded from the `ompl_oracle` examp
 library), both at their default settings under the same iteration budget, and prints
 per problem and in total which planner solved it in how many iterations.
 
-    cargo build --release -p opof-sbmp --example ompl_oracle
+    cargo build --release -p opof-sbmp-tools --example ompl_oracle
     python3 -m venv /tmp/ompl && /tmp/ompl/bin/pip install ompl==2.0.1
-    /tmp/ompl/bin/python plugins/sbmp/scripts/ompl_oracle.py --env Table --seeds 300
+    /tmp/ompl/bin/python tools/sbmp/scripts/ompl_oracle.py --env Table --seeds 300
 
 OMPL 2.0.1 (the PyPI wheel) against the original's vendored 1.5.2: compare behaviour
 (which problems are solved, iteration counts), not bit-exact results. Not part of the
@@ -138,7 +138,7 @@ def main():
     args = parser.parse_args()
     if not args.library.exists():
         sys.exit(f"{args.library} is missing: build it with "
-                 "`cargo build --release -p opof-sbmp --example ompl_oracle`")
+                 "`cargo build --release -p opof-sbmp-tools --example ompl_oracle`")
     ou.setLogLevel(ou.LogLevel.LOG_WARN)
     ou.RNG.setSeed(args.ompl_seed)
     dim = DOF[args.env]

@@ -3,7 +3,7 @@
 //! rejects, which pairs collide, and the smallest clearance.
 //!
 //! ```text
-//! cargo run --release -p opof-sbmp --example audit_data -- ENV ORIGINAL [--meshes | --robot=FILE.urdf] [--bullet]
+//! cargo run --release -p opof-sbmp-tools --example audit_data -- ENV ORIGINAL [--meshes | --robot=FILE.urdf] [--bullet]
 //! ```
 //!
 //! `ORIGINAL` is the unpacked original package (`scripts/fetch-original.sh`); `ENV` is
@@ -17,13 +17,13 @@
 use std::path::Path;
 
 use opof_sbmp::{
-    audit::Audit,
     collision::Contacts,
     dataset::{original_problems, Basis, Folder, World},
     env::Env,
     release::Release,
     robot::source::RobotSource,
 };
+use opof_sbmp_tools::audit::Audit;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -2,12 +2,12 @@
 //! mesh: how the crate's `robots/*.urdf` were made from the robots' public URDFs.
 //!
 //! ```text
-//! cargo run -p opof-sbmp --example describe_robot -- IN.urdf IN.srdf OUT_STEM
+//! cargo run -p opof-sbmp-tools --example describe_robot -- IN.urdf IN.srdf OUT_STEM
 //! ```
 //!
 //! Reads `IN.urdf` with its STL meshes (a `.dae` reference is read from its STL twin),
 //! fits one to three (`--pieces=N`: up to N) boxes, cylinders or capsules around each
-//! mesh's convex hull (`opof_sbmp::robot::fit::fit_hull`), and writes
+//! mesh's convex hull (`opof_sbmp_tools::fit::fit_hull`), and writes
 //! `OUT_STEM.urdf` (kinematics as read, primitives instead of meshes, no visuals or
 //! inertias) and `OUT_STEM.srdf` (the `disable_collisions` pairs of links that exist).
 //! It prints each link's mesh bounds and the pieces fitted. `--round=LINK,...` fits
@@ -23,10 +23,8 @@
 use std::{collections::HashSet, path::Path};
 
 use nalgebra::{Isometry3, Point3};
-use opof_sbmp::robot::{
-    fit::{fit_hull, reach_beyond, CutAxes, Fit, Kinds, Primitive},
-    urdf::{pose, read_stl_points, resolve_mesh, MeshDir},
-};
+use opof_sbmp::robot::urdf::{pose, read_stl_points, resolve_mesh, MeshDir};
+use opof_sbmp_tools::fit::{fit_hull, reach_beyond, CutAxes, Fit, Kinds, Primitive};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
