@@ -1,7 +1,8 @@
 //! `SBMPHyp[env, planner, ...]`: the domain the host loads. This module holds its
-//! arguments, its problem lists and what every call shares; `call` is one planner call
-//! (the settings decoded, the planner run, the result scored), `robots` the choice of
-//! the robot it plans for.
+//! arguments and its info; `setting` is what every problem set and call shares,
+//! `problems` the generated training problems, `call` one planner call (the settings
+//! decoded, the planner run, the result scored), `robots` the choice of the robot it
+//! plans for.
 
 use std::{
     path::PathBuf,
@@ -12,188 +13,31 @@ use std::{
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, seq::SliceRandom, SeedableRng},
-    Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
-    ParameterSpace, Parameters, Planner, Problem, ProblemList, ProblemSet, Record, Reference,
-    Result, Signature, Split, Value,
+    Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome, Parameters,
+    Planner, Problem, ProblemList, ProblemSet, Result, Signature, Split, Value,
 };
 
 use crate::{
     collision::Contacts,
-    dataset::{original_problems, Basis, Cache, Folder, Instance, Solved, World},
+    dataset::{original_problems, Basis, Folder, Instance, World},
     env::Env,
-    planner::{experience::Library, lbkpiece, Budget},
+    planner::Budget,
     render,
     robot::source::RobotSource,
 };
 
 mod call;
+mod problems;
 mod robots;
+mod setting;
 
 use call::SbmpPlanner;
+use problems::Generated;
 use robots::{original_robot, robot_source};
+use setting::Setting;
 
+use crate::release::{iterations, seconds};
 pub use crate::release::{PlannerKind, Release};
-use crate::{
-    parameters,
-    release::{self, iterations, seconds},
-};
-
-/// A domain's setting, shared by its problem sets and planners: the environment, the
-/// planner and its budget, the world problems are made in, and where they come from.
-struct Setting {
-    env: Env,
-    planner: PlannerKind,
-    profile: Release,
-    budget: Budget,
-    world: World,
-    key: String,
-    data_seed: u64,
-    train: usize,
-    test: usize,
-    experiences: usize,
-    sigma: f64,
-    folder: Option<Folder>,
-    library: OnceLock<std::result::Result<Library, String>>,
-}
-
-impl Setting {
-    fn problem(&self, split: Split, index: usize) -> Result<Arc<Solved>> {
-        match &self.folder {
-            Some(folder) => {
-                let solved = match split {
-                    Split::Train => &folder.train,
-                    Split::Test => &folder.test,
-                };
-                Ok(Arc::new(solved[index].clone()))
-            }
-            None => Cache::global().get(&self.key, &self.world, self.data_seed, split, index),
-        }
-    }
-
-    /// Makes problems `0..n` of `split` on all cores (each once per process).
-    fn prepare(&self, split: Split, n: usize) -> Result<()> {
-        if self.folder.is_some() {
-            return Ok(());
-        }
-        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let next = std::sync::atomic::AtomicUsize::new(0);
-        std::thread::scope(|s| {
-            let workers: Vec<_> = (0..threads.min(n.max(1)))
-                .map(|_| {
-                    s.spawn(|| -> Result<()> {
-                        loop {
-                            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                            if i >= n {
-                                return Ok(());
-                            }
-                            self.problem(split, i)?;
-                        }
-                    })
-                })
-                .collect();
-            workers.into_iter().try_for_each(|w| {
-                w.join()
-                    .map_err(|_| Error::new("problem generation panicked"))?
-            })
-        })
-    }
-
-    /// The experience library: the bases of the first training problems.
-    fn library(&self) -> Result<Library> {
-        self.library
-            .get_or_init(|| {
-                self.prepare(Split::Train, self.experiences)
-                    .and_then(|()| {
-                        (0..self.experiences)
-                            .map(|i| self.problem(Split::Train, i).map(|s| s.basis.clone()))
-                            .collect::<Result<Vec<_>>>()
-                    })
-                    .map(Arc::new)
-                    .map_err(|e| e.message().to_owned())
-            })
-            .clone()
-            .map_err(Error::new)
-    }
-
-    fn to_problem(&self, index: usize, solved: &Solved) -> Result<Problem> {
-        let i = &solved.instance;
-        let mut features = self.world.env.scene_features(&i.scene, false);
-        features.extend(i.start.iter().map(|&v| v as f32));
-        features.extend(i.goal.iter().map(|&v| v as f32));
-        Ok(Problem {
-            id: index as u64,
-            features: vec![opof_sdk::Tensor::vector(features)],
-            payload: serde_json::to_vec(i).map_err(|e| Error::new(e.to_string()))?,
-        })
-    }
-
-    fn spaces(&self) -> Vec<ParameterSpace> {
-        let d = self.world.space.dim();
-        match (self.planner, self.profile) {
-            (PlannerKind::RrtConnect, Release::Paper) => vec![
-                ParameterSpace::Interval { count: 1 },
-                ParameterSpace::Simplex {
-                    count: 1,
-                    dim: self.experiences,
-                },
-            ],
-            (PlannerKind::RrtConnect, Release::Package) => vec![ParameterSpace::Simplex {
-                count: 1,
-                dim: self.experiences,
-            }],
-            (PlannerKind::Lbkpiece1, _) => vec![
-                ParameterSpace::Interval { count: 3 },
-                ParameterSpace::Interval { count: 2 * d },
-            ],
-        }
-    }
-
-    /// The paper's figures, for the paper profile under its time budget (the only
-    /// setting they were measured in).
-    fn paper_references(&self) -> Vec<Reference> {
-        match self.profile == Release::Paper && matches!(self.budget, Budget::Time(_)) {
-            true => release::paper_references(self.env, self.planner),
-            false => Vec::new(),
-        }
-    }
-
-    /// The planner's default settings as a point of [`spaces`](Self::spaces): OMPL's
-    /// automatic range (a fifth of the space's extent, 3.77 for the UR5) and LBKPIECE1
-    /// fractions; every experience weighted alike; and, for LBKPIECE1's projection, the
-    /// first two planning joints' angles (OMPL's default projection of a compound space
-    /// of SO(2) joints projects onto its first component; the parameter space needs two
-    /// rows, so the second joint is the second).
-    fn defaults(&self) -> Parameters {
-        let d = self.world.space.dim();
-        let auto_range = parameters::RANGE.encode(0.2 * self.world.space.max_extent());
-        let weights = || {
-            let k = self.experiences;
-            opof_sdk::Tensor::new(vec![1, k], vec![1.0 / k as f32; k])
-                .expect("a 1 × k tensor of k values")
-        };
-        let column = |values: Vec<f32>| {
-            let n = values.len();
-            opof_sdk::Tensor::new(vec![n, 1], values).expect("an n × 1 tensor of n values")
-        };
-        Parameters(match (self.planner, self.profile) {
-            (PlannerKind::RrtConnect, Release::Paper) => vec![column(vec![auto_range]), weights()],
-            (PlannerKind::RrtConnect, Release::Package) => vec![weights()],
-            (PlannerKind::Lbkpiece1, _) => {
-                let ompl = lbkpiece::Settings::defaults(d);
-                let border = parameters::BORDER_FRACTION.encode(ompl.border_fraction);
-                let valid =
-                    parameters::MIN_VALID_PATH_FRACTION.encode(ompl.min_valid_path_fraction);
-                let projection = ompl
-                    .projection
-                    .concat()
-                    .into_iter()
-                    .map(|v| v as f32)
-                    .collect();
-                vec![column(vec![auto_range, border, valid]), column(projection)]
-            }
-        })
-    }
-}
 
 /// `SBMPHyp[env, planner]`.
 pub struct SbmpHyp {
@@ -484,39 +328,10 @@ impl Domain for SbmpHyp {
     }
 }
 
-/// Training problems made when first visited, in an order reshuffled every pass.
-struct Generated {
-    setting: Arc<Setting>,
-    order: Vec<usize>,
-    cursor: usize,
-    rng: SmallRng,
-}
-
-impl ProblemSet for Generated {
-    fn next(&mut self, _previous: Option<&Record>) -> Result<Problem> {
-        if self.cursor == self.order.len() {
-            self.cursor = 0;
-            self.order.shuffle(&mut self.rng);
-        }
-        let index = self.order[self.cursor];
-        self.cursor += 1;
-        let solved = self.setting.problem(Split::Train, index)?;
-        self.setting.to_problem(index, &solved)
-    }
-
-    fn len(&self) -> Option<usize> {
-        Some(self.order.len())
-    }
-
-    fn get(&self, index: usize) -> Option<Problem> {
-        let solved = self.setting.problem(Split::Train, index).ok()?;
-        self.setting.to_problem(index, &solved).ok()
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::parameters;
 
     fn domain(spec: &str) -> Result<SbmpHyp> {
         SbmpHyp::create(&SbmpHyp::signature().parse(spec)?)
