@@ -1,17 +1,12 @@
-//! The command line: argument definitions and dispatch. Every failure ends here as one
-//! `error: ...` line on stderr and a non-zero exit status.
+//! The command line's arguments, as clap reads them: every command and flag, with the
+//! help text `opof-host --help` prints.
 
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand};
-use opof_sdk::{Error, Result, Split};
+use opof_sdk::Result;
 
-use crate::{
-    broker::BrokerSettings,
-    commands::{self, cpus},
-    discovery::{search_dirs, Plugins},
-    registry::Registry,
-};
+use crate::{broker::BrokerSettings, commands};
 
 /// opof-rs: learn planner parameters from black-box planner calls.
 #[derive(Parser, Debug)]
@@ -25,27 +20,27 @@ pub struct Cli {
     /// Extra directory to search for plugin libraries (repeatable; searched before
     /// OPOF_PLUGIN_PATH and the executable's directory).
     #[arg(long = "plugin-dir", value_name = "DIR", global = true)]
-    plugin_dirs: Vec<PathBuf>,
+    pub(super) plugin_dirs: Vec<PathBuf>,
 
     /// The plugin registry [default: OPOF_REGISTRY, or opof-rs/registry in the user's
     /// data directory].
     #[arg(long, value_name = "DIR", global = true)]
-    registry: Option<PathBuf>,
+    pub(super) registry: Option<PathBuf>,
 
     /// No progress bars.
     #[arg(long, short, global = true)]
-    quiet: bool,
+    pub(super) quiet: bool,
 
     #[command(subcommand)]
-    command: Option<Command>,
+    pub(super) command: Option<Command>,
 
     /// With no command: train (the flags of `opof-host train`).
     #[command(flatten)]
-    train: TrainArgs,
+    pub(super) train: TrainArgs,
 }
 
 #[derive(Subcommand, Debug)]
-enum Command {
+pub(super) enum Command {
     /// List every domain and algorithm found, with signatures and libraries.
     List {
         /// Print JSON.
@@ -236,7 +231,7 @@ enum Command {
 }
 
 #[derive(Subcommand, Debug)]
-enum PluginCommand {
+pub(super) enum PluginCommand {
     /// Make a package (library, manifest, SHA-256) from a built plugin library.
     Pack {
         /// The plugin library.
@@ -318,18 +313,18 @@ enum PluginCommand {
 
 /// Where `plugin install` and `plugin update` take plugins from.
 #[derive(Args, Debug)]
-struct IndexArgs {
+pub(super) struct IndexArgs {
     /// The index: an http(s):// URL, a file:// URL or a directory [default: OPOF_INDEX,
     /// or "index" in opof-rs/config.json].
     #[arg(long, value_name = "URL")]
-    index: Option<String>,
+    pub(super) index: Option<String>,
     /// Install packages that no trusted key signed.
     #[arg(long)]
-    allow_unsigned: bool,
+    pub(super) allow_unsigned: bool,
 }
 
 impl IndexArgs {
-    fn from(&self, quiet: bool) -> commands::plugin::FromIndex<'_> {
+    pub(super) fn from(&self, quiet: bool) -> commands::plugin::FromIndex<'_> {
         commands::plugin::FromIndex {
             index: self.index.as_deref(),
             allow_unsigned: self.allow_unsigned,
@@ -339,64 +334,64 @@ impl IndexArgs {
 }
 
 #[derive(Args, Debug, Default)]
-struct TrainArgs {
+pub(super) struct TrainArgs {
     /// The domain: Name[args], a library path, or path:Name[args].
     #[arg(long)]
-    domain: Option<String>,
+    pub(super) domain: Option<String>,
     /// The algorithm: name[args], a library path, or path:name[args].
     #[arg(long)]
-    algo: Option<String>,
+    pub(super) algo: Option<String>,
     /// Planner-call budget.
     #[arg(long, default_value_t = 10_000)]
-    calls: u64,
+    pub(super) calls: u64,
     /// Worker threads [default: OPOF_CONCURRENCY or the number of CPUs].
     #[arg(long)]
-    workers: Option<usize>,
+    pub(super) workers: Option<usize>,
     /// Seed of the run (problem order, algorithm, planner calls).
     #[arg(long, default_value_t = 0)]
-    seed: u64,
+    pub(super) seed: u64,
     /// Training calls between evaluations on the test problems.
     #[arg(long, default_value_t = 1_000)]
-    eval_every: u64,
+    pub(super) eval_every: u64,
     /// Also stop after this many minutes of wall time (evaluations included); the
     /// calls in flight finish and a last evaluation follows.
     #[arg(long)]
-    minutes: Option<f64>,
+    pub(super) minutes: Option<f64>,
     /// The run directory [default: runs/<domain>-<algo>-s<seed>-<time>].
     #[arg(long)]
-    out: Option<PathBuf>,
+    pub(super) out: Option<PathBuf>,
     #[command(flatten)]
-    isolate: IsolateArgs,
+    pub(super) isolate: IsolateArgs,
     #[command(flatten)]
-    broker: BrokerArgs,
+    pub(super) broker: BrokerArgs,
 }
 
 /// How to authenticate with the broker.
 #[derive(Args, Debug, Default, Clone)]
-struct AuthArgs {
+pub(super) struct AuthArgs {
     /// A NATS credentials file.
     #[arg(long, value_name = "FILE", conflicts_with = "user")]
-    creds: Option<PathBuf>,
+    pub(super) creds: Option<PathBuf>,
     /// A broker user name (with --password or OPOF_BROKER_PASSWORD).
     #[arg(long)]
-    user: Option<String>,
+    pub(super) user: Option<String>,
     /// The broker user's password [default: OPOF_BROKER_PASSWORD].
     #[arg(long, requires = "user")]
-    password: Option<String>,
+    pub(super) password: Option<String>,
     /// The certificate authority of the broker's TLS certificate.
     #[arg(long, value_name = "FILE")]
-    tls_ca: Option<PathBuf>,
+    pub(super) tls_ca: Option<PathBuf>,
 }
 
 /// `--broker` and its settings.
 #[derive(Args, Debug, Default, Clone)]
-struct BrokerArgs {
+pub(super) struct BrokerArgs {
     /// Run the planner calls on brokered workers (opof-host worker) through the NATS
     /// JetStream server at URL instead of local threads.
     #[arg(long, value_name = "URL")]
-    broker: Option<String>,
+    pub(super) broker: Option<String>,
     #[command(flatten)]
-    auth: AuthArgs,
+    pub(super) auth: AuthArgs,
     /// With --broker: how long the broker may be unreachable (or without workers for
     /// the domain) before the run stops, in seconds.
     #[arg(
@@ -405,11 +400,11 @@ struct BrokerArgs {
         default_value_t = 120.0,
         requires = "broker"
     )]
-    broker_timeout: f64,
+    pub(super) broker_timeout: f64,
 }
 
 impl AuthArgs {
-    fn settings(self, url: String, timeout_s: f64) -> Result<BrokerSettings> {
+    pub(super) fn settings(self, url: String, timeout_s: f64) -> Result<BrokerSettings> {
         Ok(BrokerSettings {
             url,
             creds: self.creds,
@@ -423,7 +418,7 @@ impl AuthArgs {
 
 impl BrokerArgs {
     /// The broker settings, if `--broker` is given.
-    fn settings(self) -> Result<Option<BrokerSettings>> {
+    pub(super) fn settings(self) -> Result<Option<BrokerSettings>> {
         match self.broker {
             Some(url) => self.auth.settings(url, self.broker_timeout).map(Some),
             None => Ok(None),
@@ -432,14 +427,14 @@ impl BrokerArgs {
 }
 
 #[derive(Args, Debug, Default, Clone, Copy)]
-struct IsolateArgs {
+pub(super) struct IsolateArgs {
     /// Run each worker's planner in a child process: a crash, an abort or a timeout
     /// costs one failed call and a restart, not the run.
     #[arg(long)]
-    isolate: bool,
+    pub(super) isolate: bool,
     /// With --isolate or --broker: the longest a planner call may take, in seconds.
     #[arg(long, value_name = "SECONDS")]
-    call_timeout: Option<f64>,
+    pub(super) call_timeout: Option<f64>,
 }
 
 impl From<IsolateArgs> for commands::Isolate {
@@ -449,284 +444,4 @@ impl From<IsolateArgs> for commands::Isolate {
             call_timeout_s: args.call_timeout,
         }
     }
-}
-
-/// Runs the command line `args`; returns what to print on stdout.
-pub fn run(args: Vec<String>) -> Result<String> {
-    let cli = match Cli::try_parse_from(&args) {
-        Ok(cli) => cli,
-        Err(e) if !e.use_stderr() => return Ok(e.to_string()),
-        Err(e) => {
-            // clap's message, up to its usage section, as one line.
-            let text = e.to_string();
-            let line = text
-                .lines()
-                .take_while(|l| !l.trim().is_empty() && !l.starts_with("Usage:"))
-                .map(str::trim)
-                .collect::<Vec<_>>()
-                .join(" ");
-            let line = line.trim_start_matches("error: ");
-            let line = if line.is_empty() {
-                "invalid arguments"
-            } else {
-                line
-            };
-            return Err(Error::new(format!("{line} (see opof-host --help)")));
-        }
-    };
-    if cli.command.is_some() && (cli.train.domain.is_some() || cli.train.algo.is_some()) {
-        return Err(Error::new(
-            "--domain and --algo before a command belong to it: write them after the command (opof-host train --domain D --algo A)",
-        ));
-    }
-    let registry = Registry::locate(cli.registry.as_deref());
-    let discover = || {
-        Plugins::discover(
-            &search_dirs(&cli.plugin_dirs, registry.as_ref()),
-            registry.clone(),
-        )
-    };
-    // Every command but `list` (which lists them) warns of the damaged libraries it
-    // skipped.
-    let plugins = || {
-        let found = discover();
-        for why in &found.damaged {
-            eprintln!("warning: skipped {why}");
-        }
-        found
-    };
-    let workers = |w: Option<usize>| w.unwrap_or_else(cpus);
-    match cli.command {
-        Some(Command::List { json }) => Ok(commands::list::run(&discover(), json)),
-        Some(Command::Probe {
-            domain,
-            defaults,
-            calls,
-            workers: w,
-            seed,
-            isolate,
-            broker,
-            json,
-        }) => commands::probe::run(
-            &plugins(),
-            commands::probe::ProbeArgs {
-                domain: &domain,
-                defaults,
-                calls,
-                workers: w,
-                seed,
-                isolate: isolate.into(),
-                broker: broker.settings()?,
-                json,
-            },
-            cli.quiet,
-        ),
-        Some(Command::Train(train)) => train_command(&plugins(), train, args, cli.quiet),
-        None => train_command(&plugins(), cli.train, args, cli.quiet),
-        Some(Command::Resume {
-            dir,
-            calls,
-            minutes,
-            password,
-        }) => {
-            let extension = commands::train::Extension {
-                calls,
-                time_limit_s: minutes.map(minutes_to_seconds).transpose()?,
-                password,
-            };
-            commands::train::resume(&plugins(), &dir, extension, cli.quiet)
-        }
-        Some(Command::Eval {
-            dir,
-            checkpoint,
-            domain,
-            workers: w,
-            seed,
-            json,
-        }) => {
-            let source = match (&dir, &checkpoint) {
-                (Some(dir), _) => commands::eval::Source::Run(dir),
-                (None, Some(file)) => commands::eval::Source::Checkpoint {
-                    file,
-                    domain: domain.as_deref(),
-                },
-                (None, None) => {
-                    return Err(Error::new(
-                        "eval needs a run directory or --checkpoint FILE",
-                    ))
-                }
-            };
-            commands::eval::run(&plugins(), source, workers(w), seed, json)
-        }
-        Some(Command::Plot { dirs, out }) => commands::plot::run(&dirs, &out),
-        Some(Command::Workers { broker, auth, json }) => {
-            let settings = auth.settings(broker, 10.0)?;
-            let hellos = crate::broker::dispatch::list_workers(&settings)?;
-            if json {
-                return Ok(serde_json::to_string(&hellos).expect("plain data") + "\n");
-            }
-            let slots: usize = hellos.iter().map(|h| h.slots).sum();
-            let mut out = format!(
-                "{} worker(s), {slots} slot(s) on {}\n",
-                hellos.len(),
-                settings.url
-            );
-            for hello in &hellos {
-                let plugins: Vec<String> = (hello.plugins.iter())
-                    .map(|(p, v)| format!("{p}@{v}"))
-                    .collect();
-                out.push_str(&format!(
-                    "  {}: {} slot(s), {}\n",
-                    hello.worker,
-                    hello.slots,
-                    plugins.join(", ")
-                ));
-            }
-            Ok(out)
-        }
-        Some(Command::PlannerProcess { library, domain }) => {
-            crate::isolate::worker::serve(&library, &domain)
-        }
-        Some(Command::Worker {
-            connect,
-            auth,
-            slots,
-            call_timeout,
-            lease,
-            max_deliver,
-            broker_timeout,
-            verbose,
-        }) => {
-            let settings = crate::broker::worker::WorkerSettings {
-                broker: auth.settings(connect, broker_timeout)?,
-                slots,
-                call_timeout: call_timeout
-                    .map(|s| crate::limits::seconds("--call-timeout", s))
-                    .transpose()?,
-                lease: crate::limits::seconds("--lease", lease)?,
-                max_deliver,
-                verbose,
-            };
-            settings.validate()?;
-            crate::broker::worker::serve(&plugins(), settings)
-        }
-        Some(Command::Bench {
-            domains,
-            algorithms,
-            scale,
-            quick,
-            workers,
-            seed,
-            seeds,
-            minutes,
-            out,
-        }) => commands::bench::run(
-            &plugins(),
-            commands::bench::BenchArgs {
-                domains,
-                algorithms,
-                scale: if quick {
-                    commands::bench::QUICK_SCALE
-                } else {
-                    scale
-                },
-                workers,
-                seed,
-                seeds,
-                time_limit_s: minutes.map(minutes_to_seconds).transpose()?,
-                out,
-            },
-            cli.quiet,
-        ),
-        Some(Command::Plugin(command)) => match command {
-            PluginCommand::Pack { library, out } => commands::plugin::pack(&library, &out),
-            PluginCommand::Install { what, force, index } => {
-                commands::plugin::install(registry.as_ref(), &what, force, &index.from(cli.quiet))
-            }
-            PluginCommand::Update { plugins, index } => {
-                commands::plugin::update(registry.as_ref(), &plugins, &index.from(cli.quiet))
-            }
-            PluginCommand::Search { text, index, json } => {
-                commands::plugin::search(index.as_deref(), text.as_deref().unwrap_or(""), json)
-            }
-            PluginCommand::Publish {
-                archive,
-                index,
-                key,
-            } => commands::plugin::publish(&index, &archive, key.as_deref()),
-            PluginCommand::Keygen { name, out } => commands::plugin::keygen(&name, &out),
-            PluginCommand::Trust { key, remove } => {
-                commands::plugin::trust(registry.as_ref(), key.as_deref(), remove.as_deref())
-            }
-            PluginCommand::List { json } => commands::plugin::list(registry.as_ref(), json),
-            PluginCommand::Remove { plugin } => {
-                commands::plugin::remove(registry.as_ref(), &plugin)
-            }
-        },
-        Some(Command::Render {
-            domain,
-            run,
-            split,
-            index,
-            seed,
-            out,
-        }) => {
-            let split = Split::parse(&split)
-                .ok_or_else(|| Error::new(format!("unknown split '{split}': use test or train")))?;
-            commands::render::run(
-                &plugins(),
-                commands::render::RenderArgs {
-                    domain: domain.as_deref(),
-                    split,
-                    index,
-                    run: run.as_deref(),
-                    seed,
-                    out: &out,
-                },
-            )
-        }
-    }
-}
-
-fn train_command(
-    plugins: &Plugins,
-    args: TrainArgs,
-    command: Vec<String>,
-    quiet: bool,
-) -> Result<String> {
-    let domain = args.domain.ok_or_else(|| {
-        Error::new("train needs --domain, e.g. --domain 'RandomWalk2D[5]' (see opof-host list)")
-    })?;
-    let algorithm = args
-        .algo
-        .ok_or_else(|| Error::new("train needs --algo, e.g. --algo random (see opof-host list)"))?;
-    commands::train::train(
-        plugins,
-        commands::train::NewRun {
-            domain: &domain,
-            algorithm: &algorithm,
-            calls: args.calls,
-            workers: args.workers,
-            seed: args.seed,
-            eval_every: args.eval_every,
-            time_limit_s: args.minutes.map(minutes_to_seconds).transpose()?,
-            out: args.out,
-            command,
-            isolate: args.isolate.into(),
-            broker: args.broker.settings()?,
-        },
-        quiet,
-    )
-}
-
-/// `--minutes` in seconds, refused unless positive and at most a year.
-fn minutes_to_seconds(minutes: f64) -> Result<f64> {
-    crate::limits::seconds("--minutes", minutes * 60.0)
-        .map(|d| d.as_secs_f64())
-        .map_err(|_| {
-            Error::new(format!(
-                "--minutes must be a positive number of minutes up to a year ({}), got {minutes}",
-                crate::limits::MAX_SECONDS / 60.0
-            ))
-        })
 }
