@@ -1,4 +1,4 @@
-//! The command line: dispatch of the parsed arguments ([`args`] defines every command
+//! The command line: dispatch of the parsed arguments (`args` defines every command
 //! and flag). Every failure ends here as one `error: ...` line on stderr and a non-zero
 //! exit status.
 
