@@ -54,14 +54,15 @@ impl Obstacle {
     }
 }
 
-/// A scene: the world pose of each named object, as in the original's scene files.
+/// A scene's layout: the world pose of each named object, as in the original's scene
+/// files.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Scene {
+pub struct Layout {
     /// (name, pose) of every object, in the environment's order.
     pub objects: Vec<(String, Isometry3<f64>)>,
 }
 
-impl Scene {
+impl Layout {
     /// The pose of the object called `name`.
     pub fn pose(&self, name: &str) -> Option<&Isometry3<f64>> {
         self.objects.iter().find(|(n, _)| n == name).map(|(_, p)| p)
@@ -261,7 +262,7 @@ impl Env {
     }
 
     /// The obstacles of `scene`.
-    pub fn obstacles(self, scene: &Scene, geometry: Release) -> Result<Vec<Obstacle>> {
+    pub fn obstacles(self, scene: &Layout, geometry: Release) -> Result<Vec<Obstacle>> {
         let pose = |name: &str| {
             scene
                 .pose(name)
@@ -302,7 +303,7 @@ impl Env {
     }
 
     /// A random scene (`rand_scene`, `docs/original/sbmp.md` §3).
-    pub fn random_scene<R: Rng + ?Sized>(self, rng: &mut R, geometry: Release) -> Scene {
+    pub fn random_scene<R: Rng + ?Sized>(self, rng: &mut R, geometry: Release) -> Layout {
         let objects = match self {
             Env::Cage => {
                 let r = rng.gen_range(0.5..0.9);
@@ -343,12 +344,12 @@ impl Env {
                 ]
             }
         };
-        Scene { objects }
+        Layout { objects }
     }
 
     /// One inverse-kinematics target per end effector (`rand_target`,
     /// `docs/original/sbmp.md` §3).
-    pub fn targets<R: Rng + ?Sized>(self, scene: &Scene, rng: &mut R) -> Vec<Isometry3<f64>> {
+    pub fn targets<R: Rng + ?Sized>(self, scene: &Layout, rng: &mut R) -> Vec<Isometry3<f64>> {
         match self {
             Env::Cage => {
                 let cube = scene.pose("cube").expect("a cage scene has a cube");
@@ -378,20 +379,13 @@ impl Env {
     }
 
     /// The scene features (`docs/original/sbmp.md` §3; Table's are the bar groups' z,
-    /// always 0, unless `table_y` asks for the intended y offsets).
-    pub fn scene_features(self, scene: &Scene, table_y: bool) -> Vec<f32> {
+    /// always 0, as the original's: their y offsets were meant).
+    pub fn scene_features(self, scene: &Layout) -> Vec<f32> {
         match self {
-            Env::Table => {
-                let axis = if table_y { 1 } else { 2 };
-                ["bars_left", "bars_right"]
-                    .iter()
-                    .map(|n| {
-                        scene
-                            .pose(n)
-                            .map_or(0.0, |p| p.translation.vector[axis] as f32)
-                    })
-                    .collect()
-            }
+            Env::Table => ["bars_left", "bars_right"]
+                .iter()
+                .map(|n| scene.pose(n).map_or(0.0, |p| p.translation.vector.z as f32))
+                .collect(),
             _ => scene
                 .objects
                 .iter()
@@ -425,7 +419,7 @@ mod tests {
         let mut rng = SmallRng::seed_from_u64(3);
         for env in [Env::Cage, Env::Bookshelf, Env::Table] {
             let s = env.random_scene(&mut rng, Release::Paper);
-            assert_eq!(env.scene_features(&s, false).len(), env.scene_feature_len());
+            assert_eq!(env.scene_features(&s).len(), env.scene_feature_len());
             assert_eq!(
                 s.objects.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(),
                 env.objects()
@@ -452,11 +446,11 @@ mod tests {
     fn table_features_are_zero_unless_fixed() {
         let mut rng = SmallRng::seed_from_u64(5);
         let s = Env::Table.random_scene(&mut rng, Release::Paper);
-        assert_eq!(Env::Table.scene_features(&s, false), vec![0.0, 0.0]);
-        assert!(Env::Table
-            .scene_features(&s, true)
-            .iter()
-            .all(|v| v.abs() <= 0.1));
+        assert_eq!(Env::Table.scene_features(&s), vec![0.0, 0.0]);
+        // What was meant: the groups' y offsets, which do vary.
+        for group in ["bars_left", "bars_right"] {
+            assert!(s.pose(group).unwrap().translation.vector.y.abs() <= 0.1);
+        }
     }
 
     #[test]

@@ -517,12 +517,12 @@ mod tests {
 
     use super::*;
     use crate::{
-        env::{Env, Scene},
+        env::{Env, Layout},
         release::Release,
         robot::builtin::Builtin,
     };
 
-    fn checker(env: Env, scene: &Scene) -> Checker {
+    fn checker(env: Env, scene: &Layout) -> Checker {
         let robot = Arc::new(env.robot().robot().unwrap());
         let obstacles = env.obstacles(scene, Release::Paper).unwrap();
         Checker::new(
@@ -532,8 +532,8 @@ mod tests {
         )
     }
 
-    fn cage_at(r: f64) -> Scene {
-        Scene {
+    fn cage_at(r: f64) -> Layout {
+        Layout {
             objects: vec![
                 ("cage".into(), Isometry3::translation(r, 0.0, 0.0)),
                 ("cube".into(), Isometry3::translation(r, 0.0, 0.0825)),

@@ -5,13 +5,13 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::env::Scene;
+use crate::env::Layout;
 
 /// A motion-planning problem: a scene, a start and a goal configuration.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Instance {
     /// Where the objects are.
-    pub scene: Scene,
+    pub scene: Layout,
     /// Start configuration, planning-group order.
     pub start: Vec<f64>,
     /// Goal configuration.

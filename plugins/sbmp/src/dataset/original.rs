@@ -6,7 +6,7 @@ use nalgebra::{Isometry3, Quaternion, Translation3, UnitQuaternion};
 use opof_sdk::{bail, Error, Result};
 
 use super::{Instance, Rejected, Solved};
-use crate::env::{Env, Scene};
+use crate::env::{Env, Layout};
 
 /// Problems read from a folder of the original's files.
 pub struct Folder {
@@ -165,7 +165,7 @@ fn read_problem(dir: &Path, n: &str, env: Env, d: usize) -> Result<Solved> {
     }
     Ok(Solved {
         instance: Instance {
-            scene: Scene { objects },
+            scene: Layout { objects },
             start,
             goal,
         },

@@ -14,7 +14,7 @@ use opof_sdk::{
 use super::{Instance, Rejected, Solved};
 use crate::{
     collision::{Checker, Contacts, RobotShapes},
-    env::{Env, Scene},
+    env::{Env, Layout},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
     release::Release,
     robot::{
@@ -145,7 +145,7 @@ impl World {
     }
 
     /// A checker for `scene`.
-    pub fn checker(&self, scene: &Scene) -> Result<Checker> {
+    pub fn checker(&self, scene: &Layout) -> Result<Checker> {
         Ok(Checker::new(
             self.shapes.clone(),
             &self.env.obstacles(scene, self.geometry)?,

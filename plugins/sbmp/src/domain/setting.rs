@@ -96,7 +96,7 @@ impl Setting {
 
     pub(super) fn to_problem(&self, index: usize, solved: &Solved) -> Result<Problem> {
         let i = &solved.instance;
-        let mut features = self.world.env.scene_features(&i.scene, false);
+        let mut features = self.world.env.scene_features(&i.scene);
         features.extend(i.start.iter().map(|&v| v as f32));
         features.extend(i.goal.iter().map(|&v| v as f32));
         Ok(Problem {
