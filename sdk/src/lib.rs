@@ -13,6 +13,7 @@
 //!
 //! ```
 //! use opof_sdk::rand::{rngs::SmallRng, Rng, SeedableRng};
+//! use opof_sdk::util::{seed, ProblemList};
 //! use opof_sdk::*;
 //!
 //! /// `Target[n]`: `n` problems, each a target in (0, 1); the objective is `-|x - target|`.
@@ -86,15 +87,12 @@ mod domain;
 mod error;
 mod info;
 mod problem;
-mod problem_list;
-pub mod saved;
 pub mod scene;
-pub mod seed;
 pub mod space;
 pub mod spec;
 mod tensor;
 pub mod testing;
-pub mod trials;
+pub mod util;
 
 pub use algorithm::{Algorithm, AlgorithmFactory, Diagnostics};
 pub use domain::{
@@ -103,11 +101,9 @@ pub use domain::{
 pub use error::{Error, Result};
 pub use info::{AlgorithmInfo, DomainInfo, Manifest, ManifestEntry, Reference};
 pub use problem::{FeatureKind, FeatureSpec, Outcome, Problem, Record, Split};
-pub use problem_list::ProblemList;
 pub use space::{ParameterSpace, Parameters};
 pub use spec::{Args, Signature, Spec, SpecError, Value};
 pub use tensor::Tensor;
-pub use trials::{Scored, Trials};
 
 /// The `rand` crate this SDK is built with, so plugins share its generators.
 pub use rand;

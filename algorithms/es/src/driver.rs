@@ -9,8 +9,10 @@
 //! plain serde data, so a resumed run continues exactly.
 
 use opof_sdk::{
-    bail, saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
-    Parameters, Problem, Record, Result, Signature, Trials, Value,
+    bail,
+    util::{saved, seed, Trials},
+    Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Parameters, Problem,
+    Record, Result, Signature, Value,
 };
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
 use serde::{de::DeserializeOwned, Deserialize, Serialize};

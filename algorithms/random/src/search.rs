@@ -2,8 +2,9 @@
 
 use opof_sdk::{
     rand::{rngs::SmallRng, Rng, SeedableRng},
-    saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
-    Parameters, Problem, Record, Result, Signature, Trials, Value,
+    util::{saved, seed, Trials},
+    Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Parameters, Problem,
+    Record, Result, Signature, Value,
 };
 use serde::{Deserialize, Serialize};
 

@@ -5,7 +5,7 @@
 
 use std::collections::VecDeque;
 
-use opof_sdk::{rand::Rng, seed};
+use opof_sdk::{rand::Rng, util::seed};
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
 use serde::{Deserialize, Serialize};
 

@@ -19,8 +19,10 @@
 //! budget goes to uniform configurations, raced like the others.
 
 use opof_sdk::{
-    bail, saved, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
-    Parameters, Problem, Record, Result, Signature, Trials, Value,
+    bail,
+    util::{saved, seed, Trials},
+    Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Parameters, Problem,
+    Record, Result, Signature, Value,
 };
 use rand_chacha::{rand_core::SeedableRng, ChaCha8Rng};
 use serde::{Deserialize, Serialize};

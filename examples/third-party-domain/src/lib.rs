@@ -7,9 +7,10 @@
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, Rng, SeedableRng},
-    seed, Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
-    ParameterSpace, Parameters, Planner, Problem, ProblemList, ProblemSet, Result, Signature,
-    Split, Tensor, Value,
+    util::{seed, ProblemList},
+    Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome,
+    ParameterSpace, Parameters, Planner, Problem, ProblemSet, Result, Signature, Split, Tensor,
+    Value,
 };
 
 /// `Knapsack[items=10]`: fill a knapsack of capacity 1 greedily in the order of the

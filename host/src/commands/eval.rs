@@ -96,12 +96,16 @@ pub fn run(
     let score = evaluator.generator(
         domain.as_ref(),
         algorithm.as_ref(),
-        opof_sdk::seed::derive(seed, "eval-command", 0),
+        opof_sdk::util::seed::derive(seed, "eval-command", 0),
     )?;
-    let baseline =
-        evaluator.baseline(domain.as_ref(), opof_sdk::seed::derive(seed, "baseline", 0))?;
-    let defaults =
-        evaluator.defaults(domain.as_ref(), opof_sdk::seed::derive(seed, "defaults", 0))?;
+    let baseline = evaluator.baseline(
+        domain.as_ref(),
+        opof_sdk::util::seed::derive(seed, "baseline", 0),
+    )?;
+    let defaults = evaluator.defaults(
+        domain.as_ref(),
+        opof_sdk::util::seed::derive(seed, "defaults", 0),
+    )?;
     let report = Report {
         domain: domain.info().spec,
         algorithm: algorithm.info().spec,

@@ -12,7 +12,7 @@ pub mod train;
 
 use std::sync::Arc;
 
-use opof_sdk::{seed, Algorithm, Domain, Result};
+use opof_sdk::{util::seed, Algorithm, Domain, Result};
 
 use crate::{
     broker::{

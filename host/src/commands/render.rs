@@ -5,7 +5,8 @@ use std::path::Path;
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Error, Parameters, Result, Split,
+    util::seed,
+    Error, Parameters, Result, Split,
 };
 
 use crate::{discovery::Plugins, engine::checked, record::Recorder, run_dir::RunDir};

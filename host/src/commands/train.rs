@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use opof_sdk::{seed, Algorithm, Diagnostics, Domain, Error, Result, Split};
+use opof_sdk::{util::seed, Algorithm, Diagnostics, Domain, Error, Result, Split};
 
 use crate::{
     broker::{dispatch::Dispatcher, BrokerSettings},

@@ -5,8 +5,9 @@ use std::collections::BTreeMap;
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Algorithm, Domain, DomainInfo, Error, Generator, Outcome, Parameters, PlannerCall,
-    Planners, Problem, Result, Split,
+    util::seed,
+    Algorithm, Domain, DomainInfo, Error, Generator, Outcome, Parameters, PlannerCall, Planners,
+    Problem, Result, Split,
 };
 
 use super::{checked, Pool};

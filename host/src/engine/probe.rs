@@ -6,7 +6,8 @@ use std::{collections::BTreeMap, time::Instant};
 use indicatif::ProgressBar;
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Domain, Parameters, Result, Split,
+    util::seed,
+    Domain, Parameters, Result, Split,
 };
 use serde::Serialize;
 

@@ -9,7 +9,8 @@ use std::{
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Error, Problem, Result, Split,
+    util::seed,
+    Error, Problem, Result, Split,
 };
 
 use crate::{

@@ -3,9 +3,9 @@
 use std::path::PathBuf;
 
 use opof_sdk::{
-    bail, Args, Domain, DomainFactory, DomainInfo, FeatureKind, FeatureSpec, Outcome,
-    ParameterSpace, Parameters, Planner, Problem, ProblemList, ProblemSet, Result, Signature,
-    Split, Value,
+    bail, util::ProblemList, Args, Domain, DomainFactory, DomainInfo, FeatureKind, FeatureSpec,
+    Outcome, ParameterSpace, Parameters, Planner, Problem, ProblemSet, Result, Signature, Split,
+    Value,
 };
 
 use crate::{

@@ -89,7 +89,7 @@ pub fn solve<T: PomdpTask>(
         &model,
         scenarios,
         &config,
-        opof_sdk::seed::derive(seed, "despot", 0),
+        opof_sdk::util::seed::derive(seed, "despot", 0),
     ))
 }
 

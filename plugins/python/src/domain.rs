@@ -4,8 +4,9 @@
 use std::sync::Arc;
 
 use opof_sdk::{
-    bail, spec::Param, Args, Domain, DomainFactory, DomainInfo, Error, FeatureSpec, Outcome,
-    Parameters, Planner, Problem, ProblemList, ProblemSet, Result, Signature, Spec, Split, Value,
+    bail, spec::Param, util::ProblemList, Args, Domain, DomainFactory, DomainInfo, Error,
+    FeatureSpec, Outcome, Parameters, Planner, Problem, ProblemSet, Result, Signature, Spec, Split,
+    Value,
 };
 use serde_json::{json, Value as Json};
 

@@ -21,8 +21,8 @@ mod checkpoint;
 mod train;
 
 use opof_sdk::{
-    bail, seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo, Error,
-    Parameters, Problem, Record, Result, Signature, Tensor as SdkTensor,
+    bail, util::seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
+    Error, Parameters, Problem, Record, Result, Signature, Tensor as SdkTensor,
 };
 use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};

@@ -3,7 +3,7 @@
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
-    seed,
+    util::seed,
 };
 use tch::{Kind, Tensor};
 

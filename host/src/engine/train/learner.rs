@@ -5,7 +5,7 @@ use std::{sync::mpsc::Sender, time::Instant};
 
 use indicatif::ProgressBar;
 use opof_sdk::{
-    seed, Algorithm, DomainInfo, Error, Parameters, Problem, ProblemSet, Record, Result,
+    util::seed, Algorithm, DomainInfo, Error, Parameters, Problem, ProblemSet, Record, Result,
 };
 
 use crate::{

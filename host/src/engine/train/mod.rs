@@ -19,7 +19,7 @@ use std::{
 
 use indicatif::ProgressBar;
 use opof_sdk::{
-    seed, Algorithm, Diagnostics, Domain, DomainInfo, Error, Parameters, Planner, Problem,
+    util::seed, Algorithm, Diagnostics, Domain, DomainInfo, Error, Parameters, Planner, Problem,
     ProblemSet, Record, Result, Split,
 };
 

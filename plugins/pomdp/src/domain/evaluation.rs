@@ -4,7 +4,8 @@
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, SeedableRng},
-    seed, Error, Evaluated, Generator, Outcome, Parameters, PlannerCall, Planners, Result,
+    util::seed,
+    Error, Evaluated, Generator, Outcome, Parameters, PlannerCall, Planners, Result,
 };
 
 use super::{Settings, TEST_SEED};

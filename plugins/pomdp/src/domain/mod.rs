@@ -9,7 +9,7 @@
 use std::time::Duration;
 
 use opof_sdk::{
-    bail, seed, Args, Domain, DomainFactory, DomainInfo, Evaluated, FeatureKind, FeatureSpec,
+    bail, util::seed, Args, Domain, DomainFactory, DomainInfo, Evaluated, FeatureKind, FeatureSpec,
     Generator, Outcome, ParameterSpace, Parameters, Planner, Planners, Problem, ProblemSet,
     Reference, Result, Signature, Split, Value,
 };

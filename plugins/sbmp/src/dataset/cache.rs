@@ -6,7 +6,7 @@ use std::{
     sync::{Arc, Mutex, OnceLock},
 };
 
-use opof_sdk::{seed, Error, Result, Split};
+use opof_sdk::{util::seed, Error, Result, Split};
 use serde::{Deserialize, Serialize};
 
 use super::{Instance, Rejected, Solved, World};

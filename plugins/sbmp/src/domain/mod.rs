@@ -13,8 +13,9 @@ use std::{
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, seq::SliceRandom, SeedableRng},
+    util::ProblemList,
     Args, Domain, DomainFactory, DomainInfo, Error, FeatureKind, FeatureSpec, Outcome, Parameters,
-    Planner, Problem, ProblemList, ProblemSet, Result, Signature, Split, Value,
+    Planner, Problem, ProblemSet, Result, Signature, Split, Value,
 };
 
 use crate::{

@@ -5,7 +5,7 @@
 /// (SplitMix64 finalisation applied twice).
 ///
 /// ```
-/// use opof_sdk::seed::derive;
+/// use opof_sdk::util::seed::derive;
 /// assert_ne!(derive(1, "worker", 0), derive(1, "worker", 1));
 /// assert_eq!(derive(1, "worker", 0), derive(1, "worker", 0));
 /// ```

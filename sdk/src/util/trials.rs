@@ -242,7 +242,7 @@ impl Trials {
 fn common_problems(key: u64, available: usize) -> Vec<usize> {
     use rand::{rngs::SmallRng, seq::SliceRandom, SeedableRng};
     let mut order: Vec<usize> = (0..available).collect();
-    order.shuffle(&mut SmallRng::seed_from_u64(crate::seed::derive(
+    order.shuffle(&mut SmallRng::seed_from_u64(crate::util::seed::derive(
         key,
         "trials/common-problems",
         0,
