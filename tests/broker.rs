@@ -298,6 +298,32 @@ fn a_brokered_run_gives_the_same_results_as_a_local_one() {
 }
 
 #[test]
+fn a_python_domain_plans_on_brokered_workers_as_it_does_locally() {
+    let nats = Nats::start(&[]);
+    let mut worker = command(&[]);
+    support::with_python_domains(&mut worker);
+    let _worker = Worker::start_with(worker, &nats.url(), 1, &[]);
+    let dir = tempfile::tempdir().unwrap();
+    let (local, brokered) = (dir.path().join("local"), dir.path().join("brokered"));
+    let domain = "py[random_walk:RandomWalk2D, 5, count=40]";
+    let url = nats.url();
+    for (out, url) in [(&local, None), (&brokered, Some(url.as_str()))] {
+        let mut host = command(&train_args(domain, "120", out, url, "20", Some("1")));
+        support::with_python_domains(&mut host);
+        let done = output(host);
+        assert!(done.success, "{}", done.stderr);
+    }
+    let (a, b) = (
+        json(&local.join("summary.json")),
+        json(&brokered.join("summary.json")),
+    );
+    // The walks are seeded by the calls' seeds, wherever they run.
+    assert_eq!(objectives(&a), objectives(&b));
+    assert_eq!(b["failed_calls"], 0);
+    assert!(b["broker"]["calls"].as_u64().unwrap() >= 120, "{b}");
+}
+
+#[test]
 fn a_worker_killed_mid_call_loses_nothing() {
     let nats = Nats::start(&[]);
     let mut doomed = Worker::start(&nats.url(), 2, &[]);

@@ -11,40 +11,12 @@ use std::{
     process::Command,
 };
 
-use support::{arg, json, objectives, one_error_line, output, Output};
-
-/// The interpreter of these tests: `OPOF_PYTHON`, else Debian's python3, else the
-/// `python3` on the PATH; it must have NumPy (`.ci/run` installs python3-numpy).
-fn python() -> PathBuf {
-    let candidates = (std::env::var_os("OPOF_PYTHON")
-        .map(PathBuf::from)
-        .into_iter())
-    .chain(["/usr/bin/python3", "python3"].map(PathBuf::from));
-    for candidate in candidates {
-        let imports = Command::new(&candidate)
-            .args(["-c", "import numpy"])
-            .output()
-            .is_ok_and(|o| o.status.success());
-        if imports {
-            return candidate;
-        }
-    }
-    panic!("no python3 with NumPy: install Debian's python3-numpy, or set OPOF_PYTHON")
-}
-
-fn repository() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
-}
+use support::{arg, json, objectives, one_error_line, output, python, repository, Output};
 
 /// `opof-host ARGS` with the Python example and fixtures importable.
 fn command(args: &[&str]) -> Command {
     let mut command = support::command(args);
-    let path = std::env::join_paths([
-        repository().join("examples/python-domain"),
-        repository().join("tests/fixtures/python"),
-    ])
-    .unwrap();
-    command.env("OPOF_PYTHON", python()).env("PYTHONPATH", path);
+    support::with_python_domains(&mut command);
     command
 }
 

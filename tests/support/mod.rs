@@ -139,3 +139,38 @@ pub fn objectives(summary: &serde_json::Value) -> Vec<f64> {
         .map(|e| e["objective"].as_f64().unwrap())
         .collect()
 }
+
+/// The interpreter of these tests: `OPOF_PYTHON`, else Debian's python3, else the
+/// `python3` on the PATH; it must have NumPy (`.ci/run` installs python3-numpy).
+pub fn python() -> PathBuf {
+    let candidates = (std::env::var_os("OPOF_PYTHON")
+        .map(PathBuf::from)
+        .into_iter())
+    .chain(["/usr/bin/python3", "python3"].map(PathBuf::from));
+    for candidate in candidates {
+        let imports = Command::new(&candidate)
+            .args(["-c", "import numpy"])
+            .output()
+            .is_ok_and(|o| o.status.success());
+        if imports {
+            return candidate;
+        }
+    }
+    panic!("no python3 with NumPy: install Debian's python3-numpy, or set OPOF_PYTHON")
+}
+
+/// The repository's root.
+pub fn repository() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().unwrap()
+}
+
+/// Lets `command` run the Python domains of the tests: the interpreter of [`python`],
+/// and the example and fixture modules on its path.
+pub fn with_python_domains(command: &mut Command) {
+    let path = std::env::join_paths([
+        repository().join("examples/python-domain"),
+        repository().join("tests/fixtures/python"),
+    ])
+    .unwrap();
+    command.env("OPOF_PYTHON", python()).env("PYTHONPATH", path);
+}
