@@ -255,40 +255,31 @@ fn a_hanging_python_planner_is_stopped_at_the_call_timeout_and_leaves_no_process
 
 #[test]
 fn bad_python_domains_are_one_line_errors_before_the_run_starts() {
-    let probe = |domain: &str| fails(&["probe", "--domain", domain, "--calls", "10"]);
-    let line = probe("py[no_such_module:Walk]");
-    assert!(
-        line.contains("cannot load the Python domain no_such_module:Walk: ModuleNotFoundError: No module named 'no_such_module'"),
-        "{line}"
-    );
-    let line = probe("py[random_walk:Nope]");
-    assert!(
-        line.contains("ValueError: module random_walk has no class Nope"),
-        "{line}"
-    );
-    let line = probe("py[random_walk:Grid]");
-    assert!(
-        line.contains("TypeError: random_walk:Grid is not a subclass of opof_rs.Domain"),
-        "{line}"
-    );
-    let line = probe("py[random_walk]");
-    assert!(line.contains("'random_walk' is not MODULE:CLASS"), "{line}");
-    // The class's own arguments are bound to its signature as a Rust domain's are.
-    let line = probe("py[random_walk:RandomWalk2D]");
-    assert!(
-        line.contains("RandomWalk2D needs its parameter 'size'"),
-        "{line}"
-    );
-    let line = probe("py[random_walk:RandomWalk2D, 5, colour=3]");
-    assert!(
-        line.contains("RandomWalk2D has no parameter 'colour'"),
-        "{line}"
-    );
-    let line = probe("py[random_walk:RandomWalk2D, 1]");
-    assert!(
-        line.contains("ValueError: RandomWalk2D needs 2 <= size <= 255, got 1"),
-        "{line}"
-    );
+    for (domain, reason) in [
+        (
+            "py[no_such_module:Walk]",
+            "cannot load the Python domain no_such_module:Walk: ModuleNotFoundError: No module named 'no_such_module'",
+        ),
+        ("py[random_walk:Nope]", "ValueError: module random_walk has no class Nope"),
+        (
+            "py[random_walk:Grid]",
+            "TypeError: random_walk:Grid is not a subclass of opof_rs.Domain",
+        ),
+        ("py[random_walk]", "'random_walk' is not MODULE:CLASS"),
+        // The class's own arguments are bound to its signature as a Rust domain's are.
+        ("py[random_walk:RandomWalk2D]", "RandomWalk2D needs its parameter 'size'"),
+        (
+            "py[random_walk:RandomWalk2D, 5, colour=3]",
+            "RandomWalk2D has no parameter 'colour'",
+        ),
+        (
+            "py[random_walk:RandomWalk2D, 1]",
+            "ValueError: RandomWalk2D needs 2 <= size <= 255, got 1",
+        ),
+    ] {
+        let line = fails(&["probe", "--domain", domain, "--calls", "10"]);
+        assert!(line.contains(reason), "{domain}: {line}");
+    }
     // An interpreter that cannot start, or lacks NumPy, is named.
     let mut missing = command(&["probe", "--domain", WALK]);
     missing.env("OPOF_PYTHON", "/no/such/python3");
