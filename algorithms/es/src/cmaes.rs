@@ -17,7 +17,9 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::driver::{default_lambda, initial_sigma, ranking, uniform, weights, Report, Strategy};
+use crate::algorithm::{
+    default_lambda, initial_sigma, ranking, uniform, weights, Report, Strategy,
+};
 
 /// CMA-ES state: the distribution, its paths and the restart bookkeeping.
 #[derive(Clone, Debug, Serialize, Deserialize)]

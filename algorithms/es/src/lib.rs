@@ -6,14 +6,14 @@
 //! as the mean objective of `batch` planner calls (50, the paper's protocol), and the
 //! generator returns one point for every problem.
 
+pub mod algorithm;
 pub mod cmaes;
-pub mod driver;
 pub mod mmes;
 
 /// CMA-ES with IPOP restarts.
-pub type CmaEsAlgorithm = driver::Es<cmaes::CmaEs>;
+pub type CmaEsAlgorithm = algorithm::Es<cmaes::CmaEs>;
 /// MMES as in OPOF's PyPop baseline.
-pub type MmesAlgorithm = driver::Es<mmes::Mmes>;
+pub type MmesAlgorithm = algorithm::Es<mmes::Mmes>;
 
 opof_sdk::export_plugin! {
     domains: [],

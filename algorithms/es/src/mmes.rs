@@ -7,7 +7,7 @@
 //! mean, the geometric slot index counted in trials, the zero-started archive, and the
 //! doubling of λ on restart. Fixed from OPOF's wrapper: the generator reports the best
 //! point so far (the wrapper evaluated the current candidate instead), points are
-//! clipped to the cube before the space's map (the driver's [`crate::driver::Es`]), and
+//! clipped to the cube before the space's map (the driver's [`crate::algorithm::Es`]), and
 //! `n ≤ 3` runs: there PyPop's `c_a = 3.8/n` exceeds 1 and the geometric draw fails,
 //! so `c_a` is capped at `0.95`, its value at `n = 4`.
 
@@ -17,7 +17,9 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Geometric, StandardNormal};
 use serde::{Deserialize, Serialize};
 
-use crate::driver::{default_lambda, initial_sigma, ranking, uniform, weights, Report, Strategy};
+use crate::algorithm::{
+    default_lambda, initial_sigma, ranking, uniform, weights, Report, Strategy,
+};
 
 /// The largest `c_a`: PyPop's `3.8/n` at `n = 4`.
 pub const MAX_CA: f64 = 0.95;

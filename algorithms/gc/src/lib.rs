@@ -10,16 +10,16 @@
 //! the planners, batches the requests and checkpoints what `save` returns.
 
 pub mod adam;
+pub mod algorithm;
 pub mod allocator;
 pub mod config;
 pub mod distributions;
-pub mod gc;
 pub mod heads;
 pub mod network;
 pub mod replay;
 pub mod rng;
 
-pub use gc::Gc;
+pub use algorithm::Gc;
 
 opof_sdk::export_plugin! {
     domains: [],

@@ -6,9 +6,9 @@
 //! `batch` planner calls on training problems (the paper's SMAC protocol), and its
 //! generator returns the candidate with the best mean so far for every problem.
 
-mod search;
+mod algorithm;
 
-pub use search::RandomSearch;
+pub use algorithm::RandomSearch;
 
 opof_sdk::export_plugin! {
     domains: [],

@@ -4,13 +4,13 @@
 //! improvement, local plus random search, Sobol initial design, racing).
 
 pub mod acquisition;
+pub mod algorithm;
 pub mod forest;
 pub mod maximizer;
 pub mod race;
 pub mod selector;
-pub mod smac;
 
-pub use smac::Smac;
+pub use algorithm::Smac;
 
 opof_sdk::export_plugin! {
     domains: [],

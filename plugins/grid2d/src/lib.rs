@@ -15,7 +15,7 @@
 
 pub mod astar;
 pub mod dataset;
-pub mod domains;
+pub mod domain;
 pub mod generate;
 pub mod grid;
 pub mod paper;
@@ -23,7 +23,7 @@ pub mod pickle;
 pub mod random_walk;
 pub mod render;
 
-pub use domains::{Maze2D, RandomWalk2D};
+pub use domain::{Maze2D, RandomWalk2D};
 
 opof_sdk::export_plugin! {
     domains: [RandomWalk2D, Maze2D],

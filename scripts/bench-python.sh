@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Python domains under opof-host: planner calls per CPU-second of the Python
+# RandomWalk2D[5] and of a planner that returns at once, with 1 and 2 workers (the
+# CPU counts the host and its Python processes). Run from the repository after
+# `cargo build --release`; python3 (or OPOF_PYTHON) needs NumPy.
+#   scripts/bench-python.sh [CALLS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+calls=${1:-100000}
+host=target/release/opof-host
+cd examples/python-domain
+for domain in 'py[instant:Instant]' 'py[random_walk:RandomWalk2D, 5]'; do
+    for workers in 1 2; do
+        "../../$host" probe --domain "$domain" --calls "$calls" --workers "$workers" --json --quiet |
+            python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+print(f"{r[\"domain\"]:36} workers {r[\"workers\"]}  {r[\"calls_per_s\"]:9.0f} calls/s  "
+      f"{r[\"calls_per_cpu_s\"]:9.0f} calls/CPU-s  {1e6 / r[\"calls_per_cpu_s\"]:6.1f} CPU-us/call")'
+    done
+done
