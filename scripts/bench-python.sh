@@ -15,7 +15,7 @@ for domain in 'py[instant:Instant]' 'py[random_walk:RandomWalk2D, 5]'; do
             python3 -c '
 import json, sys
 r = json.load(sys.stdin)
-print(f"{r[\"domain\"]:36} workers {r[\"workers\"]}  {r[\"calls_per_s\"]:9.0f} calls/s  "
-      f"{r[\"calls_per_cpu_s\"]:9.0f} calls/CPU-s  {1e6 / r[\"calls_per_cpu_s\"]:6.1f} CPU-us/call")'
+print("%-36s workers %d  %9.0f calls/s  %9.0f calls/CPU-s  %6.1f CPU-us/call" % (
+    r["domain"], r["workers"], r["calls_per_s"], r["calls_per_cpu_s"], 1e6 / r["calls_per_cpu_s"]))'
     done
 done

@@ -1,8 +1,13 @@
 //! `opof-host`: see the `opof_host` library.
 
+use std::io::Write;
+
 fn main() {
     match opof_host::cli::run(std::env::args().collect()) {
-        Ok(out) => print!("{out}"),
+        // A reader that went away (`opof-host list | head`) is not an error of ours.
+        Ok(out) => {
+            let _ = std::io::stdout().lock().write_all(out.as_bytes());
+        }
         Err(e) => {
             eprintln!(
                 "error: {}",
