@@ -41,16 +41,26 @@ pub struct AStar {
     pub expanded: Vec<bool>,
 }
 
+/// What a search keeps of the cells it expands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Trace {
+    /// Their number only (a planner call).
+    Count,
+    /// Which cells, in [`AStar::expanded`] (a picture).
+    Mark,
+}
+
 impl AStar {
     /// Searches `grid` with heuristic `h(k) = N · x[k]` (`x` row-major, one value per
-    /// cell). With `record`, [`expanded`](Self::expanded) marks the cells popped.
-    pub fn search(&mut self, grid: &Grid, x: &[f32], record: bool) -> Search {
+    /// cell). With [`Trace::Mark`], [`expanded`](Self::expanded) marks the cells popped.
+    pub fn search(&mut self, grid: &Grid, x: &[f32], trace: Trace) -> Search {
         let n = grid.cells();
         let scale = n as f64;
         let priority = |g: i32, k: usize| (g as f64 + scale * x[k] as f64) as f32;
         self.g.clear();
         self.g.resize(n, i32::MAX);
         self.open.clear();
+        let record = trace == Trace::Mark;
         if record {
             self.expanded.clear();
             self.expanded.resize(n, false);
@@ -133,7 +143,7 @@ impl Planner for MazePlanner {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, _seed: u64) -> Result<Outcome> {
         let grid = Grid::from_payload(&problem.payload)?;
         let x = heuristic(&grid, parameters)?;
-        let search = self.search.search(&grid, x, false);
+        let search = self.search.search(&grid, x, Trace::Count);
         let mut outcome = Outcome::new(search.objective(grid.free_cells()))
             .with_metric("expansions", search.expansions as f64);
         if let Some(length) = search.length {
@@ -166,7 +176,7 @@ mod tests {
         let zero = params(grid, |_| 0.0);
         let man = params(grid, |c| manhattan(c, grid.goal) as f64);
         let exact = params(grid, |c| dist[grid.index(c)].unwrap_or(0) as f64);
-        [&zero, &man, &exact].map(|x| a.search(grid, x, false).expansions)
+        [&zero, &man, &exact].map(|x| a.search(grid, x, Trace::Count).expansions)
     }
 
     #[test]
@@ -179,7 +189,7 @@ mod tests {
         assert_eq!(expansions(&g0), [9, 4, 4]);
         assert_eq!(
             AStar::default()
-                .search(&g0, &params(&g0, |_| 0.0), false)
+                .search(&g0, &params(&g0, |_| 0.0), Trace::Count)
                 .length,
             Some(3)
         );
@@ -192,7 +202,7 @@ mod tests {
         assert_eq!(expansions(&g1), [14, 14, 12]);
         assert_eq!(
             AStar::default()
-                .search(&g1, &params(&g1, |_| 0.0), false)
+                .search(&g1, &params(&g1, |_| 0.0), Trace::Count)
                 .length,
             Some(11)
         );
@@ -208,7 +218,7 @@ mod tests {
         let dist = g.distances_from(g.goal);
         let x = params(&g, |c| dist[g.index(c)].unwrap_or(0) as f64);
         let mut a = AStar::default();
-        let s = a.search(&g, &x, true);
+        let s = a.search(&g, &x, Trace::Mark);
         assert_eq!(s.expansions, 12);
         assert_eq!(a.expanded.iter().filter(|&&e| e).count(), 12);
     }
@@ -216,10 +226,10 @@ mod tests {
     #[test]
     fn boards_with_cycles_and_unreachable_goals_are_handled() {
         let open = Grid::from_rows(&["....", "....", "....", "...."], (0, 0), (3, 3));
-        let s = AStar::default().search(&open, &[0.0; 16], false);
+        let s = AStar::default().search(&open, &[0.0; 16], Trace::Count);
         assert_eq!(s.length, Some(6));
         let walled = Grid::from_rows(&["..#.", "..#.", "..#.", "..#."], (0, 0), (0, 3));
-        let s = AStar::default().search(&walled, &[0.0; 16], false);
+        let s = AStar::default().search(&walled, &[0.0; 16], Trace::Count);
         assert_eq!(
             (s.length, s.expansions, s.objective(walled.free_cells())),
             (None, 8, -1.0)

@@ -8,7 +8,10 @@ use std::fmt::Write;
 
 use opof_sdk::Outcome;
 
-use crate::{astar::AStar, grid::Grid};
+use crate::{
+    astar::{AStar, Trace},
+    grid::Grid,
+};
 
 const START: &str = "#33ff33";
 const GOAL: &str = "#ff33ff";
@@ -181,7 +184,7 @@ pub fn maze(title: &str, grid: &Grid, x: Option<&[f32]>, outcome: Option<&Outcom
     }
     if let Some(x) = x {
         let mut search = AStar::default();
-        search.search(grid, x, true);
+        search.search(grid, x, Trace::Mark);
         for cell in cells(grid.size) {
             if search.expanded[grid.index(cell)] {
                 canvas.dot(cell, "#202020");

@@ -55,7 +55,7 @@ impl Planner for SbmpPlanner {
                     Release::Package => (package_range(s.env), &p[0]),
                 };
                 let weights: Vec<f64> = weights.row(0).iter().map(|&w| w as f64).collect();
-                let sampler = ExperienceSampler::new(s.library()?, &weights, s.sigma, false)?;
+                let sampler = ExperienceSampler::new(s.library()?, &weights, s.sigma)?;
                 rrt_connect::solve(&mut query, range, &mut stop, &mut rng, |space, r, out| {
                     sampler.sample(space, r, out)
                 })

@@ -17,13 +17,13 @@ pub struct ExperienceSampler {
     library: Library,
     pick: WeightedAliasIndex<f64>,
     sigma: f64,
-    per_joint: bool,
 }
 
 impl ExperienceSampler {
     /// A sampler over `library` with one weight per path (renormalized). `sigma` is
-    /// passed to the compound sampler (divided by d per joint) unless `per_joint`.
-    pub fn new(library: Library, weights: &[f64], sigma: f64, per_joint: bool) -> Result<Self> {
+    /// passed to the compound sampler, which divides it by d per joint as the
+    /// original's did.
+    pub fn new(library: Library, weights: &[f64], sigma: f64) -> Result<Self> {
         if weights.len() != library.len() {
             bail!(
                 "{} experience weights for {} experiences",
@@ -41,7 +41,6 @@ impl ExperienceSampler {
             library,
             pick,
             sigma,
-            per_joint,
         })
     }
 
@@ -49,11 +48,6 @@ impl ExperienceSampler {
     pub fn sample<R: Rng + ?Sized>(&self, space: &Space, rng: &mut R, out: &mut [f64]) {
         let path = &self.library[self.pick.sample(rng)];
         let waypoint = &path[rng.gen_range(0..path.len())];
-        let sigma = if self.per_joint {
-            self.sigma * space.dim() as f64
-        } else {
-            self.sigma
-        };
-        space.sample_gaussian(rng, waypoint, sigma, out);
+        space.sample_gaussian(rng, waypoint, self.sigma, out);
     }
 }
