@@ -243,7 +243,7 @@ fn a_corrupt_checkpoint_is_named_and_not_loaded() {
 
 #[test]
 fn a_checkpoint_of_an_incompatible_plugin_version_is_refused() {
-    use opof_host::checkpoint::Checkpoint;
+    use opof_host::run::checkpoint::Checkpoint;
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");
     train_maze(&dir);

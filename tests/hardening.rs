@@ -11,7 +11,7 @@ use std::{
     time::{Duration, Instant},
 };
 
-use opof_host::checkpoint::Checkpoint;
+use opof_host::run::checkpoint::Checkpoint;
 use support::{arg, command, command_in, fails, json, library, ok, one_error_line, output};
 
 /// Where the last loadable segment of an ELF file ends (the end of what the loader maps).
@@ -117,7 +117,7 @@ fn package_with_library(original: &Path, library: &[u8], out: &Path) -> PathBuf 
         }
     }
     let mut manifest = manifest.unwrap();
-    manifest["sha256"] = opof_host::registry::package::sha256_hex(library).into();
+    manifest["sha256"] = opof_host::plugins::registry::package::sha256_hex(library).into();
     write_package(
         out,
         &[

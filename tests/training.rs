@@ -5,7 +5,7 @@ mod support;
 
 use std::path::Path;
 
-use opof_host::checkpoint::Checkpoint;
+use opof_host::run::checkpoint::Checkpoint;
 use support::{arg, fails, json, objectives, ok};
 
 fn train(dir: &Path, domain: &str, calls: &str, workers: &str, seed: &str) -> String {

@@ -3,7 +3,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use opof_host::checkpoint::Checkpoint;
+use opof_host::run::checkpoint::Checkpoint;
 
 fuzz_target!(|data: &[u8]| {
     let _ = Checkpoint::from_bytes(data);

@@ -10,6 +10,6 @@ fuzz_target!(|data: &[u8]| {
     let _ = std::fs::create_dir_all(&dir);
     let path = dir.join("package.tar.gz");
     if std::fs::write(&path, data).is_ok() {
-        let _ = opof_host::registry::package::read(&path);
+        let _ = opof_host::plugins::registry::package::read(&path);
     }
 });

@@ -5,7 +5,7 @@
 
 use abi_stable::std_types::RVec;
 use libfuzzer_sys::fuzz_target;
-use opof_host::{broker::wire, isolate::protocol, registry::PackageManifest};
+use opof_host::{broker::wire, isolate::protocol, plugins::registry::PackageManifest};
 use opof_sdk::{
     abi::{parameters_from_ffi, RProblem, RTensor},
     AlgorithmInfo, DomainInfo, Manifest, Problem,

@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use opof_host::registry::index::Index;
+use opof_host::plugins::registry::index::Index;
 
 fuzz_target!(|data: &[u8]| {
     if let Ok(index) = Index::parse(data, "index.json") {

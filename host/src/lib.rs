@@ -7,18 +7,12 @@
 //! wrapper over [`cli::run`].
 
 pub mod broker;
-pub mod checkpoint;
 pub mod cli;
 pub mod commands;
-pub mod discovery;
 pub mod engine;
 pub mod file_lock;
 pub mod isolate;
 pub mod limits;
-pub mod plot;
+pub mod plugins;
 pub mod progress;
-pub mod record;
-pub mod registry;
-pub mod run_dir;
-pub mod state;
-pub mod trained;
+pub mod run;

@@ -7,9 +7,9 @@ use std::{path::PathBuf, sync::Mutex};
 
 use numpy::{PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use opof_host::{
-    discovery::{search_dirs, Plugins},
-    registry::Registry,
-    trained::TrainedGenerator,
+    plugins::discovery::{search_dirs, Plugins},
+    plugins::registry::Registry,
+    run::trained::TrainedGenerator,
 };
 use opof_sdk::{Problem, Tensor};
 use pyo3::{

@@ -9,7 +9,7 @@
 
 use std::path::PathBuf;
 
-use opof_host::{checkpoint::Checkpoint, run_dir::RunDir};
+use opof_host::{run::checkpoint::Checkpoint, run::dir::RunDir};
 use opof_sdk::{abi::PluginLibrary, Result, Split};
 
 fn main() {

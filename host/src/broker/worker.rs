@@ -21,8 +21,8 @@ use super::{
     BrokerSettings, CALLS_STREAM, PING_SUBJECT,
 };
 use crate::{
-    discovery::Plugins,
     isolate::{protocol::Request, Isolation},
+    plugins::discovery::Plugins,
 };
 
 /// How a worker serves.

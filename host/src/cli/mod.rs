@@ -6,8 +6,8 @@ use opof_sdk::{Error, Result, Split};
 
 use crate::{
     commands::{self, cpus},
-    discovery::{search_dirs, Plugins},
-    registry::Registry,
+    plugins::discovery::{search_dirs, Plugins},
+    plugins::registry::Registry,
 };
 
 mod args;

@@ -6,10 +6,10 @@ use opof_sdk::{Error, Result};
 use serde::Serialize;
 
 use crate::{
-    checkpoint::Checkpoint,
-    discovery::{Kind, Plugins},
     engine::Evaluator,
-    run_dir::{RunDir, Score},
+    plugins::discovery::{Kind, Plugins},
+    run::checkpoint::Checkpoint,
+    run::dir::{RunDir, Score},
 };
 
 #[derive(Serialize)]
@@ -73,7 +73,7 @@ pub fn run(
                 domain.as_ref(),
                 0,
             )?;
-            let now = crate::run_dir::Versions::current(domain_plugin, algorithm_plugin);
+            let now = crate::run::dir::Versions::current(domain_plugin, algorithm_plugin);
             checkpoint.header.check_versions(&now).map_err(|why| {
                 Error::new(format!("checkpoint {} is unusable: {why}", file.display()))
             })?;

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use crate::discovery::{Kind, Plugins};
+use crate::plugins::discovery::{Kind, Plugins};
 
 #[derive(Serialize)]
 struct Entry {

@@ -19,8 +19,8 @@ use crate::{
         dispatch::{Dispatcher, Target},
         BrokerSettings,
     },
-    discovery::{Kind, Plugins, Resolved},
     engine::PlannerSource,
+    plugins::discovery::{Kind, Plugins, Resolved},
 };
 
 /// The seed an algorithm is created with, derived from the run seed.

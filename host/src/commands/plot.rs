@@ -6,8 +6,8 @@ use std::path::{Path, PathBuf};
 use opof_sdk::{Error, Result};
 
 use crate::{
-    plot::{bands_figure, runs_figure, RunLine},
-    run_dir::{RunConfig, RunDir, Summary},
+    run::dir::{RunConfig, RunDir, Summary},
+    run::plot::{bands_figure, runs_figure, RunLine},
 };
 
 /// The legend label of each run: its algorithm, with the seed or the directory added

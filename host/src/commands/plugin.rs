@@ -7,7 +7,7 @@ use opof_sdk::{Error, Result};
 use semver::Version;
 use serde::Serialize;
 
-use crate::registry::{
+use crate::plugins::registry::{
     fetch::{self, Location},
     index::{self, Index, Published, Release},
     package,
@@ -134,7 +134,7 @@ pub fn update(registry: Option<&Registry>, names: &[String], from: &FromIndex) -
     for name in names {
         if !newest
             .iter()
-            .any(|i| crate::registry::names_plugin(name, &i.manifest.plugin.plugin))
+            .any(|i| crate::plugins::registry::names_plugin(name, &i.manifest.plugin.plugin))
         {
             return Err(Error::new(format!(
                 "no plugin {name} is installed (see opof-host plugin list); install it with opof-host plugin install {name}"
@@ -149,7 +149,7 @@ pub fn update(registry: Option<&Registry>, names: &[String], from: &FromIndex) -
         if !names.is_empty()
             && !names
                 .iter()
-                .any(|n| crate::registry::names_plugin(n, plugin))
+                .any(|n| crate::plugins::registry::names_plugin(n, plugin))
         {
             continue;
         }

@@ -3,7 +3,7 @@
 use opof_sdk::Result;
 
 use super::Isolate;
-use crate::{broker::BrokerSettings, discovery::Plugins, engine, progress};
+use crate::{broker::BrokerSettings, engine, plugins::discovery::Plugins, progress};
 
 /// What `probe` was asked for.
 pub struct ProbeArgs<'a> {

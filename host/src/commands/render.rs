@@ -9,7 +9,9 @@ use opof_sdk::{
     Error, Parameters, Result, Split,
 };
 
-use crate::{discovery::Plugins, engine::checked, record::Recorder, run_dir::RunDir};
+use crate::{
+    engine::checked, plugins::discovery::Plugins, run::dir::RunDir, run::record::Recorder,
+};
 
 /// What to render.
 pub struct RenderArgs<'a> {

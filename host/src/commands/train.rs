@@ -6,13 +6,13 @@ use opof_sdk::{util::seed, Algorithm, Diagnostics, Domain, Error, Result, Split}
 
 use crate::{
     broker::{dispatch::Dispatcher, BrokerSettings},
-    checkpoint::{Checkpoint, Header},
-    discovery::{Kind, Plugins},
     engine::{checked, Engine, RunSink, TrainSettings},
+    plugins::discovery::{Kind, Plugins},
     progress,
-    record::{Call, Recorder},
-    run_dir::{path_safe, RunBroker, RunConfig, RunDir, Status, Versions},
-    state::HostState,
+    run::checkpoint::{Checkpoint, Header},
+    run::dir::{path_safe, RunBroker, RunConfig, RunDir, Status, Versions},
+    run::record::{Call, Recorder},
+    run::state::HostState,
 };
 
 /// The arguments of a new training run.

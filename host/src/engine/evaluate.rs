@@ -14,7 +14,7 @@ use super::{checked, Pool};
 use std::sync::Arc;
 
 use super::PlannerSource;
-use crate::state::Evaluation;
+use crate::run::state::Evaluation;
 
 /// Problems evaluated when the domain's test set is not a finite list.
 pub const DYNAMIC_TEST_PROBLEMS: usize = 100;

@@ -21,8 +21,8 @@ use opof_sdk::{Error, Reference, Result, Spec};
 use serde::Serialize;
 
 use crate::{
-    discovery::Plugins,
-    run_dir::{path_safe, RunDir},
+    plugins::discovery::Plugins,
+    run::dir::{path_safe, RunDir},
 };
 
 /// The paper's grid-world rows, the default domains.
@@ -223,7 +223,7 @@ fn run_dir(out: &Path, domain: &str, algorithm: &str, seed: u64) -> PathBuf {
 }
 
 /// Whether a run is done: finished with its calls, or with its time used up.
-fn is_done(summary: &crate::run_dir::Summary, calls: u64, time_limit_s: Option<f64>) -> bool {
+fn is_done(summary: &crate::run::dir::Summary, calls: u64, time_limit_s: Option<f64>) -> bool {
     let out_of_time = time_limit_s.is_some_and(|limit| summary.wall_s >= limit);
     summary.status == "finished" && (summary.calls >= calls || out_of_time)
 }
@@ -399,9 +399,9 @@ pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
         }
     }
     let markdown = table(&args, &rows, &plots);
-    crate::run_dir::write_atomic(&args.out.join("bench.md"), markdown.as_bytes())?;
+    crate::run::dir::write_atomic(&args.out.join("bench.md"), markdown.as_bytes())?;
     let json = serde_json::to_vec_pretty(&rows).expect("plain data");
-    crate::run_dir::write_atomic(&args.out.join("bench.json"), &json)?;
+    crate::run::dir::write_atomic(&args.out.join("bench.json"), &json)?;
     let failed = rows.iter().filter(|r| r.error.is_some()).count();
     let written = args.out.join("bench.md");
     if failed > 0 {
@@ -446,7 +446,7 @@ fn table(args: &BenchArgs, rows: &[Row], plots: &[(String, PathBuf)]) -> String 
          an RTX 3060.\n",
         args.scale,
         super::cpus(),
-        crate::registry::HOST_TARGET,
+        crate::plugins::registry::HOST_TARGET,
     );
     out.push_str("| domain | algorithm | paper | ours | ± 95 % | seeds | uniform random | defaults | calls | workers | wall | paper time |\n");
     out.push_str("|---|---|---|---|---|---|---|---|---|---|---|---|\n");

@@ -9,8 +9,8 @@ use opof_sdk::{
 };
 
 use crate::{
-    record::Call,
-    state::{HostState, FAILURES_KEPT},
+    run::record::Call,
+    run::state::{HostState, FAILURES_KEPT},
 };
 
 use super::{

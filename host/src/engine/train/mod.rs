@@ -31,8 +31,8 @@ use learner::Learner;
 
 use super::{checked, Evaluator, PlannerSource, Pool};
 use crate::{
-    record::Call,
-    state::{Evaluation, HostState},
+    run::record::Call,
+    run::state::{Evaluation, HostState},
 };
 
 /// The settings of a training run.

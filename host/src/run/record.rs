@@ -30,7 +30,7 @@ use mcap::{records::MessageHeader, Attachment, Compression, WriteOptions, Writer
 use opof_sdk::{Diagnostics, Error, Record, Result};
 use serde_json::{json, Value};
 
-use crate::state::Evaluation;
+use crate::run::state::Evaluation;
 
 pub mod foxglove;
 

@@ -18,7 +18,7 @@ use opof_sdk::{
     Error, ManifestEntry, Result, Spec,
 };
 
-use crate::registry::{parse_pin, Registry};
+use crate::plugins::registry::{parse_pin, Registry};
 
 /// The environment variable listing extra plugin directories.
 pub const PLUGIN_PATH_VAR: &str = "OPOF_PLUGIN_PATH";

@@ -10,7 +10,9 @@ use std::path::Path;
 use opof_sdk::{Error, Result};
 use serde::{Deserialize, Serialize};
 
-use crate::{registry::package::sdk_compatible, run_dir::Versions, state::HostState};
+use crate::{
+    plugins::registry::package::sdk_compatible, run::dir::Versions, run::state::HostState,
+};
 
 const MAGIC: &[u8; 8] = b"OPOFCKPT";
 const FORMAT: u32 = 1;
@@ -126,7 +128,7 @@ impl Checkpoint {
 
     /// Writes the checkpoint atomically.
     pub fn write(&self, path: &Path) -> Result<()> {
-        crate::run_dir::write_atomic(path, &self.to_bytes())
+        crate::run::dir::write_atomic(path, &self.to_bytes())
     }
 
     /// Reads and checks a checkpoint file.

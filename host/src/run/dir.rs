@@ -10,8 +10,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::{
     limits,
-    plot::{runs_figure, RunLine},
-    state::{number, Evaluation, HostState},
+    run::plot::{runs_figure, RunLine},
+    run::state::{number, Evaluation, HostState},
 };
 
 /// How many checkpoints a run keeps (the newest).

@@ -351,13 +351,13 @@ pub fn publish(
     };
     let target = dir.join(&release.file);
     if !target.is_file() || outcome == Published::Added {
-        crate::run_dir::write_atomic(&target, &bytes)?;
+        crate::run::dir::write_atomic(&target, &bytes)?;
     }
     if outcome != Published::Unchanged {
         let mut json = serde_json::to_vec_pretty(&index).expect("plain data");
         json.push(b'\n');
         let path = dir.join(INDEX_FILE);
-        crate::run_dir::write_atomic(&path, &json)?;
+        crate::run::dir::write_atomic(&path, &json)?;
     }
     Ok((release, outcome))
 }

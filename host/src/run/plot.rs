@@ -6,7 +6,7 @@ use std::{path::Path, sync::OnceLock};
 
 use opof_sdk::{Error, Reference, Result};
 
-use crate::state::Evaluation;
+use crate::run::state::Evaluation;
 use plotters::{
     coord::Shift,
     prelude::*,
@@ -350,7 +350,7 @@ impl Figure {
         let png = stem.with_extension("png");
         let mut text = String::new();
         self.draw(&SVGBackend::with_string(&mut text, SIZE).into_drawing_area())?;
-        crate::run_dir::write_atomic(&svg, text.as_bytes())?;
+        crate::run::dir::write_atomic(&svg, text.as_bytes())?;
         // The bitmap backend encodes by extension when it presents: draw to a temporary
         // `.png`, then rename it, as every other run file is written.
         let partial = stem.with_extension("partial.png");

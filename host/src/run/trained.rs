@@ -9,9 +9,9 @@ use std::path::{Path, PathBuf};
 use opof_sdk::{Algorithm, DomainInfo, Error, Parameters, Problem, Result};
 
 use crate::{
-    checkpoint::Checkpoint,
-    discovery::{Kind, Plugins},
-    run_dir::{RunDir, Versions},
+    plugins::discovery::{Kind, Plugins},
+    run::checkpoint::Checkpoint,
+    run::dir::{RunDir, Versions},
 };
 
 /// A restored generator.
@@ -46,7 +46,7 @@ impl TrainedGenerator {
             Some(info) => info.clone(),
             // Checkpoints without the domain's info: ask the domain's plugin.
             None => {
-                let (domain, _, _) = super::commands::create_domain(plugins.reopen(
+                let (domain, _, _) = crate::commands::create_domain(plugins.reopen(
                     Kind::Domain,
                     None,
                     &header.domain,
@@ -72,7 +72,7 @@ impl TrainedGenerator {
         let mut algorithm = resolved.library.create_algorithm(
             &resolved.spec,
             &info,
-            super::commands::algorithm_seed(seed),
+            crate::commands::algorithm_seed(seed),
         )?;
         algorithm.load(&checkpoint.algorithm_state).map_err(|e| {
             e.context(format!(
