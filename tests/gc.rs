@@ -5,7 +5,7 @@ mod support;
 
 use support::{arg, json, objectives, ok};
 
-const SMALL: &str = "gc[latent=32, blocks=1, batch=8, min_buffer=10]";
+const SMALL: &str = "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10]";
 
 fn diagnostic(summary: &serde_json::Value, name: &str) -> f64 {
     summary["diagnostics"]

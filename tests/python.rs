@@ -34,7 +34,10 @@ const WALK: &str = "py[random_walk:RandomWalk2D, 5, count=50]";
 
 #[test]
 fn the_python_walk_trains_by_name_with_random_search_and_gc() {
-    for algo in ["random", "gc[latent=32, blocks=1, batch=8, min_buffer=10]"] {
+    for algo in [
+        "random",
+        "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10]",
+    ] {
         let tmp = tempfile::tempdir().unwrap();
         let dir = tmp.path().join("run");
         ok(&[
@@ -356,7 +359,10 @@ print(json.dumps({
 #[test]
 fn a_trained_generator_gives_the_same_parameters_from_python() {
     use opof_sdk::{abi::PluginLibrary, Split};
-    for algo in ["gc[latent=32, blocks=1, batch=8, min_buffer=10]", "cmaes"] {
+    for algo in [
+        "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10]",
+        "cmaes",
+    ] {
         let tmp = tempfile::tempdir().unwrap();
         let dir = tmp.path().join("run");
         let domain = "RandomWalk2D[5, count=50]";
@@ -379,9 +385,9 @@ fn a_trained_generator_gives_the_same_parameters_from_python() {
             |key: &str| PluginLibrary::open(Path::new(config[key].as_str().unwrap())).unwrap();
         let domain = library("domain_library").create_domain(domain).unwrap();
         let info = domain.info();
-        let run = opof_host::run_dir::RunDir::open(&dir).unwrap();
+        let run = opof_host::run::dir::RunDir::open(&dir).unwrap();
         let checkpoint_file = run.checkpoints().pop().unwrap();
-        let checkpoint = opof_host::checkpoint::Checkpoint::read(&checkpoint_file).unwrap();
+        let checkpoint = opof_host::run::checkpoint::Checkpoint::read(&checkpoint_file).unwrap();
         let seed = opof_host::commands::algorithm_seed(config["seed"].as_u64().unwrap());
         let mut algorithm = library("algorithm_library")
             .create_algorithm(config["algorithm"].as_str().unwrap(), &info, seed)

@@ -20,7 +20,7 @@ pub struct Config {
     /// Adam learning rate of the temperatures.
     pub alpha_lr: f64,
     /// Replay samples per training step.
-    pub batch: usize,
+    pub replay_batch: usize,
     /// No training until the buffer holds this many results.
     pub min_buffer: usize,
     /// Buffer capacity.
@@ -74,7 +74,12 @@ pub fn signature() -> Signature {
         Value::None,
         "Adam learning rate of the temperatures (3·lr)",
     )
-    .optional("batch", Value::Int(64), "replay samples per training step")
+    .optional(
+        "replay_batch",
+        Value::Int(64),
+        "replay samples per training step",
+    )
+    .alias("batch")
     .optional(
         "min_buffer",
         Value::Int(1000),
@@ -142,7 +147,7 @@ impl Config {
             },
             lr,
             alpha_lr: args.get::<Option<f64>>("alpha_lr")?.unwrap_or(3.0 * lr),
-            batch: positive("batch", args.get("batch")?)?,
+            replay_batch: positive("replay_batch", args.get("replay_batch")?)?,
             min_buffer: positive("min_buffer", args.get("min_buffer")?)?,
             max_buffer: positive("max_buffer", args.get("max_buffer")?)?,
             updates: args.get("updates")?,

@@ -196,6 +196,7 @@ fn signature_of(wire: &Json) -> Result<Signature> {
                 _ => Some(value_of(&param["default"]).ok_or_else(bad)?),
             },
             doc: param["doc"].as_str().unwrap_or_default().to_string(),
+            aliases: Vec::new(),
         });
     }
     Ok(signature)

@@ -17,6 +17,17 @@ pub struct Param {
     pub default: Option<Value>,
     /// One line on what it does.
     pub doc: String,
+    /// Older names it is still bound by ([`Signature::alias`]); the canonical form
+    /// writes [`name`](Self::name).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub aliases: Vec<String>,
+}
+
+impl Param {
+    /// Whether `key` names this parameter (its name or an alias).
+    fn is_named(&self, key: &str) -> bool {
+        self.name == key || self.aliases.iter().any(|a| a == key)
+    }
 }
 
 /// The parameters a domain or algorithm name takes, in order.
@@ -61,6 +72,7 @@ impl Signature {
             name: name.into(),
             default: None,
             doc: doc.into(),
+            aliases: Vec::new(),
         });
         self
     }
@@ -76,7 +88,20 @@ impl Signature {
             name: name.into(),
             default: Some(default),
             doc: doc.into(),
+            aliases: Vec::new(),
         });
+        self
+    }
+
+    /// Lets the parameter added last also be given by `old`, a name it had before, so
+    /// that specs written with it (a run's `config.json`) still bind; the canonical form
+    /// writes the current name.
+    ///
+    /// # Panics
+    /// If no parameter has been added yet: a signature is built once, by its plugin.
+    pub fn alias(mut self, old: impl Into<String>) -> Self {
+        let last = (self.params.last_mut()).expect("Signature::alias follows a parameter");
+        last.aliases.push(old.into());
         self
     }
 
@@ -102,7 +127,7 @@ impl Signature {
         for arg in &spec.args {
             let declared = match &arg.key {
                 None => positional < self.params.len(),
-                Some(key) => self.params.iter().any(|p| &p.name == key),
+                Some(key) => self.params.iter().any(|p| p.is_named(key)),
             };
             if !declared && self.rest.is_some() {
                 rest.push(arg.clone());
@@ -120,7 +145,7 @@ impl Signature {
                     positional += 1;
                     positional - 1
                 }
-                Some(key) => match self.params.iter().position(|p| &p.name == key) {
+                Some(key) => match self.params.iter().position(|p| p.is_named(key)) {
                     Some(i) => i,
                     None => crate::bail!(
                         "{} has no parameter '{key}': the signature is {self}",
@@ -401,6 +426,23 @@ mod tests {
             let canonical = s.parse(input).unwrap().canonical();
             assert_eq!(s.parse(&canonical).unwrap().canonical(), canonical);
         }
+    }
+
+    #[test]
+    fn a_renamed_parameter_binds_by_its_old_name_and_writes_the_new() {
+        let s = Signature::new("gc", "g")
+            .optional("replay_batch", Value::Int(64), "rows per step")
+            .alias("batch");
+        let old = s.parse("gc[batch=32]").unwrap();
+        assert_eq!(old.get::<usize>("replay_batch").unwrap(), 32);
+        assert_eq!(old.canonical(), "gc[replay_batch=32]");
+        assert_eq!(s.parse("gc[replay_batch=32]").unwrap(), old);
+        let twice = s.parse("gc[batch=32, replay_batch=16]").unwrap_err();
+        assert!(twice
+            .to_string()
+            .contains("'replay_batch' of gc is given twice"));
+        let back: Signature = serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
+        assert_eq!(back, s);
     }
 
     #[test]

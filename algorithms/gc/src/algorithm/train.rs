@@ -25,7 +25,7 @@ impl Gc {
         self.counters.steps += 1;
         let _rng = rng::seeded(seed::derive(self.seed, "gc/step", step));
         let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/batch", step));
-        let batch = self.config.batch;
+        let batch = self.config.replay_batch;
         // Both networks encode the same items of each set this step; only those are
         // read from the buffer.
         let items = self.config.set_items;

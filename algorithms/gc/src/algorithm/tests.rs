@@ -1,0 +1,244 @@
+use super::{train::temperature_step, *};
+use crate::config::LOG_ALPHA_MIN;
+use opof_sdk::{Outcome, ParameterSpace};
+
+fn domain() -> DomainInfo {
+    opof_sdk::testing::toy_domain(
+        vec![
+            ParameterSpace::Interval { count: 2 },
+            ParameterSpace::Simplex { count: 1, dim: 3 },
+        ],
+        [-1.0, 0.0],
+    )
+}
+
+fn gc(spec: &str) -> Gc {
+    Gc::create(&config::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
+}
+
+fn problems(n: usize, offset: u64) -> Vec<Problem> {
+    (0..n as u64)
+        .map(|i| Problem {
+            id: i + offset,
+            features: vec![SdkTensor::vector(vec![((i + offset) % 2) as f32])],
+            payload: vec![],
+        })
+        .collect()
+}
+
+/// One round of ask/tell; the objective rewards the first interval value near the
+/// problem's feature (0 or 1).
+fn round(alg: &mut Gc, n: usize, offset: u64) -> Diagnostics {
+    let ps = problems(n, offset);
+    let params = alg.propose(&ps).unwrap();
+    let records: Vec<Record> = ps
+        .into_iter()
+        .zip(params)
+        .enumerate()
+        .map(|(i, (problem, parameters))| {
+            let target = problem.features[0].data[0];
+            let objective = -((parameters.0[0].data[0] - target).abs() as f64);
+            Record {
+                proposal: offset + i as u64,
+                problem,
+                parameters,
+                outcome: Ok(Outcome::new(objective)),
+            }
+        })
+        .collect();
+    alg.observe(&records).unwrap()
+}
+
+fn value(d: &Diagnostics, name: &str) -> f64 {
+    d.iter().find(|(n, _)| n == name).map(|(_, v)| *v).unwrap()
+}
+
+#[test]
+fn proposals_fit_the_spaces() {
+    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=8, replay_batch=4]");
+    let params = alg.propose(&problems(5, 0)).unwrap();
+    for p in &params {
+        p.validate(&domain().parameters).unwrap();
+    }
+}
+
+#[test]
+fn training_steps_start_at_min_buffer_and_learn_a_conditional_generator() {
+    let mut alg = gc("gc[latent=32, blocks=1, lr=0.003, min_buffer=64, replay_batch=32]");
+    let d = round(&mut alg, 63, 0);
+    assert_eq!(value(&d, "steps"), 0.0);
+    let d = round(&mut alg, 1, 63);
+    assert_eq!(value(&d, "steps"), 1.0);
+    assert_eq!(value(&d, "steps_per_result"), 1.0);
+    for r in 0..150 {
+        round(&mut alg, 8, 64 + 8 * r);
+    }
+    let d = alg.diagnostics();
+    assert_eq!(value(&d, "steps_per_result"), 1.0, "one step per result");
+    let mut half = gc("gc[latent=8, blocks=1, min_buffer=10, updates=0.5]");
+    let d = round(&mut half, 110, 0);
+    assert_eq!(value(&d, "steps"), 50.0);
+    assert!((value(&d, "steps_per_result") - 50.0 / 101.0).abs() < 1e-12);
+    // The generator's first interval value now follows the feature.
+    let ps = problems(200, 0);
+    let generated = alg.generate(&ps, 0).unwrap();
+    let error: f64 = ps
+        .iter()
+        .zip(&generated)
+        .map(|(p, g)| (g.0[0].data[0] - p.features[0].data[0]).abs() as f64)
+        .sum::<f64>()
+        / 200.0;
+    assert!(error < 0.3, "mean distance to the target {error}");
+}
+
+#[test]
+fn save_and_load_continue_exactly() {
+    let mut a = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
+    for r in 0..5 {
+        round(&mut a, 8, 8 * r);
+    }
+    let mut b = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
+    b.load(&a.save().unwrap()).unwrap();
+    let (da, db) = (round(&mut a, 8, 40), round(&mut b, 8, 40));
+    assert_eq!(da, db);
+    assert_eq!(
+        a.generate(&problems(4, 0), 1).unwrap(),
+        b.generate(&problems(4, 0), 1).unwrap()
+    );
+    let mut other = gc("gc[latent=32, blocks=1, min_buffer=16, replay_batch=8]");
+    assert!(other
+        .load(&a.save().unwrap())
+        .unwrap_err()
+        .message()
+        .contains("the checkpoint is of"));
+    assert!(other.load(b"junk").is_err());
+}
+
+#[test]
+fn temperatures_follow_the_entropy_and_ignore_non_finite_entropy() {
+    let target = Tensor::from_slice(&[-3.0f32, -3.0]);
+    let mut log_alpha = Tensor::from_slice(&[-1.0f32, -1.0]);
+    let mut adam = Adam::new(0.1, &log_alpha);
+    // Entropy above target on the first, below on the second.
+    let entropy = Tensor::from_slice(&[0.0f32, -5.0, 0.0, -5.0]).view([2, 2]);
+    assert!(temperature_step(
+        &mut log_alpha,
+        &mut adam,
+        &entropy,
+        &target,
+        false
+    ));
+    let (a, b) = (log_alpha.double_value(&[0]), log_alpha.double_value(&[1]));
+    assert!(a < -1.0 && b > -1.0, "{a} {b}");
+    let nan = Tensor::from_slice(&[f32::NAN, 0.0, 0.0, 0.0]).view([2, 2]);
+    assert!(!temperature_step(
+        &mut log_alpha,
+        &mut adam,
+        &nan,
+        &target,
+        false
+    ));
+    assert_eq!(log_alpha.double_value(&[0]), a, "unchanged, and not NaN");
+}
+
+#[test]
+fn temperature_bounds_are_soft_unless_clamped() {
+    let target = Tensor::from_slice(&[-3.0f32]);
+    let entropy = Tensor::from_slice(&[10.0f32]).view([1, 1]);
+    // Below the lower bound, a downward gradient is dropped...
+    let mut low = Tensor::from_slice(&[-60.0f32]);
+    let mut adam = Adam::new(0.1, &low);
+    temperature_step(&mut low, &mut adam, &entropy, &target, false);
+    assert_eq!(low.double_value(&[0]), -60.0);
+    // ...and a hard clamp brings it back inside.
+    temperature_step(&mut low, &mut adam, &entropy, &target, true);
+    assert_eq!(low.double_value(&[0]), LOG_ALPHA_MIN);
+}
+
+#[test]
+fn defaults_true_centres_the_untrained_generator_on_the_defaults() {
+    let mut with = domain();
+    with.parameters
+        .push(ParameterSpace::Sphere { count: 1, dim: 3 });
+    let defaults = Parameters(vec![
+        SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
+        SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
+        SdkTensor::new(vec![1, 3], vec![0.0, 0.6, -0.8]).unwrap(),
+    ]);
+    with.defaults = Some(defaults.clone());
+    let spec = "gc[latent=16, blocks=1, defaults=true, draw=mean]";
+    let mut alg = Gc::create(&config::signature().parse(spec).unwrap(), &with, 5).unwrap();
+    // Whatever the features, the means are the defaults.
+    for generated in alg.generate(&problems(4, 0), 0).unwrap() {
+        for (got, want) in generated.0.iter().zip(&defaults.0) {
+            for (g, w) in got.data.iter().zip(&want.data) {
+                assert!((g - w).abs() < 1e-5, "{generated:?} vs {defaults:?}");
+            }
+        }
+    }
+    // Proposals are samples around them.
+    let proposals = alg.propose(&problems(400, 0)).unwrap();
+    let mean =
+        |space: usize, i: usize| proposals.iter().map(|p| p.0[space].data[i]).sum::<f32>() / 400.0;
+    assert!((mean(0, 0) - 0.2).abs() < 0.03 && (mean(0, 1) - 0.9).abs() < 0.03);
+    assert!((mean(1, 0) - 0.5).abs() < 0.03 && (mean(1, 2) - 0.2).abs() < 0.03);
+    assert!(mean(2, 2) < -0.6, "samples near the default direction");
+    let spread = proposals
+        .iter()
+        .map(|p| (p.0[0].data[0] - 0.2).powi(2))
+        .sum::<f32>()
+        / 400.0;
+    assert!(spread.sqrt() > 0.03, "samples, not the mean: {spread}");
+
+    let err = Gc::create(
+        &config::signature().parse("gc[defaults=true]").unwrap(),
+        &domain(),
+        5,
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(
+        err.contains(
+            "gc[defaults=true] starts from the domain's default parameters, but Toy declares none"
+        ),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_minimum_above_the_capacity_is_refused() {
+    let err = Gc::create(
+        &config::signature()
+            .parse("gc[min_buffer=10, max_buffer=5]")
+            .unwrap(),
+        &domain(),
+        0,
+    )
+    .err()
+    .unwrap();
+    assert!(err.message().contains("would never train"));
+}
+
+#[test]
+fn log_alpha_sets_the_initial_temperatures_within_the_bounds() {
+    let alg = gc("gc[latent=16, blocks=1, log_alpha=-4.5]");
+    let values = Vec::<f64>::try_from(alg.log_alpha.to_kind(Kind::Double)).unwrap();
+    assert_eq!(
+        values,
+        vec![-4.5; 3],
+        "one per distribution: 2 Betas, 1 Dirichlet"
+    );
+    let err = Gc::create(
+        &config::signature().parse("gc[log_alpha=30]").unwrap(),
+        &domain(),
+        0,
+    )
+    .err()
+    .unwrap();
+    assert!(
+        err.message()
+            .contains("gc's log_alpha must lie in [-50, 20], got 30"),
+        "{err}"
+    );
+}
