@@ -138,10 +138,8 @@ impl<S: Strategy + std::fmt::Debug> AlgorithmFactory for Es<S> {
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
         let name = Self::signature().name;
-        let batch: u64 = args.get("batch")?;
         let report = Report::parse(&args.get::<String>("report")?)?;
-        let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
-            .map_err(|e| e.context(name.clone()))?;
+        let trials = Trials::for_domain(args, domain)?;
         let mut rng = ChaCha8Rng::seed_from_u64(seed::derive(seed, "es/create", 0));
         let mut strategy =
             S::create(args, trials.dimension(), &mut rng).map_err(|e| e.context(name.clone()))?;

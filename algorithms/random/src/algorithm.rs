@@ -45,9 +45,7 @@ impl AlgorithmFactory for RandomSearch {
     }
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
-        let batch: u64 = args.get("batch")?;
-        let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
-            .map_err(|e| e.context("random"))?;
+        let trials = Trials::for_domain(args, domain)?;
         let spec = args.canonical();
         Ok(RandomSearch {
             state: State {

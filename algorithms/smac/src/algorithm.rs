@@ -109,9 +109,7 @@ impl AlgorithmFactory for Smac {
     }
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
-        let batch: u64 = args.get("batch")?;
-        let trials = Trials::new(&domain.parameters, batch, domain.objective_range[0])
-            .map_err(|e| e.context("smac"))?;
+        let trials = Trials::for_domain(args, domain)?;
         let n = trials.dimension();
         let initial: usize = args.get("initial")?;
         let settings = SurrogateSettings {

@@ -12,7 +12,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
-use crate::{bail, space, ParameterSpace, Parameters, Record, Result};
+use crate::{bail, space, Args, DomainInfo, ParameterSpace, Parameters, Record, Result};
 
 /// A trial whose batch of calls has finished.
 #[derive(Clone, Debug, PartialEq)]
@@ -66,6 +66,15 @@ impl Trials {
             proposed: 0,
             open: BTreeMap::new(),
         })
+    }
+
+    /// Trials over `domain`'s parameters of the calls per trial that the algorithm's
+    /// spec gives as `batch`, a failed call scoring the domain's worst objective; an
+    /// error names the algorithm.
+    pub fn for_domain(args: &Args, domain: &DomainInfo) -> Result<Self> {
+        let batch: u64 = args.get("batch")?;
+        Self::new(&domain.parameters, batch, domain.objective_range[0])
+            .map_err(|e| e.context(args.name()))
     }
 
     /// The length of a candidate: the number of unit inputs of the space.
