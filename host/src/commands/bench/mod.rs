@@ -48,8 +48,9 @@ const DEFAULT_CALLS: u64 = 100_000;
 const MIN_CALLS: u64 = 100;
 
 /// The paper evaluates every 1000 calls (200 evaluations of a 200K-call run); a
-/// scaled run evaluates as often, but at most [`MAX_EVALUATIONS`] times in all. Every
-/// evaluation writes a checkpoint, and GC's is tens of megabytes.
+/// scaled run evaluates as often, but at most [`MAX_EVALUATIONS`] times in all (every
+/// evaluation writes a checkpoint, and GC's is tens of megabytes), and at least
+/// [`LAST`] times after training starts, so that a short run has the paper's statistic.
 const PAPER_EVAL_EVERY: u64 = 1000;
 const MAX_EVALUATIONS: u64 = 200;
 
@@ -59,7 +60,7 @@ const LAST: usize = 5;
 /// The evaluation cadence of a run of `calls` planner calls.
 fn eval_every(calls: u64) -> u64 {
     (calls / MAX_EVALUATIONS)
-        .max(PAPER_EVAL_EVERY.min(calls))
+        .max(PAPER_EVAL_EVERY.min(calls / LAST as u64))
         .max(1)
 }
 
@@ -537,9 +538,11 @@ mod tests {
             .collect();
         assert_eq!(last_mean(&long), Some(-0.9));
         assert_eq!(eval_every(200_000), 1000);
-        assert_eq!(eval_every(2_000), 1000);
+        assert_eq!(eval_every(5_000), 1000);
+        assert_eq!(eval_every(2_000), 400);
         assert_eq!(eval_every(1_000_000), 5000);
-        assert_eq!(eval_every(300), 300);
+        assert_eq!(eval_every(300), 60);
+        assert_eq!(eval_every(3), 1);
         assert_eq!(duration(12.34), "12.3 s");
         assert_eq!(duration(600.0), "10.0 min");
         assert_eq!(duration(7200.0), "2.0 h");
