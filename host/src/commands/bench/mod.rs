@@ -438,7 +438,8 @@ fn table(args: &BenchArgs, rows: &[Row], plots: &[(String, PathBuf)]) -> String 
     let _ = writeln!(
         out,
         "Budgets at {} of the paper's{time} ({seeds}, {} CPUs, {}). A run evaluates every \
-         {PAPER_EVAL_EVERY} calls, as the paper did, or at most {MAX_EVALUATIONS} times. \
+         {PAPER_EVAL_EVERY} calls, as the paper did, or at most {MAX_EVALUATIONS} times, and \
+         at least {LAST} times after training starts. \
          \"ours\" is the mean test objective of a run's last {LAST} evaluations, as the \
          paper reports, averaged over the seeds, with the half-width of its 95 % interval \
          across seeds (Student's t); \"uniform random\" and \"defaults\" are uniform random \
