@@ -102,10 +102,14 @@ pub struct Figure {
 }
 
 const SIZE: (u32, u32) = (1280, 560);
-/// Legend entries per row, the height of a row and the legend's side margins.
+/// Legend entries per row at most, the height of a row, the legend's side margins,
+/// the room of an entry's line swatch and the gap after its label, and its font size.
 const LEGEND_COLUMNS: usize = 3;
 const LEGEND_ROW: u32 = 24;
 const LEGEND_MARGIN: u32 = 80;
+const LEGEND_SWATCH: u32 = 40;
+const LEGEND_GAP: u32 = 24;
+const LEGEND_FONT: u32 = 15;
 const FONT: &str = "sans-serif";
 
 /// Line colours of the curves, then of the reference lines.
@@ -230,7 +234,8 @@ impl Figure {
             .titled(&self.title, (FONT, 22).into_font().style(FontStyle::Bold))
             .map_err(fail)?;
         let entries = self.levels.len() + self.curves.len();
-        let rows = entries.div_ceil(LEGEND_COLUMNS).max(1) as u32;
+        let columns = self.legend_columns(&root).map_err(fail)?;
+        let rows = entries.div_ceil(columns).max(1) as u32;
         let (panels, legend) = root.split_vertically(SIZE.1 - 40 - LEGEND_ROW * rows);
         let (left, right) = panels.split_horizontally(SIZE.0 / 2);
         let (y_lo, y_hi) = self.y_range();
@@ -297,14 +302,33 @@ impl Figure {
                     .map_err(fail)?;
             }
         }
-        self.draw_legend(&legend).map_err(fail)?;
+        self.draw_legend(&legend, columns).map_err(fail)?;
         root.present().map_err(fail)
     }
 
-    /// The legend under both panels: dashed reference lines, then the runs.
+    /// Legend entries per row: as many as [`LEGEND_COLUMNS`] while the widest label fits
+    /// its column, fewer for long labels (an algorithm's spec with its options).
+    fn legend_columns<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> std::result::Result<usize, DrawingAreaErrorKind<DB::ErrorType>> {
+        let font = TextStyle::from((FONT, LEGEND_FONT).into_font());
+        let labels = self.levels.iter().map(|l| &l.label);
+        let mut widest = 0;
+        for label in labels.chain(self.curves.iter().map(|c| &c.label)) {
+            widest = widest.max(area.estimate_text_size(label, &font)?.0);
+        }
+        let entry = LEGEND_SWATCH + widest + LEGEND_GAP;
+        let fit = ((SIZE.0 - 2 * LEGEND_MARGIN) / entry) as usize;
+        Ok(fit.clamp(1, LEGEND_COLUMNS))
+    }
+
+    /// The legend under both panels, `columns` entries a row: dashed reference lines,
+    /// then the runs.
     fn draw_legend<DB: DrawingBackend>(
         &self,
         area: &DrawingArea<DB, Shift>,
+        columns: usize,
     ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
         let levels = self
             .levels
@@ -318,10 +342,10 @@ impl Figure {
                 false,
             )
         });
-        let width = (SIZE.0 - 2 * LEGEND_MARGIN) / LEGEND_COLUMNS as u32;
+        let width = (SIZE.0 - 2 * LEGEND_MARGIN) / columns as u32;
         for (i, (label, color, dashed)) in levels.chain(curves).enumerate() {
-            let x = (LEGEND_MARGIN + width * (i % LEGEND_COLUMNS) as u32) as i32;
-            let y = (8 + LEGEND_ROW * (i / LEGEND_COLUMNS) as u32 + LEGEND_ROW / 2) as i32;
+            let x = (LEGEND_MARGIN + width * (i % columns) as u32) as i32;
+            let y = (8 + LEGEND_ROW * (i / columns) as u32 + LEGEND_ROW / 2) as i32;
             let style = color.stroke_width(3);
             if dashed {
                 for start in [0, 12, 24] {
@@ -333,8 +357,9 @@ impl Figure {
             } else {
                 area.draw(&PathElement::new([(x, y), (x + 31, y)], style))?;
             }
-            let font = (FONT, 15).into_font().color(&BLACK);
-            area.draw(&Text::new(label.to_string(), (x + 40, y - 8), font))?;
+            let font = (FONT, LEGEND_FONT).into_font().color(&BLACK);
+            let at = (x + LEGEND_SWATCH as i32, y - 8);
+            area.draw(&Text::new(label.to_string(), at, font))?;
         }
         Ok(())
     }
@@ -535,6 +560,30 @@ mod tests {
         let png = std::fs::read(stem.with_extension("png")).unwrap();
         assert_eq!(&png[1..4], b"PNG");
         assert!(!dir.path().join("plots/training.partial.png").exists());
+    }
+
+    #[test]
+    fn long_labels_take_fewer_legend_columns() {
+        fonts().unwrap();
+        // Two runs with baselines of their own: each baseline is labelled with its run.
+        let columns = |label: &str| {
+            let a = evals(&[(0, -0.9), (1000, -0.7)]);
+            let run = |label: &str, baseline| RunLine {
+                label: label.into(),
+                domain: "Maze2D[5]",
+                evals: &a,
+                baseline: Some(baseline),
+                defaults: None,
+                references: &[],
+            };
+            let figure = runs_figure(&[run(label, -0.88), run("smac", -0.87)]);
+            let mut svg = String::new();
+            let area = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+            figure.legend_columns(&area).unwrap()
+        };
+        assert_eq!(columns("smac"), LEGEND_COLUMNS);
+        assert!(columns("gc[latent=128, lr=0.0003, min_buffer=100]") < LEGEND_COLUMNS);
+        assert_eq!(columns(&"x".repeat(400)), 1);
     }
 
     #[test]
