@@ -121,11 +121,15 @@ const CURVE_COLORS: [RGBColor; 6] = [
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
 ];
-const LEVEL_COLORS: [RGBColor; 4] = [
+const LEVEL_COLORS: [RGBColor; 8] = [
     RGBColor(110, 110, 110),
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(188, 189, 34),
+    RGBColor(0, 0, 0),
+    RGBColor(82, 84, 163),
+    RGBColor(231, 186, 82),
+    RGBColor(99, 121, 57),
 ];
 
 /// Registers the embedded font once; plotters' text needs it on every backend.
