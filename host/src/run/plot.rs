@@ -240,7 +240,9 @@ impl Figure {
         let entries = self.levels.len() + self.curves.len();
         let columns = self.legend_columns(&root).map_err(fail)?;
         let rows = entries.div_ceil(columns).max(1) as u32;
-        let (panels, legend) = root.split_vertically(SIZE.1 - 40 - LEGEND_ROW * rows);
+        // The panels keep at least half the figure; a longer legend is cut at the bottom.
+        let legend_height = (LEGEND_ROW * rows).min(SIZE.1 / 2);
+        let (panels, legend) = root.split_vertically(SIZE.1 - 40 - legend_height);
         let (left, right) = panels.split_horizontally(SIZE.0 / 2);
         let (y_lo, y_hi) = self.y_range();
         let panels = [(&left, Axis::CALLS), (&right, Axis::WALL_TIME)];
@@ -588,6 +590,29 @@ mod tests {
         assert_eq!(columns("smac"), LEGEND_COLUMNS);
         assert!(columns("gc[latent=128, lr=0.0003, min_buffer=100]") < LEGEND_COLUMNS);
         assert_eq!(columns(&"x".repeat(400)), 1);
+    }
+
+    #[test]
+    fn a_legend_longer_than_the_figure_still_draws() {
+        let dir = tempfile::tempdir().unwrap();
+        let a = evals(&[(0, -0.9), (1000, -0.7)]);
+        let labels: Vec<String> = (0..40)
+            .map(|i| format!("gc[latent={i}, lr=0.0003, min_buffer=100]"))
+            .collect();
+        let runs: Vec<RunLine<'_>> = (labels.iter().enumerate())
+            .map(|(i, label)| RunLine {
+                label: label.clone(),
+                domain: "Maze2D[5]",
+                evals: &a,
+                baseline: Some(-0.8 - i as f64 / 1000.0),
+                defaults: None,
+                references: &[],
+            })
+            .collect();
+        let figure = runs_figure(&runs);
+        assert_eq!(figure.levels.len() + figure.curves.len(), 80);
+        figure.write(&dir.path().join("many")).unwrap();
+        assert!(dir.path().join("many.png").is_file());
     }
 
     #[test]
