@@ -107,6 +107,8 @@ const SIZE: (u32, u32) = (1280, 560);
 const LEGEND_COLUMNS: usize = 3;
 const LEGEND_ROW: u32 = 24;
 const LEGEND_MARGIN: u32 = 80;
+/// The width the legend's columns share.
+const LEGEND_WIDTH: u32 = SIZE.0 - 2 * LEGEND_MARGIN;
 const LEGEND_SWATCH: u32 = 40;
 const LEGEND_GAP: u32 = 24;
 const LEGEND_FONT: u32 = 15;
@@ -325,7 +327,7 @@ impl Figure {
             widest = widest.max(area.estimate_text_size(label, &font)?.0);
         }
         let entry = LEGEND_SWATCH + widest + LEGEND_GAP;
-        let fit = ((SIZE.0 - 2 * LEGEND_MARGIN) / entry) as usize;
+        let fit = (LEGEND_WIDTH / entry) as usize;
         Ok(fit.clamp(1, LEGEND_COLUMNS))
     }
 
@@ -348,7 +350,7 @@ impl Figure {
                 false,
             )
         });
-        let width = (SIZE.0 - 2 * LEGEND_MARGIN) / columns as u32;
+        let width = LEGEND_WIDTH / columns as u32;
         for (i, (label, color, dashed)) in levels.chain(curves).enumerate() {
             let x = (LEGEND_MARGIN + width * (i % columns) as u32) as i32;
             let y = (8 + LEGEND_ROW * (i / columns) as u32 + LEGEND_ROW / 2) as i32;
