@@ -51,6 +51,19 @@ pub trait Algorithm: Send {
 
     /// Restores a state written by [`save`](Self::save).
     fn load(&mut self, state: &[u8]) -> Result<()>;
+
+    /// Uses a moment in which the host has nothing to hand the algorithm: calls are
+    /// planning and no result or ask is waiting. An algorithm that can learn more from
+    /// what it already has (a further training step on its data) does one short piece
+    /// of that work, a few milliseconds at most since results wait for it, and returns
+    /// `true`; the host then calls it again until something arrives. `false`, the
+    /// default, lets the host sleep until the next message, and it asks again only
+    /// after the next result. What the work achieves depends on the planners' timing,
+    /// so an algorithm that uses it bounds it (GC's `max_updates`) where a run must be
+    /// repeatable.
+    fn idle(&mut self) -> Result<bool> {
+        Ok(false)
+    }
 }
 
 /// An algorithm type that can be created from a spec string: what

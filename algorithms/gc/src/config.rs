@@ -1,5 +1,6 @@
-//! The spec of `gc[...]`: every hyperparameter of `docs/original/algorithms.md` §3.1,
-//! with the original's defaults.
+//! The spec of `gc[...]` and `gc_paper[...]`: every hyperparameter of
+//! `docs/original/algorithms.md` §3.1, with this project's defaults for small budgets
+//! (`gc`) or the original's (`gc_paper`).
 
 use opof_sdk::{bail, Args, Result, Signature, Value};
 
@@ -23,10 +24,16 @@ pub struct Config {
     pub replay_batch: usize,
     /// No training until the buffer holds this many results.
     pub min_buffer: usize,
-    /// Buffer capacity.
+    /// Buffer capacity in rows.
     pub max_buffer: usize,
-    /// Training steps per planner result once the buffer is warm (update-to-data ratio).
+    /// Buffer memory at most, in MiB (`None`: no cap).
+    pub buffer_mib: Option<usize>,
+    /// Training steps per planner result once the buffer is warm, at least
+    /// (update-to-data ratio), taken as results arrive.
     pub updates: f64,
+    /// Training steps per planner result at most: the steps beyond `updates` are taken
+    /// while planner calls run and the learner would otherwise wait.
+    pub max_updates: f64,
     /// libtorch intra-op threads.
     pub threads: usize,
     /// Width of the embedding of a `Set` feature.
@@ -42,94 +49,149 @@ pub struct Config {
     pub alpha_clamp: bool,
     /// The initial `log_alpha` of every distribution (the original's −1).
     pub log_alpha: f64,
-    /// Start the generator's distributions centred on the domain's default parameters,
-    /// for every problem (OPOF starts them anywhere).
+    /// Start the generator's distributions centred on the domain's default parameters
+    /// where it declares them and uniform elsewhere, for every problem (OPOF starts
+    /// them anywhere).
     pub defaults: bool,
+    /// Train the critic on objectives standardised by the replay buffer's mean and
+    /// standard deviation (OPOF fits the raw objectives).
+    pub normalize: bool,
 }
 
-/// `gc[...]`'s signature.
-pub fn signature() -> Signature {
-    Signature::new(
-        "gc",
-        "Generator-Critic: a conditional generator trained through a learned critic",
-    )
-    .optional(
-        "latent",
-        Value::Int(512),
-        "width of the hidden layers of both networks",
-    )
-    .optional("blocks", Value::Int(4), "residual blocks per network")
-    .optional(
-        "block_size",
-        Value::Int(2),
-        "linear layers per residual block",
-    )
-    .optional(
-        "lr",
-        Value::Float(1e-4),
-        "Adam learning rate of both networks",
-    )
-    .optional(
-        "alpha_lr",
-        Value::None,
-        "Adam learning rate of the temperatures (3·lr)",
-    )
-    .optional(
-        "replay_batch",
-        Value::Int(64),
-        "replay samples per training step",
-    )
-    .alias("batch")
-    .optional(
-        "min_buffer",
-        Value::Int(1000),
-        "results before the first training step",
-    )
-    .optional("max_buffer", Value::Int(100_000), "replay buffer capacity")
-    .optional(
-        "updates",
-        Value::Float(1.0),
-        "training steps per planner result",
-    )
-    .optional("threads", Value::Int(1), "libtorch intra-op threads")
-    .optional(
-        "set_width",
-        Value::Int(64),
-        "embedding width of a set feature",
-    )
-    .optional(
-        "set_items",
-        Value::Int(0),
-        "items of each set feature a training step encodes (0: all)",
-    )
-    .optional(
-        "draw",
-        Value::Str("sample".into()),
-        "what generate returns: sample or mean",
-    )
-    .optional(
-        "save_buffer",
-        Value::Bool(true),
-        "keep the replay buffer in checkpoints",
-    )
-    .optional(
-        "alpha_clamp",
-        Value::Bool(false),
-        "hard-clamp log_alpha to [-50, 20]",
-    )
-    .optional(
-        "log_alpha",
-        Value::Float(-1.0),
-        "initial log temperature of every entropy bonus",
-    )
-    .optional(
-        "defaults",
-        Value::Bool(false),
-        "start the generator centred on the domain's default parameters",
-    )
+/// Which defaults a signature carries.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Preset {
+    /// `gc`: the defaults for small budgets on one machine, the same for every domain.
+    Default,
+    /// `gc_paper`: the OPOF paper's configuration, every value the original's.
+    Paper,
+}
+
+impl Preset {
+    /// The algorithm name of the preset.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::Default => "gc",
+            Preset::Paper => "gc_paper",
+        }
+    }
+}
+
+/// The signature of `gc[...]` or `gc_paper[...]`: the same parameters, each with its
+/// preset's default.
+pub fn signature(preset: Preset) -> Signature {
+    let paper = preset == Preset::Paper;
+    let pick = |ours: Value, original: Value| if paper { original } else { ours };
+    let doc = if paper {
+        "Generator-Critic with the OPOF paper's configuration (latent 512, one step per result, no warm start)"
+    } else {
+        "Generator-Critic: a conditional generator trained through a learned critic"
+    };
+    Signature::new(preset.name(), doc)
+        .optional(
+            "latent",
+            pick(Value::Int(128), Value::Int(512)),
+            "width of the hidden layers of both networks",
+        )
+        .optional("blocks", Value::Int(4), "residual blocks per network")
+        .optional(
+            "block_size",
+            Value::Int(2),
+            "linear layers per residual block",
+        )
+        .optional(
+            "lr",
+            pick(Value::Float(3e-4), Value::Float(1e-4)),
+            "Adam learning rate of both networks",
+        )
+        .optional(
+            "alpha_lr",
+            Value::None,
+            "Adam learning rate of the temperatures (3·lr)",
+        )
+        .optional(
+            "replay_batch",
+            Value::Int(64),
+            "replay samples per training step",
+        )
+        .alias("batch")
+        .optional(
+            "min_buffer",
+            pick(Value::Int(100), Value::Int(1000)),
+            "results before the first training step",
+        )
+        .optional("max_buffer", Value::Int(100_000), "replay buffer capacity")
+        .optional(
+            "buffer_mib",
+            pick(Value::Int(2048), Value::Int(0)),
+            "replay buffer memory at most, MiB, lowering max_buffer for large rows (0: no cap)",
+        )
+        .optional(
+            "updates",
+            Value::Float(1.0),
+            "training steps per planner result at least",
+        )
+        .optional(
+            "max_updates",
+            pick(Value::Float(8.0), Value::Float(1.0)),
+            "training steps per planner result at most, the extra ones while calls run",
+        )
+        .optional("threads", Value::Int(1), "libtorch intra-op threads")
+        .optional(
+            "set_width",
+            Value::Int(64),
+            "embedding width of a set feature",
+        )
+        .optional(
+            "set_items",
+            pick(Value::Int(64), Value::Int(0)),
+            "items of each set feature a training step encodes (0: all)",
+        )
+        .optional(
+            "draw",
+            Value::Str("sample".into()),
+            "what generate returns: sample or mean",
+        )
+        .optional(
+            "save_buffer",
+            Value::Bool(true),
+            "keep the replay buffer in checkpoints",
+        )
+        .optional(
+            "alpha_clamp",
+            Value::Bool(false),
+            "hard-clamp log_alpha to [-50, 20]",
+        )
+        .optional(
+            "log_alpha",
+            pick(Value::Float(-5.0), Value::Float(-1.0)),
+            "initial log temperature of every entropy bonus",
+        )
+        .optional(
+            "defaults",
+            pick(Value::Bool(true), Value::Bool(false)),
+            "start at the domain's default parameters where it declares them, uniform elsewhere",
+        )
+        .optional(
+            "normalize",
+            pick(Value::Bool(true), Value::Bool(false)),
+            "train the critic on objectives standardised by the replay buffer's",
+        )
 }
 
 impl Config {
+    /// The buffer's capacity in rows of `row_values` floats: `max_buffer`, lowered to
+    /// what `buffer_mib` holds (at least `min_buffer`, so training can start).
+    pub fn buffer_rows(&self, row_values: usize) -> usize {
+        match self.buffer_mib {
+            None => self.max_buffer,
+            Some(mib) => {
+                let fits = (mib << 20) / (4 * row_values.max(1));
+                self.max_buffer.min(fits.max(self.min_buffer))
+            }
+        }
+    }
+
     /// Reads and checks the arguments.
     pub fn from_args(args: &Args) -> Result<Config> {
         let lr: f64 = args.get("lr")?;
@@ -150,7 +212,12 @@ impl Config {
             replay_batch: positive("replay_batch", args.get("replay_batch")?)?,
             min_buffer: positive("min_buffer", args.get("min_buffer")?)?,
             max_buffer: positive("max_buffer", args.get("max_buffer")?)?,
+            buffer_mib: match args.get::<usize>("buffer_mib")? {
+                0 => None,
+                mib => Some(mib),
+            },
             updates: args.get("updates")?,
+            max_updates: args.get("max_updates")?,
             threads: positive("threads", args.get("threads")?)?,
             set_width: positive("set_width", args.get("set_width")?)?,
             set_items: match args.get::<usize>("set_items")? {
@@ -166,6 +233,7 @@ impl Config {
             alpha_clamp: args.get("alpha_clamp")?,
             log_alpha: args.get("log_alpha")?,
             defaults: args.get("defaults")?,
+            normalize: args.get("normalize")?,
         };
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");
@@ -178,6 +246,13 @@ impl Config {
         }
         if !(config.updates >= 0.0 && config.updates.is_finite()) {
             bail!("gc needs updates >= 0, got {}", config.updates);
+        }
+        if !(config.max_updates >= config.updates && config.max_updates.is_finite()) {
+            bail!(
+                "gc needs max_updates >= updates ({}), got {}",
+                config.updates,
+                config.max_updates
+            );
         }
         // Quirk 11 of the original: a minimum above the capacity never trains.
         if config.min_buffer > config.max_buffer {

@@ -145,6 +145,26 @@ impl Head {
         raw
     }
 
+    /// The raw outputs of the space's uniform distribution, the centre of the space
+    /// with its whole spread: Beta(1, 1) per value, Dirichlet(1, ..., 1) per row, and
+    /// per sphere row the least concentrated Power Spherical (κ = 1) about the first
+    /// axis. Where `gc[defaults=true]` starts a space the domain declares no defaults
+    /// for.
+    pub fn uniform(&self) -> Vec<f32> {
+        let one = softplus_pos_inverse(1.0);
+        match *self {
+            Head::Interval { count } => vec![one; 2 * count],
+            Head::Simplex { count, dim } => vec![one; count * dim],
+            Head::Sphere { count, dim } => {
+                let mut row = vec![0.0; dim + 1];
+                row[0] = 1.0;
+                // The floor of softplus_pos, as near to κ = KAPPA_MIN as it goes.
+                row[dim] = softplus_pos_inverse(2.0 * POSITIVE_FLOOR);
+                row.repeat(count)
+            }
+        }
+    }
+
     /// Parameters `(B, count, width)` and entropies `(B, count)` from raw outputs
     /// `(B, raw_inputs)`.
     pub fn draw(&self, raw: &Tensor, draw: Draw) -> (Tensor, Tensor) {
@@ -238,6 +258,27 @@ mod tests {
         let sphere = Head::Sphere { count: 2, dim: 3 };
         let rows = [0.0, 0.6, -0.8, 1.0, 0.0, 0.0];
         close(&means(&sphere, &rows), &rows, 1e-6);
+    }
+
+    #[test]
+    fn uniform_starts_are_uniform_distributions() {
+        let interval = Head::Interval { count: 2 };
+        let raw = softplus_pos(&Tensor::from_slice(&interval.uniform()));
+        close(&Vec::<f32>::try_from(raw).unwrap(), &[1.0; 4], 1e-5);
+        close(
+            &means(&Head::Simplex { count: 1, dim: 3 }, &[1.0 / 3.0; 3]),
+            &[1.0 / 3.0; 3],
+            1e-5,
+        );
+        let simplex = Head::Simplex { count: 1, dim: 3 };
+        let alpha = softplus_pos(&Tensor::from_slice(&simplex.uniform()));
+        close(&Vec::<f32>::try_from(alpha).unwrap(), &[1.0; 3], 1e-5);
+        let sphere = Head::Sphere { count: 2, dim: 3 };
+        let raw = Tensor::from_slice(&sphere.uniform()).view([1, -1]);
+        let (_, entropy) = sphere.draw(&raw, Draw::Mean);
+        let least = power_spherical_entropy(&Tensor::from_slice(&[KAPPA_MIN as f32]), 3);
+        let diff = (entropy - least).abs().max().double_value(&[]);
+        assert!(diff < 1e-4, "{diff}");
     }
 
     #[test]

@@ -19,9 +19,9 @@ pub mod network;
 pub mod replay;
 pub mod rng;
 
-pub use algorithm::Gc;
+pub use algorithm::{Gc, GcPaper};
 
 opof_sdk::export_plugin! {
     domains: [],
-    algorithms: [Gc],
+    algorithms: [Gc, GcPaper],
 }

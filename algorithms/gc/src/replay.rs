@@ -14,6 +14,8 @@ pub struct Replay {
     rows: Vec<f32>,
     /// Rows written in all (the next row goes to `written % capacity`).
     written: u64,
+    /// The sum and the sum of squares of the held rows' objectives.
+    objective_sums: (f64, f64),
 }
 
 impl Replay {
@@ -24,6 +26,7 @@ impl Replay {
             capacity,
             rows: Vec::new(),
             written: 0,
+            objective_sums: (0.0, 0.0),
         }
     }
 
@@ -46,9 +49,15 @@ impl Replay {
             .chain(parameters)
             .copied()
             .chain(std::iter::once(objective));
+        let y = f64::from(objective);
+        self.objective_sums.0 += y;
+        self.objective_sums.1 += y * y;
         if self.len() < self.capacity {
             self.rows.extend(row);
         } else {
+            let old = f64::from(self.rows[(slot + 1) * self.width - 1]);
+            self.objective_sums.0 -= old;
+            self.objective_sums.1 -= old * old;
             for (dst, v) in self.rows[slot * self.width..(slot + 1) * self.width]
                 .iter_mut()
                 .zip(row)
@@ -78,6 +87,20 @@ impl Replay {
             }
         }
         out
+    }
+
+    /// The mean and the standard deviation of the held rows' objectives (`(NaN, NaN)`
+    /// when empty).
+    pub fn objective_stats(&self) -> (f64, f64) {
+        let n = self.len() as f64;
+        let mean = self.objective_sums.0 / n;
+        let var = (self.objective_sums.1 / n - mean * mean).max(0.0);
+        (mean, var.sqrt())
+    }
+
+    /// The features of `count` rows drawn uniformly with replacement by `rng`.
+    pub fn sample_features<R: Rng>(&self, count: usize, features: usize, rng: &mut R) -> Vec<f32> {
+        self.sample(count, &[0..features], rng)
     }
 
     /// The mean objective of the last `n` rows written.
@@ -118,6 +141,9 @@ impl Replay {
         {
             return None;
         }
+        self.objective_sums = (rows.chunks_exact(self.width))
+            .map(|row| f64::from(row[self.width - 1]))
+            .fold((0.0, 0.0), |(s, q), y| (s + y, q + y * y));
         self.rows = rows;
         self.written = written;
         Some(())
@@ -147,9 +173,14 @@ mod tests {
         assert_eq!(cut.len(), 400);
         assert!(cut.chunks(2).zip(&rows).all(|(c, &f)| c == [f, f]));
         assert_eq!(r.recent_mean(2), 3.5);
+        // The statistics follow the held rows (2, 3 and 4) through the evictions.
+        let (mean, std) = r.objective_stats();
+        assert!((mean - 3.0).abs() < 1e-12 && (std - (2.0f64 / 3.0).sqrt()).abs() < 1e-12);
         let mut back = Replay::new(1, 1, 3);
         back.load_bytes(&r.to_bytes()).unwrap();
-        assert_eq!(back, r);
+        let (a, b) = (back.objective_stats(), r.objective_stats());
+        assert!((a.0 - b.0).abs() < 1e-12 && (a.1 - b.1).abs() < 1e-9);
+        assert_eq!(back.to_bytes(), r.to_bytes());
         assert!(Replay::new(2, 1, 3).load_bytes(&r.to_bytes()).is_none());
     }
 }

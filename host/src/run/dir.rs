@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::{
     limits,
     run::plot::{runs_figure, RunLine},
-    run::state::{number, Evaluation, HostState},
+    run::state::{number, Evaluation, HostState, LearnerTime},
 };
 
 /// How many checkpoints a run keeps (the newest).
@@ -185,6 +185,9 @@ pub struct Summary {
     /// Training calls per second of wall time over the whole run.
     #[serde(default, deserialize_with = "number::f64_or_nan")]
     pub calls_per_s: f64,
+    /// Where the learner's time went while training calls ran.
+    #[serde(default)]
+    pub learner: LearnerTime,
     /// The CPUs, planner workers and learner threads of the run, and a note when the
     /// workers and the learner want more CPUs than there are (local runs).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -244,6 +247,7 @@ impl Summary {
                 w if w > 0.0 => state.calls as f64 / w,
                 _ => 0.0,
             },
+            learner: state.learner.clone(),
             threads: ThreadUse::of(config),
             broker,
         }

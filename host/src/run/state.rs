@@ -46,6 +46,22 @@ pub struct HostState {
     /// The first [`FAILURES_KEPT`] failed training calls: proposal number and message.
     #[serde(default)]
     pub failures: Vec<(u64, String)>,
+    /// Where the learner's time went while training calls ran.
+    #[serde(default)]
+    pub learner: LearnerTime,
+}
+
+/// Where the learner's time went during training segments, over every session: what
+/// is not counted here it spent proposing and learning from results.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct LearnerTime {
+    /// Seconds it waited with nothing to do for a result or an ask.
+    #[serde(deserialize_with = "number::f64_or_nan")]
+    pub waiting_s: f64,
+    /// Seconds it spent on the algorithm's idle work (`Algorithm::idle`) while calls
+    /// ran.
+    #[serde(deserialize_with = "number::f64_or_nan")]
+    pub idle_work_s: f64,
 }
 
 /// Reading numbers back from JSON, which has no NaN or infinity: serde_json writes

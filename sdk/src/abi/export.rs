@@ -519,6 +519,10 @@ impl FfiAlgorithm for AlgorithmAdapter {
     fn load(&mut self, state: RVec<u8>) -> RResult<(), RString> {
         guard("loading its state", || self.0.load(&state))
     }
+
+    fn idle(&mut self) -> RResult<bool, RString> {
+        guard("learning while it waits", || self.0.idle())
+    }
 }
 
 #[cfg(test)]

@@ -385,8 +385,13 @@ impl Algorithm for RemoteAlgorithm {
             self.ffi
                 .observe(records.iter().map(RRecord::from).collect()),
         )?;
-        serde_json::from_str(&json)
-            .map_err(|e| Error::new(format!("algorithm sent unreadable diagnostics: {e}")))
+        // JSON has no NaN: serde_json writes a NaN diagnostic as null, read back as NaN.
+        let pairs: Vec<(String, Option<f64>)> = serde_json::from_str(&json)
+            .map_err(|e| Error::new(format!("algorithm sent unreadable diagnostics: {e}")))?;
+        Ok(pairs
+            .into_iter()
+            .map(|(name, value)| (name, value.unwrap_or(f64::NAN)))
+            .collect())
     }
 
     fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
@@ -400,5 +405,9 @@ impl Algorithm for RemoteAlgorithm {
 
     fn load(&mut self, state: &[u8]) -> Result<()> {
         from_ffi(self.ffi.load(RVec::from_slice(state)))
+    }
+
+    fn idle(&mut self) -> Result<bool> {
+        from_ffi(self.ffi.idle())
     }
 }

@@ -143,6 +143,12 @@ pub trait FfiAlgorithm: Send {
     /// See [`crate::Algorithm::load`].
     #[sabi(last_prefix_field)]
     fn load(&mut self, state: RVec<u8>) -> RResult<(), RString>;
+
+    /// See [`crate::Algorithm::idle`]. Appended after the prefix, with a default
+    /// answering "nothing to do", which a library built before it gets.
+    fn idle(&mut self) -> RResult<bool, RString> {
+        RResult::ROk(false)
+    }
 }
 
 /// Problem indices and the parameters for each, from `propose_indexed`.

@@ -20,6 +20,7 @@
 mod checkpoint;
 mod train;
 
+use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 use opof_sdk::{
     bail, util::seed, Algorithm, AlgorithmFactory, AlgorithmInfo, Args, Diagnostics, DomainInfo,
     Error, Parameters, Problem, Record, Result, Signature, Tensor as SdkTensor,
@@ -29,7 +30,7 @@ use tch::{Kind, Tensor};
 
 use crate::{
     adam::Adam,
-    config::{self, Config},
+    config::{self, Config, Preset},
     heads::{softplus_pos, Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
     replay::Replay,
@@ -52,9 +53,19 @@ struct Counters {
     proposals: u64,
     results: u64,
     steps: u64,
-    /// Fractional training steps owed (for `updates` other than whole numbers).
-    credit: f64,
+    /// Of the steps, those taken while calls ran ([`Algorithm::idle`]).
+    #[serde(default)]
+    idle_steps: u64,
 }
+
+/// Results between two measurements of the critic's error on unseen calls.
+const UNSEEN_EVERY: u64 = 8;
+/// Weight of the newest measurement in the running mean of that error.
+const UNSEEN_WEIGHT: f64 = 0.05;
+/// Training steps between two measurements of the generator's spread.
+const SPREAD_EVERY: u64 = 200;
+/// Problems, from the replay buffer, the spread is measured on.
+const SPREAD_PROBLEMS: usize = 32;
 
 /// The last values of what training reports.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -63,6 +74,18 @@ struct Last {
     perf: f64,
     entropy: f64,
     skipped_steps: u64,
+    /// A running mean of the critic's absolute error on results before it trains on
+    /// them, in the objective's units (NaN until measured).
+    #[serde(default = "nan")]
+    unseen_error: f64,
+    /// The standard deviation over problems of the generator's mean parameters,
+    /// averaged over the parameter values: how much the generator is conditional.
+    #[serde(default = "nan")]
+    spread: f64,
+}
+
+fn nan() -> f64 {
+    f64::NAN
 }
 
 /// GC: see the module documentation.
@@ -85,14 +108,27 @@ pub struct Gc {
     buffer: Replay,
     counters: Counters,
     last: Last,
+    preset: Preset,
 }
 
 impl AlgorithmFactory for Gc {
     fn signature() -> Signature {
-        config::signature()
+        config::signature(Preset::Default)
     }
 
     fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
+        Gc::with_preset(args, domain, seed, Preset::Default)
+    }
+}
+
+impl Gc {
+    /// A `Gc` from arguments bound to the signature of `preset`.
+    pub fn with_preset(
+        args: &Args,
+        domain: &DomainInfo,
+        seed: u64,
+        preset: Preset,
+    ) -> Result<Self> {
         let config = Config::from_args(args)?;
         tch::set_num_threads(config.threads as i32);
         crate::allocator::keep_freed_memory();
@@ -119,12 +155,14 @@ impl AlgorithmFactory for Gc {
         };
         let mut generator = net(0, raw)?;
         if config.defaults {
-            let defaults = domain.required_defaults("gc[defaults=true]")?;
-            let start: Vec<f32> = heads
-                .iter()
-                .zip(&defaults.0)
-                .flat_map(|(head, values)| head.centred_on(&values.data))
-                .collect();
+            let start: Vec<f32> = match domain.checked_defaults()? {
+                Some(defaults) => heads
+                    .iter()
+                    .zip(&defaults.0)
+                    .flat_map(|(head, values)| head.centred_on(&values.data))
+                    .collect(),
+                None => heads.iter().flat_map(Head::uniform).collect(),
+            };
             generator.trunk.start_at(&mut generator.params, &start)?;
         }
         let critic = net(param_len, 2)?;
@@ -141,7 +179,11 @@ impl AlgorithmFactory for Gc {
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
             ),
-            buffer: Replay::new(feature_len, param_len, config.max_buffer),
+            buffer: Replay::new(
+                feature_len,
+                param_len,
+                config.buffer_rows(feature_len + param_len + 1),
+            ),
             log_alpha,
             heads,
             domain: domain.clone(),
@@ -153,7 +195,12 @@ impl AlgorithmFactory for Gc {
             seed,
             worst: domain.objective_range[0],
             counters: Counters::default(),
-            last: Last::default(),
+            last: Last {
+                unseen_error: f64::NAN,
+                spread: f64::NAN,
+                ..Last::default()
+            },
+            preset,
         })
     }
 }
@@ -247,6 +294,77 @@ impl Gc {
             .collect()
     }
 
+    /// Results since the buffer first held `min_buffer`, the one that started training
+    /// included (0 before).
+    fn trained_on(&self) -> u64 {
+        let min = self.config.min_buffer as u64;
+        (self.counters.results + 1).saturating_sub(min.min(self.counters.results + 1))
+    }
+
+    /// The critic's `(mean, scale)` of the objective's standardisation: the buffer's
+    /// mean and standard deviation with `normalize`, `(0, 1)` without.
+    fn standardisation(&self) -> (f64, f64) {
+        if !self.config.normalize {
+            return (0.0, 1.0);
+        }
+        let (mean, std) = self.buffer.objective_stats();
+        if !mean.is_finite() {
+            return (0.0, 1.0);
+        }
+        // A buffer of equal objectives has no spread: any scale serves.
+        (mean, if std > 1e-12 { std } else { 1.0 })
+    }
+
+    /// Updates the running mean of the critic's error on `records` before it trains
+    /// on them (every [`UNSEEN_EVERY`]th result, once training has started).
+    fn measure_unseen(&mut self, features: &[f32], params: &[f32], objective: f64) {
+        if self.counters.steps == 0 || self.counters.results % UNSEEN_EVERY != 0 {
+            return;
+        }
+        let _guard = tch::no_grad_guard();
+        let f = Tensor::from_slice(features).view([1, -1]);
+        let p = Tensor::from_slice(params).view([1, -1]);
+        let (loc, _) = self.criticise(&f, None, &p);
+        let (mean, scale) = self.standardisation();
+        let error = (loc.double_value(&[0]) * scale + mean - objective).abs();
+        self.last.unseen_error = if self.last.unseen_error.is_finite() {
+            self.last.unseen_error + UNSEEN_WEIGHT * (error - self.last.unseen_error)
+        } else {
+            error
+        };
+    }
+
+    /// Measures the generator's spread over problems of the buffer, after the first
+    /// step and every [`SPREAD_EVERY`] steps.
+    fn measure_spread(&mut self) {
+        // After the first step, then every SPREAD_EVERY.
+        if (self.counters.steps - 1) % SPREAD_EVERY != 0 || self.buffer.is_empty() {
+            return;
+        }
+        let _guard = tch::no_grad_guard();
+        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/spread", 0));
+        let features = self
+            .buffer
+            .sample_features(SPREAD_PROBLEMS, self.feature_len, &mut rng);
+        let features =
+            Tensor::from_slice(&features).view([SPREAD_PROBLEMS as i64, self.feature_len as i64]);
+        let (values, _) = self.sample(&features, None, Draw::Mean);
+        let flat: Vec<Tensor> = values
+            .iter()
+            .map(|v| v.view([SPREAD_PROBLEMS as i64, -1]))
+            .collect();
+        let spread = Tensor::cat(&flat, 1)
+            .std_dim([0].as_slice(), false, false)
+            .mean(Kind::Float);
+        self.last.spread = spread.double_value(&[]);
+    }
+
+    /// One training step, with the measurements that follow steps.
+    fn step(&mut self) {
+        self.train_step();
+        self.measure_spread();
+    }
+
     fn diagnostics(&self) -> Diagnostics {
         let mut d = vec![
             ("buffer".to_string(), self.buffer.len() as f64),
@@ -254,18 +372,18 @@ impl Gc {
             ("recent_objective".to_string(), self.buffer.recent_mean(100)),
         ];
         if self.counters.steps > 0 {
-            // Results since the buffer first held `min_buffer`, the one that started
-            // training included.
-            let trained_on = self.counters.results + 1
-                - self.config.min_buffer.min(self.counters.results as usize) as u64;
             d.extend([
                 (
                     "steps_per_result".to_string(),
-                    self.counters.steps as f64 / trained_on.max(1) as f64,
+                    self.counters.steps as f64 / self.trained_on().max(1) as f64,
                 ),
+                ("idle_steps".to_string(), self.counters.idle_steps as f64),
                 ("critic_log_likelihood".to_string(), self.last.critic_ll),
+                ("critic_error_unseen".to_string(), self.last.unseen_error),
+                ("objective_std".to_string(), self.buffer.objective_stats().1),
                 ("predicted_objective".to_string(), self.last.perf),
                 ("entropy".to_string(), self.last.entropy),
+                ("spread".to_string(), self.last.spread),
                 (
                     "log_alpha".to_string(),
                     self.log_alpha.mean(Kind::Float).double_value(&[]),
@@ -281,7 +399,7 @@ impl Algorithm for Gc {
     fn info(&self) -> AlgorithmInfo {
         AlgorithmInfo {
             spec: self.spec.clone(),
-            description: config::signature().doc,
+            description: config::signature(self.preset).doc,
             conditional: true,
             threads: self.config.threads,
         }
@@ -324,17 +442,26 @@ impl Algorithm for Gc {
             }
             // A failed call teaches the critic the domain's worst objective.
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
+            self.measure_unseen(&features, &params, objective);
             self.buffer.push(&features, &params, objective as f32);
             self.counters.results += 1;
-            if self.buffer.len() >= self.config.min_buffer {
-                self.counters.credit += self.config.updates;
-                while self.counters.credit >= 1.0 {
-                    self.counters.credit -= 1.0;
-                    self.train_step();
-                }
+            // At least `updates` steps per result; those taken while calls ran count.
+            let due = (self.config.updates * self.trained_on() as f64 + 1e-9).floor() as u64;
+            while self.counters.steps < due {
+                self.step();
             }
         }
         Ok(self.diagnostics())
+    }
+
+    fn idle(&mut self) -> Result<bool> {
+        let allowed = (self.config.max_updates * self.trained_on() as f64 + 1e-9).floor() as u64;
+        if self.counters.steps >= allowed {
+            return Ok(false);
+        }
+        self.counters.idle_steps += 1;
+        self.step();
+        Ok(true)
     }
 
     fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
@@ -360,3 +487,48 @@ impl Algorithm for Gc {
 
 #[cfg(test)]
 mod tests;
+
+/// `gc_paper[...]`: [`Gc`] with the OPOF paper's configuration as its defaults (the
+/// paper's width, learning rate and warm-up, one step per result, no warm start, the
+/// raw objectives), for comparisons with the original.
+pub struct GcPaper(Gc);
+
+impl AlgorithmFactory for GcPaper {
+    fn signature() -> Signature {
+        config::signature(Preset::Paper)
+    }
+
+    fn create(args: &Args, domain: &DomainInfo, seed: u64) -> Result<Self> {
+        Gc::with_preset(args, domain, seed, Preset::Paper).map(GcPaper)
+    }
+}
+
+impl Algorithm for GcPaper {
+    fn info(&self) -> AlgorithmInfo {
+        self.0.info()
+    }
+
+    fn propose(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+        self.0.propose(problems)
+    }
+
+    fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
+        self.0.observe(records)
+    }
+
+    fn idle(&mut self) -> Result<bool> {
+        self.0.idle()
+    }
+
+    fn generate(&self, problems: &[Problem], seed: u64) -> Result<Vec<Parameters>> {
+        self.0.generate(problems, seed)
+    }
+
+    fn save(&self) -> Result<Vec<u8>> {
+        self.0.save()
+    }
+
+    fn load(&mut self, state: &[u8]) -> Result<()> {
+        self.0.load(state)
+    }
+}

@@ -13,7 +13,7 @@ fn domain() -> DomainInfo {
 }
 
 fn gc(spec: &str) -> Gc {
-    Gc::create(&config::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
+    Gc::create(&Gc::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
 }
 
 fn problems(n: usize, offset: u64) -> Vec<Problem> {
@@ -65,6 +65,7 @@ fn proposals_fit_the_spaces() {
 #[test]
 fn training_steps_start_at_min_buffer_and_learn_a_conditional_generator() {
     let mut alg = gc("gc[latent=32, blocks=1, lr=0.003, min_buffer=64, replay_batch=32]");
+    assert!(!alg.idle().unwrap(), "nothing to train on yet");
     let d = round(&mut alg, 63, 0);
     assert_eq!(value(&d, "steps"), 0.0);
     let d = round(&mut alg, 1, 63);
@@ -156,7 +157,7 @@ fn temperature_bounds_are_soft_unless_clamped() {
 }
 
 #[test]
-fn defaults_true_centres_the_untrained_generator_on_the_defaults() {
+fn defaults_true_centres_the_untrained_generator_on_the_defaults_or_the_space() {
     let mut with = domain();
     with.parameters
         .push(ParameterSpace::Sphere { count: 1, dim: 3 });
@@ -167,7 +168,7 @@ fn defaults_true_centres_the_untrained_generator_on_the_defaults() {
     ]);
     with.defaults = Some(defaults.clone());
     let spec = "gc[latent=16, blocks=1, defaults=true, draw=mean]";
-    let mut alg = Gc::create(&config::signature().parse(spec).unwrap(), &with, 5).unwrap();
+    let mut alg = Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
     // Whatever the features, the means are the defaults.
     for generated in alg.generate(&problems(4, 0), 0).unwrap() {
         for (got, want) in generated.0.iter().zip(&defaults.0) {
@@ -190,26 +191,155 @@ fn defaults_true_centres_the_untrained_generator_on_the_defaults() {
         / 400.0;
     assert!(spread.sqrt() > 0.03, "samples, not the mean: {spread}");
 
+    // Without declared defaults, every space starts uniform: Beta(1, 1), whose values
+    // have the standard deviation 1/√12 and the mean 1/2, for every problem.
+    let mut alg = gc("gc[latent=16, blocks=1, defaults=true]");
+    let proposals = alg.propose(&problems(2000, 0)).unwrap();
+    let values: Vec<f32> = proposals.iter().map(|p| p.0[0].data[1]).collect();
+    let mean = values.iter().sum::<f32>() / 2000.0;
+    let std = (values.iter().map(|v| (v - mean).powi(2)).sum::<f32>() / 2000.0).sqrt();
+    assert!((mean - 0.5).abs() < 0.03, "{mean}");
+    assert!((std - 12f32.sqrt().recip()).abs() < 0.02, "{std}");
+}
+
+#[test]
+fn idle_steps_fill_up_to_max_updates_and_count_towards_updates() {
+    let mut alg = gc("gc[latent=8, blocks=1, min_buffer=10, replay_batch=4, max_updates=3]");
+    // No idle work before training starts.
+    round(&mut alg, 9, 0);
+    assert!(!alg.idle().unwrap());
+    let d = round(&mut alg, 1, 9);
+    assert_eq!(value(&d, "steps"), 1.0);
+    // One result trained on allows three steps: two more while calls run.
+    assert!(alg.idle().unwrap() && alg.idle().unwrap());
+    assert!(!alg.idle().unwrap());
+    // The next result's step was taken ahead: observe takes none, idle three more.
+    let d = round(&mut alg, 1, 10);
+    assert_eq!(value(&d, "steps"), 3.0);
+    assert!((0..3).all(|_| alg.idle().unwrap()) && !alg.idle().unwrap());
+    let d = alg.diagnostics();
+    assert_eq!((value(&d, "steps"), value(&d, "idle_steps")), (6.0, 5.0));
+    assert_eq!(value(&d, "steps_per_result"), 3.0);
+    // At max_updates = updates there is never idle work: the original's schedule.
+    let mut paper = gc("gc[latent=8, blocks=1, min_buffer=10, max_updates=1]");
+    round(&mut paper, 20, 0);
+    assert!(!paper.idle().unwrap());
     let err = Gc::create(
-        &config::signature().parse("gc[defaults=true]").unwrap(),
+        &Gc::signature()
+            .parse("gc[updates=2, max_updates=1]")
+            .unwrap(),
         &domain(),
-        5,
+        0,
     )
     .err()
-    .unwrap()
-    .to_string();
+    .unwrap();
     assert!(
-        err.contains(
-            "gc[defaults=true] starts from the domain's default parameters, but Toy declares none"
-        ),
+        err.message()
+            .contains("gc needs max_updates >= updates (2), got 1"),
         "{err}"
     );
 }
 
 #[test]
+fn normalize_standardises_the_critics_targets_and_reports_raw_units() {
+    // The same objectives shifted and scaled: with normalize the critic sees the same
+    // targets, so the two runs' losses agree and only the reported units differ.
+    let run = |spec: &str, shift: f64, scale: f64| {
+        let mut alg = gc(spec);
+        for r in 0..8 {
+            let ps = problems(8, 8 * r);
+            let params = alg.propose(&ps).unwrap();
+            let records: Vec<Record> = ps
+                .into_iter()
+                .zip(params)
+                .map(|(problem, parameters)| {
+                    let objective = -(parameters.0[0].data[0] as f64) * scale + shift;
+                    Record {
+                        proposal: 0,
+                        problem,
+                        parameters,
+                        outcome: Ok(Outcome::new(objective)),
+                    }
+                })
+                .collect();
+            alg.observe(&records).unwrap();
+        }
+        alg.diagnostics()
+    };
+    let spec = "gc[latent=8, blocks=1, min_buffer=16, replay_batch=8, normalize=true]";
+    let (a, b) = (run(spec, 0.0, 1.0), run(spec, 50.0, 100.0));
+    let ll = |d: &Diagnostics| value(d, "critic_log_likelihood");
+    assert!((ll(&a) - ll(&b)).abs() < 1e-3, "{} vs {}", ll(&a), ll(&b));
+    let (pa, pb) = (
+        value(&a, "predicted_objective"),
+        value(&b, "predicted_objective"),
+    );
+    assert!((pb - (pa * 100.0 + 50.0)).abs() < 0.1 * 100.0, "{pa} {pb}");
+    assert!((value(&b, "objective_std") / value(&a, "objective_std") - 100.0).abs() < 1e-3);
+    // Without it, the raw targets make the scaled run's likelihood much lower.
+    let raw = "gc[latent=8, blocks=1, min_buffer=16, replay_batch=8, normalize=false]";
+    assert!(ll(&run(raw, 50.0, 100.0)) < ll(&run(raw, 0.0, 1.0)) - 2.0);
+}
+
+#[test]
+fn the_unseen_error_and_the_spread_are_measured_once_training_runs() {
+    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
+    let d = round(&mut alg, 15, 0);
+    assert!(d.iter().all(|(n, _)| n != "critic_error_unseen"));
+    for r in 0..30 {
+        round(&mut alg, 8, 15 + 8 * r);
+    }
+    let d = alg.diagnostics();
+    let error = value(&d, "critic_error_unseen");
+    // Objectives lie in [-1, 0]: a finite error of at most that range.
+    assert!(error.is_finite() && (0.0..=1.0).contains(&error), "{error}");
+    let spread = value(&d, "spread");
+    assert!(spread.is_finite() && spread >= 0.0, "{spread}");
+}
+
+#[test]
+fn the_buffer_cap_in_memory_lowers_its_rows_but_never_below_min_buffer() {
+    let config = |spec: &str| Config::from_args(&Gc::signature().parse(spec).unwrap()).unwrap();
+    // 1 MiB of 1,024-float rows holds 256 of them.
+    assert_eq!(config("gc[buffer_mib=1]").buffer_rows(1024), 256);
+    assert_eq!(
+        config("gc[buffer_mib=1, min_buffer=300]").buffer_rows(1024),
+        300
+    );
+    assert_eq!(config("gc[buffer_mib=0]").buffer_rows(1 << 20), 100_000);
+    assert_eq!(config("gc").buffer_rows(10), 100_000);
+}
+
+#[test]
+fn gc_paper_carries_the_originals_configuration() {
+    let paper = GcPaper::signature().to_string();
+    for original in [
+        "latent=512",
+        "lr=0.0001",
+        "min_buffer=1000",
+        "max_updates=1.0",
+        "log_alpha=-1.0",
+        "defaults=false",
+        "normalize=false",
+        "set_items=0",
+        "buffer_mib=0",
+    ] {
+        assert!(paper.contains(original), "{original} in {paper}");
+    }
+    let alg = GcPaper::create(
+        &GcPaper::signature().parse("gc_paper[latent=8]").unwrap(),
+        &domain(),
+        0,
+    )
+    .unwrap();
+    assert_eq!(alg.info().spec, "gc_paper[latent=8]");
+    assert!(alg.info().description.contains("paper"));
+}
+
+#[test]
 fn a_minimum_above_the_capacity_is_refused() {
     let err = Gc::create(
-        &config::signature()
+        &Gc::signature()
             .parse("gc[min_buffer=10, max_buffer=5]")
             .unwrap(),
         &domain(),
@@ -230,7 +360,7 @@ fn log_alpha_sets_the_initial_temperatures_within_the_bounds() {
         "one per distribution: 2 Betas, 1 Dirichlet"
     );
     let err = Gc::create(
-        &config::signature().parse("gc[log_alpha=30]").unwrap(),
+        &Gc::signature().parse("gc[log_alpha=30]").unwrap(),
         &domain(),
         0,
     )

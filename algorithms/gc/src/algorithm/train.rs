@@ -37,7 +37,10 @@ impl Gc {
             .view([batch as i64, (features_len + self.param_len + 1) as i64]);
         let features = rows.narrow(1, 0, features_len as i64);
         let params = rows.narrow(1, features_len as i64, self.param_len as i64);
-        let y = rows.select(1, (features_len + self.param_len) as i64);
+        // With `normalize`, the critic models standardised objectives, so that the
+        // generator's gradient and the entropy bonus have one scale on every domain.
+        let (y_mean, y_scale) = self.standardisation();
+        let y = (rows.select(1, (features_len + self.param_len) as i64) - y_mean) / y_scale;
 
         // Critic: maximum likelihood of the objectives (`docs/original/algorithms.md` §3.5).
         let (loc, scale) = self.criticise(&features, items, &params);
@@ -65,7 +68,7 @@ impl Gc {
         let alpha = self.log_alpha.exp().detach();
         let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
         let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
-        self.last.perf = perf.mean(Kind::Float).double_value(&[]);
+        self.last.perf = perf.mean(Kind::Float).double_value(&[]) * y_scale + y_mean;
         if finite(&perf) && finite(&dual) {
             step_net(
                 &mut self.generator,

@@ -41,6 +41,11 @@ impl<T> Inbox<T> {
         self.receiver.recv()
     }
 
+    /// A message if one is waiting, without spinning or sleeping.
+    pub(super) fn try_recv(&self) -> Option<T> {
+        self.receiver.try_recv().ok()
+    }
+
     pub(super) fn try_iter(&self) -> std::sync::mpsc::TryIter<'_, T> {
         self.receiver.try_iter()
     }

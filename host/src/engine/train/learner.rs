@@ -48,7 +48,26 @@ impl Learner<'_> {
         let mut asks: Vec<(usize, Problem)> = Vec::new();
         let mut records: Vec<Record> = Vec::new();
         let mut timings: Vec<(usize, f64)> = Vec::new();
-        while let Ok(first) = self.inbox.recv() {
+        // Whether the algorithm has idle work to do, until the next result says again.
+        let mut idle_work = true;
+        loop {
+            let planning = issued > state.calls;
+            let first = match self.inbox.try_recv() {
+                Some(message) => message,
+                None if idle_work && planning && error.is_none() => {
+                    idle_work = self.idle(algorithm, state, &mut error);
+                    continue;
+                }
+                None => {
+                    let started = Instant::now();
+                    let message = self.inbox.recv();
+                    state.learner.waiting_s += started.elapsed().as_secs_f64();
+                    match message {
+                        Ok(message) => message,
+                        Err(_) => break,
+                    }
+                }
+            };
             for message in std::iter::once(first).chain(self.inbox.try_iter()) {
                 match message {
                     ToLearner::Ask { worker, problem } => asks.push((worker, problem)),
@@ -68,6 +87,7 @@ impl Learner<'_> {
             // Records first: with one worker, every proposal follows the observation
             // of the call before it, whatever the timing.
             if !records.is_empty() {
+                idle_work = true;
                 self.observe(algorithm, state, &records, &mut error);
                 if error.is_none() {
                     let calls: Vec<Call<'_>> = records
@@ -212,6 +232,29 @@ impl Learner<'_> {
         let problems: Vec<Problem> = asks.iter().map(|(_, p)| p.clone()).collect();
         let params = propose(algorithm, &problems, in_flight)?;
         Ok(problems.into_iter().zip(params).collect())
+    }
+
+    /// One piece of the algorithm's idle work ([`Algorithm::idle`]), timed; whether it
+    /// wants to be called again before the next result.
+    fn idle(
+        &self,
+        algorithm: &mut dyn Algorithm,
+        state: &mut HostState,
+        error: &mut Option<Error>,
+    ) -> bool {
+        let started = Instant::now();
+        let outcome = algorithm.idle();
+        state.learner.idle_work_s += started.elapsed().as_secs_f64();
+        match outcome {
+            Ok(more) => more,
+            Err(e) => {
+                error.get_or_insert(e.context(format!(
+                    "algorithm {} failed to learn while waiting",
+                    algorithm.info().spec
+                )));
+                false
+            }
+        }
     }
 
     fn observe(
