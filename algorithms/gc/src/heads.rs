@@ -147,17 +147,17 @@ impl Head {
 
     /// The raw outputs of the space's uniform distribution, the centre of the space
     /// with its whole spread: Beta(1, 1) per value, Dirichlet(1, ..., 1) per row, and
-    /// per sphere row the least concentrated Power Spherical (κ = 1) about the first
-    /// axis. Where `gc[defaults=true]` starts a space the domain declares no defaults
-    /// for.
+    /// per sphere row the least concentrated Power Spherical (κ = 1) about the
+    /// diagonal (not an axis: about the first one, the sampler's reflection is the
+    /// identity and passes no gradient to the direction). Where `gc[defaults=true]`
+    /// starts a space the domain declares no defaults for.
     pub fn uniform(&self) -> Vec<f32> {
         let one = softplus_pos_inverse(1.0);
         match *self {
             Head::Interval { count } => vec![one; 2 * count],
             Head::Simplex { count, dim } => vec![one; count * dim],
             Head::Sphere { count, dim } => {
-                let mut row = vec![0.0; dim + 1];
-                row[0] = 1.0;
+                let mut row = vec![(dim as f32).sqrt().recip(); dim + 1];
                 // The floor of softplus_pos, as near to κ = KAPPA_MIN as it goes.
                 row[dim] = softplus_pos_inverse(2.0 * POSITIVE_FLOOR);
                 row.repeat(count)

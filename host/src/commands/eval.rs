@@ -1,11 +1,12 @@
 //! `opof-host eval`: a saved generator on its domain's test problems, again.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use opof_sdk::{Error, Result};
 use serde::Serialize;
 
 use crate::{
+    cli::{shared::WORKERS_HELP, Context},
     engine::Evaluator,
     plugins::discovery::{Kind, Plugins},
     run::checkpoint::Checkpoint,
@@ -24,6 +25,47 @@ struct Report {
     baseline: Score,
     #[serde(skip_serializing_if = "Option::is_none")]
     defaults: Option<Score>,
+}
+
+/// Evaluate a saved generator on the domain's test problems.
+#[derive(clap::Args, Debug)]
+pub struct EvalArgs {
+    /// A run directory (its newest checkpoint is evaluated).
+    pub dir: Option<PathBuf>,
+    /// A checkpoint file, instead of a run directory.
+    #[arg(long, conflicts_with = "dir")]
+    pub checkpoint: Option<PathBuf>,
+    /// The domain to evaluate on [default: the checkpoint's].
+    #[arg(long, requires = "checkpoint")]
+    pub domain: Option<String>,
+    #[arg(long, help = WORKERS_HELP)]
+    pub workers: Option<usize>,
+    /// Seed of the generator's sampling and the planner calls.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Print one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl EvalArgs {
+    /// Evaluates the generator and formats the report.
+    pub fn run(self, context: &Context) -> Result<String> {
+        let source = match (&self.dir, &self.checkpoint) {
+            (Some(dir), _) => Source::Run(dir),
+            (None, Some(file)) => Source::Checkpoint {
+                file,
+                domain: self.domain.as_deref(),
+            },
+            (None, None) => {
+                return Err(Error::new(
+                    "eval needs a run directory or --checkpoint FILE",
+                ))
+            }
+        };
+        let workers = self.workers.unwrap_or_else(super::cpus);
+        run(&context.plugins(), source, workers, self.seed, self.json)
+    }
 }
 
 /// Where the generator comes from.

@@ -46,6 +46,21 @@ fn entries(plugins: &Plugins, kind: Kind) -> Vec<Entry> {
         .collect()
 }
 
+/// List every domain and algorithm found, with signatures and libraries.
+#[derive(clap::Args, Debug)]
+pub struct ListArgs {
+    /// Print JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl ListArgs {
+    /// The listing of the plugins `context` finds.
+    pub fn run(self, context: &crate::cli::Context) -> String {
+        run(&context.discover(), self.json)
+    }
+}
+
 /// The listing, as text or JSON.
 pub fn run(plugins: &Plugins, json: bool) -> String {
     let listing = Listing {

@@ -1,14 +1,17 @@
-//! One module per command: the glue between the command line, the plugins, the engine
-//! and the run directory.
+//! One module per command, each with its flags (a clap `Args` struct) and its `run`:
+//! the glue between the command line, the plugins, the engine and the run directory.
 
 pub mod bench;
 pub mod eval;
 pub mod list;
+pub mod ping;
+pub mod planner_process;
 pub mod plot;
 pub mod plugin;
 pub mod probe;
 pub mod render;
 pub mod train;
+pub mod worker;
 
 use std::sync::Arc;
 

@@ -67,6 +67,25 @@ fn written(stem: &Path) -> String {
     )
 }
 
+/// Draw several runs on one figure (SVG and PNG): test objective against planner
+/// calls and wall time, with baselines and published figures.
+#[derive(clap::Args, Debug)]
+pub struct PlotArgs {
+    /// The run directories.
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// Where to write: STEM.svg and STEM.png.
+    #[arg(long, default_value = "compare")]
+    pub out: PathBuf,
+}
+
+impl PlotArgs {
+    /// Draws the figure; returns what it wrote.
+    pub fn run(self) -> Result<String> {
+        run(&self.dirs, &self.out)
+    }
+}
+
 /// Draws the runs in `dirs` to `STEM.svg` and `STEM.png`; returns what it wrote.
 pub fn run(dirs: &[PathBuf], stem: &Path) -> Result<String> {
     if dirs.is_empty() {

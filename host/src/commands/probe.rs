@@ -2,31 +2,52 @@
 
 use opof_sdk::Result;
 
-use super::Isolate;
-use crate::{broker::BrokerSettings, engine, plugins::discovery::Plugins, progress};
+use crate::{
+    cli::{
+        shared::{BrokerArgs, IsolateArgs, WORKERS_HELP},
+        Context,
+    },
+    engine,
+    plugins::discovery::Plugins,
+    progress,
+};
 
-/// What `probe` was asked for.
-pub struct ProbeArgs<'a> {
-    /// `--domain`.
-    pub domain: &'a str,
-    /// `--defaults`: the domain's default parameters instead of uniform random ones.
+/// Plan with uniform random (or the domain's default) parameters: throughput and
+/// objective statistics.
+#[derive(clap::Args, Debug)]
+pub struct ProbeArgs {
+    /// The domain: Name[args], a library path, or path:Name[args].
+    #[arg(long)]
+    pub domain: String,
+    /// Plan with the domain's default parameters instead of uniform random ones.
+    #[arg(long)]
     pub defaults: bool,
-    /// `--calls`.
+    /// Planner calls.
+    #[arg(long, default_value_t = 10_000)]
     pub calls: u64,
-    /// `--workers` [default: the CPUs, or with `--broker` the workers' slots].
+    #[arg(long, help = WORKERS_HELP)]
     pub workers: Option<usize>,
-    /// `--seed`.
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// `--isolate` and `--call-timeout`.
-    pub isolate: Isolate,
-    /// `--broker`.
-    pub broker: Option<BrokerSettings>,
-    /// `--json`.
+    #[command(flatten)]
+    pub isolate: IsolateArgs,
+    #[command(flatten)]
+    pub broker: BrokerArgs,
+    /// Print one JSON object.
+    #[arg(long)]
     pub json: bool,
 }
 
-/// Runs the probe and formats its report.
-pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String> {
+impl ProbeArgs {
+    /// Runs the probe and formats its report.
+    pub fn run(self, context: &Context) -> Result<String> {
+        run(&context.plugins(), self, context.quiet)
+    }
+}
+
+/// Runs the probe on `plugins` and formats its report.
+pub fn run(plugins: &Plugins, args: ProbeArgs, quiet: bool) -> Result<String> {
     let ProbeArgs {
         domain,
         defaults,
@@ -37,11 +58,12 @@ pub fn run(plugins: &Plugins, args: ProbeArgs<'_>, quiet: bool) -> Result<String
         broker,
         json,
     } = args;
-    let (domain, library, version) = super::open_domain(plugins, domain)?;
+    let broker = broker.settings()?;
+    let (domain, library, version) = super::open_domain(plugins, &domain)?;
     let plugin = super::plugin_name(&library)?;
     let run = super::new_run_id();
     let placement = super::place(
-        isolate,
+        isolate.into(),
         &library,
         &domain.info().spec,
         broker.as_ref().map(|settings| super::BrokeredRun {

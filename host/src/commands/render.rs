@@ -1,7 +1,7 @@
 //! `opof-host render`: one problem as SVG, planned with random parameters or with a
 //! run's generator; to an `.mcap` file, its 3-D scene (for Foxglove) and the SVG.
 
-use std::path::Path;
+use std::path::PathBuf;
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
@@ -10,28 +10,50 @@ use opof_sdk::{
 };
 
 use crate::{
-    engine::checked, plugins::discovery::Plugins, run::dir::RunDir, run::record::Recorder,
+    cli::Context, engine::checked, plugins::discovery::Plugins, run::dir::RunDir,
+    run::record::Recorder,
 };
 
-/// What to render.
-pub struct RenderArgs<'a> {
-    /// `--domain`; the run's domain if `None` and `run` is given.
-    pub domain: Option<&'a str>,
-    /// `--split`.
+/// Draw one problem, planned with random parameters or a run's generator: as SVG, or
+/// as an MCAP file with its 3-D scene for Foxglove.
+#[derive(clap::Args, Debug)]
+pub struct RenderArgs {
+    /// The domain [default: the run's, with --run].
+    #[arg(long)]
+    pub domain: Option<String>,
+    /// Use this run's trained generator.
+    #[arg(long)]
+    pub run: Option<PathBuf>,
+    /// The split to take the problem from: test or train.
+    #[arg(long, default_value = "test", value_parser = split)]
     pub split: Split,
-    /// `--index`: which problem of the split (in order for `test`).
+    /// Which problem of the split (in order for test).
+    #[arg(long, default_value_t = 0)]
     pub index: usize,
-    /// `--run`: use this run's generator instead of random parameters.
-    pub run: Option<&'a Path>,
-    /// `--seed`.
+    /// Seed.
+    #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// `--out`.
-    pub out: &'a Path,
+    /// The file to write: an SVG, or an MCAP (`.mcap`) with the domain's 3-D scene for
+    /// Foxglove and the SVG attached.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `--split`'s value parser.
+fn split(text: &str) -> std::result::Result<Split, String> {
+    Split::parse(text).ok_or_else(|| format!("unknown split '{text}': use test or train"))
+}
+
+impl RenderArgs {
+    /// Renders and writes the file; returns a one-line report.
+    pub fn run(self, context: &Context) -> Result<String> {
+        run(&context.plugins(), &self)
+    }
 }
 
 /// Renders and writes the SVG; returns a one-line report.
-pub fn run(plugins: &Plugins, args: RenderArgs<'_>) -> Result<String> {
-    let (domain, algorithm) = match (args.run, args.domain) {
+fn run(plugins: &Plugins, args: &RenderArgs) -> Result<String> {
+    let (domain, algorithm) = match (args.run.as_deref(), args.domain.as_deref()) {
         (Some(dir), _) => {
             let run = RunDir::open(dir)?;
             let config = run.read_config()?;
@@ -80,7 +102,7 @@ pub fn run(plugins: &Plugins, args: RenderArgs<'_>) -> Result<String> {
         if svg.is_none() && scene.is_none() {
             return Err(Error::new(format!("domain {} does not render", info.spec)));
         }
-        let mut record = Recorder::create(args.out)?;
+        let mut record = Recorder::create(&args.out)?;
         if let Some(scene) = &scene {
             record.scene(scene, Recorder::now_ns())?;
         }
@@ -97,7 +119,7 @@ pub fn run(plugins: &Plugins, args: RenderArgs<'_>) -> Result<String> {
     } else {
         let svg =
             svg.ok_or_else(|| Error::new(format!("domain {} does not render to SVG", info.spec)))?;
-        std::fs::write(args.out, svg)
+        std::fs::write(&args.out, svg)
             .map_err(|e| Error::new(format!("cannot write {}: {e}", args.out.display())))?;
         "an SVG"
     };

@@ -6,6 +6,10 @@ use opof_sdk::{util::seed, Algorithm, Diagnostics, Domain, Error, Result, Split}
 
 use crate::{
     broker::{dispatch::Dispatcher, BrokerSettings},
+    cli::{
+        shared::{minutes_as_seconds, BrokerArgs, IsolateArgs, WORKERS_HELP},
+        Context,
+    },
     engine::{checked, Engine, RunSink, TrainSettings},
     plugins::discovery::{Kind, Plugins},
     progress,
@@ -15,7 +19,99 @@ use crate::{
     run::state::HostState,
 };
 
-/// The arguments of a new training run.
+/// Train an algorithm on a domain.
+#[derive(clap::Args, Debug, Default)]
+pub struct TrainArgs {
+    /// The domain: Name[args], a library path, or path:Name[args].
+    #[arg(long)]
+    pub domain: Option<String>,
+    /// The algorithm: name[args], a library path, or path:name[args].
+    #[arg(long)]
+    pub algo: Option<String>,
+    /// Planner-call budget.
+    #[arg(long, default_value_t = 10_000)]
+    pub calls: u64,
+    #[arg(long, help = WORKERS_HELP)]
+    pub workers: Option<usize>,
+    /// Seed of the run (problem order, algorithm, planner calls).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Training calls between evaluations on the test problems.
+    #[arg(long, default_value_t = 1_000)]
+    pub eval_every: u64,
+    /// Also stop after this many minutes of wall time (evaluations included); the
+    /// calls in flight finish and a last evaluation follows.
+    #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
+    pub time_limit_s: Option<f64>,
+    /// The run directory [default: runs/<domain>-<algo>-s<seed>-<time>].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    #[command(flatten)]
+    pub isolate: IsolateArgs,
+    #[command(flatten)]
+    pub broker: BrokerArgs,
+}
+
+impl TrainArgs {
+    /// Starts the run.
+    pub fn run(self, context: &Context) -> Result<String> {
+        let domain = self.domain.ok_or_else(|| {
+            Error::new("train needs --domain, e.g. --domain 'RandomWalk2D[5]' (see opof-host list)")
+        })?;
+        let algorithm = self.algo.ok_or_else(|| {
+            Error::new("train needs --algo, e.g. --algo random (see opof-host list)")
+        })?;
+        train(
+            &context.plugins(),
+            NewRun {
+                domain: &domain,
+                algorithm: &algorithm,
+                calls: self.calls,
+                workers: self.workers,
+                seed: self.seed,
+                eval_every: self.eval_every,
+                time_limit_s: self.time_limit_s,
+                out: self.out,
+                command: context.argv.clone(),
+                isolate: self.isolate.into(),
+                broker: self.broker.settings()?,
+            },
+            context.quiet,
+        )
+    }
+}
+
+/// Continue a run from its newest checkpoint.
+#[derive(clap::Args, Debug)]
+pub struct ResumeArgs {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// Total planner calls to reach [default: the run's budget].
+    #[arg(long)]
+    pub calls: Option<u64>,
+    /// Total minutes of wall time over every session of the run [default: the run's
+    /// limit, if it has one].
+    #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
+    pub time_limit_s: Option<f64>,
+    /// For a brokered run: the broker's password, if it has one [default:
+    /// OPOF_BROKER_PASSWORD].
+    #[arg(long)]
+    pub password: Option<String>,
+}
+
+impl ResumeArgs {
+    /// Continues the run.
+    pub fn run(self, context: &Context) -> Result<String> {
+        let extension = Extension {
+            calls: self.calls,
+            time_limit_s: self.time_limit_s,
+            password: self.password,
+        };
+        resume(&context.plugins(), &self.dir, extension, context.quiet)
+    }
+}
+
+/// The arguments of a new training run, from `train` or from `bench`.
 pub struct NewRun<'a> {
     /// `--domain`.
     pub domain: &'a str,

@@ -372,3 +372,25 @@ fn log_alpha_sets_the_initial_temperatures_within_the_bounds() {
         "{err}"
     );
 }
+
+#[test]
+fn a_uniform_sphere_start_learns_a_conditional_direction() {
+    // Started about an axis, the Power Spherical's reflection would pass no gradient
+    // to the direction and the generator would stay unconditional (spread 0).
+    let sphere = opof_sdk::testing::toy_domain(
+        vec![ParameterSpace::Sphere { count: 2, dim: 3 }],
+        [-1.0, 0.0],
+    );
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]";
+    let mut alg = Gc::create(&Gc::signature().parse(spec).unwrap(), &sphere, 5).unwrap();
+    let first = value(&round(&mut alg, 16, 0), "spread");
+    assert!(
+        first < 1e-3,
+        "after one step it is still nearly unconditional: {first}"
+    );
+    for r in 0..60 {
+        round(&mut alg, 8, 16 + 8 * r);
+    }
+    let spread = value(&alg.diagnostics(), "spread");
+    assert!(spread > 0.01, "{spread}");
+}

@@ -21,6 +21,7 @@ use opof_sdk::{Error, Reference, Result, Spec};
 use serde::Serialize;
 
 use crate::{
+    cli::{shared::minutes_as_seconds, Context},
     plugins::discovery::Plugins,
     run::dir::{path_safe, RunDir},
 };
@@ -64,24 +65,48 @@ fn eval_every(calls: u64) -> u64 {
         .max(1)
 }
 
-/// What `bench` was asked for.
+/// The paper's results table: train (domain, algorithm) pairs at a scale of the
+/// paper's budgets, then write bench.md with the paper's figures beside ours.
+#[derive(clap::Args, Debug)]
 pub struct BenchArgs {
-    /// `--domain`, repeatable; the paper's grid rows when empty.
+    /// A domain (repeatable) [default: the paper's six grid-world rows].
+    #[arg(long = "domain")]
     pub domains: Vec<String>,
-    /// `--algo`, repeatable; `gc` and `smac` when empty.
+    /// An algorithm (repeatable) [default: gc and smac].
+    #[arg(long = "algo")]
     pub algorithms: Vec<String>,
-    /// The fraction of the paper's budgets.
+    /// The fraction of the paper's planner-call budgets.
+    #[arg(long, default_value_t = 1.0, conflicts_with = "quick")]
     pub scale: f64,
-    /// `--workers`, instead of the paper's (capped by the CPUs).
+    /// A small bench: 1% of the paper's budgets.
+    #[arg(long)]
+    pub quick: bool,
+    /// Workers of every run [default: the paper's, at most OPOF_CONCURRENCY or the CPUs].
+    #[arg(long)]
     pub workers: Option<usize>,
-    /// The seed of the first run of each pair.
+    /// Seed of the first run of each pair.
+    #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// Runs per pair, with seeds `seed`, `seed + 1`, ...
+    /// Runs per pair (seeds SEED, SEED+1, ...): the table gives their mean with its
+    /// 95 % interval.
+    #[arg(long, default_value_t = 1)]
     pub seeds: u64,
-    /// A wall-time bound of every run, in seconds, besides its calls.
+    /// Bound every run by this much wall time too (evaluations included).
+    #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
-    /// The bench directory.
+    /// The bench directory (runs/, plots/, bench.md, bench.json).
+    #[arg(long, default_value = "bench")]
     pub out: PathBuf,
+}
+
+impl BenchArgs {
+    /// Runs the bench.
+    pub fn run(mut self, context: &Context) -> Result<String> {
+        if self.quick {
+            self.scale = QUICK_SCALE;
+        }
+        run(&context.plugins(), self, context.quiet)
+    }
 }
 
 /// One row of the table: a pair, over its seeds.

@@ -1,5 +1,5 @@
-//! `opof-host plugin ...`: packaging, the registry of installed plugins, and indexes to
-//! publish to and install from.
+//! The actions of `opof-host plugin ...`: packaging, the registry of installed plugins,
+//! and indexes to publish to and install from.
 
 use std::path::Path;
 
