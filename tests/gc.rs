@@ -5,7 +5,9 @@ mod support;
 
 use support::{arg, json, objectives, ok};
 
-const SMALL: &str = "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10]";
+/// A small GC that takes exactly one step per result (`max_updates=1`: no steps while
+/// calls run, whose number depends on timing), so runs repeat exactly.
+const SMALL: &str = "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10, max_updates=1.0]";
 
 fn diagnostic(summary: &serde_json::Value, name: &str) -> f64 {
     summary["diagnostics"]
@@ -48,10 +50,25 @@ fn gc_is_listed_and_loads_without_ld_library_path() {
         .iter()
         .find(|a| a["name"] == "gc")
         .expect("gc is listed");
+    let signature = |name: &str| {
+        listing["algorithms"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|a| a["name"] == name)
+            .unwrap_or_else(|| panic!("{name} is listed"))["signature"]
+            .as_str()
+            .unwrap()
+            .to_string()
+    };
     assert!(gc["signature"]
         .as_str()
         .unwrap()
-        .starts_with("gc[latent=512, blocks=4, block_size=2, lr=0.0001"));
+        .starts_with("gc[latent=128, blocks=4, block_size=2, lr=0.0003"));
+    // The paper's configuration, by name.
+    assert!(
+        signature("gc_paper").starts_with("gc_paper[latent=512, blocks=4, block_size=2, lr=0.0001")
+    );
     assert!(!listing["skipped"].to_string().contains("libopof_gc"));
 }
 
@@ -131,4 +148,40 @@ fn the_default_workers_leave_the_learner_its_thread() {
         note.contains("3 planner workers and 1 learner thread(s) share 3 CPUs"),
         "{note}"
     );
+}
+
+/// GC with its defaults (steps while calls run included) learns a conditional map: on
+/// a bowl whose optimum moves with the problem it ends well above uniform random
+/// parameters, within a minute.
+#[test]
+fn gc_defaults_beat_uniform_random_on_a_conditional_domain_within_a_minute() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    ok(&[
+        "train",
+        "--domain",
+        "Bowl[conditional=true, noise=0.05]",
+        "--algo",
+        "gc",
+        "--calls",
+        "2000",
+        "--minutes",
+        "1",
+        "--eval-every",
+        "500",
+        "--workers",
+        "1",
+        "--seed",
+        "2",
+        "--out",
+        arg(&dir),
+    ]);
+    let summary = json(&dir.join("summary.json"));
+    let (last, uniform) = (
+        summary["final"]["objective"].as_f64().unwrap(),
+        summary["baseline"]["objective"].as_f64().unwrap(),
+    );
+    // Uniform parameters lose about 4/12 of a unit to the optimum (-0.25 here).
+    assert!(last > uniform + 0.15, "gc {last} against uniform {uniform}");
+    assert!(diagnostic(&summary, "steps_per_result") >= 1.0);
 }
