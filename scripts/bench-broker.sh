@@ -35,7 +35,7 @@ export OPOF_REGISTRY="$work/no-registry"
 start_workers() { # processes slots-each
     workers=()
     for i in $(seq "$1"); do
-        "$host" --quiet worker --connect "$url" --slots "$2" >"$work/worker-$i.log" 2>&1 &
+        "$host" --quiet worker --broker "$url" --slots "$2" >"$work/worker-$i.log" 2>&1 &
         workers+=("$!")
     done
     for i in $(seq "$1"); do

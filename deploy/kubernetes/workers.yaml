@@ -38,7 +38,7 @@ spec:
           image: registry.example.org/opof-rs:0.1.0
           command: ["opof-host", "--quiet", "worker"]
           args:
-            - --connect=nats://nats.opof.svc:4222
+            - --broker=nats://nats.opof.svc:4222
             - --user=worker
             - --slots=4
           env:

@@ -19,5 +19,5 @@ export OPOF_BROKER_PASSWORD="$(cat "$HOME/.config/opof/worker-password")"
 # opof-host and its plugins, built (cargo build --release) or installed where every
 # node sees them; plugins installed with opof-host plugin install are found too.
 exec "${OPOF_HOST:-$HOME/opof-rs/target/release/opof-host}" --quiet worker \
-    --connect "$broker" --user worker \
+    --broker "$broker" --user worker \
     --slots "${SLURM_CPUS_PER_TASK:-1}"
