@@ -38,6 +38,10 @@ pub struct EvalArgs {
     /// The domain to evaluate on [default: the checkpoint's].
     #[arg(long, requires = "checkpoint")]
     pub domain: Option<String>,
+    /// The algorithm's spec to evaluate with [default: the checkpoint's]: the same
+    /// algorithm, with arguments that do not change its saved state (gc's draw=mean).
+    #[arg(long)]
+    pub algo: Option<String>,
     #[arg(long, help = WORKERS_HELP)]
     pub workers: Option<usize>,
     /// Seed of the generator's sampling and the planner calls.
@@ -51,13 +55,25 @@ pub struct EvalArgs {
 impl EvalArgs {
     /// Evaluates the generator and formats the report.
     pub fn run(self, context: &Context) -> Result<String> {
-        let source = match (&self.dir, &self.checkpoint) {
-            (Some(dir), _) => Source::Run(dir),
-            (None, Some(file)) => Source::Checkpoint {
+        let newest;
+        let source = match (&self.dir, &self.checkpoint, &self.algo) {
+            (Some(dir), _, None) => Source::Run(dir),
+            (Some(dir), _, Some(algo)) => {
+                newest = RunDir::open(dir)?.checkpoints().pop().ok_or_else(|| {
+                    Error::new(format!("{} has no checkpoint yet", dir.display()))
+                })?;
+                Source::Checkpoint {
+                    file: &newest,
+                    domain: None,
+                    algorithm: Some(algo),
+                }
+            }
+            (None, Some(file), algo) => Source::Checkpoint {
                 file,
                 domain: self.domain.as_deref(),
+                algorithm: algo.as_deref(),
             },
-            (None, None) => {
+            (None, None, _) => {
                 return Err(Error::new(
                     "eval needs a run directory or --checkpoint FILE",
                 ))
@@ -72,10 +88,12 @@ impl EvalArgs {
 pub enum Source<'a> {
     /// A run directory (its newest checkpoint).
     Run(&'a Path),
-    /// A checkpoint file, with the domain to evaluate on (the checkpoint's if `None`).
+    /// A checkpoint file, with the domain to evaluate on and the algorithm's spec
+    /// (the checkpoint's where `None`).
     Checkpoint {
         file: &'a Path,
         domain: Option<&'a str>,
+        algorithm: Option<&'a str>,
     },
 }
 
@@ -99,7 +117,11 @@ pub fn run(
                 r.checkpoint.header.host.calls,
             )
         }
-        Source::Checkpoint { file, domain } => {
+        Source::Checkpoint {
+            file,
+            domain,
+            algorithm,
+        } => {
             let checkpoint = Checkpoint::read(file)?;
             // The names in the header are specs to look up, never libraries to load.
             let (domain, _, domain_plugin) = match domain {
@@ -110,11 +132,12 @@ pub fn run(
                     &checkpoint.header.domain,
                 )?)?,
             };
-            let (mut algorithm, _, algorithm_plugin) = super::create_algorithm(
-                plugins.reopen(Kind::Algorithm, None, &checkpoint.header.algorithm)?,
-                domain.as_ref(),
-                0,
-            )?;
+            let resolved = match algorithm {
+                Some(argument) => plugins.resolve(Kind::Algorithm, argument)?,
+                None => plugins.reopen(Kind::Algorithm, None, &checkpoint.header.algorithm)?,
+            };
+            let (mut algorithm, _, algorithm_plugin) =
+                super::create_algorithm(resolved, domain.as_ref(), 0)?;
             let now = crate::run::dir::Versions::current(domain_plugin, algorithm_plugin);
             checkpoint.header.check_versions(&now).map_err(|why| {
                 Error::new(format!("checkpoint {} is unusable: {why}", file.display()))

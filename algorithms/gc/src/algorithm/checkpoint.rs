@@ -6,11 +6,12 @@
 
 use std::io::Cursor;
 
-use opof_sdk::{bail, Error, Result};
+use opof_sdk::{bail, Error, Result, Spec};
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
 
 use super::{Counters, Gc, Last};
+use crate::config::{self, Preset};
 
 const CHECKPOINT_MAGIC: &[u8; 8] = b"OPOFGC01";
 
@@ -36,6 +37,19 @@ fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
     let data = bytes.get(8..8 + len)?;
     *bytes = &bytes[8 + len..];
     Some(data)
+}
+
+/// A spec without its `draw` argument, canonical: what the saved state depends on.
+/// A spec that does not parse as `preset`'s stays as it is (and so matches only
+/// itself).
+fn state_spec(spec: &str, preset: Preset) -> String {
+    let Ok(mut parsed) = Spec::parse(spec) else {
+        return spec.to_string();
+    };
+    parsed.args.retain(|a| a.key.as_deref() != Some("draw"));
+    config::signature(preset)
+        .bind(&parsed)
+        .map_or_else(|_| spec.to_string(), |args| args.canonical())
 }
 
 impl Gc {
@@ -94,7 +108,9 @@ impl Gc {
             .ok_or_else(bad)?;
         let header: Header =
             serde_json::from_slice(read_section(&mut rest).ok_or_else(bad)?).map_err(|_| bad())?;
-        if header.spec != self.spec
+        // Arguments that only change how `generate` draws do not change the state: a
+        // checkpoint trained with draw=sample evaluates with draw=mean.
+        if state_spec(&header.spec, self.preset) != state_spec(&self.spec, self.preset)
             || header.feature_len != self.feature_len
             || header.param_len != self.param_len
         {

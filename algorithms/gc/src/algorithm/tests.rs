@@ -106,6 +106,14 @@ fn save_and_load_continue_exactly() {
         a.generate(&problems(4, 0), 1).unwrap(),
         b.generate(&problems(4, 0), 1).unwrap()
     );
+    // The state of a sampling generator evaluates as a deterministic one.
+    let mut mean = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, draw=mean]");
+    mean.load(&a.save().unwrap()).unwrap();
+    let (once, again) = (
+        mean.generate(&problems(4, 0), 1).unwrap(),
+        mean.generate(&problems(4, 0), 2).unwrap(),
+    );
+    assert_eq!(once, again, "the mean does not depend on the seed");
     let mut other = gc("gc[latent=32, blocks=1, min_buffer=16, replay_batch=8]");
     assert!(other
         .load(&a.save().unwrap())
