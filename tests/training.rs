@@ -219,6 +219,8 @@ fn a_time_budget_stops_the_run_and_resume_extends_it() {
 
 #[test]
 fn a_time_budget_must_be_positive() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("run");
     for minutes in ["--minutes=0", "--minutes=-1", "--minutes=inf"] {
         let message = fails(&[
             "train",
@@ -227,11 +229,14 @@ fn a_time_budget_must_be_positive() {
             "--algo",
             "random",
             minutes,
+            "--out",
+            arg(&out),
         ]);
         assert!(
             message.contains("--minutes must be a positive number"),
             "{message}"
         );
+        assert!(!out.exists(), "{minutes} left a run directory");
     }
 }
 

@@ -4,9 +4,9 @@
 //! of `OPOF_PLUGIN_PATH` (`:`-separated), among the newest versions of the plugins
 //! installed in the registry, and next to the `opof-host` executable, so a fresh
 //! `cargo build` works with no install step. `NAME@VERSION:Spec` picks an installed
-//! version of a plugin by name. Only files named like plugins
-//! (`libopof_*.so`, `libopof_*.dylib`, `opof_*.dll`) are opened while searching; a
-//! library given by path is opened whatever its name.
+//! version of a plugin by name. Only files named like plugins (`libopof_*.so`: the
+//! host runs on Linux, whose ELF files, `/proc` and `prctl` it relies on) are opened
+//! while searching; a library given by path is opened whatever its name.
 
 use std::{
     collections::HashSet,
