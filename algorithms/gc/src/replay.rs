@@ -100,7 +100,8 @@ impl Replay {
 
     /// The features of `count` rows drawn uniformly with replacement by `rng`.
     pub fn sample_features<R: Rng>(&self, count: usize, features: usize, rng: &mut R) -> Vec<f32> {
-        self.sample(count, &[0..features], rng)
+        let columns = 0..features;
+        self.sample(count, std::slice::from_ref(&columns), rng)
     }
 
     /// The mean objective of the last `n` rows written.

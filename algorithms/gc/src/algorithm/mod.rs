@@ -318,7 +318,7 @@ impl Gc {
     /// Updates the running mean of the critic's error on `records` before it trains
     /// on them (every [`UNSEEN_EVERY`]th result, once training has started).
     fn measure_unseen(&mut self, features: &[f32], params: &[f32], objective: f64) {
-        if self.counters.steps == 0 || self.counters.results % UNSEEN_EVERY != 0 {
+        if self.counters.steps == 0 || !self.counters.results.is_multiple_of(UNSEEN_EVERY) {
             return;
         }
         let _guard = tch::no_grad_guard();
@@ -338,7 +338,7 @@ impl Gc {
     /// step and every [`SPREAD_EVERY`] steps.
     fn measure_spread(&mut self) {
         // After the first step, then every SPREAD_EVERY.
-        if (self.counters.steps - 1) % SPREAD_EVERY != 0 || self.buffer.is_empty() {
+        if !(self.counters.steps - 1).is_multiple_of(SPREAD_EVERY) || self.buffer.is_empty() {
             return;
         }
         let _guard = tch::no_grad_guard();
