@@ -111,7 +111,8 @@ const LEGEND_MARGIN: u32 = 80;
 const LEGEND_WIDTH: u32 = SIZE.0 - 2 * LEGEND_MARGIN;
 const LEGEND_SWATCH: u32 = 40;
 const LEGEND_GAP: u32 = 24;
-const LEGEND_FONT: u32 = 15;
+/// An even size: at an odd one, plotters' raster text sets a '.' at mid-height (`·`).
+const LEGEND_FONT: u32 = 14;
 const FONT: &str = "sans-serif";
 
 /// Line colours of the curves, then of the reference lines.
