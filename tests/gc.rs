@@ -90,17 +90,13 @@ fn gc_trains_resumes_and_evaluates_on_both_grid_domains() {
             serde_json::from_str(&ok(&["eval", arg(&dir), "--json"])).unwrap();
         assert_eq!(report["algorithm"], SMALL);
         assert!(report["objective"].as_f64().unwrap() < 0.0);
-        // The same state, evaluated with the distributions' means.
-        let mean = SMALL.replace(']', ", draw=mean]");
+        // The same state, evaluated with samples instead of the distributions' means.
+        let sampling = SMALL.replace(']', ", draw=sample]");
         let report: serde_json::Value =
-            serde_json::from_str(&ok(&["eval", arg(&dir), "--algo", &mean, "--json"])).unwrap();
-        assert!(
-            report["algorithm"]
-                .as_str()
-                .unwrap()
-                .ends_with("draw=mean]"),
-            "{report}"
-        );
+            serde_json::from_str(&ok(&["eval", arg(&dir), "--algo", &sampling, "--json"]))
+                .unwrap();
+        let algorithm = report["algorithm"].as_str().unwrap();
+        assert!(algorithm.ends_with("draw=sample]"), "{report}");
         let other = SMALL.replace("latent=32", "latent=16");
         let refused = support::fails(&["eval", arg(&dir), "--algo", &other]);
         assert!(refused.contains("the checkpoint is of"), "{refused}");

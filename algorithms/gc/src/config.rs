@@ -149,7 +149,7 @@ pub fn signature(preset: Preset) -> Signature {
         )
         .optional(
             "draw",
-            Value::Str("sample".into()),
+            pick(Value::Str("mean".into()), Value::Str("sample".into())),
             "what generate returns: sample or mean",
         )
         .optional(

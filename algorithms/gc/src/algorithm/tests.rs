@@ -330,6 +330,7 @@ fn gc_paper_carries_the_originals_configuration() {
         "defaults=false",
         "normalize=false",
         "set_items=0",
+        "draw=sample",
         "buffer_mib=0",
     ] {
         assert!(paper.contains(original), "{original} in {paper}");
