@@ -245,7 +245,7 @@ fn planner_panics_are_recorded_as_failed_calls_and_the_run_goes_on() {
     for mode in ["panic", "error", "nan"] {
         let tmp = tempfile::tempdir().unwrap();
         let dir = tmp.path().join("run");
-        ok(&[
+        let printed = ok(&[
             "train",
             "--domain",
             &format!("Faulty[every=4, mode={mode}]"),
@@ -277,7 +277,40 @@ fn planner_panics_are_recorded_as_failed_calls_and_the_run_goes_on() {
         assert!(message.starts_with(expected), "{message}");
         // Evaluation planners fail too (every 4th of 20 test calls) and score the worst.
         assert_eq!(summary["final"]["metrics"]["failures"], 5.0);
+        // The end of the run says so, with the most frequent reasons (each call's
+        // message names its call, so each occurs once).
+        assert!(
+            printed.contains("100 of 400 training calls failed; most often: 1 × "),
+            "{printed}"
+        );
     }
+}
+
+#[test]
+fn a_run_whose_first_hundred_calls_all_fail_stops_with_the_reason() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let line = fails(&[
+        "train",
+        "--domain",
+        "Faulty[every=1, mode=error]",
+        "--algo",
+        "random[batch=5]",
+        "--calls",
+        "1000",
+        "--workers",
+        "1",
+        "--out",
+        arg(&dir),
+    ]);
+    assert!(
+        line.contains("the first 100 training calls all failed, most often with: the fixture planner fails on call"),
+        "{line}"
+    );
+    // What it recorded stays.
+    let summary = json(&dir.join("summary.json"));
+    assert_eq!(summary["status"], "failed");
+    assert_eq!(summary["failed_calls"], 100);
 }
 
 #[test]

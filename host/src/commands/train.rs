@@ -14,7 +14,7 @@ use crate::{
     plugins::discovery::{Kind, Plugins},
     progress,
     run::checkpoint::{Checkpoint, Header},
-    run::dir::{path_safe, RunBroker, RunConfig, RunDir, Status, Versions},
+    run::dir::{path_safe, RunBroker, RunConfig, RunDir, Status, ThreadUse, Versions},
     run::record::{Call, Recorder},
     run::state::HostState,
 };
@@ -549,6 +549,8 @@ fn execute(
         eval_every: config.eval_every,
         time_limit_s: config.time_limit_s,
         seed: config.seed,
+        // Brokered planners run elsewhere; local ones may not share their CPUs.
+        idle_work: ThreadUse::of(config).is_none_or(|threads| threads.note.is_none()),
     };
     let bar = progress::calls_bar(quiet, "train");
     let recorder = Recorder::create(&Recorder::next_path(run.path()))?;
@@ -577,8 +579,11 @@ fn execute(
                 .defaults
                 .as_ref()
                 .map_or(String::new(), |e| format!(", defaults {:.4}", e.objective));
+            let failures = state
+                .failure_report()
+                .map_or(String::new(), |line| format!("  {line}\n"));
             Ok(format!(
-                "{} with {}: objective {last:.4} (uniform random {baseline:.4}{defaults}) after {} calls in {:.1} s; results in {}\n",
+                "{} with {}: objective {last:.4} (uniform random {baseline:.4}{defaults}) after {} calls in {:.1} s; results in {}\n{failures}",
                 config.domain,
                 config.algorithm,
                 state.calls,

@@ -283,7 +283,7 @@ impl ThreadUse {
             learner,
             note: (workers + learner > cpus).then(|| {
                 format!(
-                    "{workers} planner workers and {learner} learner thread(s) share {cpus} CPUs: the learner and the planners slow each other down (the default leaves the learner's threads free)"
+                    "{workers} planner workers and {learner} learner thread(s) share {cpus} CPUs: the learner and the planners slow each other down, and the learner does not train while calls run (the default leaves the learner's threads free)"
                 )
             }),
         })

@@ -49,6 +49,61 @@ pub struct HostState {
     /// Where the learner's time went while training calls ran.
     #[serde(default)]
     pub learner: LearnerTime,
+    /// How often each reason of a failed training call occurred (at most
+    /// [`REASONS_KEPT`] reasons; the others are counted under [`OTHER_REASONS`]).
+    #[serde(default)]
+    pub failure_reasons: BTreeMap<String, u64>,
+}
+
+/// Distinct failure reasons counted by name.
+pub const REASONS_KEPT: usize = 32;
+/// The key the reasons beyond [`REASONS_KEPT`] are counted under.
+pub const OTHER_REASONS: &str = "(other reasons)";
+/// Reasons the end of a run prints.
+const REASONS_SHOWN: usize = 3;
+
+impl HostState {
+    /// Counts a failed training call of `proposal` with its planner's `message`.
+    pub fn count_failure(&mut self, proposal: u64, message: &str) {
+        self.failed_calls += 1;
+        if self.failures.len() < FAILURES_KEPT {
+            self.failures.push((proposal, message.to_string()));
+        }
+        let key = match self.failure_reasons.contains_key(message)
+            || self.failure_reasons.len() < REASONS_KEPT
+        {
+            true => message,
+            false => OTHER_REASONS,
+        };
+        *self.failure_reasons.entry(key.to_string()).or_default() += 1;
+    }
+
+    /// The most frequent failure reasons, most frequent first, with their counts.
+    pub fn frequent_failures(&self, count: usize) -> Vec<(&str, u64)> {
+        let mut reasons: Vec<(&str, u64)> = (self.failure_reasons.iter())
+            .map(|(reason, &n)| (reason.as_str(), n))
+            .collect();
+        reasons.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+        reasons.truncate(count);
+        reasons
+    }
+
+    /// One line on the failed training calls, with the most frequent reasons; `None`
+    /// when none failed.
+    pub fn failure_report(&self) -> Option<String> {
+        if self.failed_calls == 0 {
+            return None;
+        }
+        let reasons: Vec<String> = (self.frequent_failures(REASONS_SHOWN).into_iter())
+            .map(|(reason, n)| format!("{n} × {reason}"))
+            .collect();
+        Some(format!(
+            "{} of {} training calls failed; most often: {}",
+            self.failed_calls,
+            self.calls,
+            reasons.join("; ")
+        ))
+    }
 }
 
 /// Where the learner's time went during training segments, over every session: what
@@ -102,6 +157,31 @@ pub const FAILURES_KEPT: usize = 10;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn failures_are_counted_by_reason_and_reported_most_frequent_first() {
+        let mut state = HostState {
+            calls: 10,
+            ..HostState::default()
+        };
+        assert_eq!(state.failure_report(), None);
+        for (proposal, reason) in [(1, "b"), (2, "a"), (3, "b"), (4, "c"), (5, "b"), (6, "a")] {
+            state.count_failure(proposal, reason);
+        }
+        assert_eq!(state.failed_calls, 6);
+        assert_eq!(state.frequent_failures(2), vec![("b", 3), ("a", 2)]);
+        assert_eq!(
+            state.failure_report().unwrap(),
+            "6 of 10 training calls failed; most often: 3 × b; 2 × a; 1 × c"
+        );
+        // Beyond the reasons kept by name, the rest share one count.
+        for k in 0..REASONS_KEPT {
+            state.count_failure(100, &format!("r{k}"));
+        }
+        assert_eq!(state.failure_reasons.len(), REASONS_KEPT + 1);
+        assert_eq!(state.failure_reasons[OTHER_REASONS], 3);
+        assert_eq!(state.failures.len(), FAILURES_KEPT);
+    }
 
     #[test]
     fn non_finite_numbers_written_as_null_read_back_as_nan() {

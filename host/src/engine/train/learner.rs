@@ -8,15 +8,16 @@ use opof_sdk::{
     util::seed, Algorithm, DomainInfo, Error, Parameters, Problem, ProblemSet, Record, Result,
 };
 
-use crate::{
-    run::record::Call,
-    run::state::{HostState, FAILURES_KEPT},
-};
+use crate::{run::record::Call, run::state::HostState};
 
 use super::{
     inbox::Inbox, past, RunSink, Stop, ToLearner, ToWorker, DIAGNOSTICS_PER_SECOND,
     MAX_INVALID_IN_A_ROW,
 };
+
+/// A run stops once this many training calls have been made and every one failed:
+/// nothing can be learned from them.
+pub const ALL_FAILED_STOP: u64 = 100;
 
 /// The learner's side of a segment's channels.
 pub(super) struct Learner<'a> {
@@ -31,6 +32,8 @@ pub(super) struct Learner<'a> {
     pub(super) progress: &'a ProgressBar,
     /// Invalid proposals since the last valid one.
     pub(super) invalid_in_a_row: u64,
+    /// Whether the algorithm may work while calls run.
+    pub(super) idle_work: bool,
 }
 
 impl Learner<'_> {
@@ -49,7 +52,7 @@ impl Learner<'_> {
         let mut records: Vec<Record> = Vec::new();
         let mut timings: Vec<(usize, f64)> = Vec::new();
         // Whether the algorithm has idle work to do, until the next result says again.
-        let mut idle_work = true;
+        let mut idle_work = self.idle_work;
         loop {
             let planning = issued > state.calls;
             let first = match self.inbox.try_recv() {
@@ -87,7 +90,7 @@ impl Learner<'_> {
             // Records first: with one worker, every proposal follows the observation
             // of the call before it, whatever the timing.
             if !records.is_empty() {
-                idle_work = true;
+                idle_work = self.idle_work;
                 self.observe(algorithm, state, &records, &mut error);
                 if error.is_none() {
                     let calls: Vec<Call<'_>> = records
@@ -265,15 +268,23 @@ impl Learner<'_> {
         error: &mut Option<Error>,
     ) {
         state.calls += records.len() as u64;
+        let failed_before = state.failed_calls;
         for record in records {
             if let Err(message) = &record.outcome {
-                state.failed_calls += 1;
-                if state.failures.len() < FAILURES_KEPT {
-                    state.failures.push((record.proposal, message.clone()));
-                }
+                state.count_failure(record.proposal, message);
             }
         }
         self.progress.inc(records.len() as u64);
+        if state.failed_calls > failed_before {
+            self.progress.set_message(super::status(state));
+            if state.failed_calls == state.calls && state.calls >= ALL_FAILED_STOP {
+                let reason = state.frequent_failures(1)[0].0;
+                error.get_or_insert(Error::new(format!(
+                    "the first {} training calls all failed, most often with: {reason}: fix the planner (the run keeps what it recorded)",
+                    state.calls
+                )));
+            }
+        }
         if error.is_some() {
             return;
         }

@@ -47,6 +47,10 @@ pub struct TrainSettings {
     pub time_limit_s: Option<f64>,
     /// The run seed.
     pub seed: u64,
+    /// Whether the algorithm may work while calls run ([`Algorithm::idle`]): only on
+    /// CPUs the planners leave free, since a planner that shares its CPU with the
+    /// learner runs slower (and scores worse when its objective is its time).
+    pub idle_work: bool,
 }
 
 /// Where a segment of training stops granting calls.
@@ -56,6 +60,18 @@ struct Stop {
     calls: u64,
     /// The moment after which no call is granted, if the run has a time limit.
     deadline: Option<Instant>,
+}
+
+/// What the progress line says while training: the newest evaluation's objective and
+/// the failed calls so far.
+pub(super) fn status(state: &HostState) -> String {
+    let objective = state
+        .evals
+        .last()
+        .map(|e| format!("objective {:.4}", e.objective));
+    let failed = (state.failed_calls > 0).then(|| format!("{} failed", state.failed_calls));
+    let parts: Vec<String> = objective.into_iter().chain(failed).collect();
+    parts.join(", ")
 }
 
 /// Whether `deadline`, if there is one, has passed.
@@ -177,16 +193,22 @@ impl<'a> Engine<'a> {
         progress.set_length(settings.calls);
         progress.set_position(state.calls);
         if state.baseline.is_none() {
+            progress.set_message("evaluating uniform random parameters on the test problems");
             let seed = seed::derive(settings.seed, "baseline", 0);
             state.baseline = Some(self.evaluator.baseline(self.domain, seed)?);
+            if self.info.defaults.is_some() {
+                progress.set_message("evaluating the domain's default parameters");
+            }
             let seed = seed::derive(settings.seed, "defaults", 0);
             state.defaults = self.evaluator.defaults(self.domain, seed)?;
         }
         let spent = |state: &HostState| state.calls >= settings.calls || past(deadline);
         let mut last = spent(state);
         if state.evals.is_empty() {
+            progress.set_message("evaluating the untrained generator");
             self.evaluate(algorithm, state, settings.seed)?;
             clock(state);
+            progress.set_message(status(state));
             last = spent(state);
             sink.evaluated(state, algorithm, last)?;
             clock(state);
@@ -200,18 +222,17 @@ impl<'a> Engine<'a> {
                     calls: next.min(settings.calls),
                     deadline,
                 },
-                settings.seed,
+                settings,
                 progress,
                 sink,
             );
             clock(state);
             outcome?;
             state.segment += 1;
+            progress.set_message(format!("evaluating after {} calls", state.calls));
             self.evaluate(algorithm, state, settings.seed)?;
             clock(state);
-            if let Some(newest) = state.evals.last() {
-                progress.set_message(format!("objective {:.4}", newest.objective));
-            }
+            progress.set_message(status(state));
             // Decided once, before the sink writes, so that its last call is the run's.
             last = spent(state);
             sink.evaluated(state, algorithm, last)?;
@@ -246,10 +267,11 @@ impl<'a> Engine<'a> {
         algorithm: &mut dyn Algorithm,
         state: &mut HostState,
         stop: Stop,
-        run_seed: u64,
+        settings: &TrainSettings,
         progress: &ProgressBar,
         sink: &mut dyn RunSink,
     ) -> Result<()> {
+        let (run_seed, settings_idle_work) = (settings.seed, settings.idle_work);
         let workers = self.pool.workers();
         let label = format!("train/segment-{}", state.segment);
         let sets = (0..workers)
@@ -270,6 +292,7 @@ impl<'a> Engine<'a> {
             run_seed,
             progress,
             invalid_in_a_row: 0,
+            idle_work: settings_idle_work,
         };
         let source = self.pool.source();
         let (threads, planners) = self.pool.parts();
