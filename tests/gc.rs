@@ -93,8 +93,7 @@ fn gc_trains_resumes_and_evaluates_on_both_grid_domains() {
         // The same state, evaluated with samples instead of the distributions' means.
         let sampling = SMALL.replace(']', ", draw=sample]");
         let report: serde_json::Value =
-            serde_json::from_str(&ok(&["eval", arg(&dir), "--algo", &sampling, "--json"]))
-                .unwrap();
+            serde_json::from_str(&ok(&["eval", arg(&dir), "--algo", &sampling, "--json"])).unwrap();
         let algorithm = report["algorithm"].as_str().unwrap();
         assert!(algorithm.ends_with("draw=sample]"), "{report}");
         let other = SMALL.replace("latent=32", "latent=16");

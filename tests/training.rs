@@ -141,6 +141,7 @@ fn one_worker_runs_are_reproducible_bit_for_bit() {
         let mut c =
             Checkpoint::read(&d.join("checkpoints").join("calls-000000003000.ckpt")).unwrap();
         c.header.host.wall_s = 0.0;
+        c.header.host.learner = Default::default();
         for e in &mut c.header.host.evals {
             e.wall_s = 0.0;
         }
@@ -277,10 +278,12 @@ fn planner_panics_are_recorded_as_failed_calls_and_the_run_goes_on() {
         assert!(message.starts_with(expected), "{message}");
         // Evaluation planners fail too (every 4th of 20 test calls) and score the worst.
         assert_eq!(summary["final"]["metrics"]["failures"], 5.0);
-        // The end of the run says so, with the most frequent reasons (each call's
-        // message names its call, so each occurs once).
+        // The end of the run says so, with the most frequent kind of reason (the
+        // messages differ only in the call's number).
         assert!(
-            printed.contains("100 of 400 training calls failed; most often: 1 × "),
+            printed.contains(&format!(
+                "100 of 400 training calls failed; most often: 100 × {expected}"
+            )),
             "{printed}"
         );
     }

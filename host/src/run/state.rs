@@ -49,10 +49,25 @@ pub struct HostState {
     /// Where the learner's time went while training calls ran.
     #[serde(default)]
     pub learner: LearnerTime,
-    /// How often each reason of a failed training call occurred (at most
-    /// [`REASONS_KEPT`] reasons; the others are counted under [`OTHER_REASONS`]).
+    /// The reasons of failed training calls, grouped by their text with numbers
+    /// masked ([`reason_kind`]): how often each occurred and its first message (at
+    /// most [`REASONS_KEPT`] kinds; the others are counted under [`OTHER_REASONS`]).
     #[serde(default)]
-    pub failure_reasons: BTreeMap<String, u64>,
+    pub failure_reasons: BTreeMap<String, (u64, String)>,
+}
+
+/// A failure message with every run of digits replaced by `#`: messages that differ
+/// only in a call number, a line or a value are one kind of failure.
+pub fn reason_kind(message: &str) -> String {
+    let mut kind = String::with_capacity(message.len());
+    for c in message.chars() {
+        if !c.is_ascii_digit() {
+            kind.push(c);
+        } else if !kind.ends_with('#') {
+            kind.push('#');
+        }
+    }
+    kind
 }
 
 /// Distinct failure reasons counted by name.
@@ -69,19 +84,25 @@ impl HostState {
         if self.failures.len() < FAILURES_KEPT {
             self.failures.push((proposal, message.to_string()));
         }
-        let key = match self.failure_reasons.contains_key(message)
+        let kind = reason_kind(message);
+        let key = match self.failure_reasons.contains_key(&kind)
             || self.failure_reasons.len() < REASONS_KEPT
         {
-            true => message,
-            false => OTHER_REASONS,
+            true => kind,
+            false => OTHER_REASONS.to_string(),
         };
-        *self.failure_reasons.entry(key.to_string()).or_default() += 1;
+        let entry = (self.failure_reasons.entry(key)).or_insert_with(|| (0, message.to_string()));
+        entry.0 += 1;
     }
 
-    /// The most frequent failure reasons, most frequent first, with their counts.
+    /// The most frequent kinds of failure, most frequent first: the first message of
+    /// each and how often the kind occurred.
     pub fn frequent_failures(&self, count: usize) -> Vec<(&str, u64)> {
         let mut reasons: Vec<(&str, u64)> = (self.failure_reasons.iter())
-            .map(|(reason, &n)| (reason.as_str(), n))
+            .map(|(kind, (n, first))| {
+                let shown = if kind == OTHER_REASONS { kind } else { first };
+                (shown.as_str(), *n)
+            })
             .collect();
         reasons.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
         reasons.truncate(count);
@@ -165,21 +186,37 @@ mod tests {
             ..HostState::default()
         };
         assert_eq!(state.failure_report(), None);
-        for (proposal, reason) in [(1, "b"), (2, "a"), (3, "b"), (4, "c"), (5, "b"), (6, "a")] {
+        let reasons = [
+            (1, "b on call 1"),
+            (2, "a"),
+            (3, "b on call 3"),
+            (4, "c"),
+            (5, "b on call 15"),
+            (6, "a"),
+        ];
+        for (proposal, reason) in reasons {
             state.count_failure(proposal, reason);
         }
         assert_eq!(state.failed_calls, 6);
-        assert_eq!(state.frequent_failures(2), vec![("b", 3), ("a", 2)]);
+        // Messages that differ in a number are one kind, shown by its first message.
+        assert_eq!(
+            reason_kind("b on call 15 at x.rs:101"),
+            "b on call # at x.rs:#"
+        );
+        assert_eq!(
+            state.frequent_failures(2),
+            vec![("b on call 1", 3), ("a", 2)]
+        );
         assert_eq!(
             state.failure_report().unwrap(),
-            "6 of 10 training calls failed; most often: 3 × b; 2 × a; 1 × c"
+            "6 of 10 training calls failed; most often: 3 × b on call 1; 2 × a; 1 × c"
         );
-        // Beyond the reasons kept by name, the rest share one count.
+        // Beyond the kinds kept, the rest share one count.
         for k in 0..REASONS_KEPT {
-            state.count_failure(100, &format!("r{k}"));
+            state.count_failure(100, &format!("r{}", "x".repeat(k)));
         }
         assert_eq!(state.failure_reasons.len(), REASONS_KEPT + 1);
-        assert_eq!(state.failure_reasons[OTHER_REASONS], 3);
+        assert_eq!(state.failure_reasons[OTHER_REASONS].0, 3);
         assert_eq!(state.failures.len(), FAILURES_KEPT);
     }
 
