@@ -33,7 +33,7 @@ pub struct EvalArgs {
     /// A run directory (its newest checkpoint is evaluated).
     pub dir: Option<PathBuf>,
     /// A checkpoint file, instead of a run directory.
-    #[arg(long, conflicts_with = "dir")]
+    #[arg(long, value_name = "FILE", conflicts_with = "dir")]
     pub checkpoint: Option<PathBuf>,
     /// The domain to evaluate on [default: the checkpoint's].
     #[arg(long, requires = "checkpoint")]
@@ -42,7 +42,7 @@ pub struct EvalArgs {
     /// algorithm, with arguments that do not change its saved state (gc's draw=mean).
     #[arg(long)]
     pub algo: Option<String>,
-    #[arg(long, help = WORKERS_HELP)]
+    #[arg(long, value_name = "N", help = WORKERS_HELP)]
     pub workers: Option<usize>,
     /// Seed of the generator's sampling and the planner calls.
     #[arg(long, default_value_t = 0)]

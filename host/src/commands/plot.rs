@@ -72,10 +72,10 @@ fn written(stem: &Path) -> String {
 #[derive(clap::Args, Debug)]
 pub struct PlotArgs {
     /// The run directories.
-    #[arg(required = true)]
+    #[arg(value_name = "DIR", required = true)]
     pub dirs: Vec<PathBuf>,
     /// Where to write: STEM.svg and STEM.png.
-    #[arg(long, default_value = "compare")]
+    #[arg(long, value_name = "STEM", default_value = "compare")]
     pub out: PathBuf,
 }
 

@@ -23,9 +23,9 @@ pub struct ProbeArgs {
     #[arg(long)]
     pub defaults: bool,
     /// Planner calls.
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, value_name = "N", default_value_t = 10_000)]
     pub calls: u64,
-    #[arg(long, help = WORKERS_HELP)]
+    #[arg(long, value_name = "N", help = WORKERS_HELP)]
     pub workers: Option<usize>,
     /// Seed.
     #[arg(long, default_value_t = 0)]

@@ -22,20 +22,20 @@ pub struct RenderArgs {
     #[arg(long)]
     pub domain: Option<String>,
     /// Use this run's trained generator.
-    #[arg(long)]
+    #[arg(long, value_name = "DIR")]
     pub run: Option<PathBuf>,
     /// The split to take the problem from: test or train.
-    #[arg(long, default_value = "test", value_parser = split)]
+    #[arg(long, value_name = "test|train", default_value = "test", value_parser = split)]
     pub split: Split,
     /// Which problem of the split (in order for test).
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, value_name = "N", default_value_t = 0)]
     pub index: usize,
     /// Seed.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// The file to write: an SVG, or an MCAP (`.mcap`) with the domain's 3-D scene for
     /// Foxglove and the SVG attached.
-    #[arg(long)]
+    #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
 }
 

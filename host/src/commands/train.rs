@@ -29,22 +29,22 @@ pub struct TrainArgs {
     #[arg(long)]
     pub algo: Option<String>,
     /// Planner-call budget.
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, value_name = "N", default_value_t = 10_000)]
     pub calls: u64,
-    #[arg(long, help = WORKERS_HELP)]
+    #[arg(long, value_name = "N", help = WORKERS_HELP)]
     pub workers: Option<usize>,
     /// Seed of the run (problem order, algorithm, planner calls).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Training calls between evaluations on the test problems.
-    #[arg(long, default_value_t = 1_000)]
+    #[arg(long, value_name = "N", default_value_t = 1_000)]
     pub eval_every: u64,
     /// Also stop after this many minutes of wall time (evaluations included); the
     /// calls in flight finish and a last evaluation follows.
     #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
     /// The run directory [default: runs/<domain>-<algo>-s<seed>-<time>].
-    #[arg(long)]
+    #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
     #[command(flatten)]
     pub isolate: IsolateArgs,
@@ -87,7 +87,7 @@ pub struct ResumeArgs {
     /// The run directory.
     pub dir: PathBuf,
     /// Total planner calls to reach [default: the run's budget].
-    #[arg(long)]
+    #[arg(long, value_name = "N")]
     pub calls: Option<u64>,
     /// Total minutes of wall time over every session of the run [default: the run's
     /// limit, if it has one].

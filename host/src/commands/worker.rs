@@ -14,7 +14,7 @@ pub struct WorkerArgs {
     #[command(flatten)]
     pub auth: AuthArgs,
     /// Calls run at once.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, value_name = "N", default_value_t = 1)]
     pub slots: usize,
     /// The longest a call may take, in seconds, when its run sets no limit.
     #[arg(long, value_name = "SECONDS")]
@@ -24,7 +24,7 @@ pub struct WorkerArgs {
     #[arg(long, value_name = "SECONDS", default_value_t = 30.0)]
     pub lease: f64,
     /// Deliveries of a call before it counts as failed.
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, value_name = "N", default_value_t = 5)]
     pub max_deliver: i64,
     /// How long the broker may be unreachable when the worker starts, in seconds.
     #[arg(long, value_name = "SECONDS", default_value_t = 120.0)]

@@ -70,32 +70,37 @@ fn eval_every(calls: u64) -> u64 {
 #[derive(clap::Args, Debug)]
 pub struct BenchArgs {
     /// A domain (repeatable) [default: the paper's six grid-world rows].
-    #[arg(long = "domain")]
+    #[arg(long = "domain", value_name = "DOMAIN")]
     pub domains: Vec<String>,
     /// An algorithm (repeatable) [default: gc and smac].
-    #[arg(long = "algo")]
+    #[arg(long = "algo", value_name = "ALGO")]
     pub algorithms: Vec<String>,
     /// The fraction of the paper's planner-call budgets.
-    #[arg(long, default_value_t = 1.0, conflicts_with = "quick")]
+    #[arg(
+        long,
+        value_name = "X",
+        default_value_t = 1.0,
+        conflicts_with = "quick"
+    )]
     pub scale: f64,
     /// A small bench: 1% of the paper's budgets.
     #[arg(long)]
     pub quick: bool,
     /// Workers of every run [default: the paper's, at most OPOF_CONCURRENCY or the CPUs].
-    #[arg(long)]
+    #[arg(long, value_name = "N")]
     pub workers: Option<usize>,
     /// Seed of the first run of each pair.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Runs per pair (seeds SEED, SEED+1, ...): the table gives their mean with its
     /// 95 % interval.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, value_name = "N", default_value_t = 1)]
     pub seeds: u64,
     /// Bound every run by this much wall time too (evaluations included).
     #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
     /// The bench directory (runs/, plots/, bench.md, bench.json).
-    #[arg(long, default_value = "bench")]
+    #[arg(long, value_name = "DIR", default_value = "bench")]
     pub out: PathBuf,
 }
 

@@ -19,7 +19,7 @@ pub enum PluginCommand {
         /// The plugin library.
         library: PathBuf,
         /// The directory to write the package to.
-        #[arg(long, default_value = ".")]
+        #[arg(long, value_name = "DIR", default_value = ".")]
         out: PathBuf,
     },
     /// Install a package file, or a plugin by name from an index (signature checked).
@@ -37,6 +37,7 @@ pub enum PluginCommand {
     /// named).
     Update {
         /// Plugins to update (all when none is named).
+        #[arg(value_name = "NAME")]
         plugins: Vec<String>,
         #[command(flatten)]
         index: IndexArgs,
@@ -56,6 +57,7 @@ pub enum PluginCommand {
     /// Add a package to an index directory (created if needed), signed with --key.
     Publish {
         /// The package made by `plugin pack`.
+        #[arg(value_name = "PACKAGE")]
         archive: PathBuf,
         /// The index directory (what a web server or object store then serves).
         #[arg(long, value_name = "DIR")]
@@ -69,13 +71,14 @@ pub enum PluginCommand {
         /// The publisher's name (letters, digits, '-', '_', '.', '@').
         name: String,
         /// The directory to write the two files to.
-        #[arg(long, default_value = ".")]
+        #[arg(long, value_name = "DIR", default_value = ".")]
         out: PathBuf,
     },
     /// Trust a publisher's public key for installs into this registry; with no file,
     /// list the trusted keys.
     Trust {
         /// The publisher's NAME.pub.
+        #[arg(value_name = "KEYFILE")]
         key: Option<PathBuf>,
         /// Stop trusting the key with this id.
         #[arg(long, value_name = "ID", conflicts_with = "key")]
@@ -90,6 +93,7 @@ pub enum PluginCommand {
     /// Remove an installed plugin: every version, or NAME@VERSION.
     Remove {
         /// NAME or NAME@VERSION (`grid2d@0.1`).
+        #[arg(value_name = "NAME[@VERSION]")]
         plugin: String,
     },
 }
