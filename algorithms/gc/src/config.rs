@@ -56,6 +56,10 @@ pub struct Config {
     /// Train the critic on objectives standardised by the replay buffer's mean and
     /// standard deviation (OPOF fits the raw objectives).
     pub normalize: bool,
+    /// Critics trained side by side on the same batches from their own random starts;
+    /// the generator ascends the lowest of their predictions (pessimism against a
+    /// critic's upward errors, which the generator would otherwise seek out).
+    pub critics: usize,
 }
 
 /// Which defaults a signature carries.
@@ -173,6 +177,11 @@ pub fn signature(preset: Preset) -> Signature {
             "start at the domain's default parameters where it declares them, uniform elsewhere",
         )
         .optional(
+            "critics",
+            Value::Int(1),
+            "critics trained side by side; the generator ascends their lowest prediction",
+        )
+        .optional(
             "normalize",
             pick(Value::Bool(true), Value::Bool(false)),
             "train the critic on objectives standardised by the replay buffer's",
@@ -234,6 +243,7 @@ impl Config {
             log_alpha: args.get("log_alpha")?,
             defaults: args.get("defaults")?,
             normalize: args.get("normalize")?,
+            critics: positive("critics", args.get("critics")?)?,
         };
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");

@@ -24,7 +24,18 @@ struct Header {
     counters: Counters,
     last: Last,
     adam_steps: [i64; 3],
+    /// The Adam steps of the critics after the first (`critics` above 1).
+    #[serde(default)]
+    more_critic_steps: Vec<i64>,
     buffer: bool,
+}
+
+/// The name of critic `i`'s tensors: the first is `critic`, as with one critic.
+fn critic_name(i: usize) -> String {
+    match i {
+        0 => "critic".to_string(),
+        i => format!("critic{i}"),
+    }
 }
 
 fn section(out: &mut Vec<u8>, bytes: &[u8]) {
@@ -59,13 +70,21 @@ impl Gc {
     /// the parameters back.
     fn named_tensors(&self) -> Vec<(String, Tensor)> {
         let mut out = Vec::new();
-        let (generator, critic) = (self.generator.params.flat(), self.critic.params.flat());
-        for (name, param, adam) in [
-            ("generator", &generator, &self.generator_adam),
-            ("critic", &critic, &self.critic_adam),
-            ("log_alpha", &self.log_alpha, &self.alpha_adam),
-        ] {
-            out.push((name.to_string(), param.detach()));
+        let mut parts = vec![(
+            "generator".to_string(),
+            self.generator.params.flat(),
+            &self.generator_adam,
+        )];
+        for (i, critic) in self.critics.iter().enumerate() {
+            parts.push((critic_name(i), critic.net.params.flat(), &critic.adam));
+        }
+        parts.push((
+            "log_alpha".to_string(),
+            self.log_alpha.shallow_clone(),
+            &self.alpha_adam,
+        ));
+        for (name, param, adam) in parts {
+            out.push((name.clone(), param.detach()));
             out.push((format!("{name}.adam_m"), adam.m.shallow_clone()));
             out.push((format!("{name}.adam_v"), adam.v.shallow_clone()));
         }
@@ -80,7 +99,12 @@ impl Gc {
             param_len: self.param_len,
             counters: self.counters.clone(),
             last: self.last.clone(),
-            adam_steps: [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t],
+            adam_steps: [
+                self.generator_adam.t,
+                self.critics[0].adam.t,
+                self.alpha_adam.t,
+            ],
+            more_critic_steps: self.critics[1..].iter().map(|c| c.adam.t).collect(),
             buffer: self.config.save_buffer,
         };
         let mut tensors = Vec::new();
@@ -142,16 +166,24 @@ impl Gc {
             targets.push((name, target, source));
         }
         for (name, mut target, source) in targets {
-            match name.as_str() {
-                "generator" => self.generator.params.assign(&source),
-                "critic" => self.critic.params.assign(&source),
+            let critic = (0..self.critics.len()).find(|&i| name == critic_name(i));
+            match (name.as_str(), critic) {
+                ("generator", _) => self.generator.params.assign(&source),
+                (_, Some(i)) => self.critics[i].net.params.assign(&source),
                 _ => target.copy_(&source),
             }
         }
         if header.buffer {
             self.buffer.load_bytes(buffer).ok_or_else(bad)?;
         }
-        [self.generator_adam.t, self.critic_adam.t, self.alpha_adam.t] = header.adam_steps;
+        [
+            self.generator_adam.t,
+            self.critics[0].adam.t,
+            self.alpha_adam.t,
+        ] = header.adam_steps;
+        for (critic, &t) in self.critics[1..].iter_mut().zip(&header.more_critic_steps) {
+            critic.adam.t = t;
+        }
         self.counters = header.counters;
         self.last = header.last;
         Ok(())

@@ -47,6 +47,12 @@ struct Net {
     trunk: FcResNet,
 }
 
+/// One critic and its optimizer.
+struct Critic {
+    net: Net,
+    adam: Adam,
+}
+
 /// Counters that seed every draw and say where training is.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct Counters {
@@ -99,9 +105,8 @@ pub struct Gc {
     feature_len: usize,
     param_len: usize,
     generator: Net,
-    critic: Net,
     generator_adam: Adam,
-    critic_adam: Adam,
+    critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
     target_entropy: Tensor,
@@ -165,7 +170,14 @@ impl Gc {
             };
             generator.trunk.start_at(&mut generator.params, &start)?;
         }
-        let critic = net(param_len, 2)?;
+        let critics = (0..config.critics)
+            .map(|_| {
+                net(param_len, 2).map(|net| Critic {
+                    adam: Adam::new(config.lr, &net.params.flat()),
+                    net,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
         let log_alpha = Tensor::full(
             [targets.len() as i64],
             config.log_alpha,
@@ -174,7 +186,6 @@ impl Gc {
         Ok(Gc {
             spec: args.canonical(),
             generator_adam: Adam::new(config.lr, &generator.params.flat()),
-            critic_adam: Adam::new(config.lr, &critic.params.flat()),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -190,7 +201,7 @@ impl Gc {
             feature_len,
             param_len,
             generator,
-            critic,
+            critics,
             config,
             seed,
             worst: domain.objective_range[0],
@@ -248,15 +259,14 @@ impl Gc {
         (values, Tensor::cat(&entropies, 1))
     }
 
-    /// The critic's `(loc, scale)` for flattened parameters `(B, P)`; `items` as in
+    /// A critic's `(loc, scale)` for flattened parameters `(B, P)`; `items` as in
     /// [`Encoder::forward`].
     fn criticise(
-        &self,
+        c: &Net,
         features: &Tensor,
         items: Option<usize>,
         params: &Tensor,
     ) -> (Tensor, Tensor) {
-        let c = &self.critic;
         let input = Tensor::cat(
             &[
                 c.encoder.forward(&c.params, features, items),
@@ -324,9 +334,12 @@ impl Gc {
         let _guard = tch::no_grad_guard();
         let f = Tensor::from_slice(features).view([1, -1]);
         let p = Tensor::from_slice(params).view([1, -1]);
-        let (loc, _) = self.criticise(&f, None, &p);
+        let predicted = (self.critics.iter())
+            .map(|c| Gc::criticise(&c.net, &f, None, &p).0.double_value(&[0]))
+            .sum::<f64>()
+            / self.critics.len() as f64;
         let (mean, scale) = self.standardisation();
-        let error = (loc.double_value(&[0]) * scale + mean - objective).abs();
+        let error = (predicted * scale + mean - objective).abs();
         self.last.unseen_error = if self.last.unseen_error.is_finite() {
             self.last.unseen_error + UNSEEN_WEIGHT * (error - self.last.unseen_error)
         } else {

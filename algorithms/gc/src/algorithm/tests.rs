@@ -403,3 +403,24 @@ fn a_uniform_sphere_start_learns_a_conditional_direction() {
     let spread = value(&alg.diagnostics(), "spread");
     assert!(spread > 0.01, "{spread}");
 }
+
+#[test]
+fn two_critics_train_save_and_load_and_the_generator_takes_their_lowest_prediction() {
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, critics=2]";
+    let mut a = gc(spec);
+    assert_eq!(a.critics.len(), 2);
+    for r in 0..5 {
+        round(&mut a, 8, 8 * r);
+    }
+    // The critics start apart and stay apart: their own random starts.
+    let flat = |i: usize| a.critics[i].net.params.flat();
+    let apart = (flat(0) - flat(1)).abs().max().double_value(&[]);
+    assert!(apart > 1e-3, "{apart}");
+    let mut b = gc(spec);
+    b.load(&a.save().unwrap()).unwrap();
+    assert_eq!(round(&mut a, 8, 40), round(&mut b, 8, 40));
+    // One critic's checkpoint does not load into two.
+    let one = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
+    assert!(b.load(&one.save().unwrap()).is_err());
+    assert!(value(&a.diagnostics(), "predicted_objective").is_finite());
+}

@@ -42,29 +42,44 @@ impl Gc {
         let (y_mean, y_scale) = self.standardisation();
         let y = (rows.select(1, (features_len + self.param_len) as i64) - y_mean) / y_scale;
 
-        // Critic: maximum likelihood of the objectives (`docs/original/algorithms.md` §3.5).
-        let (loc, scale) = self.criticise(&features, items, &params);
-        let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
-            - scale.log()
-            - 0.5 * (2.0 * std::f64::consts::PI).ln();
-        let ll = log_prob.mean(Kind::Float);
-        self.last.critic_ll = ll.double_value(&[]);
-        if self.last.critic_ll.is_finite() {
-            step_net(
-                &mut self.critic,
-                &mut self.critic_adam,
-                -&ll,
-                &mut self.last.skipped_steps,
-            );
+        // Critics: maximum likelihood of the objectives (`docs/original/algorithms.md`
+        // §3.5), each on the same batch.
+        let mut ll_sum = 0.0;
+        for critic in &mut self.critics {
+            let (loc, scale) = Gc::criticise(&critic.net, &features, items, &params);
+            let log_prob = -(&y - &loc).square() / (scale.square() * 2.0)
+                - scale.log()
+                - 0.5 * (2.0 * std::f64::consts::PI).ln();
+            let ll = log_prob.mean(Kind::Float);
+            let value = ll.double_value(&[]);
+            ll_sum += value;
+            if value.is_finite() {
+                step_net(
+                    &mut critic.net,
+                    &mut critic.adam,
+                    -&ll,
+                    &mut self.last.skipped_steps,
+                );
+            }
         }
+        self.last.critic_ll = ll_sum / self.critics.len() as f64;
 
-        // Generator: the critic's predicted mean plus the entropy bonus
-        // (`docs/original/algorithms.md` §3.6). The
-        // critic's weights are constants here: no gradient is computed for them.
+        // Generator: the critics' lowest predicted mean plus the entropy bonus
+        // (`docs/original/algorithms.md` §3.6, with one critic the original's). The
+        // critics' weights are constants here: no gradient is computed for them.
         let (values, entropy) = self.sample(&features, items, Draw::Sample);
         let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
-        self.critic.params.set_requires_grad(false);
-        let (perf, _) = self.criticise(&features, items, &Tensor::cat(&flat, 1));
+        let proposed = Tensor::cat(&flat, 1);
+        for critic in &mut self.critics {
+            critic.net.params.set_requires_grad(false);
+        }
+        let predictions: Vec<Tensor> = (self.critics.iter())
+            .map(|c| Gc::criticise(&c.net, &features, items, &proposed).0)
+            .collect();
+        let perf = match predictions.len() {
+            1 => predictions[0].shallow_clone(),
+            _ => Tensor::stack(&predictions, 0).amin([0].as_slice(), false),
+        };
         let alpha = self.log_alpha.exp().detach();
         let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
         let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
@@ -77,7 +92,9 @@ impl Gc {
                 &mut self.last.skipped_steps,
             );
         }
-        self.critic.params.set_requires_grad(true);
+        for critic in &mut self.critics {
+            critic.net.params.set_requires_grad(true);
+        }
 
         // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is
         // not finite (a quirk of the original, fixed: §3.11 there).
