@@ -307,7 +307,8 @@ mod tests {
         Curve::from_row(&row.map(|v| v / norm)).unwrap()
     }
 
-    /// Spec §5.7: (row, n, final σ, headings), to 1e-3 rad.
+    /// The original's macro-actions for reference rows (`docs/original/pomdp.md` §5.3
+    /// to §5.5): (row, n, final σ, headings), to 1e-3 rad.
     #[test]
     fn reference_vectors() {
         let s3 = 1.0 / 3f32.sqrt();
