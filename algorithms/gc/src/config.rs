@@ -60,6 +60,10 @@ pub struct Config {
     /// the generator ascends the lowest of their predictions (pessimism against a
     /// critic's upward errors, which the generator would otherwise seek out).
     pub critics: usize,
+    /// The weight an exponential moving average of the generator's parameters keeps at
+    /// each step; `generate` (evaluations, deployment) uses the average where it is
+    /// above 0, proposals the current generator.
+    pub average: f64,
 }
 
 /// Which defaults a signature carries.
@@ -177,6 +181,11 @@ pub fn signature(preset: Preset) -> Signature {
             "start at the domain's default parameters where it declares them, uniform elsewhere",
         )
         .optional(
+            "average",
+            Value::Float(0.0),
+            "evaluate a moving average of the generator's weights, keeping this much each step (0: off)",
+        )
+        .optional(
             "critics",
             Value::Int(1),
             "critics trained side by side; the generator ascends their lowest prediction",
@@ -244,7 +253,11 @@ impl Config {
             defaults: args.get("defaults")?,
             normalize: args.get("normalize")?,
             critics: positive("critics", args.get("critics")?)?,
+            average: args.get("average")?,
         };
+        if !(0.0..1.0).contains(&config.average) {
+            bail!("gc's average must lie in [0, 1), got {}", config.average);
+        }
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");
         }

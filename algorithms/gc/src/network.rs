@@ -18,6 +18,7 @@ pub struct Params {
     len: i64,
 }
 
+#[derive(Clone)]
 struct Segment {
     offset: i64,
     shape: Vec<i64>,
@@ -99,6 +100,26 @@ impl Params {
         let t = &mut self.tensors[id.0];
         let shape = t.size();
         t.copy_(&Tensor::from_slice(values).view(shape.as_slice()));
+    }
+
+    /// A copy of the parameters, of the same layout, without gradient tracking: what
+    /// an average of them starts from.
+    pub fn detached_copy(&self) -> Params {
+        Params {
+            tensors: self.tensors.iter().map(|t| t.detach().copy()).collect(),
+            layout: self.layout.clone(),
+            len: self.len,
+        }
+    }
+
+    /// Moves these parameters towards `current` (of the same layout): each becomes
+    /// `keep · itself + (1 − keep) · current`, an exponential moving average.
+    pub fn average_towards(&mut self, current: &Params, keep: f64) {
+        let _guard = tch::no_grad_guard();
+        for (avg, now) in self.tensors.iter_mut().zip(&current.tensors) {
+            let moved = &*avg * keep + now.detach() * (1.0 - keep);
+            avg.copy_(&moved);
+        }
     }
 
     /// Turns gradient tracking on or off.

@@ -83,6 +83,9 @@ impl Gc {
             self.log_alpha.shallow_clone(),
             &self.alpha_adam,
         ));
+        if let Some(average) = &self.average {
+            out.push(("generator_average".to_string(), average.flat()));
+        }
         for (name, param, adam) in parts {
             out.push((name.clone(), param.detach()));
             out.push((format!("{name}.adam_m"), adam.m.shallow_clone()));
@@ -169,6 +172,11 @@ impl Gc {
             let critic = (0..self.critics.len()).find(|&i| name == critic_name(i));
             match (name.as_str(), critic) {
                 ("generator", _) => self.generator.params.assign(&source),
+                ("generator_average", _) => {
+                    if let Some(average) = &mut self.average {
+                        average.assign(&source);
+                    }
+                }
                 (_, Some(i)) => self.critics[i].net.params.assign(&source),
                 _ => target.copy_(&source),
             }

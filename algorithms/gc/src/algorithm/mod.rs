@@ -106,6 +106,8 @@ pub struct Gc {
     param_len: usize,
     generator: Net,
     generator_adam: Adam,
+    /// The moving average of the generator's parameters, with `average`.
+    average: Option<Params>,
     critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
@@ -186,6 +188,7 @@ impl Gc {
         Ok(Gc {
             spec: args.canonical(),
             generator_adam: Adam::new(config.lr, &generator.params.flat()),
+            average: (config.average > 0.0).then(|| generator.params.detached_copy()),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -243,10 +246,22 @@ impl Gc {
     /// Parameters per space `(B, count, width)` and entropies `(B, K)`; `items` as in
     /// [`Encoder::forward`].
     fn sample(&self, features: &Tensor, items: Option<usize>, draw: Draw) -> (Vec<Tensor>, Tensor) {
+        self.sample_with(&self.generator.params, features, items, draw)
+    }
+
+    /// [`sample`](Self::sample) with the generator's network on `params`: its own,
+    /// or their average.
+    fn sample_with(
+        &self,
+        params: &Params,
+        features: &Tensor,
+        items: Option<usize>,
+        draw: Draw,
+    ) -> (Vec<Tensor>, Tensor) {
         let g = &self.generator;
         let raw = g
             .trunk
-            .forward(&g.params, &g.encoder.forward(&g.params, features, items));
+            .forward(params, &g.encoder.forward(params, features, items));
         let mut offset = 0;
         let (mut values, mut entropies) = (Vec::new(), Vec::new());
         for head in &self.heads {
@@ -302,6 +317,12 @@ impl Gc {
                 Ok(Parameters(tensors))
             })
             .collect()
+    }
+
+    /// The generator's parameters that `generate` uses: their average with `average`,
+    /// else the current ones.
+    fn deployed(&self) -> &Params {
+        self.average.as_ref().unwrap_or(&self.generator.params)
     }
 
     /// Results since the buffer first held `min_buffer`, the one that started training
@@ -361,7 +382,7 @@ impl Gc {
             .sample_features(SPREAD_PROBLEMS, self.feature_len, &mut rng);
         let features =
             Tensor::from_slice(&features).view([SPREAD_PROBLEMS as i64, self.feature_len as i64]);
-        let (values, _) = self.sample(&features, None, Draw::Mean);
+        let (values, _) = self.sample_with(self.deployed(), &features, None, Draw::Mean);
         let flat: Vec<Tensor> = values
             .iter()
             .map(|v| v.view([SPREAD_PROBLEMS as i64, -1]))
@@ -483,7 +504,7 @@ impl Algorithm for Gc {
         let mut out = Vec::with_capacity(problems.len());
         for chunk in problems.chunks(GENERATE_CHUNK) {
             let features = self.features(chunk.iter())?;
-            let (values, _) = self.sample(&features, None, self.config.draw);
+            let (values, _) = self.sample_with(self.deployed(), &features, None, self.config.draw);
             out.extend(self.to_parameters(&values, chunk.len())?);
         }
         Ok(out)

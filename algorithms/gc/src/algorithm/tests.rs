@@ -424,3 +424,39 @@ fn two_critics_train_save_and_load_and_the_generator_takes_their_lowest_predicti
     assert!(b.load(&one.save().unwrap()).is_err());
     assert!(value(&a.diagnostics(), "predicted_objective").is_finite());
 }
+
+#[test]
+fn average_evaluates_a_moving_average_of_the_generator_and_saves_it() {
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, average=0.9]";
+    let mut a = gc(spec);
+    for r in 0..6 {
+        round(&mut a, 8, 8 * r);
+    }
+    // The average trails the current generator: their means differ.
+    let ps = problems(4, 0);
+    let features = a.features(ps.iter()).unwrap();
+    let current = a.sample(&features, None, Draw::Mean).0[0].copy();
+    let averaged = a.sample_with(a.deployed(), &features, None, Draw::Mean).0[0].copy();
+    let gap = (current - &averaged).abs().max().double_value(&[]);
+    assert!(gap > 1e-6, "{gap}");
+    // generate gives the average's means, and a checkpoint keeps it.
+    let generated = a.generate(&ps, 0).unwrap();
+    let first: Vec<f32> = Vec::try_from(averaged.view([-1])).unwrap();
+    assert_eq!(generated[0].0[0].data, first[..2].to_vec());
+    let mut b = gc(spec);
+    b.load(&a.save().unwrap()).unwrap();
+    assert_eq!(b.generate(&ps, 0).unwrap(), generated);
+    assert_eq!(round(&mut a, 8, 48), round(&mut b, 8, 48));
+    let err = Gc::create(
+        &Gc::signature().parse("gc[average=1]").unwrap(),
+        &domain(),
+        0,
+    )
+    .err()
+    .unwrap();
+    assert!(
+        err.message()
+            .contains("gc's average must lie in [0, 1), got 1"),
+        "{err}"
+    );
+}

@@ -95,6 +95,9 @@ impl Gc {
         for critic in &mut self.critics {
             critic.net.params.set_requires_grad(true);
         }
+        if let Some(average) = &mut self.average {
+            average.average_towards(&self.generator.params, self.config.average);
+        }
 
         // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is
         // not finite (a quirk of the original, fixed: §3.11 there).
