@@ -290,6 +290,23 @@ fn planner_panics_are_recorded_as_failed_calls_and_the_run_goes_on() {
 }
 
 #[test]
+fn a_probe_names_the_most_frequent_failure() {
+    let printed = ok(&[
+        "probe",
+        "--domain",
+        "Faulty[every=2, mode=error]",
+        "--calls",
+        "20",
+        "--workers",
+        "1",
+    ]);
+    assert!(
+        printed.contains("10 failed call(s); most often: 10 × the fixture planner fails on call 2"),
+        "{printed}"
+    );
+}
+
+#[test]
 fn a_run_whose_first_hundred_calls_all_fail_stops_with_the_reason() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");

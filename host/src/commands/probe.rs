@@ -106,7 +106,11 @@ pub fn run(plugins: &Plugins, args: ProbeArgs, quiet: bool) -> Result<String> {
         report.objective_stderr
     );
     if report.failures > 0 {
-        out.push_str(&format!(", {} failed call(s)", report.failures));
+        out.push_str(&format!(
+            ", {} failed call(s); most often: {}",
+            report.failures,
+            report.failure_reasons.summary()
+        ));
     }
     out.push('\n');
     if let Some(stats) = &stats {

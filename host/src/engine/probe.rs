@@ -15,6 +15,7 @@ use super::{checked, pool::share, Pool};
 use std::sync::Arc;
 
 use super::PlannerSource;
+use crate::run::state::FailureKinds;
 
 /// What `opof-host probe --json` prints.
 #[derive(Clone, Debug, Serialize)]
@@ -43,6 +44,8 @@ pub struct ProbeReport {
     pub objective_stderr: f64,
     /// Calls whose planner failed.
     pub failures: u64,
+    /// The failed calls' reasons, by kind.
+    pub failure_reasons: FailureKinds,
     /// Mean of each metric.
     pub metrics: BTreeMap<String, f64>,
 }
@@ -52,6 +55,7 @@ struct Tally {
     sum: f64,
     sum_sq: f64,
     failures: u64,
+    reasons: FailureKinds,
     metrics: BTreeMap<String, (f64, u64)>,
 }
 
@@ -116,6 +120,7 @@ pub fn probe(
             sum: 0.0,
             sum_sq: 0.0,
             failures: 0,
+            reasons: FailureKinds::default(),
             metrics: BTreeMap::new(),
         };
         for (k, i) in range.enumerate() {
@@ -135,7 +140,10 @@ pub fn probe(
                         e.1 += 1;
                     }
                 }
-                Err(_) => t.failures += 1,
+                Err(message) => {
+                    t.failures += 1;
+                    t.reasons.count(&message);
+                }
             }
             if k % 256 == 255 {
                 progress.inc(256);
@@ -157,6 +165,7 @@ pub fn probe(
         sum: 0.0,
         sum_sq: 0.0,
         failures: 0,
+        reasons: FailureKinds::default(),
         metrics: BTreeMap::new(),
     };
     for t in tallies {
@@ -164,6 +173,7 @@ pub fn probe(
         total.sum += t.sum;
         total.sum_sq += t.sum_sq;
         total.failures += t.failures;
+        total.reasons.merge(t.reasons);
         for (k, (s, n)) in t.metrics {
             let e = total.metrics.entry(k).or_default();
             e.0 += s;
@@ -193,6 +203,7 @@ pub fn probe(
         objective_mean: mean,
         objective_stderr: (var / n).sqrt(),
         failures: total.failures,
+        failure_reasons: total.reasons,
         metrics: total
             .metrics
             .into_iter()

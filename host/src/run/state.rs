@@ -49,11 +49,71 @@ pub struct HostState {
     /// Where the learner's time went while training calls ran.
     #[serde(default)]
     pub learner: LearnerTime,
-    /// The reasons of failed training calls, grouped by their text with numbers
-    /// masked ([`reason_kind`]): how often each occurred and its first message (at
-    /// most [`REASONS_KEPT`] kinds; the others are counted under [`OTHER_REASONS`]).
+    /// The reasons of failed training calls, by kind.
     #[serde(default)]
-    pub failure_reasons: BTreeMap<String, (u64, String)>,
+    pub failure_reasons: FailureKinds,
+}
+
+/// Failure messages counted by kind: grouped by their text with numbers masked
+/// ([`reason_kind`]), each with how often it occurred and its first message (at most
+/// [`REASONS_KEPT`] kinds; the others are counted under [`OTHER_REASONS`]).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+pub struct FailureKinds(BTreeMap<String, (u64, String)>);
+
+impl FailureKinds {
+    /// Counts one failure with its `message`.
+    pub fn count(&mut self, message: &str) {
+        self.add(reason_kind(message), 1, message);
+    }
+
+    fn add(&mut self, kind: String, n: u64, first: &str) {
+        let key = match self.0.contains_key(&kind) || self.0.len() < REASONS_KEPT {
+            true => kind,
+            false => OTHER_REASONS.to_string(),
+        };
+        let entry = self.0.entry(key).or_insert_with(|| (0, first.to_string()));
+        entry.0 += n;
+    }
+
+    /// Adds the counts of `other`.
+    pub fn merge(&mut self, other: FailureKinds) {
+        for (kind, (n, first)) in other.0 {
+            self.add(kind, n, &first);
+        }
+    }
+
+    /// The number of kinds counted (the kinds beyond [`REASONS_KEPT`] as one).
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    /// Whether nothing was counted.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+
+    /// The most frequent kinds, most frequent first: the first message of each and how
+    /// often the kind occurred.
+    pub fn frequent(&self, count: usize) -> Vec<(&str, u64)> {
+        let mut reasons: Vec<(&str, u64)> = (self.0.iter())
+            .map(|(kind, (n, first))| {
+                let shown = if kind == OTHER_REASONS { kind } else { first };
+                (shown.as_str(), *n)
+            })
+            .collect();
+        reasons.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
+        reasons.truncate(count);
+        reasons
+    }
+
+    /// The [`REASONS_SHOWN`] most frequent kinds as one phrase: `3 × first message; ...`.
+    pub fn summary(&self) -> String {
+        let reasons: Vec<String> = (self.frequent(REASONS_SHOWN).into_iter())
+            .map(|(reason, n)| format!("{n} × {reason}"))
+            .collect();
+        reasons.join("; ")
+    }
 }
 
 /// A failure message with every run of digits replaced by `#`: messages that differ
@@ -84,29 +144,7 @@ impl HostState {
         if self.failures.len() < FAILURES_KEPT {
             self.failures.push((proposal, message.to_string()));
         }
-        let kind = reason_kind(message);
-        let key = match self.failure_reasons.contains_key(&kind)
-            || self.failure_reasons.len() < REASONS_KEPT
-        {
-            true => kind,
-            false => OTHER_REASONS.to_string(),
-        };
-        let entry = (self.failure_reasons.entry(key)).or_insert_with(|| (0, message.to_string()));
-        entry.0 += 1;
-    }
-
-    /// The most frequent kinds of failure, most frequent first: the first message of
-    /// each and how often the kind occurred.
-    pub fn frequent_failures(&self, count: usize) -> Vec<(&str, u64)> {
-        let mut reasons: Vec<(&str, u64)> = (self.failure_reasons.iter())
-            .map(|(kind, (n, first))| {
-                let shown = if kind == OTHER_REASONS { kind } else { first };
-                (shown.as_str(), *n)
-            })
-            .collect();
-        reasons.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.cmp(b.0)));
-        reasons.truncate(count);
-        reasons
+        self.failure_reasons.count(message);
     }
 
     /// One line on the failed training calls, with the most frequent reasons; `None`
@@ -115,14 +153,11 @@ impl HostState {
         if self.failed_calls == 0 {
             return None;
         }
-        let reasons: Vec<String> = (self.frequent_failures(REASONS_SHOWN).into_iter())
-            .map(|(reason, n)| format!("{n} × {reason}"))
-            .collect();
         Some(format!(
             "{} of {} training calls failed; most often: {}",
             self.failed_calls,
             self.calls,
-            reasons.join("; ")
+            self.failure_reasons.summary()
         ))
     }
 }
@@ -204,7 +239,7 @@ mod tests {
             "b on call # at x.rs:#"
         );
         assert_eq!(
-            state.frequent_failures(2),
+            state.failure_reasons.frequent(2),
             vec![("b on call 1", 3), ("a", 2)]
         );
         assert_eq!(
@@ -216,8 +251,15 @@ mod tests {
             state.count_failure(100, &format!("r{}", "x".repeat(k)));
         }
         assert_eq!(state.failure_reasons.len(), REASONS_KEPT + 1);
-        assert_eq!(state.failure_reasons[OTHER_REASONS].0, 3);
+        assert_eq!(state.failure_reasons.0[OTHER_REASONS].0, 3);
         assert_eq!(state.failures.len(), FAILURES_KEPT);
+        // Counts from elsewhere (a probe's workers) add up by kind.
+        let mut other = FailureKinds::default();
+        other.count("b on call 99");
+        let mut merged = FailureKinds::default();
+        merged.count("b on call 2");
+        merged.merge(other);
+        assert_eq!(merged.frequent(1), vec![("b on call 2", 2)]);
     }
 
     #[test]

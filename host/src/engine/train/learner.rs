@@ -278,7 +278,7 @@ impl Learner<'_> {
         if state.failed_calls > failed_before {
             self.progress.set_message(super::status(state));
             if state.failed_calls == state.calls && state.calls >= ALL_FAILED_STOP {
-                let reason = state.frequent_failures(1)[0].0;
+                let reason = state.failure_reasons.frequent(1)[0].0;
                 error.get_or_insert(Error::new(format!(
                     "the first {} training calls all failed, most often with: {reason}: fix the planner (the run keeps what it recorded)",
                     state.calls
