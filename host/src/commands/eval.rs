@@ -59,9 +59,7 @@ impl EvalArgs {
         let source = match (&self.dir, &self.checkpoint, &self.algo) {
             (Some(dir), _, None) => Source::Run(dir),
             (Some(dir), _, Some(algo)) => {
-                newest = RunDir::open(dir)?.checkpoints().pop().ok_or_else(|| {
-                    Error::new(format!("{} has no checkpoint yet", dir.display()))
-                })?;
+                newest = RunDir::open(dir)?.newest_checkpoint()?;
                 Source::Checkpoint {
                     file: &newest,
                     domain: None,

@@ -332,12 +332,7 @@ pub struct Restored {
 
 /// The domain, and the algorithm restored from the run's newest checkpoint.
 pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Restored> {
-    let newest = run.checkpoints().pop().ok_or_else(|| {
-        Error::new(format!(
-            "{} has no checkpoint yet (the run stopped before its first evaluation): opof-host resume starts it again",
-            run.path().display()
-        ))
-    })?;
+    let newest = run.newest_checkpoint()?;
     let checkpoint = Checkpoint::read(&newest)?;
     if checkpoint.header.domain != config.domain || checkpoint.header.algorithm != config.algorithm
     {

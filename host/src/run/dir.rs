@@ -497,6 +497,16 @@ impl RunDir {
         found
     }
 
+    /// The newest checkpoint, or the error that says the run has none yet.
+    pub fn newest_checkpoint(&self) -> Result<PathBuf> {
+        self.checkpoints().pop().ok_or_else(|| {
+            Error::new(format!(
+                "{} has no checkpoint yet (the run stopped before its first evaluation): opof-host resume starts it again",
+                self.path.display()
+            ))
+        })
+    }
+
     /// Deletes all but the newest [`KEEP_CHECKPOINTS`] checkpoints.
     pub fn prune_checkpoints(&self) {
         let all = self.checkpoints();

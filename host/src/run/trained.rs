@@ -30,12 +30,7 @@ impl TrainedGenerator {
         let (checkpoint_path, library, seed) = if path.is_dir() {
             let run = RunDir::open(path)?;
             let config = run.read_config()?;
-            let newest = run.checkpoints().pop().ok_or_else(|| {
-                Error::new(format!(
-                    "{} has no checkpoint yet: a run writes one at every evaluation",
-                    path.display()
-                ))
-            })?;
+            let newest = run.newest_checkpoint()?;
             (newest, Some(config.algorithm_library), config.seed)
         } else {
             (path.to_path_buf(), None, 0)

@@ -332,6 +332,11 @@ impl Gc {
         (self.counters.results + 1).saturating_sub(min.min(self.counters.results + 1))
     }
 
+    /// The training steps a ratio of `per_result` steps per result comes to so far.
+    fn steps_at(&self, per_result: f64) -> u64 {
+        (per_result * self.trained_on() as f64 + 1e-9).floor() as u64
+    }
+
     /// The critic's `(mean, scale)` of the objective's standardisation: the buffer's
     /// mean and standard deviation with `normalize`, `(0, 1)` without.
     fn standardisation(&self) -> (f64, f64) {
@@ -480,7 +485,7 @@ impl Algorithm for Gc {
             self.buffer.push(&features, &params, objective as f32);
             self.counters.results += 1;
             // At least `updates` steps per result; those taken while calls ran count.
-            let due = (self.config.updates * self.trained_on() as f64 + 1e-9).floor() as u64;
+            let due = self.steps_at(self.config.updates);
             while self.counters.steps < due {
                 self.step();
             }
@@ -489,8 +494,7 @@ impl Algorithm for Gc {
     }
 
     fn idle(&mut self) -> Result<bool> {
-        let allowed = (self.config.max_updates * self.trained_on() as f64 + 1e-9).floor() as u64;
-        if self.counters.steps >= allowed {
+        if self.counters.steps >= self.steps_at(self.config.max_updates) {
             return Ok(false);
         }
         self.counters.idle_steps += 1;
