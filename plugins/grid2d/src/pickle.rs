@@ -7,10 +7,18 @@
 //! `numpy.dtype`), each applied only in the shape NumPy writes. Any other opcode or
 //! global, whatever the file says, is an error: nothing is ever called or imported.
 
+use std::rc::Rc;
+
 use opof_sdk::{bail, Result};
 
 /// The largest instance file read.
 pub const MAX_FILE_BYTES: usize = 1 << 20;
+
+/// The deepest nesting of tuples read (an instance file nests three deep).
+pub const MAX_DEPTH: usize = 32;
+
+/// The most values the stack and the memo hold together (an instance file has about 30).
+pub const MAX_VALUES: usize = 1 << 16;
 
 /// A NumPy array of integers, in C order.
 #[derive(Clone, Debug, PartialEq)]
@@ -21,22 +29,54 @@ pub struct Array {
     pub data: Vec<i64>,
 }
 
-/// One value on the pickle machine's stack.
+/// One value on the pickle machine's stack. Payloads are shared, never copied: the
+/// memo's `GET` opcodes hand out the stored value again, so a file that fetches one
+/// tuple many times costs a reference count each time, not a copy.
 #[derive(Clone, Debug, PartialEq)]
 enum Value {
     None,
     Bool(bool),
     Int(i64),
-    Str(String),
-    Bytes(Vec<u8>),
-    Tuple(Vec<Value>),
+    Str(Rc<str>),
+    Bytes(Rc<[u8]>),
+    Tuple(Tuple),
     Global(Global),
     /// `_reconstruct(ndarray, ...)` before its state is set.
     EmptyArray,
     /// `dtype(descr, ...)`: the type code (`u1`, `i8`...) and byte order.
-    Dtype(String, char),
-    Array(Array),
+    Dtype(Rc<str>, char),
+    Array(Rc<Array>),
     Mark,
+}
+
+/// A tuple's items and how deeply it nests (1 for a tuple of scalars).
+#[derive(Clone, Debug, PartialEq)]
+struct Tuple {
+    items: Rc<[Value]>,
+    depth: usize,
+}
+
+impl Tuple {
+    /// The tuple of `items`, refused if it would nest deeper than [`MAX_DEPTH`].
+    fn new(items: Vec<Value>) -> Result<Value> {
+        let inner = items.iter().map(Value::depth).max().unwrap_or(0);
+        if inner >= MAX_DEPTH {
+            bail!("it nests tuples more than {MAX_DEPTH} deep");
+        }
+        Ok(Value::Tuple(Tuple {
+            items: items.into(),
+            depth: inner + 1,
+        }))
+    }
+}
+
+impl Value {
+    fn depth(&self) -> usize {
+        match self {
+            Value::Tuple(t) => t.depth,
+            _ => 0,
+        }
+    }
 }
 
 /// The globals admitted.
@@ -85,9 +125,9 @@ impl<'a> Input<'a> {
         Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")) as usize)
     }
 
-    fn text(&mut self, n: usize) -> Result<String> {
+    fn text(&mut self, n: usize) -> Result<Rc<str>> {
         match std::str::from_utf8(self.take(n)?) {
-            Ok(text) => Ok(text.to_string()),
+            Ok(text) => Ok(text.into()),
             Err(_) => bail!("a string that is not UTF-8"),
         }
     }
@@ -114,6 +154,9 @@ fn run(bytes: &[u8]) -> Result<Value> {
         Ok(items)
     };
     loop {
+        if stack.len() + memo.len() > MAX_VALUES {
+            bail!("it holds more than {MAX_VALUES} values");
+        }
         let opcode = input.byte()?;
         match opcode {
             0x80 => {
@@ -139,12 +182,12 @@ fn run(bytes: &[u8]) -> Result<Value> {
             b'C' => {
                 // SHORT_BINBYTES
                 let n = input.byte()? as usize;
-                stack.push(Value::Bytes(input.take(n)?.to_vec()));
+                stack.push(Value::Bytes(input.take(n)?.into()));
             }
             b'B' => {
                 // BINBYTES
                 let n = input.u32()?;
-                stack.push(Value::Bytes(input.take(n)?.to_vec()));
+                stack.push(Value::Bytes(input.take(n)?.into()));
             }
             b'K' => stack.push(Value::Int(input.byte()? as i64)),
             b'M' => stack.push(Value::Int(input.u16()? as i64)),
@@ -156,10 +199,10 @@ fn run(bytes: &[u8]) -> Result<Value> {
             0x88 => stack.push(Value::Bool(true)),
             0x89 => stack.push(Value::Bool(false)),
             b'(' => stack.push(Value::Mark),
-            b')' => stack.push(Value::Tuple(Vec::new())),
+            b')' => stack.push(Tuple::new(Vec::new())?),
             b't' => {
                 let items = since_mark(&mut stack)?;
-                stack.push(Value::Tuple(items));
+                stack.push(Tuple::new(items)?);
             }
             0x85..=0x87 => {
                 // TUPLE1, TUPLE2, TUPLE3
@@ -167,7 +210,7 @@ fn run(bytes: &[u8]) -> Result<Value> {
                 let mut items: Vec<Value> =
                     (0..n).map(|_| pop(&mut stack)).collect::<Result<_>>()?;
                 items.reverse();
-                stack.push(Value::Tuple(items));
+                stack.push(Tuple::new(items)?);
             }
             0x94 => {
                 // MEMOIZE
@@ -238,7 +281,7 @@ fn reduce(callable: Value, args: Value) -> Result<Value> {
     let Value::Tuple(args) = args else {
         bail!("a call whose arguments are not a tuple");
     };
-    match (callable, args.as_slice()) {
+    match (callable, &args.items[..]) {
         (
             Value::Global(Global::Reconstruct),
             [Value::Global(Global::NdArray), Value::Tuple(_), Value::Bytes(_)],
@@ -255,7 +298,7 @@ fn build(object: Value, state: Value) -> Result<Value> {
     let Value::Tuple(state) = state else {
         bail!("a state that is not a tuple");
     };
-    match (object, state.as_slice()) {
+    match (object, &state.items[..]) {
         (Value::Dtype(code, _), [Value::Int(_), Value::Str(order), ..]) => {
             let order = order.chars().next().unwrap_or('|');
             Ok(Value::Dtype(code, order))
@@ -268,16 +311,20 @@ fn build(object: Value, state: Value) -> Result<Value> {
                 bail!("an array in Fortran order");
             }
             let shape: Vec<usize> = shape
+                .items
                 .iter()
                 .map(|d| match d {
                     Value::Int(n) if *n >= 0 => Ok(*n as usize),
                     _ => bail!("an array shape that is not a tuple of sizes"),
                 })
                 .collect::<Result<_>>()?;
-            Ok(Value::Array(Array {
-                data: elements(code, *order, raw, shape.iter().product())?,
+            let Some(count) = shape.iter().try_fold(1usize, |n, &d| n.checked_mul(d)) else {
+                bail!("an array shape whose size overflows");
+            };
+            Ok(Value::Array(Rc::new(Array {
+                data: elements(code, *order, raw, count)?,
                 shape,
-            }))
+            })))
         }
         _ => bail!("a state that does not set up a NumPy array"),
     }
@@ -293,7 +340,7 @@ fn elements(code: &str, order: char, raw: &[u8], count: usize) -> Result<Vec<i64
     if !matches!(kind, "u" | "i" | "b") || (width > 1 && order == '>') {
         bail!("an array of type {order}{code}, not of little-endian integers");
     }
-    if raw.len() != count * width {
+    if count.checked_mul(width) != Some(raw.len()) {
         bail!(
             "an array of {count} elements with {} bytes of data",
             raw.len()
@@ -332,14 +379,14 @@ pub struct Instance {
 pub fn instance(bytes: &[u8]) -> Result<Instance> {
     let value = run(bytes).map_err(|e| e.context("not an opof-grid2d instance pickle"))?;
     let point = |v: &Value| match v {
-        Value::Tuple(p) => match p.as_slice() {
+        Value::Tuple(p) => match &p.items[..] {
             [Value::Int(r), Value::Int(c)] => Some([*r, *c]),
             _ => None,
         },
         _ => None,
     };
     if let Value::Tuple(items) = &value {
-        if let [Value::Array(board), start, goal] = items.as_slice() {
+        if let [Value::Array(board), start, goal] = &items.items[..] {
             if let ([rows, cols], Some(start), Some(goal)) =
                 (board.shape.as_slice(), point(start), point(goal))
             {
@@ -404,6 +451,59 @@ mod tests {
             })
             .unwrap();
         assert!(instance(&twisted).is_err());
+    }
+
+    /// A pickle that starts from `()` and, `times` over, stores the top in the memo,
+    /// fetches it back and pairs the two: 2^times leaves in a file of 4 bytes each.
+    fn doubling(times: usize) -> Vec<u8> {
+        let mut bytes = b"\x80\x04)".to_vec();
+        for _ in 0..times {
+            bytes.extend_from_slice(b"q\x00h\x00\x86");
+        }
+        bytes.push(b'.');
+        bytes
+    }
+
+    #[test]
+    fn memo_fetches_share_instead_of_copying() {
+        // 30 doublings: a billion leaves if copied; shared, it is 31 small tuples.
+        let message = instance(&doubling(30)).unwrap_err().to_string();
+        assert!(
+            message.contains("holds no (board, start, goal)"),
+            "{message}"
+        );
+        let message = instance(&doubling(40)).unwrap_err().to_string();
+        assert!(message.contains("more than 32 deep"), "{message}");
+    }
+
+    #[test]
+    fn deep_nesting_and_many_values_are_refused_in_one_line() {
+        // A megabyte of TUPLE1 around one integer.
+        let mut nested = b"\x80\x04K\x00".to_vec();
+        nested.resize(MAX_FILE_BYTES - 1, 0x85);
+        nested.push(b'.');
+        let message = instance(&nested).unwrap_err().to_string();
+        assert!(message.contains("more than 32 deep"), "{message}");
+        let mut many = b"\x80\x04".to_vec();
+        many.resize(MAX_VALUES + 10, b'N');
+        let message = instance(&many).unwrap_err().to_string();
+        assert!(message.contains("more than 65536 values"), "{message}");
+        assert!(!message.contains('\n'), "{message}");
+    }
+
+    #[test]
+    fn an_array_whose_shape_overflows_is_refused() {
+        let state = [
+            Value::Int(1),
+            Tuple::new(vec![Value::Int(i64::MAX), Value::Int(4)]).unwrap(),
+            Value::Dtype("i1".into(), '|'),
+            Value::Bool(false),
+            Value::Bytes(Rc::from(&[0u8; 4][..])),
+        ];
+        let message = build(Value::EmptyArray, Tuple::new(state.to_vec()).unwrap())
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("overflows"), "{message}");
     }
 
     #[test]
