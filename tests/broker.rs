@@ -223,7 +223,10 @@ fn a_host_killed_mid_run_resumes_with_nothing_lost_or_counted_twice() {
     std::thread::sleep(Duration::from_millis(400));
     host.kill().unwrap();
     host.wait().unwrap();
-    ok(&["resume", arg(&out)]);
+    // The broker recorded in a run directory is used only on the user's word.
+    let refused = support::fails(&["resume", arg(&out)]);
+    assert!(refused.contains("--recorded-broker"), "{refused}");
+    ok(&["resume", arg(&out), "--broker", &url]);
     let summary = json(&out.join("summary.json"));
     assert_eq!(summary["status"], "finished");
     assert_eq!(summary["calls"], 80);
@@ -336,15 +339,9 @@ fn workers_without_the_runs_plugin_refuse_and_the_host_says_so() {
 #[test]
 fn wrong_credentials_are_refused() {
     let nats = Nats::start(&["--user", "opof", "--pass", "s3cret"]);
-    let out = output(command(&[
-        "worker",
-        "--connect",
-        &nats.url(),
-        "--user",
-        "opof",
-        "--password",
-        "wrong",
-    ]));
+    let mut wrong = command(&["worker", "--connect", &nats.url(), "--user", "opof"]);
+    wrong.env("OPOF_BROKER_PASSWORD", "wrong");
+    let out = output(wrong);
     let line = one_error_line(&["worker"], out);
     assert!(line.contains("refused these credentials"), "{line}");
     // The right ones work, from the environment too.
@@ -371,6 +368,55 @@ fn wrong_credentials_are_refused() {
     assert!(probed.success, "{}", probed.stderr);
     let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
     assert_eq!(report["broker"]["calls"], 20);
+}
+
+#[test]
+fn a_password_stays_out_of_the_run_directory() {
+    let nats = Nats::start(&["--user", "opof", "--pass", "s3cret"]);
+    let mut worker = command(&[]);
+    worker.env("OPOF_BROKER_PASSWORD", "s3cret");
+    let _worker = Worker::start_with(worker, &nats.url(), 2, &["--user", "opof"]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let url = nats.url();
+    let mut args = train_args("RandomWalk2D[5]", "40", &out, Some(&url), "20", None);
+    args.extend_from_slice(&["--user", "opof", "--password", "s3cret"]);
+    let trained = output(command(&args));
+    assert!(trained.success, "{}", trained.stderr);
+    assert!(
+        trained.stderr.contains("visible to every user"),
+        "{}",
+        trained.stderr
+    );
+    for entry in walkdir(&out) {
+        let bytes = std::fs::read(&entry).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        assert!(
+            !text.contains("s3cret"),
+            "{} holds the password",
+            entry.display()
+        );
+    }
+    let config = json(&out.join("config.json"));
+    assert!(config["command"].to_string().contains("***"), "{config}");
+    // Resumed on the recorded broker, with the password from the environment.
+    let mut resumed = command(&["resume", arg(&out), "--recorded-broker", "--calls", "60"]);
+    resumed.env("OPOF_BROKER_PASSWORD", "s3cret");
+    let resumed = output(resumed);
+    assert!(resumed.success, "{}", resumed.stderr);
+    assert_eq!(json(&out.join("summary.json"))["calls"], 60);
+}
+
+/// Every file under `dir`.
+fn walkdir(dir: &Path) -> Vec<PathBuf> {
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap().flatten() {
+        match entry.path() {
+            p if p.is_dir() => files.extend(walkdir(&p)),
+            p => files.push(p),
+        }
+    }
+    files
 }
 
 #[test]

@@ -16,3 +16,4 @@ pub mod limits;
 pub mod plugins;
 pub mod progress;
 pub mod run;
+pub mod secrets;

@@ -105,7 +105,7 @@ impl Dispatcher {
     pub fn connect(settings: &BrokerSettings, run: &str, target: Target) -> Result<Arc<Self>> {
         let runtime = super::runtime("opof-broker")?;
         let link = Arc::new(Link::default());
-        let url = settings.url.clone();
+        let url = settings.shown_url();
         let events = {
             let link = link.clone();
             move |event: async_nats::Event| {
@@ -209,7 +209,7 @@ impl Dispatcher {
             self.ledger.clone(),
             self.settings.timeout,
         );
-        let url = self.settings.url.clone();
+        let url = self.settings.shown_url();
         let wanted = format!("{}@{}", self.target.plugin, self.target.version);
         self.runtime.spawn(async move {
             loop {
@@ -296,7 +296,7 @@ impl Dispatcher {
                 eprintln!(
                     "waiting up to {} s for workers with {plugin}@{version} on {}{why}",
                     self.settings.timeout.as_secs_f64(),
-                    self.settings.url
+                    self.settings.shown_url()
                 );
             }
             std::thread::sleep(Duration::from_millis(200));

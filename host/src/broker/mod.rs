@@ -71,6 +71,11 @@ pub const PASSWORD_VAR: &str = "OPOF_BROKER_PASSWORD";
 pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(120);
 
 impl BrokerSettings {
+    /// The URL as messages and `config.json` show it: without a password it may carry.
+    pub fn shown_url(&self) -> String {
+        crate::secrets::redact_url(&self.url)
+    }
+
     /// The connection options these settings ask for.
     async fn options(&self, name: &str) -> Result<async_nats::ConnectOptions> {
         let mut options = match &self.creds {
@@ -132,19 +137,19 @@ impl BrokerSettings {
                     Kind::Authentication | Kind::AuthorizationViolation => {
                         return Err(Error::new(format!(
                             "the broker at {} refused these credentials ({e}): check --creds, or --user and --password",
-                            self.url
+                            self.shown_url()
                         )))
                     }
                     Kind::Tls | Kind::ServerParse => {
                         return Err(Error::new(format!(
                             "cannot connect to the broker at {} ({e}): check the URL and --tls-ca",
-                            self.url
+                            self.shown_url()
                         )))
                     }
                     _ if started.elapsed() >= self.timeout => {
                         return Err(Error::new(format!(
                             "cannot reach the broker at {} within {} s ({e}): start nats-server with JetStream (-js) or check --broker",
-                            self.url,
+                            self.shown_url(),
                             self.timeout.as_secs_f64()
                         )))
                     }

@@ -95,7 +95,7 @@ pub fn serve(plugins: &Plugins, settings: WorkerSettings) -> Result<String> {
 }
 
 async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Result<String> {
-    let url = settings.broker.url.clone();
+    let url = settings.broker.shown_url();
     let client = settings
         .broker
         .connect(
@@ -180,7 +180,7 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
         "worker {name}: {} slot(s) for {} on {}",
         settings.slots,
         list.join(", "),
-        settings.broker.url
+        settings.broker.shown_url()
     );
     stop_signal().await;
     eprintln!("worker {name}: stopping after the calls it runs");

@@ -78,6 +78,12 @@ pub fn run(args: Vec<String>) -> Result<String> {
             "--domain and --algo before a command belong to it: write them after the command (opof-host train --domain D --algo A)",
         ));
     }
+    if crate::secrets::on_command_line(&args) {
+        eprintln!(
+            "warning: a password on the command line is visible to every user of this machine (ps): set {} instead",
+            crate::broker::PASSWORD_VAR
+        );
+    }
     let context = Context {
         registry: Registry::locate(cli.registry.as_deref()),
         plugin_dirs: cli.plugin_dirs,

@@ -32,7 +32,7 @@ impl PingArgs {
         let mut out = format!(
             "{} worker(s), {slots} slot(s) on {}\n",
             hellos.len(),
-            settings.url
+            settings.shown_url()
         );
         for hello in &hellos {
             let plugins: Vec<String> = (hello.plugins.iter())

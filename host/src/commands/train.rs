@@ -72,7 +72,7 @@ impl TrainArgs {
                 eval_every: self.eval_every,
                 time_limit_s: self.time_limit_s,
                 out: self.out,
-                command: context.argv.clone(),
+                command: crate::secrets::redact_argv(&context.argv),
                 isolate: self.isolate.into(),
                 broker: self.broker.settings()?,
             },
@@ -93,6 +93,15 @@ pub struct ResumeArgs {
     /// limit, if it has one].
     #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
+    /// For a brokered run: the broker to connect to. A run directory may come from
+    /// anyone and name any server, so the broker in its config.json is used only with
+    /// this flag or --recorded-broker.
+    #[arg(long, value_name = "URL")]
+    pub broker: Option<String>,
+    /// For a brokered run: connect to the broker (URL, user, credentials file)
+    /// recorded in the run's config.json.
+    #[arg(long, conflicts_with = "broker")]
+    pub recorded_broker: bool,
     /// For a brokered run: the broker's password, if it has one [default:
     /// OPOF_BROKER_PASSWORD].
     #[arg(long)]
@@ -105,6 +114,11 @@ impl ResumeArgs {
         let extension = Extension {
             calls: self.calls,
             time_limit_s: self.time_limit_s,
+            broker: match (self.broker, self.recorded_broker) {
+                (Some(url), _) => BrokerConsent::Url(url),
+                (None, true) => BrokerConsent::Recorded,
+                (None, false) => BrokerConsent::None,
+            },
             password: self.password,
         };
         resume(&context.plugins(), &self.dir, extension, context.quiet)
@@ -144,7 +158,7 @@ pub fn train(plugins: &Plugins, args: NewRun<'_>, quiet: bool) -> Result<String>
         super::open_algorithm(plugins, args.algorithm, domain.as_ref(), args.seed)?;
     let broker = match &args.broker {
         Some(settings) => Some(RunBroker {
-            url: settings.url.clone(),
+            url: settings.shown_url(),
             run: super::new_run_id(),
             plugin: super::plugin_name(&domain_library)?,
             creds: settings.creds.clone(),
@@ -215,8 +229,59 @@ pub struct Extension {
     pub calls: Option<u64>,
     /// Total wall-clock seconds over every session of the run.
     pub time_limit_s: Option<f64>,
+    /// Which broker the user agrees to connect to (`resume --broker`,
+    /// `--recorded-broker`).
+    pub broker: BrokerConsent,
     /// A brokered run's password (`resume --password`).
     pub password: Option<String>,
+}
+
+/// The user's word on a resumed run's broker: a run directory is a file anyone may
+/// hand over, and connecting to the server it names sends that server the user's
+/// credentials.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub enum BrokerConsent {
+    /// Not given: a brokered run does not resume.
+    #[default]
+    None,
+    /// `--broker URL`: this server, whatever the run recorded.
+    Url(String),
+    /// `--recorded-broker`: the server, user and credentials file of `config.json`.
+    Recorded,
+}
+
+impl BrokerConsent {
+    /// Applies the user's word to the run's recorded broker: the URL to use, written
+    /// back to the config, or an error saying what to give.
+    fn apply(&self, run: &RunDir, config: &mut RunConfig) -> Result<()> {
+        match (self, &mut config.broker) {
+            (BrokerConsent::None, None) | (BrokerConsent::Recorded, None) => Ok(()),
+            (BrokerConsent::Url(url), None) => Err(Error::new(format!(
+                "the run in {} calls its planners locally, not on a broker: resume it without --broker {url}",
+                run.path().display()
+            ))),
+            (BrokerConsent::None, Some(broker)) => Err(Error::new(format!(
+                "the run in {} used the broker at {}{}: give --broker URL to connect to a broker you trust, or --recorded-broker to use the recorded one",
+                run.path().display(),
+                broker.url,
+                broker.user.as_ref().map(|u| format!(" as user {u}")).unwrap_or_default(),
+            ))),
+            (BrokerConsent::Recorded, Some(_)) => Ok(()),
+            (BrokerConsent::Url(url), Some(broker)) => {
+                broker.url = crate::secrets::redact_url(url);
+                run.write_config(config)?;
+                Ok(())
+            }
+        }
+    }
+
+    /// The URL to connect to: the one given, with its password if it has one.
+    fn url(&self, recorded: &str) -> String {
+        match self {
+            BrokerConsent::Url(url) => url.clone(),
+            _ => recorded.to_string(),
+        }
+    }
 }
 
 /// Continues the run in `dir` from its newest checkpoint, to the budget of `extension`
@@ -226,6 +291,7 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
     let run = RunDir::open(dir)?;
     let _lock = run.lock()?;
     let mut config = run.read_config()?;
+    extension.broker.apply(&run, &mut config)?;
     if let Some(limit) = extension.time_limit_s {
         config.time_limit_s = Some(limit);
         run.write_config(&config)?;
@@ -243,7 +309,7 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
         } = open_run(plugins, &config)?;
         config.versions = versions;
         run.write_config(&config)?;
-        let placement = placement(&config, extension.password.clone())?;
+        let placement = placement(&config, &extension)?;
         return execute(
             &run,
             &config,
@@ -274,7 +340,7 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
         config.calls = calls;
         run.write_config(&config)?;
     }
-    let placement = placement(&config, extension.password)?;
+    let placement = placement(&config, &extension)?;
     execute(
         &run,
         &config,
@@ -288,12 +354,12 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
 
 /// The planners a run's config asks for: local, isolated, or on its broker (whose
 /// earlier session's calls are cleared, to be issued again).
-fn placement(config: &RunConfig, password: Option<String>) -> Result<super::Placement> {
+fn placement(config: &RunConfig, extension: &Extension) -> Result<super::Placement> {
     let settings = config.broker.as_ref().map(|b| BrokerSettings {
-        url: b.url.clone(),
+        url: extension.broker.url(&b.url),
         creds: b.creds.clone(),
         user: b.user.clone(),
-        password,
+        password: extension.password.clone(),
         tls_ca: b.tls_ca.clone(),
         timeout: std::time::Duration::from_secs_f64(b.timeout_s),
     });

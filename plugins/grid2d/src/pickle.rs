@@ -58,7 +58,7 @@ struct Tuple {
 
 impl Tuple {
     /// The tuple of `items`, refused if it would nest deeper than [`MAX_DEPTH`].
-    fn new(items: Vec<Value>) -> Result<Value> {
+    fn value(items: Vec<Value>) -> Result<Value> {
         let inner = items.iter().map(Value::depth).max().unwrap_or(0);
         if inner >= MAX_DEPTH {
             bail!("it nests tuples more than {MAX_DEPTH} deep");
@@ -199,10 +199,10 @@ fn run(bytes: &[u8]) -> Result<Value> {
             0x88 => stack.push(Value::Bool(true)),
             0x89 => stack.push(Value::Bool(false)),
             b'(' => stack.push(Value::Mark),
-            b')' => stack.push(Tuple::new(Vec::new())?),
+            b')' => stack.push(Tuple::value(Vec::new())?),
             b't' => {
                 let items = since_mark(&mut stack)?;
-                stack.push(Tuple::new(items)?);
+                stack.push(Tuple::value(items)?);
             }
             0x85..=0x87 => {
                 // TUPLE1, TUPLE2, TUPLE3
@@ -210,7 +210,7 @@ fn run(bytes: &[u8]) -> Result<Value> {
                 let mut items: Vec<Value> =
                     (0..n).map(|_| pop(&mut stack)).collect::<Result<_>>()?;
                 items.reverse();
-                stack.push(Tuple::new(items)?);
+                stack.push(Tuple::value(items)?);
             }
             0x94 => {
                 // MEMOIZE
@@ -495,12 +495,12 @@ mod tests {
     fn an_array_whose_shape_overflows_is_refused() {
         let state = [
             Value::Int(1),
-            Tuple::new(vec![Value::Int(i64::MAX), Value::Int(4)]).unwrap(),
+            Tuple::value(vec![Value::Int(i64::MAX), Value::Int(4)]).unwrap(),
             Value::Dtype("i1".into(), '|'),
             Value::Bool(false),
             Value::Bytes(Rc::from(&[0u8; 4][..])),
         ];
-        let message = build(Value::EmptyArray, Tuple::new(state.to_vec()).unwrap())
+        let message = build(Value::EmptyArray, Tuple::value(state.to_vec()).unwrap())
             .unwrap_err()
             .to_string();
         assert!(message.contains("overflows"), "{message}");

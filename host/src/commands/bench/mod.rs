@@ -314,7 +314,7 @@ fn bench_seed(
     let extension = || super::train::Extension {
         calls: Some(calls),
         time_limit_s: args.time_limit_s,
-        password: None,
+        ..Default::default()
     };
     let result = match done {
         Ok(summary) if is_done(&summary, calls, args.time_limit_s) => Ok(()),
