@@ -66,11 +66,64 @@ fn the_python_walk_trains_by_name_with_random_search_and_gc() {
             evals.iter().all(|v| (-1.0..0.0).contains(v)),
             "{algo}: {evals:?}"
         );
-        // The run's generator evaluates again, through the same Python planners.
-        let report = ok(&["eval", arg(&dir), "--json"]).stdout;
+        // The run's generator evaluates again, through the same Python planners, once
+        // the user names the Python code that the run directory records.
+        let line = fails(&["eval", arg(&dir), "--json"]);
+        assert!(
+            line.contains("runs the Python code random_walk:RandomWalk2D"),
+            "{line}"
+        );
+        let report = ok(&["eval", arg(&dir), "--domain", WALK, "--json"]).stdout;
         let report: serde_json::Value = serde_json::from_str(&report).unwrap();
         assert_eq!(report["problems"], 50, "{algo}");
     }
+}
+
+#[test]
+fn code_that_a_folder_or_a_run_directory_plants_does_not_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let marker = tmp.path().join("planted-code-ran");
+    let planted = format!("open({:?}, 'w').close()\n", marker.to_str().unwrap());
+    // A numpy.py in the current folder: the workers' NumPy is the installed one.
+    std::fs::write(tmp.path().join("numpy.py"), &planted).unwrap();
+    let mut probe = command(&["probe", "--domain", WALK, "--calls", "20"]);
+    probe.current_dir(tmp.path());
+    let probed = output(probe);
+    assert!(probed.success, "{}", probed.stderr);
+    assert!(!marker.exists(), "the current folder's numpy.py ran");
+    // A run directory whose config names a module next to it: resume refuses it until
+    // the user names the domain.
+    let dir = tmp.path().join("run");
+    ok(&[
+        "train",
+        "--domain",
+        WALK,
+        "--algo",
+        "random",
+        "--calls",
+        "40",
+        "--eval-every",
+        "20",
+        "--workers",
+        "1",
+        "--out",
+        arg(&dir),
+    ]);
+    let config = dir.join("config.json");
+    let text = std::fs::read_to_string(&config).unwrap();
+    std::fs::write(
+        &config,
+        text.replace("random_walk:RandomWalk2D", "evilmod:Evil"),
+    )
+    .unwrap();
+    std::fs::write(dir.join("evilmod.py"), &planted).unwrap();
+    // Without checkpoints, resume starts the run again from its config.
+    std::fs::remove_dir_all(dir.join("checkpoints")).unwrap();
+    let mut resume = command(&["resume", arg(&dir), "--calls", "60"]);
+    resume.current_dir(&dir);
+    let line = one_error_line(&["resume"], output(resume));
+    assert!(line.contains("runs the Python code evilmod:Evil"), "{line}");
+    assert!(!marker.exists(), "the run directory's module ran");
 }
 
 /// `count` RandomWalk2D instances of size 5 with 2 obstacles, in the Rust plugin's JSON

@@ -34,12 +34,20 @@ impl Generator {
     /// Restores the generator of a run directory (its newest checkpoint) or of a
     /// checkpoint file. Its algorithm plugin is looked up in `plugin_dirs`, then
     /// `OPOF_PLUGIN_PATH` and the plugin registry, as `opof-host` looks them up.
+    /// A generator trained on a Python domain (`py[MODULE:CLASS, ...]`) needs that
+    /// domain named in `domain`: a run directory may come from anyone, and its domain
+    /// is code that would run.
     #[staticmethod]
-    #[pyo3(signature = (path, plugin_dirs = None))]
-    fn load(path: PathBuf, plugin_dirs: Option<Vec<PathBuf>>) -> PyResult<Self> {
+    #[pyo3(signature = (path, plugin_dirs = None, domain = None))]
+    fn load(
+        path: PathBuf,
+        plugin_dirs: Option<Vec<PathBuf>>,
+        domain: Option<String>,
+    ) -> PyResult<Self> {
         let registry = Registry::locate(None);
         let dirs = search_dirs(&plugin_dirs.unwrap_or_default(), registry.as_ref());
-        let plugins = Plugins::discover(&dirs, registry);
+        let mut plugins = Plugins::discover(&dirs, registry);
+        plugins.trust(domain.as_deref());
         let inner = TrainedGenerator::load(&plugins, &path)
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         Ok(Generator {

@@ -35,8 +35,10 @@ pub struct EvalArgs {
     /// A checkpoint file, instead of a run directory.
     #[arg(long, value_name = "FILE", conflicts_with = "dir")]
     pub checkpoint: Option<PathBuf>,
-    /// The domain to evaluate on [default: the checkpoint's].
-    #[arg(long, requires = "checkpoint")]
+    /// The domain to evaluate on [default: the checkpoint's; a recorded domain that runs
+    /// code the file names, a Python domain py[MODULE:CLASS, ...], is opened only when
+    /// named here].
+    #[arg(long)]
     pub domain: Option<String>,
     /// The algorithm's spec to evaluate with [default: the checkpoint's]: the same
     /// algorithm, with arguments that do not change its saved state (gc's draw=mean).
@@ -57,13 +59,13 @@ impl EvalArgs {
     pub fn run(self, context: &Context) -> Result<String> {
         let newest;
         let source = match (&self.dir, &self.checkpoint, &self.algo) {
-            (Some(dir), _, None) => Source::Run(dir),
-            (Some(dir), _, Some(algo)) => {
+            (Some(dir), _, None) if self.domain.is_none() => Source::Run(dir),
+            (Some(dir), _, algo) => {
                 newest = RunDir::open(dir)?.newest_checkpoint()?;
                 Source::Checkpoint {
                     file: &newest,
-                    domain: None,
-                    algorithm: Some(algo),
+                    domain: self.domain.as_deref(),
+                    algorithm: algo.as_deref(),
                 }
             }
             (None, Some(file), algo) => Source::Checkpoint {

@@ -93,6 +93,10 @@ pub struct ResumeArgs {
     /// limit, if it has one].
     #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
+    /// The run's domain, as recorded: needed to resume a run whose domain runs code
+    /// that its run directory names (a Python domain, py[MODULE:CLASS, ...]).
+    #[arg(long)]
+    pub domain: Option<String>,
     /// For a brokered run: the broker to connect to. A run directory may come from
     /// anyone and name any server, so the broker in its config.json is used only with
     /// this flag or --recorded-broker.
@@ -121,7 +125,9 @@ impl ResumeArgs {
             },
             password: self.password,
         };
-        resume(&context.plugins(), &self.dir, extension, context.quiet)
+        let mut plugins = context.plugins();
+        plugins.trust(self.domain.as_deref());
+        resume(&plugins, &self.dir, extension, context.quiet)
     }
 }
 

@@ -35,6 +35,9 @@ pub struct Plugins {
     pub damaged: Vec<String>,
     /// The registry searched, which also resolves pinned versions.
     pub registry: Option<Registry>,
+    /// Domain specs the user typed: a recorded spec that names code to run opens
+    /// only if one of these names the same code ([`super::trust`]).
+    pub trusted: Vec<Spec>,
 }
 
 /// What a library provides of one interface.
@@ -113,6 +116,7 @@ impl Plugins {
             skipped: Vec::new(),
             damaged: Vec::new(),
             registry,
+            trusted: Vec::new(),
         };
         for dir in dirs {
             let Ok(entries) = std::fs::read_dir(dir) else {
@@ -216,9 +220,12 @@ impl Plugins {
     /// looked up in the plugins found. The spec is only ever a spec, never a library
     /// path.
     pub fn reopen(&self, kind: Kind, library: Option<&Path>, spec: &str) -> Result<Resolved> {
-        let name = Spec::parse(spec)
-            .map_err(|e| Error::new(format!("the recorded {} is not a spec: {e}", kind.word())))?
-            .name;
+        let parsed = Spec::parse(spec)
+            .map_err(|e| Error::new(format!("the recorded {} is not a spec: {e}", kind.word())))?;
+        if kind == Kind::Domain {
+            super::trust::check_recorded(spec, &parsed, &self.trusted)?;
+        }
+        let name = parsed.name;
         let resolved = |library: &PluginLibrary| Resolved {
             library: library.clone(),
             spec: spec.to_string(),
@@ -244,6 +251,18 @@ impl Plugins {
                 )),
                 None => self.unknown(kind, &name),
             }),
+        }
+    }
+
+    /// Trusts the code that the domain `arguments` (as the user typed them:
+    /// `Name[args]` or `path:Name[args]`) name, where a recorded spec names it too.
+    pub fn trust<'a>(&mut self, arguments: impl IntoIterator<Item = &'a str>) {
+        for argument in arguments {
+            if let Ok(resolved) = self.resolve(Kind::Domain, argument) {
+                if let Ok(spec) = Spec::parse(&resolved.spec) {
+                    self.trusted.push(spec);
+                }
+            }
         }
     }
 

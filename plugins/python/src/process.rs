@@ -22,6 +22,21 @@ pub fn interpreter() -> PathBuf {
         .map_or_else(|| PathBuf::from("python3"), PathBuf::from)
 }
 
+/// What the isolated interpreter runs first. `-I` keeps the current folder from the
+/// front of `sys.path` (where a `numpy.py` in a handed folder would shadow NumPy) and
+/// ignores `PYTHON*` variables; this puts back what the user configured, explicitly:
+/// the bundled package and `PYTHONPATH`'s folders (`argv[1]`) in front, the user's
+/// site-packages outside a virtual environment, and the current folder last, so that
+/// a domain module there still imports but shadows nothing installed.
+const BOOTSTRAP: &str = "import os, runpy, site, sys
+sys.path[:0] = [p for p in sys.argv[1].split(os.pathsep) if p]
+if sys.prefix == sys.base_prefix and os.path.isdir(site.getusersitepackages()):
+    site.addsitedir(site.getusersitepackages())
+sys.path.append(os.getcwd())
+del sys.argv[1:]
+runpy.run_module('opof_rs._worker', run_name='__main__', alter_sys=True)
+";
+
 /// A running worker.
 pub struct PythonProcess {
     child: Child,
@@ -34,7 +49,8 @@ pub struct PythonProcess {
 }
 
 impl PythonProcess {
-    /// Starts `python -m opof_rs._worker`.
+    /// Starts the worker module `opof_rs._worker` in an isolated interpreter
+    /// ([`BOOTSTRAP`]).
     pub fn start() -> Result<Self> {
         let python = interpreter();
         let package = package::bundled()?;
@@ -45,8 +61,8 @@ impl PythonProcess {
         }
         let mut command = Command::new(&python);
         command
-            .args(["-m", "opof_rs._worker"])
-            .env("PYTHONPATH", path)
+            .args(["-I", "-c", BOOTSTRAP])
+            .arg(path)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped());

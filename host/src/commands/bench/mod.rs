@@ -110,7 +110,10 @@ impl BenchArgs {
         if self.quick {
             self.scale = QUICK_SCALE;
         }
-        run(&context.plugins(), self, context.quiet)
+        let mut plugins = context.plugins();
+        // The bench resumes its own runs: their domains are the ones typed here.
+        plugins.trust(self.domains.iter().map(String::as_str));
+        run(&plugins, self, context.quiet)
     }
 }
 
