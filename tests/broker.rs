@@ -370,6 +370,65 @@ fn wrong_credentials_are_refused() {
     assert_eq!(report["broker"]["calls"], 20);
 }
 
+/// Publishes `payload` on `subject` of the server at `url` and waits for the server
+/// to store it.
+fn publish(url: &str, subject: String, payload: Vec<u8>) {
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    runtime.block_on(async {
+        let client = async_nats::connect(url).await.unwrap();
+        let js = async_nats::jetstream::new(client);
+        js.publish(subject, payload.into())
+            .await
+            .unwrap()
+            .await
+            .unwrap();
+    });
+}
+
+#[test]
+fn a_malformed_call_is_dropped_and_the_worker_serves_on_and_stops_on_sigterm() {
+    let nats = Nats::start(&[]);
+    let mut worker = Worker::start(&nats.url(), 1, &[]);
+    let listed: serde_json::Value = serde_json::from_str(&ok(&["list", "--json"])).unwrap();
+    let grid = (listed["domains"].as_array().unwrap().iter())
+        .find(|d| d["name"] == "RandomWalk2D")
+        .expect("the grid plugin");
+    let (plugin, version) = (
+        grid["plugin"].as_str().unwrap(),
+        grid["version"].as_str().unwrap(),
+    );
+    // A call whose run id is empty: its result would go to "opof.result.".
+    let call = serde_json::json!({
+        "call": "", "run": "", "plugin": plugin, "version": version,
+        "domain": "RandomWalk2D[5]",
+        "request": {"Plan": {"problem": {"id": 0, "features": [], "payload": ""},
+                             "parameters": [], "seed": 0}},
+    });
+    let subject = opof_host::broker::call_subject(plugin, version, "x");
+    publish(&nats.url(), subject, serde_json::to_vec(&call).unwrap());
+    worker.wait_for("dropped a call whose run id");
+    let probed = output(command(&[
+        "probe",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--calls",
+        "20",
+        "--broker",
+        &nats.url(),
+        "--broker-timeout",
+        "20",
+        "--json",
+    ]));
+    assert!(probed.success, "{}", probed.stderr);
+    assert!(
+        worker.terminate(Duration::from_secs(15)),
+        "the worker ignored SIGTERM"
+    );
+}
+
 #[test]
 fn a_password_stays_out_of_the_run_directory() {
     let nats = Nats::start(&["--user", "opof", "--pass", "s3cret"]);

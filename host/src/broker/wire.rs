@@ -30,6 +30,49 @@ pub struct CallMessage {
     pub request: Request,
 }
 
+/// The longest call id read (a run id, a session and a number take about 40 bytes).
+pub const MAX_CALL_ID: usize = 128;
+
+impl CallMessage {
+    /// Refuses a call whose ids could not be used as they are: the run becomes a
+    /// subject token (`opof.result.<run>`) and the call id a message-id header, so the
+    /// run must be one non-empty token of letters, digits, `-` and `_`, and the call id
+    /// `<run>.` followed by such tokens, at most [`MAX_CALL_ID`] bytes; the call must
+    /// have come on its run's subject (`subject` ends with `.<run>`).
+    pub fn check(&self, subject: &str) -> Result<(), String> {
+        let is_token = |t: &str| {
+            !t.is_empty()
+                && t.bytes()
+                    .all(|b| b.is_ascii_alphanumeric() || b == b'-' || b == b'_')
+        };
+        if !is_token(&self.run) {
+            return Err(format!(
+                "a call whose run id {:?} is not one subject token",
+                self.run
+            ));
+        }
+        let rest = self
+            .call
+            .strip_prefix(&self.run)
+            .and_then(|r| r.strip_prefix('.'));
+        let well_formed =
+            self.call.len() <= MAX_CALL_ID && rest.is_some_and(|r| r.split('.').all(is_token));
+        if !well_formed {
+            return Err(format!(
+                "a call whose id {:?} is not <run>.<session>.<n> of its run",
+                self.call.chars().take(MAX_CALL_ID).collect::<String>()
+            ));
+        }
+        if !subject
+            .strip_suffix(&self.run)
+            .is_some_and(|s| s.ends_with('.'))
+        {
+            return Err(format!("a call of run {} published on {subject}", self.run));
+        }
+        Ok(())
+    }
+}
+
 /// A call's outcome, from a worker to the host.
 #[derive(Debug, Serialize, Deserialize)]
 pub struct ResultMessage {
@@ -70,4 +113,51 @@ pub fn decode<T: serde::de::DeserializeOwned>(payload: &[u8]) -> Result<T, Strin
         ));
     }
     serde_json::from_slice(payload).map_err(|e| format!("an unreadable message ({e})"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use opof_sdk::{Parameters, Problem};
+
+    fn call(run: &str, id: &str) -> CallMessage {
+        CallMessage {
+            call: id.to_string(),
+            run: run.to_string(),
+            plugin: "opof-fixture".to_string(),
+            version: "0.1.0".to_string(),
+            domain: "Bowl".to_string(),
+            timeout_s: None,
+            request: Request::Plan {
+                problem: Problem {
+                    id: 0,
+                    features: Vec::new(),
+                    payload: Vec::new(),
+                },
+                parameters: Parameters(Vec::new()),
+                seed: 0,
+            },
+        }
+    }
+
+    #[test]
+    fn ids_that_would_break_a_subject_or_a_header_are_refused() {
+        let subject = "opof.call.opof-fixture.0_1_0.r1";
+        assert!(call("r1", "r1.s0.17").check(subject).is_ok());
+        for (run, id) in [
+            ("", "r1.s0.17"),
+            ("r.1", "r.1.s0.17"),
+            ("r*", "r*.s0.1"),
+            ("r1", "r1.s0.1\r\nX-Evil: 1"),
+            ("r1", "r1"),
+            ("r1", "r1..1"),
+            ("r1", "r2.s0.1"),
+            ("r1", &format!("r1.{}", "9".repeat(200))),
+            ("r 1", "r 1.s.1"),
+        ] {
+            assert!(call(run, id).check(subject).is_err(), "{run:?} {id:?}");
+        }
+        let message = call("r2", "r2.s0.1").check(subject).unwrap_err();
+        assert!(message.contains("published on"), "{message}");
+    }
 }

@@ -183,8 +183,15 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
         settings.broker.shown_url()
     );
     stop_signal().await;
-    eprintln!("worker {name}: stopping after the calls it runs");
+    eprintln!(
+        "worker {name}: stopping after the calls it runs (a second SIGINT or SIGTERM stops at once)"
+    );
     stopping.store(true, Ordering::SeqCst);
+    tokio::spawn(async {
+        stop_signal().await;
+        // The calls in flight are not acknowledged: the server delivers them again.
+        std::process::exit(130);
+    });
     for slot in slots {
         let _ = slot.await;
     }
@@ -222,6 +229,9 @@ struct Shared {
     stopping: Arc<AtomicBool>,
     done: Arc<AtomicU64>,
 }
+
+/// How long a stopping worker keeps trying to store a result.
+const STOPPING_PATIENCE: Duration = Duration::from_secs(5);
 
 /// How long one pull request for a call waits at the server.
 const PULL_EXPIRY: Duration = Duration::from_secs(1);
@@ -340,7 +350,9 @@ impl Planners {
 
 /// Runs one call and publishes its result; returns the slot's planners.
 async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Planners) -> Planners {
-    let call: CallMessage = match decode(&message.payload) {
+    let call = decode::<CallMessage>(&message.payload)
+        .and_then(|call| call.check(message.subject.as_str()).map(|()| call));
+    let call = match call {
         Ok(call) => call,
         Err(why) => {
             // Not a call of this protocol: nothing to answer, and no use delivering it again.
@@ -435,7 +447,13 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
         payload = encode(&result);
     }
     // Stored by the server before the call is acknowledged; the call id makes a
-    // result published twice one result.
+    // result published twice one result. Tried for one lease (a few seconds once the
+    // worker is stopping); then the call is left to be delivered again.
+    let started = Instant::now();
+    let patience = |stopping: bool| match stopping {
+        true => shared.settings.lease.min(STOPPING_PATIENCE),
+        false => shared.settings.lease,
+    };
     loop {
         let published = shared
             .js
@@ -450,6 +468,16 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             if ack.await.is_ok() {
                 break;
             }
+        }
+        if started.elapsed() >= patience(shared.stopping.load(Ordering::SeqCst)) {
+            eprintln!(
+                "worker {}: the broker did not store the result of call {} within {} s: the call goes back to be delivered again",
+                shared.name,
+                call.call,
+                started.elapsed().as_secs()
+            );
+            let _ = message.ack_with(AckKind::Nak(None)).await;
+            return planners;
         }
         tokio::time::sleep(Duration::from_millis(200)).await;
     }
