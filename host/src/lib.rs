@@ -17,3 +17,4 @@ pub mod plugins;
 pub mod progress;
 pub mod run;
 pub mod secrets;
+pub mod terminal;

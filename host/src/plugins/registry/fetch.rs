@@ -11,7 +11,13 @@ use std::{
 
 use opof_sdk::{Error, Result};
 
-use super::package::sha256_hex;
+use sha2::{Digest, Sha256};
+
+use super::package::hex;
+
+/// The largest package downloaded: an index that announces more is refused before
+/// anything is fetched.
+pub const MAX_PACKAGE_BYTES: u64 = 1 << 30;
 
 /// The environment variable naming the download cache.
 pub const CACHE_VAR: &str = "OPOF_CACHE";
@@ -35,6 +41,44 @@ pub struct Expected<'a> {
     pub sha256: &'a str,
 }
 
+impl Expected<'_> {
+    /// Refuses what an index could use against the cache or the disk: a SHA-256 that
+    /// is not 64 lowercase hex digits (it names the cached file), a size beyond
+    /// [`MAX_PACKAGE_BYTES`], a file that is not a plain relative path below the index.
+    pub fn check(&self) -> Result<()> {
+        let shown = |text: &str| format!("{:?}", text.chars().take(80).collect::<String>());
+        let is_hex = self.sha256.len() == 64
+            && (self.sha256.bytes()).all(|b| b.is_ascii_digit() || (b'a'..=b'f').contains(&b));
+        if !is_hex {
+            return Err(Error::new(format!(
+                "the index gives {} the SHA-256 {}, not 64 lowercase hex digits: the index is damaged, so nothing was installed",
+                shown(self.file),
+                shown(self.sha256)
+            )));
+        }
+        if self.size > MAX_PACKAGE_BYTES {
+            return Err(Error::new(format!(
+                "the index says {} has {} bytes, more than the {} MiB a package may have: nothing was installed",
+                shown(self.file),
+                self.size,
+                MAX_PACKAGE_BYTES >> 20
+            )));
+        }
+        let plain = !self.file.is_empty()
+            && !self.file.starts_with('/')
+            && !self.file.contains(['\\', '?', '#'])
+            && self.file.chars().all(|c| !c.is_control())
+            && (self.file.split('/')).all(|part| !matches!(part, "" | "." | ".."));
+        if !plain {
+            return Err(Error::new(format!(
+                "the index names the package file {}, not a path below the index: nothing was installed",
+                shown(self.file)
+            )));
+        }
+        Ok(())
+    }
+}
+
 /// The download cache: `OPOF_CACHE`, else `opof-rs/packages` in the user's cache
 /// directory, else `fallback`.
 pub fn cache_dir(fallback: &Path) -> PathBuf {
@@ -46,9 +90,10 @@ pub fn cache_dir(fallback: &Path) -> PathBuf {
     }
 }
 
-/// The HTTP client: rustls with Mozilla's roots, generous timeouts for large
-/// packages, statuses left to the caller.
-fn agent() -> ureq::Agent {
+/// The HTTP client for `url`: rustls with Mozilla's roots, generous timeouts for
+/// large packages, statuses left to the caller; for an `https://` URL, no redirect to
+/// plain HTTP.
+fn agent(url: &str) -> ureq::Agent {
     use ureq::tls::{TlsConfig, TlsProvider};
     // ring, as for the NATS client: rustls deprecates it for lacking post-quantum key
     // exchange, but its alternative (aws-lc-rs) needs cmake and a C build on every
@@ -66,6 +111,7 @@ fn agent() -> ureq::Agent {
         .timeout_recv_response(Some(Duration::from_secs(60)))
         .timeout_recv_body(Some(Duration::from_secs(3600)))
         .http_status_as_error(false)
+        .https_only(url.starts_with("https://"))
         .build()
         .new_agent()
 }
@@ -100,7 +146,7 @@ impl Location {
         let mut bytes = Vec::new();
         match self {
             Location::Http(_) => {
-                let mut response = agent()
+                let mut response = agent(&shown)
                     .get(&shown)
                     .call()
                     .map_err(|e| unreachable(&shown, &e.to_string()))?;
@@ -145,6 +191,7 @@ impl Location {
     /// that does not match is deleted, and nothing else is left behind but a partial
     /// download to resume.
     pub fn download(&self, expected: &Expected, cache: &Path, quiet: bool) -> Result<PathBuf> {
+        expected.check()?;
         let shown = self.show(expected.file);
         std::fs::create_dir_all(cache)
             .map_err(|e| Error::new(format!("cannot create {}: {e}", cache.display())))?;
@@ -158,10 +205,8 @@ impl Location {
         let part = cache.join(format!("{}.part", expected.sha256));
         match self {
             Location::Http(_) => self.fetch_http(&shown, expected, &part, quiet)?,
-            Location::Dir(dir) => {
-                std::fs::copy(dir.join(expected.file), &part)
-                    .map_err(|e| Error::new(format!("cannot copy {shown}: {e}")))?;
-            }
+            Location::Dir(dir) => copy_at_most(&dir.join(expected.file), &part, expected.size)
+                .map_err(|e| Error::new(format!("cannot copy {shown}: {e}")))?,
         }
         let size = std::fs::metadata(&part).map(|m| m.len()).unwrap_or(0);
         let actual = file_sha256(&part)?;
@@ -185,7 +230,7 @@ impl Location {
             let _ = std::fs::remove_file(part);
             have = 0;
         }
-        let mut request = agent().get(url);
+        let mut request = agent(url).get(url);
         if have > 0 {
             request = request.header("Range", format!("bytes={have}-"));
         }
@@ -262,11 +307,30 @@ impl Location {
     }
 }
 
-/// The SHA-256 of a file, in lowercase hex.
+/// Copies the first `size + 1` bytes of `from` to `to`: one more than a package
+/// announces tells a longer file, and nothing beyond it is read.
+fn copy_at_most(from: &Path, to: &Path, size: u64) -> std::io::Result<()> {
+    let mut source = std::fs::File::open(from)?.take(size + 1);
+    let mut target = std::fs::File::create(to)?;
+    std::io::copy(&mut source, &mut target)?;
+    target.flush()
+}
+
+/// The SHA-256 of a file, in lowercase hex, read in blocks.
 fn file_sha256(path: &Path) -> Result<String> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| Error::new(format!("cannot read {}: {e}", path.display())))?;
-    Ok(sha256_hex(&bytes))
+    let cannot = |e: std::io::Error| Error::new(format!("cannot read {}: {e}", path.display()));
+    let mut file = std::fs::File::open(path).map_err(cannot)?;
+    let mut hasher = Sha256::new();
+    let mut buffer = vec![0u8; 64 << 10];
+    loop {
+        match file.read(&mut buffer) {
+            Ok(0) => break,
+            Ok(n) => hasher.update(&buffer[..n]),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(cannot(e)),
+        }
+    }
+    Ok(hex(&hasher.finalize()))
 }
 
 fn flat(text: &str) -> String {
@@ -288,7 +352,18 @@ fn status_error(url: &str, status: u16) -> Error {
 
 #[cfg(test)]
 mod tests {
+    use super::super::package::sha256_hex;
     use super::*;
+
+    #[test]
+    fn an_https_index_is_never_followed_to_plain_http() {
+        assert!(agent("https://example.org/index.json")
+            .config()
+            .https_only());
+        assert!(!agent("http://localhost:8080/index.json")
+            .config()
+            .https_only());
+    }
 
     #[test]
     fn locations() {
@@ -308,6 +383,35 @@ mod tests {
             Location::parse("http://h:8080").show("index.json"),
             "http://h:8080/index.json"
         );
+    }
+
+    #[test]
+    fn an_index_entry_that_names_a_path_or_a_huge_size_is_refused_before_any_download() {
+        let sha = sha256_hex(b"x");
+        let entry = |file, size, sha256| Expected { file, size, sha256 };
+        assert!(entry("packages/a.tar.gz", 1, &sha).check().is_ok());
+        for (bad, why) in [
+            (
+                entry("packages/a.tar.gz", 1, "../victim/important"),
+                "64 lowercase hex",
+            ),
+            (
+                entry("packages/a.tar.gz", 1, &sha.to_uppercase()),
+                "64 lowercase hex",
+            ),
+            (
+                entry("packages/a.tar.gz", MAX_PACKAGE_BYTES + 1, &sha),
+                "MiB a package",
+            ),
+            (entry("../outside.tar.gz", 1, &sha), "not a path below"),
+            (entry("/etc/passwd", 1, &sha), "not a path below"),
+            (entry("packages//a", 1, &sha), "not a path below"),
+            (entry("a\u{1b}[2J", 1, &sha), "not a path below"),
+        ] {
+            let message = bad.check().unwrap_err().to_string();
+            assert!(message.contains(why), "{message}");
+            assert!(!message.contains('\u{1b}'), "{message}");
+        }
     }
 
     #[test]
@@ -333,7 +437,7 @@ mod tests {
         let cached = location.download(&good, &cache, true).unwrap();
         assert_eq!(std::fs::read(&cached).unwrap(), b"package bytes");
         let lying = Expected {
-            sha256: "00",
+            sha256: &sha256_hex(b"other bytes"),
             ..good
         };
         let message = location
@@ -342,6 +446,19 @@ mod tests {
             .to_string();
         assert!(message.contains("nothing was installed"), "{message}");
         assert_eq!(std::fs::read_dir(&cache).unwrap().count(), 1);
+        // A file longer than announced is read one byte past its size, no further.
+        std::fs::write(index.join("packages/b.tar.gz"), vec![7u8; 1 << 20]).unwrap();
+        let first_ten = sha256_hex(&[7u8; 10]);
+        let short = Expected {
+            file: "packages/b.tar.gz",
+            size: 10,
+            sha256: &first_ten,
+        };
+        let message = location
+            .download(&short, &cache, true)
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("has 11 bytes"), "{message}");
         let gone = Location::Dir(dir.path().join("nowhere"));
         let message = gone.read("index.json", 10).unwrap_err().to_string();
         assert!(message.contains("does not exist"), "{message}");
