@@ -13,6 +13,7 @@ use std::{
     time::{Duration, Instant},
 };
 
+use futures_util::StreamExt;
 use support::{
     arg,
     broker::{Nats, Worker},
@@ -402,7 +403,7 @@ fn a_malformed_call_is_dropped_and_the_worker_serves_on_and_stops_on_sigterm() {
     );
     // A call whose run id is empty: its result would go to "opof.result.".
     let call = serde_json::json!({
-        "call": "", "run": "", "plugin": plugin, "version": version,
+        "call": "", "token": "00", "run": "", "plugin": plugin, "version": version,
         "domain": "RandomWalk2D[5]",
         "request": {"Plan": {"problem": {"id": 0, "features": [], "payload": ""},
                              "parameters": [], "seed": 0}},
@@ -427,6 +428,100 @@ fn a_malformed_call_is_dropped_and_the_worker_serves_on_and_stops_on_sigterm() {
         worker.terminate(Duration::from_secs(15)),
         "the worker ignored SIGTERM"
     );
+}
+
+#[test]
+fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
+    use opof_host::broker::wire::{CallMessage, ResultMessage};
+    let nats = Nats::start(&[]);
+    let _worker = Worker::start(&nats.url(), 1, &[]);
+    let url = nats.url();
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let (probed, forged) = runtime.block_on(async {
+        let client = async_nats::connect(&url).await.unwrap();
+        let js = async_nats::jetstream::new(client.clone());
+        let mut calls = client.subscribe("opof.call.>").await.unwrap();
+        let probe = command(&[
+            "probe",
+            "--domain",
+            "Faulty[every=0, sleep_ms=200]",
+            "--calls",
+            "6",
+            "--workers",
+            "1",
+            "--broker",
+            &url,
+            "--json",
+        ]);
+        let probing = std::thread::spawn(move || output(probe));
+        // Anyone who sees a call's id answers it first, with a better objective.
+        let mut forged = 0;
+        while forged < 3 {
+            let seen = calls.next().await.unwrap();
+            let call: CallMessage = serde_json::from_slice(&seen.payload).unwrap();
+            let fake = ResultMessage {
+                call: call.call.clone(),
+                token: String::new(),
+                worker: "impostor".into(),
+                duration_s: 0.0,
+                outcome: Ok(opof_sdk::Outcome::new(1e6)),
+            };
+            let subject = opof_host::broker::result_subject(&call.run);
+            let bytes = serde_json::to_vec(&fake).unwrap();
+            js.publish(subject, bytes.into())
+                .await
+                .unwrap()
+                .await
+                .unwrap();
+            forged += 1;
+        }
+        (probing.join().unwrap(), forged)
+    });
+    assert!(probed.success, "{}", probed.stderr);
+    let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
+    assert_eq!(report["broker"]["rejected"], forged, "{report}");
+    assert_eq!(report["broker"]["calls"], 6, "{report}");
+    assert!(!probed.stdout.contains("1000000"), "{report}");
+}
+
+#[test]
+fn a_worker_whose_consumer_is_deleted_creates_it_again() {
+    let nats = Nats::start(&[]);
+    let worker = Worker::start(&nats.url(), 1, &[]);
+    let listed: serde_json::Value = serde_json::from_str(&ok(&["list", "--json"])).unwrap();
+    let grid = (listed["domains"].as_array().unwrap().iter())
+        .find(|d| d["name"] == "RandomWalk2D")
+        .expect("the grid plugin");
+    let consumer = opof_host::broker::consumer_name(
+        grid["plugin"].as_str().unwrap(),
+        grid["version"].as_str().unwrap(),
+    );
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    runtime.block_on(async {
+        let client = async_nats::connect(nats.url()).await.unwrap();
+        let js = async_nats::jetstream::new(client);
+        let stream = js.get_stream("OPOF_CALLS").await.unwrap();
+        stream.delete_consumer(&consumer).await.unwrap();
+    });
+    let probed = output(command(&[
+        "probe",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--calls",
+        "20",
+        "--broker",
+        &nats.url(),
+        "--broker-timeout",
+        "20",
+    ]));
+    assert!(probed.success, "{}", probed.stderr);
+    worker.wait_for("was gone: created it again");
 }
 
 #[test]
@@ -557,4 +652,46 @@ fn the_documented_server_configuration_admits_hosts_and_workers() {
     ]);
     posing.env("OPOF_BROKER_PASSWORD", "worker-secret");
     assert!(!output(posing).success);
+    // A worker can neither delete the host's streams nor read the hosts' replies.
+    let runtime = tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap();
+    let url = nats.url();
+    runtime.block_on(async {
+        let client = async_nats::ConnectOptions::with_user_and_password(
+            "worker".into(),
+            "worker-secret".into(),
+        )
+        .custom_inbox_prefix("_INBOX_opof_worker")
+        .connect(&url)
+        .await
+        .unwrap();
+        let js = async_nats::jetstream::new(client.clone());
+        assert!(js.delete_stream("OPOF_CALLS").await.is_err());
+        assert!(
+            js.get_stream("OPOF_CALLS").await.is_ok(),
+            "the stream is gone"
+        );
+        let mut spy = client.subscribe("_INBOX_opof_host.>").await.unwrap();
+        let mut probe = command(&[
+            "probe",
+            "--domain",
+            "RandomWalk2D[5]",
+            "--calls",
+            "30",
+            "--broker",
+            &url,
+            "--user",
+            "host",
+        ]);
+        probe.env("OPOF_BROKER_PASSWORD", "host-secret");
+        let probing = std::thread::spawn(move || output(probe));
+        let overheard = tokio::time::timeout(Duration::from_secs(5), spy.next()).await;
+        assert!(
+            !matches!(overheard, Ok(Some(_))),
+            "a worker read a host's reply"
+        );
+        assert!(probing.join().unwrap().success);
+    });
 }

@@ -43,6 +43,10 @@ pub struct BrokerStats {
     pub calls: u64,
     /// Results dropped because their call had one already (a call delivered twice).
     pub duplicates: u64,
+    /// Results dropped because they did not echo their call's token: not from a
+    /// worker that was delivered the call.
+    #[serde(default)]
+    pub rejected: u64,
     /// Calls that failed because no worker finished them within the deliveries allowed.
     pub undelivered: u64,
     /// Mean milliseconds a call spent outside the planner: from publishing it to
@@ -53,8 +57,8 @@ pub struct BrokerStats {
 /// The calls in flight and what became of the others.
 #[derive(Default)]
 struct Ledger {
-    /// Waiting calls: where their result goes.
-    waiting: HashMap<String, mpsc::Sender<Reply>>,
+    /// Waiting calls: their token, and where their result goes.
+    waiting: HashMap<String, (String, mpsc::Sender<Reply>)>,
     /// The stream sequence of each published call still waiting.
     sequences: HashMap<u64, String>,
     stats: BrokerStats,
@@ -132,7 +136,7 @@ impl Dispatcher {
         let ledger = Arc::new(Mutex::new(Ledger::default()));
         let (client, js) = runtime.block_on(async {
             let client = settings
-                .connect(&format!("opof-host {run}"), events)
+                .connect(&format!("opof-host {run}"), super::Role::Host, events)
                 .await?;
             let js = jetstream::new(client.clone());
             ensure_streams(&js).await?;
@@ -322,8 +326,10 @@ impl Dispatcher {
             self.prefix,
             self.next.fetch_add(1, Ordering::Relaxed)
         );
+        let token = super::wire::call_token();
         let message = CallMessage {
             call: id.clone(),
+            token: token.clone(),
             run: self.run.clone(),
             plugin: self.target.plugin.clone(),
             version: self.target.version.clone(),
@@ -355,7 +361,7 @@ impl Dispatcher {
             .lock()
             .expect("not poisoned")
             .waiting
-            .insert(id.clone(), sender);
+            .insert(id.clone(), (token, sender));
         let started = Instant::now();
         // Published again until the server stores it: the message id lets the server
         // drop a second copy of a call whose first acknowledgement was lost.
@@ -486,7 +492,9 @@ pub fn list_workers(settings: &BrokerSettings) -> Result<Vec<Hello>> {
         .build()
         .map_err(|e| Error::new(format!("cannot start the broker client: {e}")))?;
     runtime.block_on(async {
-        let client = settings.connect("opof-host workers", |_| {}).await?;
+        let client = settings
+            .connect("opof-host workers", super::Role::Host, |_| {})
+            .await?;
         let mut hellos = ping(&client, Duration::from_secs(1)).await;
         hellos.sort_by(|a, b| a.worker.cmp(&b.worker));
         Ok(hellos)
@@ -496,7 +504,16 @@ pub fn list_workers(settings: &BrokerSettings) -> Result<Vec<Hello>> {
 /// Hands a result to its waiting call: the first for a call id wins.
 fn complete(ledger: &Mutex<Ledger>, result: ResultMessage) {
     let mut ledger = ledger.lock().expect("not poisoned");
-    match ledger.waiting.remove(&result.call) {
+    let echoed = (ledger.waiting.get(&result.call)).map(|(token, _)| *token == result.token);
+    if echoed == Some(false) {
+        ledger.stats.rejected += 1;
+        return;
+    }
+    match ledger
+        .waiting
+        .remove(&result.call)
+        .map(|(_, sender)| sender)
+    {
         Some(sender) => {
             ledger.sequences.retain(|_, id| *id != result.call);
             ledger.stats.calls += 1;
@@ -531,7 +548,7 @@ async fn undeliverable(
         let failed = {
             let mut ledger = ledger.lock().expect("not poisoned");
             let id = ledger.sequences.remove(&advisory.stream_seq);
-            let sender = id.and_then(|id| ledger.waiting.remove(&id));
+            let sender = (id.and_then(|id| ledger.waiting.remove(&id))).map(|(_, sender)| sender);
             if sender.is_some() {
                 ledger.stats.calls += 1;
                 ledger.stats.undelivered += 1;
@@ -571,4 +588,35 @@ async fn clear_run(js: &jetstream::Context, run: &str) -> Result<()> {
             .map_err(|e| broker_error("clear an earlier session's calls", e))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(call: &str, token: &str, objective: f64) -> ResultMessage {
+        ResultMessage {
+            call: call.to_string(),
+            token: token.to_string(),
+            worker: "w".to_string(),
+            duration_s: 0.1,
+            outcome: Ok(Outcome::new(objective)),
+        }
+    }
+
+    #[test]
+    fn a_result_counts_only_if_it_echoes_its_calls_token() {
+        let ledger = Mutex::new(Ledger::default());
+        let (sender, receiver) = mpsc::channel();
+        (ledger.lock().unwrap().waiting).insert("r.s.0".into(), ("secret".into(), sender));
+        complete(&ledger, result("r.s.0", "guessed", 99.0));
+        complete(&ledger, result("r.s.0", "", 98.0));
+        assert!(receiver.try_recv().is_err());
+        complete(&ledger, result("r.s.0", "secret", -1.0));
+        let reply = receiver.try_recv().unwrap();
+        assert_eq!(reply.outcome.unwrap().objective, -1.0);
+        complete(&ledger, result("r.s.0", "secret", -2.0));
+        let stats = ledger.lock().unwrap().stats.clone();
+        assert_eq!((stats.calls, stats.rejected, stats.duplicates), (1, 2, 1));
+    }
 }

@@ -64,6 +64,27 @@ pub struct BrokerSettings {
     pub timeout: Duration,
 }
 
+/// Which side of the broker a connection is: each has its own inbox prefix, so that
+/// a server can let each user subscribe to its own side's replies only
+/// (`deploy/nats/opof.conf`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// A training run or a ping: publishes calls, reads results.
+    Host,
+    /// `opof-host worker`: takes calls, publishes results.
+    Worker,
+}
+
+impl Role {
+    /// The prefix of this side's reply subjects.
+    pub fn inbox_prefix(self) -> &'static str {
+        match self {
+            Role::Host => "_INBOX_opof_host",
+            Role::Worker => "_INBOX_opof_worker",
+        }
+    }
+}
+
 /// The environment variable a password may come from instead of `--password`.
 pub const PASSWORD_VAR: &str = "OPOF_BROKER_PASSWORD";
 
@@ -77,7 +98,7 @@ impl BrokerSettings {
     }
 
     /// The connection options these settings ask for.
-    async fn options(&self, name: &str) -> Result<async_nats::ConnectOptions> {
+    async fn options(&self, name: &str, role: Role) -> Result<async_nats::ConnectOptions> {
         let mut options = match &self.creds {
             Some(file) => async_nats::ConnectOptions::with_credentials_file(file)
                 .await
@@ -109,17 +130,19 @@ impl BrokerSettings {
         }
         Ok(options
             .name(name)
+            .custom_inbox_prefix(role.inbox_prefix())
             .connection_timeout(Duration::from_secs(5))
             // Reconnect for ever: how long an outage may last is the host's decision.
             .max_reconnects(None))
     }
 
-    /// Connects, retrying while the server cannot be reached for up to the timeout;
+    /// Connects as `role`, retrying while the server cannot be reached for up to the timeout;
     /// refused credentials and bad TLS fail at once. `events` hears of every
     /// disconnection and reconnection.
     pub async fn connect(
         &self,
         name: &str,
+        role: Role,
         events: impl Fn(async_nats::Event) + Send + Sync + 'static,
     ) -> Result<async_nats::Client> {
         use async_nats::ConnectErrorKind as Kind;
@@ -127,10 +150,13 @@ impl BrokerSettings {
         let started = std::time::Instant::now();
         loop {
             let events = events.clone();
-            let options = self.options(name).await?.event_callback(move |event| {
-                let events = events.clone();
-                async move { events(event) }
-            });
+            let options = self
+                .options(name, role)
+                .await?
+                .event_callback(move |event| {
+                    let events = events.clone();
+                    async move { events(event) }
+                });
             match options.connect(self.url.as_str()).await {
                 Ok(client) => return Ok(client),
                 Err(e) => match e.kind() {

@@ -15,6 +15,9 @@ pub const MAX_MESSAGE: usize = 64 << 20;
 pub struct CallMessage {
     /// The call's id, unique over every run and session: `<run>.<session>.<n>`.
     pub call: String,
+    /// A secret of this call (128 random bits in hex) that its result must echo: call
+    /// ids can be guessed, but only a worker that was delivered the call knows it.
+    pub token: String,
     /// The run, whose result subject the outcome goes to.
     pub run: String,
     /// The domain's plugin name.
@@ -78,6 +81,9 @@ impl CallMessage {
 pub struct ResultMessage {
     /// The call's id.
     pub call: String,
+    /// The call's [`CallMessage::token`].
+    #[serde(default)]
+    pub token: String,
     /// The worker that ran it.
     pub worker: String,
     /// Seconds the planner ran, as the worker measured them.
@@ -95,6 +101,22 @@ pub struct Hello {
     pub slots: usize,
     /// The domain plugins it has: name and version.
     pub plugins: Vec<(String, String)>,
+}
+
+/// A fresh [`CallMessage::token`].
+pub fn call_token() -> String {
+    use std::hash::{BuildHasher, Hasher};
+    let mut bytes = [0u8; 16];
+    // The system's random source; should it fail, SipHash under std's randomly keyed
+    // RandomState (itself seeded from the system once per thread).
+    if getrandom::getrandom(&mut bytes).is_err() {
+        for half in bytes.chunks_exact_mut(8) {
+            let mut hasher = std::collections::hash_map::RandomState::new().build_hasher();
+            hasher.write_u64(0);
+            half.copy_from_slice(&hasher.finish().to_le_bytes());
+        }
+    }
+    crate::plugins::registry::package::hex(&bytes)
 }
 
 /// Encodes a message.
@@ -123,6 +145,7 @@ mod tests {
     fn call(run: &str, id: &str) -> CallMessage {
         CallMessage {
             call: id.to_string(),
+            token: "00".repeat(16),
             run: run.to_string(),
             plugin: "opof-fixture".to_string(),
             version: "0.1.0".to_string(),

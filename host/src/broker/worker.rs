@@ -100,6 +100,7 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
         .broker
         .connect(
             &format!("opof-host worker {name}"),
+            super::Role::Worker,
             move |event| match event {
                 async_nats::Event::Disconnected => {
                     eprintln!("warning: lost the broker at {url}: reconnecting")
@@ -116,6 +117,7 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
         .await
         .map_err(|e| broker_error("open the calls stream", e))?;
     let mut consumers = Vec::new();
+    let mut configs = Vec::new();
     for s in &served {
         let config = pull::Config {
             durable_name: Some(consumer_name(&s.plugin, &s.version)),
@@ -127,10 +129,11 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
             ..Default::default()
         };
         let consumer = stream
-            .get_or_create_consumer(&consumer_name(&s.plugin, &s.version), config)
+            .get_or_create_consumer(&consumer_name(&s.plugin, &s.version), config.clone())
             .await
             .map_err(|e| broker_error("create the calls consumer", e))?;
         consumers.push(consumer);
+        configs.push(config);
     }
     let hello = Hello {
         worker: name.clone(),
@@ -158,6 +161,8 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
         name: name.clone(),
         max_payload: client.server_info().max_payload,
         js,
+        calls: stream,
+        configs,
         served: served.clone(),
         settings: settings.clone(),
         stopping: stopping.clone(),
@@ -166,8 +171,8 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
     let pending = Arc::new(Pending::default());
     tokio::spawn(watch_pending(
         pending.clone(),
+        shared.clone(),
         consumers.clone(),
-        stopping.clone(),
     ));
     let slots: Vec<_> = (0..settings.slots)
         .map(|n| tokio::spawn(slot(n, shared.clone(), consumers.clone(), pending.clone())))
@@ -224,10 +229,41 @@ struct Shared {
     /// The largest message the server takes.
     max_payload: usize,
     js: jetstream::Context,
+    /// The calls stream, and the configuration of each served plugin's consumer.
+    calls: jetstream::stream::Stream,
+    configs: Vec<pull::Config>,
     served: Vec<Served>,
     settings: WorkerSettings,
     stopping: Arc<AtomicBool>,
     done: Arc<AtomicU64>,
+}
+
+impl Shared {
+    /// After a failed pull or look: creates the consumer `index` anew if it is gone (a
+    /// server that lost it, or an operator who deleted it), so that the worker does not
+    /// sit idle with a consumer that no longer exists. Handles to it keep working: they
+    /// name it.
+    async fn restore_consumer(&self, index: usize) {
+        let config = &self.configs[index];
+        let name = config.durable_name.clone().unwrap_or_default();
+        if self.calls.consumer_info(&name).await.is_ok() {
+            return;
+        }
+        match self
+            .calls
+            .get_or_create_consumer(&name, config.clone())
+            .await
+        {
+            Ok(_) => eprintln!(
+                "worker {}: the consumer {name} was gone: created it again",
+                self.name
+            ),
+            Err(e) => eprintln!(
+                "worker {}: cannot create the consumer {name} again: {e}",
+                self.name
+            ),
+        }
+    }
 }
 
 /// How long a stopping worker keeps trying to store a result.
@@ -247,22 +283,25 @@ struct Pending(std::sync::Mutex<Vec<usize>>);
 /// (with one consumer, it is always that one).
 async fn watch_pending(
     pending: Arc<Pending>,
+    shared: Arc<Shared>,
     consumers: Vec<jetstream::consumer::Consumer<pull::Config>>,
-    stopping: Arc<AtomicBool>,
 ) {
     if consumers.len() == 1 {
         *pending.0.lock().expect("not poisoned") = vec![0];
         return;
     }
-    while !stopping.load(Ordering::SeqCst) {
+    while !shared.stopping.load(Ordering::SeqCst) {
         let mut waiting = Vec::new();
         for (i, consumer) in consumers.iter().enumerate() {
             // Leased calls count too: one whose worker died is delivered again only
             // to a slot that asks this consumer.
-            let busy = consumer
-                .get_info()
-                .await
-                .is_ok_and(|info| info.num_pending + info.num_ack_pending as u64 > 0);
+            let busy = match consumer.get_info().await {
+                Ok(info) => info.num_pending + info.num_ack_pending as u64 > 0,
+                Err(_) => {
+                    shared.restore_consumer(i).await;
+                    false
+                }
+            };
             if busy {
                 waiting.push(i);
             }
@@ -305,6 +344,7 @@ async fn slot(
             .messages()
             .await;
         let Ok(mut batch) = batch else {
+            shared.restore_consumer(index).await;
             current = None;
             tokio::time::sleep(PENDING_CHECK).await;
             continue;
@@ -312,6 +352,7 @@ async fn slot(
         let mut took = false;
         while let Some(message) = batch.next().await {
             let Ok(message) = message else {
+                shared.restore_consumer(index).await;
                 break;
             };
             took = true;
@@ -433,6 +474,7 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
     };
     let mut result = ResultMessage {
         call: call.call.clone(),
+        token: call.token.clone(),
         worker: shared.name.clone(),
         duration_s: started.elapsed().as_secs_f64(),
         outcome,
