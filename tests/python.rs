@@ -336,6 +336,15 @@ fn bad_python_domains_are_one_line_errors_before_the_run_starts() {
         let line = fails(&["probe", "--domain", domain, "--calls", "10"]);
         assert!(line.contains(reason), "{domain}: {line}");
     }
+    // A domain whose creation hangs is stopped after the start timeout.
+    let mut hanging = command(&[
+        "probe",
+        "--domain",
+        "py[faulty_planners:Faulty, mode=hang_at_start]",
+    ]);
+    hanging.env("OPOF_PYTHON_START_TIMEOUT", "1");
+    let line = one_error_line(&[], output(hanging));
+    assert!(line.contains("did not answer within 1 s"), "{line}");
     // An interpreter that cannot start, or lacks NumPy, is named.
     let mut missing = command(&["probe", "--domain", WALK]);
     missing.env("OPOF_PYTHON", "/no/such/python3");

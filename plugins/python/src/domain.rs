@@ -11,7 +11,7 @@ use opof_sdk::{
 use serde_json::{json, Value as Json};
 
 use crate::{
-    process::{interpreter, PythonProcess},
+    process::{interpreter, start_timeout, PythonProcess},
     wire::{Frame, PROTOCOL},
 };
 
@@ -27,9 +27,10 @@ impl Setup {
     fn start(&self) -> Result<(PythonProcess, Frame)> {
         let mut process = PythonProcess::start()?;
         let hello = process
-            .call(&Frame::request(
-                json!({"op": "hello", "protocol": PROTOCOL, "class": self.class}),
-            ))
+            .call_within(
+                &Frame::request(json!({"op": "hello", "protocol": PROTOCOL, "class": self.class})),
+                start_timeout(),
+            )
             .map_err(|e| self.load_error(e))?;
         process.pass_on_stderr();
         Ok((process, hello))
@@ -37,7 +38,10 @@ impl Setup {
 
     fn create(&self, process: &mut PythonProcess) -> Result<Frame> {
         process
-            .call(&Frame::request(json!({"op": "create", "args": self.args})))
+            .call_within(
+                &Frame::request(json!({"op": "create", "args": self.args})),
+                start_timeout(),
+            )
             .map_err(|e| e.context(format!("{}(...) failed", self.class)))
     }
 
@@ -98,9 +102,10 @@ impl DomainFactory for PythonDomain {
         let info = info_of(&created, spec, &signature)?;
         let mut list = |split: Split| -> Result<Vec<Problem>> {
             let reply = process
-                .call(&Frame::request(
-                    json!({"op": "problems", "split": split.as_str()}),
-                ))
+                .call_within(
+                    &Frame::request(json!({"op": "problems", "split": split.as_str()})),
+                    start_timeout(),
+                )
                 .map_err(|e| {
                     e.context(format!("create_problem_set(\"{}\") failed", split.as_str()))
                 })?;
@@ -157,7 +162,7 @@ impl PythonPlanner {
         let (mut process, _) = self.setup.start()?;
         self.setup.create(&mut process)?;
         process
-            .call(&Frame::request(json!({"op": "planner"})))
+            .call_within(&Frame::request(json!({"op": "planner"})), start_timeout())
             .map_err(|e| e.context("create_planner() failed"))?;
         Ok(process)
     }

@@ -37,6 +37,20 @@ del sys.argv[1:]
 runpy.run_module('opof_rs._worker', run_name='__main__', alter_sys=True)
 ";
 
+/// The environment variable that bounds, in seconds, each step of a domain's start in
+/// a worker (import, creation, problem lists, `create_planner()`).
+pub const START_TIMEOUT_VAR: &str = "OPOF_PYTHON_START_TIMEOUT";
+
+/// How long each step of a worker's start may take: [`START_TIMEOUT_VAR`], else two
+/// minutes.
+pub fn start_timeout() -> Duration {
+    std::env::var(START_TIMEOUT_VAR)
+        .ok()
+        .and_then(|v| v.parse::<f64>().ok())
+        .filter(|s| s.is_finite() && *s > 0.0 && *s < 1e7)
+        .map_or(Duration::from_secs(120), Duration::from_secs_f64)
+}
+
 /// A running worker.
 pub struct PythonProcess {
     child: Child,
@@ -91,6 +105,33 @@ impl PythonProcess {
             stderr_done,
             alive: true,
         })
+    }
+
+    /// [`call`](Self::call), with the process killed if the reply has not come within
+    /// `limit`: a worker that hangs fails in one line instead of holding the host.
+    pub fn call_within(&mut self, request: &Frame, limit: Duration) -> Result<Frame> {
+        let pid = self.child.id() as libc::pid_t;
+        let (cancel, cancelled) = mpsc::channel::<()>();
+        let watchdog = std::thread::spawn(move || {
+            let late = cancelled.recv_timeout(limit) == Err(mpsc::RecvTimeoutError::Timeout);
+            if late {
+                // SAFETY: kill touches no memory. `pid` is this process's child, which
+                // is reaped only by `wait` in `death` or `drop`, after the reply it
+                // waits for fails (once killed) or comes (and cancels this first).
+                unsafe { libc::kill(pid, libc::SIGKILL) };
+            }
+            late
+        });
+        let reply = self.call(request);
+        let _ = cancel.send(());
+        let killed = watchdog.join().unwrap_or(false);
+        match reply {
+            Err(_) if killed => Err(Error::new(format!(
+                "the Python worker did not answer within {} s and was stopped (set {START_TIMEOUT_VAR} to allow more)",
+                limit.as_secs_f64()
+            ))),
+            reply => reply,
+        }
     }
 
     /// Passes what the process writes to standard error on to ours from now on, with

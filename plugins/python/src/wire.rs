@@ -19,8 +19,16 @@ pub const PROTOCOL: u32 = 1;
 /// cannot make the plugin allocate without bound.
 const MAX_HEADER: usize = 64 << 20;
 
-/// The largest blob accepted.
-const MAX_BLOB: u64 = 1 << 32;
+/// The most bytes of blobs one frame may announce (a domain's whole problem list
+/// comes in one frame).
+const MAX_FRAME_BLOBS: u64 = 1 << 30;
+
+/// The most blobs one frame may have.
+const MAX_BLOBS: usize = 1 << 20;
+
+/// What a blob's buffer grows by: memory follows the bytes that arrive, not the
+/// length announced.
+const BLOB_CHUNK: u64 = 1 << 20;
 
 /// A frame: its header and blobs.
 #[derive(Debug, Default, PartialEq)]
@@ -100,14 +108,30 @@ impl Frame {
         let header: Json = serde_json::from_slice(&text).map_err(|e| {
             Error::new(format!("the Python worker sent a header that is not JSON ({e}): is something else writing to its standard output?"))
         })?;
-        let mut blobs = Vec::new();
-        for length in header["blobs"].as_array().into_iter().flatten() {
-            let length = length
-                .as_u64()
-                .filter(|&n| n <= MAX_BLOB)
-                .ok_or_else(|| Error::new("the Python worker sent a bad blob length"))?;
-            let mut blob = vec![0; length as usize];
-            read_all(input, &mut blob)?;
+        let lengths = (header["blobs"].as_array().into_iter().flatten())
+            .map(|n| n.as_u64())
+            .collect::<Option<Vec<u64>>>()
+            .ok_or_else(|| Error::new("the Python worker sent a bad blob length"))?;
+        let total = lengths.iter().try_fold(0u64, |sum, &n| sum.checked_add(n));
+        if lengths.len() > MAX_BLOBS || total.is_none_or(|t| t > MAX_FRAME_BLOBS) {
+            bail!(
+                "the Python worker announced {} blobs of {} bytes in one frame, more than the {MAX_BLOBS} blobs and {} MiB allowed",
+                lengths.len(),
+                total.map_or("too many".to_string(), |t| t.to_string()),
+                MAX_FRAME_BLOBS >> 20
+            );
+        }
+        let mut blobs = Vec::with_capacity(lengths.len());
+        for length in lengths {
+            let mut blob = Vec::new();
+            let mut left = length;
+            while left > 0 {
+                let chunk = left.min(BLOB_CHUNK);
+                let start = blob.len();
+                blob.resize(start + chunk as usize, 0);
+                read_all(input, &mut blob[start..])?;
+                left -= chunk;
+            }
             blobs.push(blob);
         }
         Ok(Some(Frame { header, blobs }))
@@ -221,6 +245,38 @@ mod tests {
         framed.extend_from_slice(text);
         let e = Frame::read(&mut framed.as_slice()).unwrap_err().to_string();
         assert!(e.contains("not JSON"), "{e}");
+    }
+
+    /// A frame whose header announces `blobs` and that then ends.
+    fn announcing(blobs: Json) -> Vec<u8> {
+        let text = serde_json::to_vec(&json!({"ok": true, "blobs": blobs})).unwrap();
+        let mut bytes = (text.len() as u32).to_le_bytes().to_vec();
+        bytes.extend_from_slice(&text);
+        bytes
+    }
+
+    #[test]
+    fn announced_lengths_are_bounded_and_never_reserved_ahead() {
+        // One blob of 1 GiB announced, three bytes sent: cut short, without reserving
+        // the gigabyte first.
+        let mut cut = announcing(json!([1u64 << 30]));
+        cut.extend_from_slice(&[1, 2, 3]);
+        let e = Frame::read(&mut cut.as_slice()).unwrap_err().to_string();
+        assert!(e.contains("cut short"), "{e}");
+        for blobs in [
+            json!([1u64 << 31]),
+            json!([u64::MAX, 2]),
+            json!(vec![0; MAX_BLOBS + 1]),
+        ] {
+            let e = Frame::read(&mut announcing(blobs).as_slice())
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("allowed"), "{e}");
+        }
+        let e = Frame::read(&mut announcing(json!([-1])).as_slice())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("bad blob length"), "{e}");
     }
 
     #[test]
