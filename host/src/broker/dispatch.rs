@@ -264,10 +264,10 @@ impl Dispatcher {
         loop {
             let hellos = self.ping(Duration::from_millis(300));
             let (plugin, version) = (&self.target.plugin, &self.target.version);
-            let slots: usize = (hellos.iter())
-                .filter(|h| h.plugins.iter().any(|(p, v)| p == plugin && v == version))
-                .map(|h| h.slots)
-                .sum();
+            let slots = super::total_slots(
+                (hellos.iter())
+                    .filter(|h| h.plugins.iter().any(|(p, v)| p == plugin && v == version)),
+            );
             if slots > 0 {
                 return Ok(slots);
             }

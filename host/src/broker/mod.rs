@@ -43,6 +43,15 @@ pub const RESULTS_STREAM: &str = "OPOF_RESULTS";
 /// Where hosts ask which workers are there (core NATS request, many replies).
 pub const PING_SUBJECT: &str = "opof.workers.ping";
 
+/// How long a call or a result waits in its stream before the server drops it: far
+/// longer than any run waits for one, so that what a crashed host left is not kept
+/// for ever.
+const STREAM_MAX_AGE: Duration = Duration::from_secs(7 * 24 * 3600);
+
+/// The most bytes each stream holds; when full, a publish is refused (and retried by
+/// its sender) rather than an older message dropped.
+const STREAM_MAX_BYTES: i64 = 1 << 30;
+
 /// How long the server keeps message ids to drop a message published twice.
 const DUPLICATE_WINDOW: Duration = Duration::from_secs(120);
 
@@ -190,7 +199,15 @@ impl BrokerSettings {
 /// busy, and a few more waiting at the server so that a slot that finishes finds its
 /// next call there at once.
 pub fn in_flight(slots: usize) -> usize {
-    (slots + slots.div_ceil(8)).min(crate::limits::MAX_WORKERS)
+    (slots.saturating_add(slots.div_ceil(8))).min(crate::limits::MAX_WORKERS)
+}
+
+/// The slots of several workers in all, as they announce them: a sum that cannot
+/// overflow, whatever a worker claims.
+pub fn total_slots<'a>(hellos: impl IntoIterator<Item = &'a wire::Hello>) -> usize {
+    hellos
+        .into_iter()
+        .fold(0usize, |sum, hello| sum.saturating_add(hello.slots))
 }
 
 /// The tokio runtime of a broker client: two threads, named `name`.
@@ -250,6 +267,9 @@ pub async fn ensure_streams(js: &jetstream::Context) -> Result<()> {
             retention: stream::RetentionPolicy::WorkQueue,
             storage: stream::StorageType::File,
             duplicate_window: DUPLICATE_WINDOW,
+            max_age: STREAM_MAX_AGE,
+            max_bytes: STREAM_MAX_BYTES,
+            discard: stream::DiscardPolicy::New,
             ..Default::default()
         };
         js.get_or_create_stream(config).await.map_err(|e| {
@@ -282,5 +302,17 @@ mod tests {
             "calls-opof-grid2d-0_1_0"
         );
         assert_eq!(result_subject("r1f2"), "opof.result.r1f2");
+    }
+
+    #[test]
+    fn announced_slots_add_up_without_overflowing() {
+        let hello = |slots| wire::Hello {
+            worker: "w".into(),
+            slots,
+            plugins: Vec::new(),
+        };
+        assert_eq!(total_slots(&[hello(3), hello(5)]), 8);
+        assert_eq!(total_slots(&[hello(usize::MAX), hello(5)]), usize::MAX);
+        assert_eq!(in_flight(usize::MAX), crate::limits::MAX_WORKERS);
     }
 }

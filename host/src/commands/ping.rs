@@ -28,7 +28,7 @@ impl PingArgs {
         if self.json {
             return Ok(serde_json::to_string(&hellos).expect("plain data") + "\n");
         }
-        let slots: usize = hellos.iter().map(|h| h.slots).sum();
+        let slots = crate::broker::total_slots(&hellos);
         let mut out = format!(
             "{} worker(s), {slots} slot(s) on {}\n",
             hellos.len(),

@@ -516,6 +516,15 @@ impl RunDir {
     }
 }
 
+/// `text` as one CSV field (RFC 4180): quoted, with its quotes doubled, if it holds a
+/// comma, a quote or a line break; as it is otherwise.
+fn csv_field(text: &str) -> std::borrow::Cow<'_, str> {
+    match text.contains([',', '"', '\n', '\r']) {
+        true => format!("\"{}\"", text.replace('"', "\"\"")).into(),
+        false => text.into(),
+    }
+}
+
 /// `eval.csv`: `calls,wall_s,objective`, then every metric name in sorted order.
 pub fn eval_csv(evals: &[Evaluation]) -> String {
     let mut names: Vec<&String> = evals.iter().flat_map(|e| e.metrics.keys()).collect();
@@ -524,7 +533,7 @@ pub fn eval_csv(evals: &[Evaluation]) -> String {
     let mut out = String::from("calls,wall_s,objective");
     for n in &names {
         out.push(',');
-        out.push_str(n);
+        out.push_str(&csv_field(n));
     }
     out.push('\n');
     for e in evals {
@@ -543,6 +552,13 @@ pub fn eval_csv(evals: &[Evaluation]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn metric_names_that_need_quotes_get_them() {
+        assert_eq!(csv_field("steps"), "steps");
+        assert_eq!(csv_field("a,b"), "\"a,b\"");
+        assert_eq!(csv_field("say \"hi\"\n"), "\"say \"\"hi\"\"\n\"");
+    }
 
     #[test]
     fn eval_csv_has_a_column_per_metric() {
