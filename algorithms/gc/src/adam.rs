@@ -6,7 +6,9 @@
 //! place ([`Adam::step_params`]): libtorch would run it as a dozen passes over
 //! tensors of millions of values, each allocating its result, and at the paper's width
 //! those passes and the page faults of their allocations cost more than the network's
-//! own matrix products.
+//! own matrix products. On a GPU ([`Adam::step_params_on_device`]) the same step is a
+//! few of libtorch's fused operations over the flat gradient, with one transfer (the
+//! gradient's norm) back to the host.
 
 use tch::{Device, Kind, Tensor};
 
@@ -88,6 +90,9 @@ impl Adam {
             params.tensors().len(),
             "one gradient per parameter"
         );
+        if self.m.device() != Device::Cpu {
+            return self.step_params_on_device(params, grads, max_norm);
+        }
         let grads: Vec<(usize, Tensor, Tensor)> = (params.tensors_with_offsets().zip(grads))
             .map(|((offset, t), g)| {
                 let g = if g.defined() {
@@ -138,6 +143,44 @@ impl Adam {
                 let zeros = std::iter::repeat(0.0);
                 p.iter_mut().zip(moments).zip(zeros).for_each(update);
             }
+        }
+        true
+    }
+
+    /// [`step_params`](Self::step_params) as tensor operations, for parameters and
+    /// moments on a device other than the CPU (where the loop above cannot reach
+    /// them); on the CPU it gives the same step to float rounding.
+    pub fn step_params_on_device(
+        &mut self,
+        params: &mut Params,
+        grads: &[Tensor],
+        max_norm: f64,
+    ) -> bool {
+        let _guard = tch::no_grad_guard();
+        let flat: Vec<Tensor> = (params.tensors().iter().zip(grads))
+            .map(|(t, g)| match g.defined() {
+                true => g.reshape([-1]),
+                false => t.zeros_like().reshape([-1]),
+            })
+            .collect();
+        let g = Tensor::cat(&flat, 0);
+        let norm = g.norm().double_value(&[]);
+        if !norm.is_finite() {
+            return false;
+        }
+        let coef = max_norm / (norm + 1e-6);
+        let g = if coef < 1.0 { g * coef } else { g };
+        self.t += 1;
+        let (bc1, bc2) = self.corrections();
+        self.m *= BETA1;
+        self.m += &g * (1.0 - BETA1);
+        self.v *= BETA2;
+        self.v += &g * &g * (1.0 - BETA2);
+        let update = &self.m / (self.v.sqrt() / bc2.sqrt() + EPS) * (self.lr / bc1);
+        for (offset, t) in params.tensors_with_offsets() {
+            let mut t = t.shallow_clone();
+            let part = update.narrow(0, offset as i64, t.numel() as i64);
+            t -= part.view(t.size().as_slice());
         }
         true
     }
@@ -203,6 +246,30 @@ mod tests {
             let moments = (&adam.v - &tensor_adam.v).abs().max().double_value(&[]);
             assert!(moments < 1e-6, "{moments}");
         }
+    }
+
+    #[test]
+    fn the_device_form_takes_the_loops_step() {
+        for (scale, max_norm) in [(1.0, 1e6), (1000.0, 1.0)] {
+            let (mut looped, grads) = network(scale);
+            let (mut tensors, _) = network(scale);
+            let mut a = Adam::new(1e-3, &looped.flat());
+            let mut b = Adam::new(1e-3, &tensors.flat());
+            for _ in 0..3 {
+                assert!(a.step_params(&mut looped, &grads, max_norm));
+                assert!(b.step_params_on_device(&mut tensors, &grads, max_norm));
+            }
+            let diff = (looped.flat() - tensors.flat())
+                .abs()
+                .max()
+                .double_value(&[]);
+            assert!(diff < 1e-6, "scale {scale}: {diff}");
+            assert_eq!(a.t, b.t);
+        }
+        let (mut p, grads) = network(f64::NAN);
+        let before = p.flat();
+        assert!(!Adam::new(1e-3, &before).step_params_on_device(&mut p, &grads, 1.0));
+        assert!(before.equal(&p.flat()));
     }
 
     #[test]

@@ -64,6 +64,8 @@ pub struct Config {
     /// each step; `generate` (evaluations, deployment) uses the average where it is
     /// above 0, proposals the current generator.
     pub average: f64,
+    /// Where the tensors live.
+    pub device: tch::Device,
 }
 
 /// Which defaults a signature carries.
@@ -145,6 +147,11 @@ pub fn signature(preset: Preset) -> Signature {
             "training steps per planner result at most, the extra ones while calls run",
         )
         .optional("threads", Value::Int(1), "libtorch intra-op threads")
+        .optional(
+            "device",
+            Value::Str("cpu".into()),
+            "where the networks train: cpu, cuda or cuda:N",
+        )
         .optional(
             "set_width",
             Value::Int(64),
@@ -254,6 +261,7 @@ impl Config {
             normalize: args.get("normalize")?,
             critics: positive("critics", args.get("critics")?)?,
             average: args.get("average")?,
+            device: crate::device::parse(&args.get::<String>("device")?)?,
         };
         if !(0.0..1.0).contains(&config.average) {
             bail!("gc's average must lie in [0, 1), got {}", config.average);

@@ -1,5 +1,6 @@
 //! GC (Generator-Critic) for opof-rs, `gc[latent=512, ...]`: the conditional planner
-//! optimizer of the OPOF paper, on tch (libtorch, CPU).
+//! optimizer of the OPOF paper, on tch (libtorch; on the CPU, or a CUDA GPU with
+//! `device=cuda`).
 //!
 //! A stochastic generator maps each problem's features to a distribution over planner
 //! parameters (Beta per Interval value, Dirichlet per Simplex row, Power Spherical per
@@ -13,6 +14,7 @@ pub mod adam;
 pub mod algorithm;
 pub mod allocator;
 pub mod config;
+pub mod device;
 pub mod distributions;
 pub mod heads;
 pub mod network;

@@ -55,6 +55,17 @@ impl Params {
             .collect();
     }
 
+    /// Moves the parameters to `device` (as new leaves that track gradients). They are
+    /// initialised on the CPU, so a seed gives the same start on every device.
+    pub fn to_device(&mut self, device: tch::Device) {
+        if self.tensors.first().is_none_or(|t| t.device() == device) {
+            return;
+        }
+        self.tensors = (self.tensors.iter())
+            .map(|t| t.detach().to_device(device).set_requires_grad(true))
+            .collect();
+    }
+
     /// The number of scalars.
     pub fn len(&self) -> usize {
         self.len as usize

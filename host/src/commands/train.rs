@@ -93,6 +93,10 @@ pub struct ResumeArgs {
     /// limit, if it has one].
     #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
+    /// The algorithm's spec to continue with [default: the run's]: the same algorithm,
+    /// with arguments that do not change its saved state (gc's device or draw).
+    #[arg(long)]
+    pub algo: Option<String>,
     /// The run's domain, as recorded: needed to resume a run whose domain runs code
     /// that its run directory names (a Python domain, py[MODULE:CLASS, ...]).
     #[arg(long)]
@@ -118,6 +122,7 @@ impl ResumeArgs {
         let extension = Extension {
             calls: self.calls,
             time_limit_s: self.time_limit_s,
+            algorithm: self.algo,
             broker: match (self.broker, self.recorded_broker) {
                 (Some(url), _) => BrokerConsent::Url(url),
                 (None, true) => BrokerConsent::Recorded,
@@ -235,6 +240,9 @@ pub struct Extension {
     pub calls: Option<u64>,
     /// Total wall-clock seconds over every session of the run.
     pub time_limit_s: Option<f64>,
+    /// Another spec of the run's algorithm (`resume --algo`), whose `load` decides
+    /// whether the saved state fits it.
+    pub algorithm: Option<String>,
     /// Which broker the user agrees to connect to (`resume --broker`,
     /// `--recorded-broker`).
     pub broker: BrokerConsent,
@@ -298,6 +306,9 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
     let _lock = run.lock()?;
     let mut config = run.read_config()?;
     extension.broker.apply(&run, &mut config)?;
+    if let Some(algorithm) = &extension.algorithm {
+        config.algorithm = algorithm.clone();
+    }
     if let Some(limit) = extension.time_limit_s {
         config.time_limit_s = Some(limit);
         run.write_config(&config)?;
@@ -314,6 +325,7 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
             versions,
         } = open_run(plugins, &config)?;
         config.versions = versions;
+        config.algorithm = algorithm.info().spec;
         run.write_config(&config)?;
         let placement = placement(&config, &extension)?;
         return execute(
@@ -335,6 +347,7 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
     } = restore(plugins, &run, &config)?;
     // What writes the checkpoints from now on.
     config.versions = versions;
+    config.algorithm = algorithm.info().spec;
     run.write_config(&config)?;
     if let Some(calls) = calls {
         if calls < checkpoint.header.host.calls {
@@ -406,7 +419,11 @@ pub struct Restored {
 pub fn restore(plugins: &Plugins, run: &RunDir, config: &RunConfig) -> Result<Restored> {
     let newest = run.newest_checkpoint()?;
     let checkpoint = Checkpoint::read(&newest)?;
-    if checkpoint.header.domain != config.domain || checkpoint.header.algorithm != config.algorithm
+    // The algorithm's arguments may differ (`resume --algo`): its `load` refuses a state
+    // that does not fit them.
+    let name = |spec: &str| opof_sdk::Spec::parse(spec).map(|s| s.name).ok();
+    if checkpoint.header.domain != config.domain
+        || name(&checkpoint.header.algorithm) != name(&config.algorithm)
     {
         return Err(Error::new(format!(
             "checkpoint {} is of {} with {}, but the run is {} with {}: it does not belong to this run",

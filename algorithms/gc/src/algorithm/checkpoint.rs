@@ -53,11 +53,15 @@ fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
 /// A spec without its `draw` argument, canonical: what the saved state depends on.
 /// A spec that does not parse as `preset`'s stays as it is (and so matches only
 /// itself).
-fn state_spec(spec: &str, preset: Preset) -> String {
+pub(super) fn state_spec(spec: &str, preset: Preset) -> String {
     let Ok(mut parsed) = Spec::parse(spec) else {
         return spec.to_string();
     };
-    parsed.args.retain(|a| a.key.as_deref() != Some("draw"));
+    // What a checkpoint does not depend on: how `generate` draws, and where the
+    // tensors were (a run trained on a GPU resumes on the CPU, and the other way).
+    parsed
+        .args
+        .retain(|a| !matches!(a.key.as_deref(), Some("draw" | "device")));
     config::signature(preset)
         .bind(&parsed)
         .map_or_else(|_| spec.to_string(), |args| args.canonical())
@@ -111,7 +115,11 @@ impl Gc {
             buffer: self.config.save_buffer,
         };
         let mut tensors = Vec::new();
-        Tensor::save_multi_to_stream(&self.named_tensors(), Cursor::new(&mut tensors))
+        // Saved from the CPU, so that any device reads them back.
+        let on_cpu: Vec<(String, Tensor)> = (self.named_tensors().into_iter())
+            .map(|(name, t)| (name, t.to_device(tch::Device::Cpu)))
+            .collect();
+        Tensor::save_multi_to_stream(&on_cpu, Cursor::new(&mut tensors))
             .map_err(|e| Error::new(format!("cannot save gc's tensors: {e}")))?;
         let mut out = CHECKPOINT_MAGIC.to_vec();
         section(&mut out, &serde_json::to_vec(&header).expect("plain data"));

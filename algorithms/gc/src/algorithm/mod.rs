@@ -154,6 +154,7 @@ impl Gc {
             let encoder = Encoder::new(&mut params, &domain.features, config.set_width)?;
             let trunk = FcResNet::new(&mut params, encoder.width() + extra, outputs, config.shape);
             params.finish();
+            params.to_device(config.device);
             Ok(Net {
                 params,
                 encoder,
@@ -183,7 +184,7 @@ impl Gc {
         let log_alpha = Tensor::full(
             [targets.len() as i64],
             config.log_alpha,
-            (Kind::Float, tch::Device::Cpu),
+            (Kind::Float, config.device),
         );
         Ok(Gc {
             spec: args.canonical(),
@@ -192,7 +193,8 @@ impl Gc {
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
-            ),
+            )
+            .to_device(config.device),
             buffer: Replay::new(
                 feature_len,
                 param_len,
@@ -240,7 +242,7 @@ impl Gc {
             }
             rows += 1;
         }
-        Ok(Tensor::from_slice(&data).view([rows, self.feature_len as i64]))
+        Ok(self.on_device(&data).view([rows, self.feature_len as i64]))
     }
 
     /// Parameters per space `(B, count, width)` and entropies `(B, K)`; `items` as in
@@ -293,25 +295,32 @@ impl Gc {
         (out.select(1, 0), softplus_pos(&out.select(1, 1)))
     }
 
-    /// Converts sampled tensors to one `Parameters` per problem.
+    /// `values` as a tensor on the run's device: one transfer.
+    fn on_device(&self, values: &[f32]) -> Tensor {
+        Tensor::from_slice(values).to_device(self.config.device)
+    }
+
+    /// Converts sampled tensors (one per space, `(B, ...)`) to one `Parameters` per
+    /// problem, in one transfer from the device for the whole batch.
     fn to_parameters(&self, values: &[Tensor], batch: usize) -> Result<Vec<Parameters>> {
-        let mut per_space = Vec::with_capacity(values.len());
-        for v in values {
-            per_space.push(
-                Vec::<f32>::try_from(v.contiguous().view([-1]))
-                    .map_err(|e| Error::new(e.to_string()))?,
-            );
-        }
+        let rows: Vec<Tensor> = values
+            .iter()
+            .map(|v| v.reshape([batch as i64, -1]))
+            .collect();
+        let all = Tensor::cat(&rows, 1)
+            .to_device(tch::Device::Cpu)
+            .contiguous();
+        let all = Vec::<f32>::try_from(all.view([-1])).map_err(|e| Error::new(e.to_string()))?;
+        let width = self.param_len;
         (0..batch)
             .map(|b| {
-                let tensors = self
-                    .domain
-                    .parameters
-                    .iter()
-                    .zip(&per_space)
-                    .map(|(space, data)| {
+                let row = &all[b * width..(b + 1) * width];
+                let mut at = 0;
+                let tensors = (self.domain.parameters.iter())
+                    .map(|space| {
                         let n = space.size();
-                        SdkTensor::new(space.shape().to_vec(), data[b * n..(b + 1) * n].to_vec())
+                        at += n;
+                        SdkTensor::new(space.shape().to_vec(), row[at - n..at].to_vec())
                     })
                     .collect::<Result<Vec<_>>>()?;
                 Ok(Parameters(tensors))
@@ -358,8 +367,8 @@ impl Gc {
             return;
         }
         let _guard = tch::no_grad_guard();
-        let f = Tensor::from_slice(features).view([1, -1]);
-        let p = Tensor::from_slice(params).view([1, -1]);
+        let f = self.on_device(features).view([1, -1]);
+        let p = self.on_device(params).view([1, -1]);
         let predicted = (self.critics.iter())
             .map(|c| Gc::criticise(&c.net, &f, None, &p).0.double_value(&[0]))
             .sum::<f64>()
@@ -385,8 +394,9 @@ impl Gc {
         let features = self
             .buffer
             .sample_features(SPREAD_PROBLEMS, self.feature_len, &mut rng);
-        let features =
-            Tensor::from_slice(&features).view([SPREAD_PROBLEMS as i64, self.feature_len as i64]);
+        let features = self
+            .on_device(&features)
+            .view([SPREAD_PROBLEMS as i64, self.feature_len as i64]);
         let (values, _) = self.sample_with(self.deployed(), &features, None, Draw::Mean);
         let flat: Vec<Tensor> = values
             .iter()

@@ -124,6 +124,26 @@ fn save_and_load_continue_exactly() {
 }
 
 #[test]
+fn a_checkpoint_does_not_depend_on_the_device_that_wrote_it() {
+    // A GPU's state is saved from the CPU, under a spec whose device the load ignores:
+    // what a device=cuda run writes, a device=cpu one reads (and the other way).
+    let same = |a: &str, b: &str| {
+        super::checkpoint::state_spec(a, Preset::Default)
+            == super::checkpoint::state_spec(b, Preset::Default)
+    };
+    assert!(same("gc[latent=16, device=cuda:1]", "gc[latent=16, device=cpu]"));
+    assert!(same("gc[latent=16, device=cuda]", "gc[latent=16]"));
+    assert!(!same("gc[latent=16, device=cuda]", "gc[latent=32]"));
+    let mut a = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
+    for r in 0..3 {
+        round(&mut a, 8, 8 * r);
+    }
+    let mut b = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, device=cpu]");
+    b.load(&a.save().unwrap()).unwrap();
+    assert_eq!(round(&mut a, 8, 24), round(&mut b, 8, 24));
+}
+
+#[test]
 fn temperatures_follow_the_entropy_and_ignore_non_finite_entropy() {
     let target = Tensor::from_slice(&[-3.0f32, -3.0]);
     let mut log_alpha = Tensor::from_slice(&[-1.0f32, -1.0]);

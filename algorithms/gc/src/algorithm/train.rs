@@ -33,7 +33,8 @@ impl Gc {
         let features_len: usize = columns.iter().map(|c| c.len()).sum();
         // Then the parameters and the objective.
         columns.push(self.feature_len..self.buffer.all_columns().end);
-        let rows = Tensor::from_slice(&self.buffer.sample(batch, &columns, &mut rng))
+        let rows = self
+            .on_device(&self.buffer.sample(batch, &columns, &mut rng))
             .view([batch as i64, (features_len + self.param_len + 1) as i64]);
         let features = rows.narrow(1, 0, features_len as i64);
         let params = rows.narrow(1, features_len as i64, self.param_len as i64);
