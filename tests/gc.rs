@@ -103,12 +103,36 @@ fn gc_trains_resumes_and_evaluates_on_both_grid_domains() {
 }
 
 #[test]
+fn a_gpu_this_machine_cannot_use_is_refused_before_the_run_starts() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    let args = [
+        "train",
+        "--domain",
+        "RandomWalk2D[5]",
+        "--algo",
+        "gc[device=cuda]",
+    ];
+    let out = support::output(support::command(
+        &[&args[..], &["--out", arg(&dir)]].concat(),
+    ));
+    if !out.success {
+        let line = support::one_error_line(&args, out);
+        let says_which = line.contains("CPU build") || line.contains("has none");
+        assert!(says_which, "{line}");
+        assert!(!dir.join("checkpoints").exists(), "the run started");
+    }
+}
+
+#[test]
 fn gc_runs_resume_exactly() {
     let tmp = tempfile::tempdir().unwrap();
     let (whole, split) = (tmp.path().join("whole"), tmp.path().join("split"));
     train(&whole, "RandomWalk2D[5]", "90");
     train(&split, "RandomWalk2D[5]", "60");
-    ok(&["resume", arg(&split), "--calls", "90"]);
+    // Continued with the device named (where a GPU run resumes on a CPU): the same run.
+    let on_cpu = SMALL.replace(']', ", device=cpu]");
+    ok(&["resume", arg(&split), "--calls", "90", "--algo", &on_cpu]);
     let (w, s) = (
         json(&whole.join("summary.json")),
         json(&split.join("summary.json")),

@@ -4,8 +4,29 @@
 //! comes back to the CPU in one transfer per tensor, so checkpoints are the same
 //! whichever device wrote them.
 
+use std::sync::OnceLock;
+
 use opof_sdk::{bail, Result};
 use tch::Device;
+
+/// Loads libtorch's CUDA backend, once; whether it is there. The linker may leave
+/// `libtorch_cuda.so` out of the plugin (nothing calls into it by name), and its
+/// static initialisers are what register CUDA with libtorch, so it is opened here
+/// (found through the plugin's RUNPATH to libtorch); the CPU build has none.
+fn cuda_backend() -> bool {
+    static LOADED: OnceLock<bool> = OnceLock::new();
+    *LOADED.get_or_init(|| {
+        // SAFETY: the name is a NUL-terminated literal. The handle is kept open for the
+        // life of the process (never closed), as libtorch's own libraries are.
+        let handle = unsafe {
+            libc::dlopen(
+                c"libtorch_cuda.so".as_ptr(),
+                libc::RTLD_NOW | libc::RTLD_GLOBAL,
+            )
+        };
+        !handle.is_null()
+    })
+}
 
 /// Reads a `device` argument; refuses a CUDA device this process cannot use, in one
 /// line that says whether the libtorch build or the GPU is missing.
@@ -18,7 +39,7 @@ pub fn parse(text: &str) -> Result<Device> {
             _ => bail!("gc's device must be cpu, cuda or cuda:N, got {other}"),
         },
     };
-    if !tch::utils::has_cuda() {
+    if !cuda_backend() || !tch::utils::has_cuda() {
         bail!(
             "gc[device={text}] needs the CUDA build of libtorch, and this one is the CPU build: install it with scripts/install-libtorch.sh --cuda, rebuild, or use device=cpu"
         );

@@ -131,7 +131,10 @@ fn a_checkpoint_does_not_depend_on_the_device_that_wrote_it() {
         super::checkpoint::state_spec(a, Preset::Default)
             == super::checkpoint::state_spec(b, Preset::Default)
     };
-    assert!(same("gc[latent=16, device=cuda:1]", "gc[latent=16, device=cpu]"));
+    assert!(same(
+        "gc[latent=16, device=cuda:1]",
+        "gc[latent=16, device=cpu]"
+    ));
     assert!(same("gc[latent=16, device=cuda]", "gc[latent=16]"));
     assert!(!same("gc[latent=16, device=cuda]", "gc[latent=32]"));
     let mut a = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
