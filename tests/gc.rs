@@ -112,6 +112,9 @@ fn a_gpu_this_machine_cannot_use_is_refused_before_the_run_starts() {
         "RandomWalk2D[5]",
         "--algo",
         "gc[device=cuda]",
+        // Where a GPU and the CUDA libtorch are there, this is a short run on the GPU.
+        "--calls",
+        "20",
     ];
     let out = support::output(support::command(
         &[&args[..], &["--out", arg(&dir)]].concat(),
