@@ -7,6 +7,7 @@
 //! weights frozen (forward through both, backward to the generator's). No
 //! distributions, losses, optimizer or replay buffer: what is left is matrix products
 //! and GELUs, the limit a step can approach. The allocator is set as GC sets it.
+//! `OPOF_GC_BENCH_DEVICE=cuda` runs it on the GPU (`scripts/check-gpu.sh`).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use opof_gc::network::{FcResNet, Params, Shape};
@@ -21,6 +22,12 @@ struct Net {
     trunk: FcResNet,
 }
 
+/// The device of `OPOF_GC_BENCH_DEVICE` (default: the CPU).
+fn device() -> tch::Device {
+    let text = std::env::var("OPOF_GC_BENCH_DEVICE").unwrap_or_else(|_| "cpu".into());
+    opof_gc::device::parse(&text).unwrap()
+}
+
 fn net(inputs: i64, outputs: i64, latent: usize) -> Net {
     let mut params = Params::default();
     let shape = Shape {
@@ -30,6 +37,7 @@ fn net(inputs: i64, outputs: i64, latent: usize) -> Net {
     };
     let trunk = FcResNet::new(&mut params, inputs as usize, outputs as usize, shape);
     params.finish();
+    params.to_device(device());
     Net { params, trunk }
 }
 
@@ -43,8 +51,8 @@ fn bare(c: &mut Criterion) {
     for latent in [64, 128, 256, 512] {
         let generator = net(FEATURES, 2 * PARAMETERS, latent);
         let mut critic = net(FEATURES + PARAMETERS, 2, latent);
-        let features = Tensor::rand([BATCH, FEATURES], (Kind::Float, tch::Device::Cpu));
-        let stored = Tensor::rand([BATCH, PARAMETERS], (Kind::Float, tch::Device::Cpu));
+        let features = Tensor::rand([BATCH, FEATURES], (Kind::Float, device()));
+        let stored = Tensor::rand([BATCH, PARAMETERS], (Kind::Float, device()));
         let one = features.narrow(0, 0, 1);
         g.bench_function(BenchmarkId::from_parameter(latent), |b| {
             b.iter(|| {
@@ -67,6 +75,10 @@ fn bare(c: &mut Criterion) {
                 let generator_grads =
                     Tensor::run_backward(&[loss], generator.params.tensors(), false, false);
                 critic.params.set_requires_grad(true);
+                // A GPU runs its kernels asynchronously: time them, not their launch.
+                if let tch::Device::Cuda(n) = device() {
+                    tch::Cuda::synchronize(n as i64);
+                }
                 (proposal, critic_grads, generator_grads)
             })
         });

@@ -3,6 +3,7 @@
 //! temperature update. Two shapes: RandomWalk2D[5]'s (29 flat features, one
 //! Simplex(1, 4)) across widths, and POMDPMacro[LightDark, 8]'s (3 flat features and a
 //! set of 10,000 particles of 3 values, Sphere(8, 6)) across `set_items`.
+//! `OPOF_GC_BENCH_DEVICE=cuda` runs them on the GPU (`scripts/check-gpu.sh`).
 
 use criterion::{
     criterion_group, criterion_main, measurement::WallTime, BenchmarkGroup, BenchmarkId, Criterion,
@@ -87,9 +88,16 @@ fn record(gc: &mut Gc, domain: &DomainInfo, i: u64) -> Record {
     }
 }
 
+/// `spec` with the device of `OPOF_GC_BENCH_DEVICE` (default: the CPU).
+fn on_device(spec: &str) -> String {
+    let device = std::env::var("OPOF_GC_BENCH_DEVICE").unwrap_or_else(|_| "cpu".into());
+    spec.replace(']', &format!(", device={device}]"))
+}
+
 /// A GC of `spec` on `domain` whose buffer holds 100 records, ready to train.
 fn warm(spec: &str, domain: &DomainInfo) -> Gc {
-    let mut gc = Gc::create(&Gc::signature().parse(spec).unwrap(), domain, 0).unwrap();
+    let spec = on_device(spec);
+    let mut gc = Gc::create(&Gc::signature().parse(&spec).unwrap(), domain, 0).unwrap();
     let warm: Vec<Record> = (0..100).map(|i| record(&mut gc, domain, i)).collect();
     gc.observe(&warm).unwrap();
     gc
@@ -145,7 +153,8 @@ fn set_proposals(c: &mut Criterion) {
     g.throughput(Throughput::Elements(1));
     g.sample_size(10);
     let domain = light_dark();
-    let mut gc = Gc::create(&Gc::signature().parse("gc[latent=64]").unwrap(), &domain, 0).unwrap();
+    let spec = on_device("gc[latent=64]");
+    let mut gc = Gc::create(&Gc::signature().parse(&spec).unwrap(), &domain, 0).unwrap();
     let problem = problem(&domain, 0);
     g.bench_function("one", |b| {
         b.iter(|| gc.propose(std::slice::from_ref(&problem)).unwrap())

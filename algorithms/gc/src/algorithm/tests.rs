@@ -483,3 +483,27 @@ fn average_evaluates_a_moving_average_of_the_generator_and_saves_it() {
         "{err}"
     );
 }
+
+/// The GPU check (`scripts/check-gpu.sh` runs it on a machine with a GPU): the same
+/// seed gives the same first steps on the GPU as on the CPU, to float tolerance.
+#[test]
+#[ignore = "needs a GPU and the CUDA libtorch: scripts/check-gpu.sh"]
+fn the_first_steps_on_the_gpu_are_the_cpus() {
+    let spec = |device: &str| {
+        format!("gc[latent=64, blocks=1, min_buffer=16, replay_batch=8, device={device}]")
+    };
+    let (mut cpu, mut gpu) = (gc(&spec("cpu")), gc(&spec("cuda")));
+    for r in 0..4 {
+        let (a, b) = (round(&mut cpu, 8, 8 * r), round(&mut gpu, 8, 8 * r));
+        for name in ["critic_log_likelihood", "predicted_objective", "entropy"] {
+            let (x, y) = (value(&a, name), value(&b, name));
+            println!("round {r} {name}: cpu {x:.6} gpu {y:.6}");
+            if x.is_finite() || y.is_finite() {
+                assert!(
+                    (x - y).abs() <= 1e-3 * (1.0 + x.abs()),
+                    "{name}: {x} vs {y}"
+                );
+            }
+        }
+    }
+}
