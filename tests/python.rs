@@ -400,6 +400,63 @@ fn run_python(script: &str, args: &[&str]) -> String {
     String::from_utf8(out.stdout).unwrap()
 }
 
+const TRAIN: &str = r#"
+import json, sys
+import opof_rs
+from random_walk import RandomWalk2D
+
+plugins, out = sys.argv[1], sys.argv[2]
+assert opof_rs.run.domain_spec(RandomWalk2D, size=5, count=50) == \
+    "py[random_walk:RandomWalk2D, size=5, count=50]"
+run = opof_rs.train(RandomWalk2D, "random", calls=60, eval_every=30, workers=1,
+                    out=out, plugin_dirs=[plugins], quiet=True, size=5, count=50)
+try:
+    opof_rs.train("RandomWalk2D[5]", "no_such_algorithm", calls=10, plugin_dirs=[plugins])
+    failed = None
+except RuntimeError as error:
+    failed = str(error)
+print(json.dumps({
+    "status": run.summary["status"], "evaluations": run.evaluations,
+    "objective": run.objective, "calls": run.generator(domain=run.summary["domain"]).calls,
+    "failed": failed,
+}))
+"#;
+
+#[test]
+fn python_drives_a_run_and_gets_its_generator() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("run");
+    let plugins = support::plugin_dir();
+    let path = std::env::join_paths([
+        python_package().to_path_buf(),
+        repository().join("examples/python-domain"),
+    ])
+    .unwrap();
+    let done = Command::new(python())
+        .args(["-c", TRAIN, arg(&plugins), arg(&out)])
+        .env("PYTHONPATH", &path)
+        .env("OPOF_HOST", env!("CARGO_BIN_EXE_opof-host"))
+        .env("OPOF_PYTHON", python())
+        .env_remove("OPOF_PLUGIN_PATH")
+        .env("OPOF_REGISTRY", plugins.join("no-registry"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(done.status.success(), "{stderr}");
+    // The host's own report comes first; the script's is the last line.
+    let stdout = String::from_utf8_lossy(&done.stdout);
+    let report: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap()).unwrap();
+    assert_eq!(report["status"], "finished", "{report}");
+    assert_eq!(
+        report["evaluations"].as_array().unwrap().len(),
+        3,
+        "{report}"
+    );
+    assert_eq!(report["calls"], 60, "{report}");
+    let failed = report["failed"].as_str().unwrap();
+    assert!(failed.contains("no_such_algorithm"), "{failed}");
+}
+
 const GENERATE: &str = r#"
 import json, sys
 import numpy as np

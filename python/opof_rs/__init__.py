@@ -1,5 +1,5 @@
-"""opof-rs from Python: domains written in Python for ``opof-host``, and trained
-generators used from Python.
+"""opof-rs from Python: domains written in Python for ``opof-host``, training runs
+started from Python (:func:`train`), and trained generators used from Python.
 
 A domain is a subclass of :class:`Domain` (shaped like the original OPOF's), run by
 ``opof-host`` as ``py[MODULE:CLASS, its arguments...]``. A trained generator is loaded
@@ -8,6 +8,7 @@ with :meth:`Generator.load` and asked for parameters with :meth:`Generator.gener
 
 from .spaces import Flat, Interval, Set, Simplex, Sphere
 from .domain import Domain, Outcome, Planner, Problem, Signature
+from .run import Run, train
 
 __all__ = [
     "Domain",
@@ -17,10 +18,12 @@ __all__ = [
     "Outcome",
     "Planner",
     "Problem",
+    "Run",
     "Set",
     "Signature",
     "Simplex",
     "Sphere",
+    "train",
 ]
 
 

@@ -33,6 +33,7 @@ const SOURCES: &[(&str, &str)] = &[
         "generator.py",
         include_str!("../../../python/opof_rs/generator.py"),
     ),
+    ("run.py", include_str!("../../../python/opof_rs/run.py")),
 ];
 
 /// The folder that holds `opof_rs/` with these sources, written on first use:
