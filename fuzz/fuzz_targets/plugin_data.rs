@@ -54,7 +54,9 @@ fuzz_target!(|data: &[u8]| {
     while let Ok(Some(_)) = protocol::read_frame::<protocol::Response>(&mut input) {}
     let mut input = data;
     while let Ok(Some(_)) = protocol::read_frame::<protocol::Request>(&mut input) {}
-    let _ = wire::decode::<wire::CallMessage>(data);
+    if let Ok(call) = wire::decode::<wire::CallMessage>(data) {
+        let _ = call.check("opof.call.plugin.version.run");
+    }
     let _ = wire::decode::<wire::ResultMessage>(data);
     let _ = wire::decode::<wire::Hello>(data);
 });

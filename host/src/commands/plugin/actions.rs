@@ -92,8 +92,11 @@ fn fetch_and_install(
     from: &FromIndex,
 ) -> Result<Installed> {
     let label = release.label();
-    let verdict =
-        TrustedKeys::of(registry.dir()).judge(&release.statement(), &release.signatures)?;
+    let verdict = TrustedKeys::of(registry.dir()).judge(
+        &release.manifest.plugin.plugin,
+        &release.statement(),
+        &release.signatures,
+    )?;
     match verdict {
         Verdict::Trusted(_) => {}
         _ if from.allow_unsigned => {}
@@ -283,6 +286,7 @@ pub fn keygen(name: &str, out: &Path) -> Result<String> {
 pub fn trust(
     registry: Option<&Registry>,
     key: Option<&Path>,
+    only: &[String],
     remove: Option<&str>,
 ) -> Result<String> {
     let trusted = TrustedKeys::of(need(registry)?.dir());
@@ -291,8 +295,12 @@ pub fn trust(
         return Ok(format!("stopped trusting {id}\n"));
     }
     if let Some(file) = key {
-        let key = trusted.add(file)?;
-        return Ok(format!("trusted {} ({})\n", key.id(), key.name));
+        let key = trusted.add(file, only)?;
+        let scope = match only.is_empty() {
+            true => "every plugin".to_string(),
+            false => only.join(", "),
+        };
+        return Ok(format!("trusted {} ({}) for {scope}\n", key.id(), key.name));
     }
     let keys: Vec<PublicKey> = trusted.list();
     if keys.is_empty() {
@@ -300,7 +308,12 @@ pub fn trust(
     }
     Ok(keys
         .iter()
-        .map(|k| format!("{}  {}\n", k.id(), k.name))
+        .map(|k| {
+            let scope = trusted
+                .scope(&k.id())
+                .map_or("every plugin".into(), |s| s.join(", "));
+            format!("{}  {}  for {scope}\n", k.id(), k.name)
+        })
         .collect())
 }
 

@@ -80,6 +80,9 @@ pub enum PluginCommand {
         /// The publisher's NAME.pub.
         #[arg(value_name = "KEYFILE")]
         key: Option<PathBuf>,
+        /// Trust the key for this plugin only (repeatable) [default: every plugin].
+        #[arg(long = "for", value_name = "PLUGIN", requires = "key")]
+        only: Vec<String>,
         /// Stop trusting the key with this id.
         #[arg(long, value_name = "ID", conflicts_with = "key")]
         remove: Option<String>,
@@ -121,8 +124,8 @@ impl PluginCommand {
                 key,
             } => actions::publish(&index, &archive, key.as_deref()),
             PluginCommand::Keygen { name, out } => actions::keygen(&name, &out),
-            PluginCommand::Trust { key, remove } => {
-                actions::trust(registry, key.as_deref(), remove.as_deref())
+            PluginCommand::Trust { key, only, remove } => {
+                actions::trust(registry, key.as_deref(), &only, remove.as_deref())
             }
             PluginCommand::List { json } => actions::list(registry, json),
             PluginCommand::Remove { plugin } => actions::remove(registry, &plugin),

@@ -263,23 +263,67 @@ impl TrustedKeys {
         }
     }
 
-    /// Trusts the public key in `file`; returns it.
-    pub fn add(&self, file: &Path) -> Result<PublicKey> {
+    /// Trusts the public key in `file` for the plugins named in `only` (every plugin
+    /// when it is empty); returns it.
+    pub fn add(&self, file: &Path, only: &[String]) -> Result<PublicKey> {
         let key = PublicKey::read(file)?;
+        for name in only {
+            check_name(name)?;
+        }
         std::fs::create_dir_all(&self.dir)
             .map_err(|e| Error::new(format!("cannot create {}: {e}", self.dir.display())))?;
-        let path = self.dir.join(format!("{}.pub", key.id()));
-        std::fs::write(&path, key.to_line())
-            .map_err(|e| Error::new(format!("cannot write {}: {e}", path.display())))?;
+        let write = |path: PathBuf, text: String| {
+            std::fs::write(&path, text)
+                .map_err(|e| Error::new(format!("cannot write {}: {e}", path.display())))
+        };
+        let scope = self.scope_file(&key.id());
+        match only.is_empty() {
+            true => match std::fs::remove_file(&scope) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(Error::new(format!(
+                        "cannot remove {}: {e}",
+                        scope.display()
+                    )))
+                }
+                _ => {}
+            },
+            false => write(scope, only.iter().map(|n| format!("{n}\n")).collect())?,
+        }
+        write(self.dir.join(format!("{}.pub", key.id())), key.to_line())?;
         Ok(key)
+    }
+
+    /// The file that limits a key to some plugins: one name a line.
+    fn scope_file(&self, id: &str) -> PathBuf {
+        self.dir.join(format!("{id}.plugins"))
+    }
+
+    /// The plugins the key `id` is trusted for: `None` for every plugin. A scope file
+    /// that cannot be read trusts the key for none.
+    pub fn scope(&self, id: &str) -> Option<Vec<String>> {
+        let path = self.scope_file(id);
+        if !path.exists() {
+            return None;
+        }
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        Some(
+            text.lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .map(String::from)
+                .collect(),
+        )
     }
 
     /// Stops trusting the key with id `id`.
     pub fn remove(&self, id: &str) -> Result<()> {
         let path = self.dir.join(format!("{id}.pub"));
         match id.chars().all(|c| c.is_ascii_hexdigit()) && path.is_file() {
-            true => std::fs::remove_file(&path)
-                .map_err(|e| Error::new(format!("cannot remove {}: {e}", path.display()))),
+            true => {
+                let _ = std::fs::remove_file(self.scope_file(id));
+                std::fs::remove_file(&path)
+                    .map_err(|e| Error::new(format!("cannot remove {}: {e}", path.display())))
+            }
             false => Err(Error::new(format!(
                 "no trusted key has id '{id}' (opof-host plugin trust lists them)"
             ))),
@@ -299,15 +343,37 @@ impl TrustedKeys {
         keys
     }
 
-    /// Judges a package's signatures of `statement`. A signature by a trusted key that
-    /// does not verify is an error whatever else signed: the package or the index was
-    /// changed after signing.
-    pub fn judge(&self, statement: &str, signatures: &[PackageSignature]) -> Result<Verdict> {
+    /// Judges the signatures of `statement` on a package of the plugin `plugin`. A key
+    /// trusted for other plugins only counts as untrusted here. A signature by a
+    /// trusted key that does not verify is an error whatever else signed: the package
+    /// or the index was changed after signing.
+    pub fn judge(
+        &self,
+        plugin: &str,
+        statement: &str,
+        signatures: &[PackageSignature],
+    ) -> Result<Verdict> {
         let trusted = self.list();
         let mut untrusted = Vec::new();
         let mut good = None;
         for signature in signatures {
-            match trusted.iter().find(|k| k.id() == signature.key_id) {
+            let key = trusted.iter().find(|k| k.id() == signature.key_id);
+            let scope = key.and_then(|k| self.scope(&k.id()));
+            if let (Some(key), Some(scope)) = (key, &scope) {
+                if !scope.iter().any(|name| name == plugin) {
+                    untrusted.push(format!(
+                        "{} ({}, trusted only for {})",
+                        key.id(),
+                        key.name,
+                        match scope.is_empty() {
+                            true => "no plugin".to_string(),
+                            false => scope.join(", "),
+                        }
+                    ));
+                    continue;
+                }
+            }
+            match key {
                 Some(key) if key.verifies(statement, &signature.signature) => {
                     good.get_or_insert_with(|| key.name.clone());
                 }
@@ -376,17 +442,22 @@ mod tests {
         let other = SecretKey::generate("other").unwrap();
         let (_, lab_pub) = lab.write(dir.path()).unwrap();
         let said = statement("opof-x", "1.0.0", "t", "ab");
-        assert_eq!(trusted.judge(&said, &[]).unwrap(), Verdict::Unsigned);
+        assert_eq!(
+            trusted.judge("opof-x", &said, &[]).unwrap(),
+            Verdict::Unsigned
+        );
         let by_lab = lab.sign(&said);
         assert!(matches!(
-            trusted.judge(&said, std::slice::from_ref(&by_lab)).unwrap(),
+            trusted
+                .judge("opof-x", &said, std::slice::from_ref(&by_lab))
+                .unwrap(),
             Verdict::Untrusted(_)
         ));
-        trusted.add(&lab_pub).unwrap();
+        trusted.add(&lab_pub, &[]).unwrap();
         assert_eq!(trusted.list().len(), 1);
         assert_eq!(
             trusted
-                .judge(&said, &[other.sign(&said), by_lab.clone()])
+                .judge("opof-x", &said, &[other.sign(&said), by_lab.clone()])
                 .unwrap(),
             Verdict::Trusted("lab".into())
         );
@@ -394,10 +465,46 @@ mod tests {
             signature: other.sign(&said).signature,
             ..by_lab
         };
-        let message = trusted.judge(&said, &[forged]).unwrap_err().to_string();
+        let message = trusted
+            .judge("opof-x", &said, &[forged])
+            .unwrap_err()
+            .to_string();
         assert!(message.contains("does not match"), "{message}");
         trusted.remove(&lab.public().id()).unwrap();
         assert!(trusted.list().is_empty());
         assert!(trusted.remove("../x").is_err());
+    }
+
+    #[test]
+    fn a_key_trusted_for_some_plugins_signs_only_those() {
+        let dir = tempfile::tempdir().unwrap();
+        let trusted = TrustedKeys::of(dir.path());
+        let lab = SecretKey::generate("lab").unwrap();
+        let (_, lab_pub) = lab.write(dir.path()).unwrap();
+        trusted.add(&lab_pub, &["opof-sbmp".into()]).unwrap();
+        let ours = statement("opof-sbmp", "1.0.0", "t", "ab");
+        let theirs = statement("opof-gc", "1.0.0", "t", "ab");
+        assert_eq!(
+            trusted
+                .judge("opof-sbmp", &ours, &[lab.sign(&ours)])
+                .unwrap(),
+            Verdict::Trusted("lab".into())
+        );
+        let Verdict::Untrusted(why) = trusted
+            .judge("opof-gc", &theirs, &[lab.sign(&theirs)])
+            .unwrap()
+        else {
+            panic!("a key trusted for opof-sbmp signed opof-gc")
+        };
+        assert!(why[0].contains("trusted only for opof-sbmp"), "{why:?}");
+        // Trusted again without names, it signs every plugin.
+        trusted.add(&lab_pub, &[]).unwrap();
+        assert!(matches!(
+            trusted
+                .judge("opof-gc", &theirs, &[lab.sign(&theirs)])
+                .unwrap(),
+            Verdict::Trusted(_)
+        ));
+        assert!(trusted.add(&lab_pub, &["bad name".into()]).is_err());
     }
 }
