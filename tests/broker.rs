@@ -300,6 +300,45 @@ fn the_host_waits_for_a_broker_that_goes_away_and_stops_after_its_timeout() {
 }
 
 #[test]
+fn a_host_cut_off_by_a_silent_partition_notices_and_stops_after_its_timeout() {
+    let nats = Nats::start(&[]);
+    let _worker = Worker::start(&nats.url(), 2, &[]);
+    let proxy = support::proxy::Proxy::start(&nats.url());
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let url = proxy.url();
+    let args = train_args(
+        "Faulty[every=0, sleep_ms=50]",
+        "100000",
+        &out,
+        Some(&url),
+        "6",
+        None,
+    );
+    let mut host = start_run(&args, &out, Stdio::piped());
+    proxy.silence();
+    let cut = Instant::now();
+    while host.try_wait().unwrap().is_none() {
+        if cut.elapsed() > Duration::from_secs(60) {
+            host.kill().unwrap();
+            panic!("the host did not notice the partition within a minute");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let out = host.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("lost the broker"), "{stderr}");
+    assert!(stderr.contains("unreachable for 6 s"), "{stderr}");
+    assert!(!stderr.contains("no result from the workers"), "{stderr}");
+    assert!(
+        cut.elapsed() < Duration::from_secs(30),
+        "{:?}",
+        cut.elapsed()
+    );
+}
+
+#[test]
 fn workers_without_the_runs_plugin_refuse_and_the_host_says_so() {
     let nats = Nats::start(&[]);
     // A worker whose only domain plugin is the fixture: its executable's directory

@@ -5,6 +5,7 @@
 
 pub mod broker;
 pub mod http;
+pub mod proxy;
 
 use std::{
     path::{Path, PathBuf},

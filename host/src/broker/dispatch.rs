@@ -218,9 +218,11 @@ impl Dispatcher {
         self.runtime.spawn(async move {
             loop {
                 tokio::time::sleep(POLL).await;
-                {
-                    // Calls waiting and no result for a whole timeout: say so (once per
-                    // silence), and keep waiting; workers may come back.
+                let down = *link.down_since.lock().expect("not poisoned");
+                if down.is_none() {
+                    // Calls waiting and no result for a whole timeout while the broker
+                    // answers: the workers are silent. Say so (once per silence), and
+                    // keep waiting; workers may come back.
                     let mut ledger = ledger.lock().expect("not poisoned");
                     let waiting = ledger.waiting.len();
                     match ledger.heard {
@@ -235,7 +237,6 @@ impl Dispatcher {
                         _ => {}
                     }
                 }
-                let down = *link.down_since.lock().expect("not poisoned");
                 if down.is_some_and(|since| since.elapsed() >= timeout) {
                     let error = Error::new(format!(
                         "the broker at {url} was unreachable for {} s (--broker-timeout): the run stops; resume it once the broker is back",

@@ -97,6 +97,12 @@ impl Role {
 /// The environment variable a password may come from instead of `--password`.
 pub const PASSWORD_VAR: &str = "OPOF_BROKER_PASSWORD";
 
+/// How often a client asks the server for a sign of life. NATS drops a connection
+/// after two unanswered pings, so a silent link (a partition that loses packets
+/// instead of refusing them) is noticed within three of these, not after TCP's
+/// minutes of retransmissions.
+const PING_INTERVAL: Duration = Duration::from_secs(1);
+
 /// The default of `--broker-timeout`.
 pub const DEFAULT_TIMEOUT: Duration = Duration::from_secs(120);
 
@@ -140,6 +146,7 @@ impl BrokerSettings {
         Ok(options
             .name(name)
             .custom_inbox_prefix(role.inbox_prefix())
+            .ping_interval(PING_INTERVAL)
             .connection_timeout(Duration::from_secs(5))
             // Reconnect for ever: how long an outage may last is the host's decision.
             .max_reconnects(None))
