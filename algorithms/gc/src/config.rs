@@ -189,7 +189,7 @@ pub fn signature(preset: Preset) -> Signature {
         )
         .optional(
             "average",
-            Value::Float(0.0),
+            pick(Value::Float(0.995), Value::Float(0.0)),
             "evaluate a moving average of the generator's weights, keeping this much each step (0: off)",
         )
         .optional(
