@@ -421,8 +421,10 @@ impl Dispatcher {
 }
 
 impl Drop for Dispatcher {
-    /// Removes the session's results consumer from the server (a later session of the
-    /// run makes its own), waiting a few seconds at most for a broker that is away.
+    /// Removes the session's results consumer and what is left of its run in the
+    /// streams (calls a restarted server kept after they were acknowledged, results no
+    /// one reads: a later session of the run issues its calls again) from the server,
+    /// waiting a few seconds at most for a broker that is away.
     fn drop(&mut self) {
         let run = self.run.clone();
         let js = self.js.clone();
@@ -431,6 +433,7 @@ impl Drop for Dispatcher {
                 if let Ok(stream) = js.get_stream(RESULTS_STREAM).await {
                     let _ = stream.delete_consumer(&format!("results-{run}")).await;
                 }
+                let _ = clear_run(&js, &run).await;
             };
             let _ = tokio::time::timeout(Duration::from_secs(3), cleared).await;
         });
