@@ -238,7 +238,15 @@ fn a_python_planner_that_fails_costs_the_call_and_the_run_goes_on() {
         assert_eq!(summary["calls"], 100, "{mode}");
         // Every fifth call of the worker's planner (a new process counts afresh).
         assert_eq!(summary["failed_calls"], 20, "{mode}");
-        assert_eq!(summary["failures"][0][1], reason, "{mode}");
+        // A reason from the user's code names its file and line.
+        let got = summary["failures"][0][1].as_str().unwrap();
+        match mode {
+            "raise" => assert!(
+                got.starts_with(&format!("{reason} (")) && got.contains("faulty_planners.py:"),
+                "{got}"
+            ),
+            _ => assert_eq!(got, reason, "{mode}"),
+        }
         // Evaluation plans the 20 test problems on the same kind of planner.
         assert_eq!(summary["final"]["metrics"]["failures"], 4.0, "{mode}");
     }
@@ -322,6 +330,8 @@ fn bad_python_domains_are_one_line_errors_before_the_run_starts() {
             "TypeError: random_walk:Grid is not a subclass of opof_rs.Domain",
         ),
         ("py[random_walk]", "'random_walk' is not MODULE:CLASS"),
+        // A module that does not compile: the file and line of the error.
+        ("py[broken_syntax:Broken]", "broken_syntax.py:4)"),
         // The class's own arguments are bound to its signature as a Rust domain's are.
         ("py[random_walk:RandomWalk2D]", "RandomWalk2D needs its parameter 'size'"),
         (

@@ -4,7 +4,7 @@ domain class and answers the plugin's requests over its standard input and outpu
 Messages are frames: a little-endian u32, the length of a JSON header, the header,
 then the binary blobs whose lengths the header lists under ``"blobs"`` (float32 arrays
 in little-endian order, payload bytes). Every reply has ``"ok"``; a failed request has
-``"error"``, the last line of the Python traceback. The plugin's ``wire.rs`` is the
+``"error"``, the last line of the Python traceback with the file and line that raised. The plugin's ``wire.rs`` is the
 other end. Anything the user's code prints goes to standard error, never into the
 protocol.
 """
@@ -84,7 +84,25 @@ def problem_of(wire, blobs):
 
 
 def last_line(error):
-    return traceback.format_exception_only(type(error), error)[-1].strip()
+    """The exception's last line, with the file and line of the user's code that raised
+    it (a SyntaxError's own file and line): ``ValueError: no (walk.py:12)``."""
+    line = traceback.format_exception_only(type(error), error)[-1].strip()
+    where = None
+    if isinstance(error, SyntaxError) and error.filename:
+        where = (error.filename, error.lineno)
+    else:
+        package = os.path.dirname(os.path.abspath(__file__))
+        for frame in reversed(traceback.extract_tb(error.__traceback__)):
+            if not os.path.abspath(frame.filename).startswith(package + os.sep):
+                where = (frame.filename, frame.lineno)
+                break
+    if where is None:
+        return line
+    path = where[0]
+    relative = os.path.relpath(path) if os.path.isabs(path) else path
+    if not relative.startswith(".."):
+        path = relative
+    return f"{line} ({path}:{where[1]})"
 
 
 def load_class(target):
