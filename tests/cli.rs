@@ -37,6 +37,22 @@ fn list_shows_both_domains_and_random_search_with_their_libraries() {
         .ends_with(library("grid2d").file_name().unwrap().to_str().unwrap()));
     assert_eq!(find("domains", "Maze2D")["plugin"], "opof-grid2d");
     assert_eq!(find("algorithms", "random")["plugin"], "opof-random");
+    // The test fixtures beside the plugins are listed only with --all.
+    assert!(
+        !text.contains("Bowl[") && !text.contains("old_sdk"),
+        "{text}"
+    );
+    assert!(
+        listing["skipped"].as_array().unwrap().is_empty(),
+        "{listing}"
+    );
+    let listing: serde_json::Value =
+        serde_json::from_str(&ok(&["list", "--json", "--all"])).unwrap();
+    assert!(listing["domains"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|d| d["name"] == "Bowl"));
     // The fixture built against another SDK is reported, not loaded.
     let skipped = listing["skipped"].as_array().unwrap();
     assert!(skipped

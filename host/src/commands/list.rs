@@ -28,10 +28,18 @@ struct Listing {
     skipped: Vec<Skipped>,
 }
 
-fn entries(plugins: &Plugins, kind: Kind) -> Vec<Entry> {
+/// The prefix of the test fixtures' plugin names (`opof-fixture-bowl`...), which a
+/// workspace build puts next to the host.
+const FIXTURE_PLUGIN: &str = "opof-fixture-";
+
+/// The prefix of the test fixtures' library files.
+const FIXTURE_FILE: &str = "libopof_fixture_";
+
+fn entries(plugins: &Plugins, kind: Kind, all: bool) -> Vec<Entry> {
     plugins
         .libraries
         .iter()
+        .filter(|lib| all || !lib.manifest().plugin.starts_with(FIXTURE_PLUGIN))
         .flat_map(|lib| {
             kind.entries(lib).iter().map(move |e| Entry {
                 signature: e.signature.to_string(),
@@ -52,23 +60,31 @@ pub struct ListArgs {
     /// Print JSON.
     #[arg(long)]
     pub json: bool,
+    /// Also list the test fixtures a workspace build puts next to the host
+    /// (opof-fixture-*).
+    #[arg(long)]
+    pub all: bool,
 }
 
 impl ListArgs {
     /// The listing of the plugins `context` finds.
     pub fn run(self, context: &crate::cli::Context) -> String {
-        run(&context.discover(), self.json)
+        run(&context.discover(), self.json, self.all)
     }
 }
 
-/// The listing, as text or JSON.
-pub fn run(plugins: &Plugins, json: bool) -> String {
+/// The listing, as text or JSON; the test fixtures only with `all`.
+pub fn run(plugins: &Plugins, json: bool, all: bool) -> String {
+    let fixture = |path: &std::path::Path| {
+        (path.file_name().and_then(|n| n.to_str())).is_some_and(|n| n.starts_with(FIXTURE_FILE))
+    };
     let listing = Listing {
-        domains: entries(plugins, Kind::Domain),
-        algorithms: entries(plugins, Kind::Algorithm),
+        domains: entries(plugins, Kind::Domain, all),
+        algorithms: entries(plugins, Kind::Algorithm, all),
         skipped: plugins
             .skipped
             .iter()
+            .filter(|(p, _)| all || !fixture(p))
             .map(|(p, e)| Skipped {
                 library: p.display().to_string(),
                 error: e.to_string(),
