@@ -106,6 +106,31 @@ fn a_failing_pair_is_reported_and_the_others_kept() {
 }
 
 #[test]
+fn the_bench_says_which_runs_had_failed_calls_and_why() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("bench");
+    // 0.1 % of the default 100,000 calls: 100, every fifth of which fails.
+    let printed = ok(&[
+        "bench",
+        "--scale",
+        "0.001",
+        "--domain",
+        "Faulty[every=5]",
+        "--algo",
+        "random",
+        "--workers",
+        "1",
+        "--out",
+        arg(&out),
+    ]);
+    assert!(
+        printed.contains("20 of 100 training calls failed; of the first"),
+        "{printed}"
+    );
+    assert!(printed.contains("× panicked while planning"), "{printed}");
+}
+
+#[test]
 fn seeds_give_a_mean_with_its_interval_and_one_band_per_algorithm() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("bench");

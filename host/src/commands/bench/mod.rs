@@ -445,7 +445,34 @@ pub fn run(plugins: &Plugins, args: BenchArgs, quiet: bool) -> Result<String> {
             written.display()
         )));
     }
-    Ok(markdown + &format!("\nwritten to {}\n", written.display()))
+    Ok(markdown + &failures(&rows) + &format!("\nwritten to {}\n", written.display()))
+}
+
+/// A line for each run whose planner calls failed: how many, and the most frequent
+/// kinds of reason among the first failures its summary recorded.
+fn failures(rows: &[Row]) -> String {
+    let mut out = String::new();
+    for run in rows.iter().flat_map(|r| &r.seeds) {
+        let Ok(summary) = RunDir::open(Path::new(&run.run)).and_then(|d| d.read_summary()) else {
+            continue;
+        };
+        if summary.failed_calls == 0 {
+            continue;
+        }
+        let mut kinds = crate::run::state::FailureKinds::default();
+        for (_, message) in &summary.failures {
+            kinds.count(message);
+        }
+        out.push_str(&format!(
+            "\n{}: {} of {} training calls failed; of the first {}: {}\n",
+            run.run,
+            summary.failed_calls,
+            summary.calls,
+            summary.failures.len(),
+            kinds.summary()
+        ));
+    }
+    out
 }
 
 /// `1.2 s`, `3.4 min`, `1.5 h`.
