@@ -560,7 +560,7 @@ fn a_worker_whose_consumer_is_deleted_creates_it_again() {
         "20",
     ]));
     assert!(probed.success, "{}", probed.stderr);
-    worker.wait_for("was gone: created it again");
+    worker.wait_for("created anew if it was gone");
 }
 
 #[test]

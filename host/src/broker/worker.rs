@@ -249,19 +249,18 @@ impl Shared {
         if self.calls.consumer_info(&name).await.is_ok() {
             return;
         }
-        match self
+        // Failing too (a broker that is away, which the worker reports already), it is
+        // tried again after the next failed pull.
+        if (self
             .calls
             .get_or_create_consumer(&name, config.clone())
-            .await
+            .await)
+            .is_ok()
         {
-            Ok(_) => eprintln!(
-                "worker {}: the consumer {name} was gone: created it again",
+            eprintln!(
+                "worker {}: the consumer {name} did not answer; it exists again (created anew if it was gone)",
                 self.name
-            ),
-            Err(e) => eprintln!(
-                "worker {}: cannot create the consumer {name} again: {e}",
-                self.name
-            ),
+            );
         }
     }
 }
