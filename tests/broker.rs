@@ -652,6 +652,50 @@ fn a_call_whose_workers_keep_dying_becomes_a_failed_call() {
 }
 
 #[test]
+fn a_call_that_runs_out_of_deliveries_while_the_host_is_cut_off_still_fails() {
+    let nats = Nats::start(&[]);
+    let url = nats.url();
+    let proxy = support::proxy::Proxy::start(&url);
+    let flags = ["--max-deliver", "2", "--verbose"];
+    let mut first = Worker::start(&url, 1, &flags);
+    let probe = command(&[
+        "probe",
+        "--domain",
+        "Faulty[every=1, mode=hang]",
+        "--calls",
+        "1",
+        "--workers",
+        "1",
+        "--broker",
+        &proxy.url(),
+        "--broker-timeout",
+        "60",
+        "--json",
+    ])
+    .stdout(Stdio::piped())
+    .stderr(Stdio::piped())
+    .spawn()
+    .unwrap();
+    first.wait_for("(delivery 1)");
+    first.kill();
+    let mut second = Worker::start(&url, 1, &flags);
+    second.wait_for("(delivery 2)");
+    // The host's link goes quiet; meanwhile the call runs out of deliveries.
+    proxy.silence();
+    second.kill();
+    let _third = Worker::start(&url, 1, &flags);
+    std::thread::sleep(Duration::from_secs(5));
+    proxy.restore();
+    let out = probe.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(stderr.contains("lost the broker"), "the link never went down: {stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["failures"], 1, "{report}");
+    assert_eq!(report["broker"]["undelivered"], 1, "{report}");
+}
+
+#[test]
 fn the_documented_server_configuration_admits_hosts_and_workers() {
     let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/nats/opof.conf");
     let nats = Nats::start(&["-c", config.to_str().unwrap()]);

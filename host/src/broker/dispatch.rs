@@ -201,13 +201,29 @@ impl Dispatcher {
                 tokio::time::sleep(POLL).await;
             }
         });
-        let advisories = format!("$JS.EVENT.ADVISORY.CONSUMER.MAX_DELIVERIES.{CALLS_STREAM}.>");
-        let subscription = self
-            .runtime
-            .block_on(self.client.subscribe(advisories))
-            .map_err(|e| broker_error("subscribe to delivery advisories", e))?;
+        // The advisories come through a consumer of the stream that keeps them, from
+        // this session's start on: those that arrive while the connection is down
+        // wait there.
+        let advisories = self.runtime.block_on(async {
+            let stream = self
+                .js
+                .get_stream(super::ADVISORIES_STREAM)
+                .await
+                .map_err(|e| broker_error("open the advisories stream", e))?;
+            let name = format!("advisories-{run}");
+            let _ = stream.delete_consumer(&name).await;
+            stream
+                .create_consumer(pull::Config {
+                    durable_name: Some(name),
+                    deliver_policy: jetstream::consumer::DeliverPolicy::New,
+                    ack_policy: jetstream::consumer::AckPolicy::Explicit,
+                    ..Default::default()
+                })
+                .await
+                .map_err(|e| broker_error("create the run's advisories consumer", e))
+        })?;
         let (ledger, js) = (self.ledger.clone(), self.js.clone());
-        self.runtime.spawn(undeliverable(subscription, ledger, js));
+        self.runtime.spawn(undeliverable(advisories, ledger, js));
         let (link, ledger, timeout) = (
             self.link.clone(),
             self.ledger.clone(),
@@ -421,7 +437,7 @@ impl Dispatcher {
 }
 
 impl Drop for Dispatcher {
-    /// Removes the session's results consumer and what is left of its run in the
+    /// Removes the session's results and advisories consumers and what is left of its run in the
     /// streams (calls a restarted server kept after they were acknowledged, results no
     /// one reads: a later session of the run issues its calls again) from the server,
     /// waiting a few seconds at most for a broker that is away.
@@ -432,6 +448,9 @@ impl Drop for Dispatcher {
             let cleared = async {
                 if let Ok(stream) = js.get_stream(RESULTS_STREAM).await {
                     let _ = stream.delete_consumer(&format!("results-{run}")).await;
+                }
+                if let Ok(stream) = js.get_stream(super::ADVISORIES_STREAM).await {
+                    let _ = stream.delete_consumer(&format!("advisories-{run}")).await;
                 }
                 let _ = clear_run(&js, &run).await;
             };
@@ -541,37 +560,54 @@ struct MaxDeliveries {
 
 /// Fails the calls the server gave up delivering, and removes them from the stream.
 async fn undeliverable(
-    mut subscription: async_nats::Subscriber,
+    advisories: jetstream::consumer::Consumer<pull::Config>,
     ledger: Arc<Mutex<Ledger>>,
     js: jetstream::Context,
 ) {
-    while let Some(message) = subscription.next().await {
-        let Ok(advisory) = serde_json::from_slice::<MaxDeliveries>(&message.payload) else {
+    loop {
+        let Ok(mut messages) = advisories.messages().await else {
+            tokio::time::sleep(POLL).await;
             continue;
         };
-        let failed = {
-            let mut ledger = ledger.lock().expect("not poisoned");
-            let id = ledger.sequences.remove(&advisory.stream_seq);
-            let sender = (id.and_then(|id| ledger.waiting.remove(&id))).map(|(_, sender)| sender);
-            if sender.is_some() {
-                ledger.stats.calls += 1;
-                ledger.stats.undelivered += 1;
-            }
-            sender
-        };
-        let Some(sender) = failed else {
-            continue;
-        };
-        let _ = sender.send(Reply {
-            outcome: Err(format!(
-                "no worker finished the call in {} deliveries (the workers that took it died or lost their lease)",
-                advisory.deliveries
-            )),
-            duration_s: 0.0,
-        });
-        if let Ok(stream) = js.get_stream(CALLS_STREAM).await {
-            let _ = stream.delete_message(advisory.stream_seq).await;
+        while let Some(message) = messages.next().await {
+            let Ok(message) = message else {
+                // A missed heartbeat while the server is away: read again.
+                break;
+            };
+            let _ = message.ack().await;
+            fail_undelivered(&message.payload, &ledger, &js).await;
         }
+        tokio::time::sleep(POLL).await;
+    }
+}
+
+/// Fails the call a max-deliveries advisory names, if it is one of this session's.
+async fn fail_undelivered(payload: &[u8], ledger: &Mutex<Ledger>, js: &jetstream::Context) {
+    let Ok(advisory) = serde_json::from_slice::<MaxDeliveries>(payload) else {
+        return;
+    };
+    let failed = {
+        let mut ledger = ledger.lock().expect("not poisoned");
+        let id = ledger.sequences.remove(&advisory.stream_seq);
+        let sender = (id.and_then(|id| ledger.waiting.remove(&id))).map(|(_, sender)| sender);
+        if sender.is_some() {
+            ledger.stats.calls += 1;
+            ledger.stats.undelivered += 1;
+        }
+        sender
+    };
+    let Some(sender) = failed else {
+        return;
+    };
+    let _ = sender.send(Reply {
+        outcome: Err(format!(
+            "no worker finished the call in {} deliveries (the workers that took it died or lost their lease)",
+            advisory.deliveries
+        )),
+        duration_s: 0.0,
+    });
+    if let Ok(stream) = js.get_stream(CALLS_STREAM).await {
+        let _ = stream.delete_message(advisory.stream_seq).await;
     }
 }
 

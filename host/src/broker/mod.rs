@@ -9,7 +9,9 @@
 //! their own copies of the plugins, at the exact version the run uses.
 //!
 //! - Streams: `OPOF_CALLS` (subjects `opof.call.<plugin>.<version>.<run>`, work-queue
-//!   retention) and `OPOF_RESULTS` (`opof.result.<run>`, work-queue retention).
+//!   retention), `OPOF_RESULTS` (`opof.result.<run>`, work-queue retention) and
+//!   `OPOF_ADVISORIES` (the server's advisories of calls out of deliveries, kept a
+//!   day, so that a host reads those that came while its connection was down).
 //! - Workers share one durable pull consumer per plugin version
 //!   (`calls-<plugin>-<version>`): each fetches at most its free slots, extends its
 //!   lease with in-progress acknowledgements while a call runs, publishes the result,
@@ -39,6 +41,17 @@ pub const CALLS_STREAM: &str = "OPOF_CALLS";
 
 /// The stream of results.
 pub const RESULTS_STREAM: &str = "OPOF_RESULTS";
+
+/// The stream that keeps the server's advisories of calls that ran out of
+/// deliveries, so that a host whose connection was down when one came still reads it.
+pub const ADVISORIES_STREAM: &str = "OPOF_ADVISORIES";
+
+/// The advisories of calls the server gave up delivering.
+pub const MAX_DELIVERIES_SUBJECT: &str = "$JS.EVENT.ADVISORY.CONSUMER.MAX_DELIVERIES.OPOF_CALLS.>";
+
+/// How long advisories are kept: longer than a host's connection is ever down
+/// within `--broker-timeout`.
+const ADVISORY_MAX_AGE: Duration = Duration::from_secs(24 * 3600);
 
 /// Where hosts ask which workers are there (core NATS request, many replies).
 pub const PING_SUBJECT: &str = "opof.workers.ping";
@@ -285,6 +298,22 @@ pub async fn ensure_streams(js: &jetstream::Context) -> Result<()> {
             ))
         })?;
     }
+    // Every host reads every advisory (each keeps those of its own calls): kept for a
+    // day, not consumed away.
+    let advisories = stream::Config {
+        name: ADVISORIES_STREAM.to_string(),
+        subjects: vec![MAX_DELIVERIES_SUBJECT.to_string()],
+        retention: stream::RetentionPolicy::Limits,
+        storage: stream::StorageType::File,
+        max_age: ADVISORY_MAX_AGE,
+        max_bytes: STREAM_MAX_BYTES,
+        ..Default::default()
+    };
+    js.get_or_create_stream(advisories).await.map_err(|e| {
+        Error::new(format!(
+            "the broker cannot keep the stream {ADVISORIES_STREAM} ({e}): start nats-server with JetStream enabled (-js)"
+        ))
+    })?;
     Ok(())
 }
 
