@@ -486,9 +486,9 @@ fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
         let probe = command(&[
             "probe",
             "--domain",
-            "Faulty[every=0, sleep_ms=200]",
+            "Faulty[every=0, sleep_ms=1000]",
             "--calls",
-            "6",
+            "4",
             "--workers",
             "1",
             "--broker",
@@ -496,7 +496,9 @@ fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
             "--json",
         ]);
         let probing = std::thread::spawn(move || output(probe));
-        // Anyone who sees a call's id answers it first, with a better objective.
+        // Anyone who sees a call's id answers it first, with a better objective (a call
+        // takes the worker a second: the forgery, sent the moment the call is seen,
+        // comes while the call still waits).
         let mut forged = 0;
         while forged < 3 {
             let seen = calls.next().await.unwrap();
@@ -522,7 +524,7 @@ fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
     assert!(probed.success, "{}", probed.stderr);
     let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
     assert_eq!(report["broker"]["rejected"], forged, "{report}");
-    assert_eq!(report["broker"]["calls"], 6, "{report}");
+    assert_eq!(report["broker"]["calls"], 4, "{report}");
     assert!(!probed.stdout.contains("1000000"), "{report}");
 }
 
@@ -689,7 +691,10 @@ fn a_call_that_runs_out_of_deliveries_while_the_host_is_cut_off_still_fails() {
     let out = probe.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
-    assert!(stderr.contains("lost the broker"), "the link never went down: {stderr}");
+    assert!(
+        stderr.contains("lost the broker"),
+        "the link never went down: {stderr}"
+    );
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(report["failures"], 1, "{report}");
     assert_eq!(report["broker"]["undelivered"], 1, "{report}");

@@ -103,9 +103,9 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
             super::Role::Worker,
             move |event| match event {
                 async_nats::Event::Disconnected => {
-                    eprintln!("warning: lost the broker at {url}: reconnecting")
+                    tracing::warn!("lost the broker at {url}: reconnecting")
                 }
-                async_nats::Event::Connected => eprintln!("connected to the broker at {url}"),
+                async_nats::Event::Connected => tracing::info!("connected to the broker at {url}"),
                 _ => {}
             },
         )
@@ -181,14 +181,14 @@ async fn run(name: String, served: Vec<Served>, settings: WorkerSettings) -> Res
         .iter()
         .map(|s| format!("{}@{}", s.plugin, s.version))
         .collect();
-    eprintln!(
+    tracing::info!(
         "worker {name}: {} slot(s) for {} on {}",
         settings.slots,
         list.join(", "),
         settings.broker.shown_url()
     );
     stop_signal().await;
-    eprintln!(
+    tracing::info!(
         "worker {name}: stopping after the calls it runs (a second SIGINT or SIGTERM stops at once)"
     );
     stopping.store(true, Ordering::SeqCst);
@@ -257,7 +257,7 @@ impl Shared {
             .await)
             .is_ok()
         {
-            eprintln!(
+            tracing::warn!(
                 "worker {}: the consumer {name} did not answer; it exists again (created anew if it was gone)",
                 self.name
             );
@@ -396,16 +396,17 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
         Ok(call) => call,
         Err(why) => {
             // Not a call of this protocol: nothing to answer, and no use delivering it again.
-            eprintln!("worker {}: dropped {why}", shared.name);
+            tracing::warn!("worker {}: dropped {why}", shared.name);
             let _ = message.ack_with(AckKind::Term).await;
             return planners;
         }
     };
     if shared.settings.verbose {
         let delivery = message.info().map_or(0, |i| i.delivered);
-        eprintln!(
+        tracing::info!(
             "worker {}: took call {} (delivery {delivery})",
-            shared.name, call.call
+            shared.name,
+            call.call
         );
     }
     let message = Arc::new(message);
@@ -511,7 +512,7 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             }
         }
         if started.elapsed() >= patience(shared.stopping.load(Ordering::SeqCst)) {
-            eprintln!(
+            tracing::warn!(
                 "worker {}: the broker did not store the result of call {} within {} s: the call goes back to be delivered again",
                 shared.name,
                 call.call,

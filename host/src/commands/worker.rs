@@ -49,6 +49,22 @@ impl WorkerArgs {
             verbose: self.verbose,
         };
         settings.validate()?;
+        // A worker runs for days: its log lines carry a time and a level. Colour only
+        // on a terminal.
+        // Not the NATS client's own lines: the worker says what they would, once.
+        use std::io::IsTerminal;
+        use tracing_subscriber::{filter::Targets, layer::SubscriberExt, util::SubscriberInitExt};
+        let levels = Targets::new()
+            .with_target("async_nats", tracing_subscriber::filter::LevelFilter::OFF)
+            .with_default(tracing::Level::INFO);
+        let lines = tracing_subscriber::fmt::layer()
+            .with_writer(std::io::stderr)
+            .with_ansi(std::io::stderr().is_terminal())
+            .with_target(false);
+        let _ = tracing_subscriber::registry()
+            .with(lines)
+            .with(levels)
+            .try_init();
         crate::broker::worker::serve(&context.plugins(), settings)
     }
 }
