@@ -686,7 +686,8 @@ fn a_call_that_runs_out_of_deliveries_while_the_host_is_cut_off_still_fails() {
     proxy.silence();
     second.kill();
     let _third = Worker::start(&url, 1, &flags);
-    std::thread::sleep(Duration::from_secs(5));
+    // Long enough for the host to notice (about three seconds) on a loaded machine.
+    std::thread::sleep(Duration::from_secs(8));
     proxy.restore();
     let out = probe.wait_with_output().unwrap();
     let stderr = String::from_utf8_lossy(&out.stderr);
