@@ -236,14 +236,15 @@ fn publish_search_install_by_name_and_pin_then_upgrade() {
         "{said}"
     );
     assert_eq!(user.installed(), ["opof-fixture-versioned@1.0.0"]);
-    let listed = user.ok(&["list"]);
+    // A test fixture is listed with --all only.
+    let listed = user.ok(&["list", "--all"]);
     assert!(listed.contains("version 1.0.0"), "{listed}");
     let updated = user.ok(&["plugin", "update", "--index", &url]);
     assert!(
         updated.contains("opof-fixture-versioned@1.0.0: updated to opof-fixture-versioned@1.1.0"),
         "{updated}"
     );
-    let listed = user.ok(&["list"]);
+    let listed = user.ok(&["list", "--all"]);
     assert!(listed.contains("version 1.1.0"), "{listed}");
     let updated = user.ok(&["plugin", "update", "--index", &url]);
     assert!(updated.contains("up to date"), "{updated}");
