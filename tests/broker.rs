@@ -410,14 +410,29 @@ fn wrong_credentials_are_refused() {
     assert_eq!(report["broker"]["calls"], 20);
 }
 
+/// Runs `future` to its end on a runtime of its own (a test's NATS client).
+fn block_on<T>(future: impl std::future::Future<Output = T>) -> T {
+    tokio::runtime::Builder::new_current_thread()
+        .enable_all()
+        .build()
+        .unwrap()
+        .block_on(future)
+}
+
+/// The plugin name and version of the grid domains, as `list` reports them.
+fn grid_plugin() -> (String, String) {
+    let listed: serde_json::Value = serde_json::from_str(&ok(&["list", "--json"])).unwrap();
+    let grid = (listed["domains"].as_array().unwrap().iter())
+        .find(|d| d["name"] == "RandomWalk2D")
+        .expect("the grid plugin");
+    let field = |name: &str| grid[name].as_str().unwrap().to_string();
+    (field("plugin"), field("version"))
+}
+
 /// Publishes `payload` on `subject` of the server at `url` and waits for the server
 /// to store it.
 fn publish(url: &str, subject: String, payload: Vec<u8>) {
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    runtime.block_on(async {
+    block_on(async {
         let client = async_nats::connect(url).await.unwrap();
         let js = async_nats::jetstream::new(client);
         js.publish(subject, payload.into())
@@ -432,14 +447,8 @@ fn publish(url: &str, subject: String, payload: Vec<u8>) {
 fn a_malformed_call_is_dropped_and_the_worker_serves_on_and_stops_on_sigterm() {
     let nats = Nats::start(&[]);
     let mut worker = Worker::start(&nats.url(), 1, &[]);
-    let listed: serde_json::Value = serde_json::from_str(&ok(&["list", "--json"])).unwrap();
-    let grid = (listed["domains"].as_array().unwrap().iter())
-        .find(|d| d["name"] == "RandomWalk2D")
-        .expect("the grid plugin");
-    let (plugin, version) = (
-        grid["plugin"].as_str().unwrap(),
-        grid["version"].as_str().unwrap(),
-    );
+    let (plugin, version) = grid_plugin();
+    let (plugin, version) = (plugin.as_str(), version.as_str());
     // A call whose run id is empty: its result would go to "opof.result.".
     let call = serde_json::json!({
         "call": "", "token": "00", "run": "", "plugin": plugin, "version": version,
@@ -475,11 +484,7 @@ fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
     let nats = Nats::start(&[]);
     let _worker = Worker::start(&nats.url(), 1, &[]);
     let url = nats.url();
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    let (probed, forged) = runtime.block_on(async {
+    let (probed, forged) = block_on(async {
         let client = async_nats::connect(&url).await.unwrap();
         let js = async_nats::jetstream::new(client.clone());
         let mut calls = client.subscribe("opof.call.>").await.unwrap();
@@ -532,19 +537,9 @@ fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
 fn a_worker_whose_consumer_is_deleted_creates_it_again() {
     let nats = Nats::start(&[]);
     let worker = Worker::start(&nats.url(), 1, &[]);
-    let listed: serde_json::Value = serde_json::from_str(&ok(&["list", "--json"])).unwrap();
-    let grid = (listed["domains"].as_array().unwrap().iter())
-        .find(|d| d["name"] == "RandomWalk2D")
-        .expect("the grid plugin");
-    let consumer = opof_host::broker::consumer_name(
-        grid["plugin"].as_str().unwrap(),
-        grid["version"].as_str().unwrap(),
-    );
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
-    runtime.block_on(async {
+    let (plugin, version) = grid_plugin();
+    let consumer = opof_host::broker::consumer_name(&plugin, &version);
+    block_on(async {
         let client = async_nats::connect(nats.url()).await.unwrap();
         let js = async_nats::jetstream::new(client);
         let stream = js.get_stream("OPOF_CALLS").await.unwrap();
@@ -742,12 +737,8 @@ fn the_documented_server_configuration_admits_hosts_and_workers() {
     posing.env("OPOF_BROKER_PASSWORD", "worker-secret");
     assert!(!output(posing).success);
     // A worker can neither delete the host's streams nor read the hosts' replies.
-    let runtime = tokio::runtime::Builder::new_current_thread()
-        .enable_all()
-        .build()
-        .unwrap();
     let url = nats.url();
-    runtime.block_on(async {
+    block_on(async {
         let client = async_nats::ConnectOptions::with_user_and_password(
             "worker".into(),
             "worker-secret".into(),

@@ -163,67 +163,47 @@ impl Dispatcher {
     /// Starts the tasks that read results and undeliverable-call advisories, and the
     /// watchdog of the connection.
     fn start_readers(self: &Arc<Self>, run: &str) -> Result<()> {
-        let consumer = self.runtime.block_on(async {
-            let stream = self
-                .js
-                .get_stream(RESULTS_STREAM)
-                .await
-                .map_err(|e| broker_error("open the results stream", e))?;
-            let name = format!("results-{run}");
-            let _ = stream.delete_consumer(&name).await;
-            stream
-                .create_consumer(pull::Config {
-                    durable_name: Some(name),
-                    filter_subject: result_subject(run),
-                    ack_policy: jetstream::consumer::AckPolicy::Explicit,
-                    ..Default::default()
-                })
-                .await
-                .map_err(|e| broker_error("create the run's results consumer", e))
-        })?;
+        let results = self.runtime.block_on(session_consumer(
+            &self.js,
+            RESULTS_STREAM,
+            pull::Config {
+                durable_name: Some(format!("results-{run}")),
+                filter_subject: result_subject(run),
+                ack_policy: jetstream::consumer::AckPolicy::Explicit,
+                ..Default::default()
+            },
+        ))?;
         let ledger = self.ledger.clone();
-        self.runtime.spawn(async move {
-            loop {
-                let Ok(mut messages) = consumer.messages().await else {
-                    tokio::time::sleep(POLL).await;
-                    continue;
-                };
-                while let Some(message) = messages.next().await {
-                    let Ok(message) = message else {
-                        // A missed heartbeat while the server is away: read again.
-                        break;
-                    };
-                    if let Ok(result) = decode::<ResultMessage>(&message.payload) {
-                        complete(&ledger, result);
-                    }
-                    let _ = message.ack().await;
+        self.runtime.spawn(read_each(results, move |message| {
+            let ledger = ledger.clone();
+            async move {
+                if let Ok(result) = decode::<ResultMessage>(&message.payload) {
+                    complete(&ledger, result);
                 }
-                tokio::time::sleep(POLL).await;
+                let _ = message.ack().await;
             }
-        });
+        }));
         // The advisories come through a consumer of the stream that keeps them, from
         // this session's start on: those that arrive while the connection is down
         // wait there.
-        let advisories = self.runtime.block_on(async {
-            let stream = self
-                .js
-                .get_stream(super::ADVISORIES_STREAM)
-                .await
-                .map_err(|e| broker_error("open the advisories stream", e))?;
-            let name = format!("advisories-{run}");
-            let _ = stream.delete_consumer(&name).await;
-            stream
-                .create_consumer(pull::Config {
-                    durable_name: Some(name),
-                    deliver_policy: jetstream::consumer::DeliverPolicy::New,
-                    ack_policy: jetstream::consumer::AckPolicy::Explicit,
-                    ..Default::default()
-                })
-                .await
-                .map_err(|e| broker_error("create the run's advisories consumer", e))
-        })?;
+        let advisories = self.runtime.block_on(session_consumer(
+            &self.js,
+            super::ADVISORIES_STREAM,
+            pull::Config {
+                durable_name: Some(format!("advisories-{run}")),
+                deliver_policy: jetstream::consumer::DeliverPolicy::New,
+                ack_policy: jetstream::consumer::AckPolicy::Explicit,
+                ..Default::default()
+            },
+        ))?;
         let (ledger, js) = (self.ledger.clone(), self.js.clone());
-        self.runtime.spawn(undeliverable(advisories, ledger, js));
+        self.runtime.spawn(read_each(advisories, move |message| {
+            let (ledger, js) = (ledger.clone(), js.clone());
+            async move {
+                let _ = message.ack().await;
+                fail_undelivered(&message.payload, &ledger, &js).await;
+            }
+        }));
         let (link, ledger, timeout) = (
             self.link.clone(),
             self.ledger.clone(),
@@ -446,11 +426,13 @@ impl Drop for Dispatcher {
         let js = self.js.clone();
         self.runtime.block_on(async move {
             let cleared = async {
-                if let Ok(stream) = js.get_stream(RESULTS_STREAM).await {
-                    let _ = stream.delete_consumer(&format!("results-{run}")).await;
-                }
-                if let Ok(stream) = js.get_stream(super::ADVISORIES_STREAM).await {
-                    let _ = stream.delete_consumer(&format!("advisories-{run}")).await;
+                for (stream, consumer) in [
+                    (RESULTS_STREAM, format!("results-{run}")),
+                    (super::ADVISORIES_STREAM, format!("advisories-{run}")),
+                ] {
+                    if let Ok(stream) = js.get_stream(stream).await {
+                        let _ = stream.delete_consumer(&consumer).await;
+                    }
                 }
                 let _ = clear_run(&js, &run).await;
             };
@@ -558,14 +540,35 @@ struct MaxDeliveries {
     deliveries: u64,
 }
 
-/// Fails the calls the server gave up delivering, and removes them from the stream.
-async fn undeliverable(
-    advisories: jetstream::consumer::Consumer<pull::Config>,
-    ledger: Arc<Mutex<Ledger>>,
-    js: jetstream::Context,
-) {
+/// This session's durable consumer `config` of `stream`, made afresh (one an earlier
+/// session of the run left is removed first).
+async fn session_consumer(
+    js: &jetstream::Context,
+    stream: &str,
+    config: pull::Config,
+) -> Result<jetstream::consumer::Consumer<pull::Config>> {
+    let handle = js
+        .get_stream(stream)
+        .await
+        .map_err(|e| broker_error(&format!("open the stream {stream}"), e))?;
+    if let Some(name) = &config.durable_name {
+        let _ = handle.delete_consumer(name).await;
+    }
+    handle
+        .create_consumer(config)
+        .await
+        .map_err(|e| broker_error(&format!("create the run's consumer of {stream}"), e))
+}
+
+/// Hands every message of `consumer` to `handle`, for ever, reading again after the
+/// server was away.
+async fn read_each<F, Fut>(consumer: jetstream::consumer::Consumer<pull::Config>, mut handle: F)
+where
+    F: FnMut(jetstream::Message) -> Fut,
+    Fut: std::future::Future<Output = ()>,
+{
     loop {
-        let Ok(mut messages) = advisories.messages().await else {
+        let Ok(mut messages) = consumer.messages().await else {
             tokio::time::sleep(POLL).await;
             continue;
         };
@@ -574,8 +577,7 @@ async fn undeliverable(
                 // A missed heartbeat while the server is away: read again.
                 break;
             };
-            let _ = message.ack().await;
-            fail_undelivered(&message.payload, &ledger, &js).await;
+            handle(message).await;
         }
         tokio::time::sleep(POLL).await;
     }
