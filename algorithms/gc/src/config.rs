@@ -64,6 +64,12 @@ pub struct Config {
     /// each step; `generate` (evaluations, deployment) uses the average where it is
     /// above 0, proposals the current generator.
     pub average: f64,
+    /// Tried parameter sets kept as elites, offered beside the generator's output for
+    /// every problem (0: none, the original's).
+    pub elites: usize,
+    /// The share of training calls that run the critics' pick of the generator's mean
+    /// and the elites instead of a sample of the generator.
+    pub exploit: f64,
     /// Where the tensors live.
     pub device: tch::Device,
 }
@@ -198,6 +204,16 @@ pub fn signature(preset: Preset) -> Signature {
             "critics trained side by side; the generator ascends their lowest prediction",
         )
         .optional(
+            "elites",
+            pick(Value::Int(8), Value::Int(0)),
+            "tried parameter sets the critics rate best over problems, offered beside the generator's output (0: none)",
+        )
+        .optional(
+            "exploit",
+            pick(Value::Float(0.5), Value::Float(0.0)),
+            "share of training calls that run the critics' pick of the generator's mean and the elites",
+        )
+        .optional(
             "normalize",
             pick(Value::Bool(true), Value::Bool(false)),
             "train the critic on objectives standardised by the replay buffer's",
@@ -261,10 +277,15 @@ impl Config {
             normalize: args.get("normalize")?,
             critics: positive("critics", args.get("critics")?)?,
             average: args.get("average")?,
+            elites: args.get("elites")?,
+            exploit: args.get("exploit")?,
             device: crate::device::parse(&args.get::<String>("device")?)?,
         };
         if !(0.0..1.0).contains(&config.average) {
             bail!("gc's average must lie in [0, 1), got {}", config.average);
+        }
+        if !(0.0..=1.0).contains(&config.exploit) {
+            bail!("gc's exploit must lie in [0, 1], got {}", config.exploit);
         }
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");

@@ -104,18 +104,33 @@ impl Replay {
         self.sample(count, std::slice::from_ref(&columns), rng)
     }
 
+    /// The last `n` rows written (fewer when fewer are held), newest first.
+    fn recent_rows(&self, n: usize) -> impl Iterator<Item = &[f32]> {
+        let len = self.len();
+        let newest = (self.written as usize + len.max(1) - 1) % len.max(1);
+        (0..n.min(len)).map(move |k| {
+            let row = (newest + len - k) % len;
+            &self.rows[row * self.width..(row + 1) * self.width]
+        })
+    }
+
     /// The mean objective of the last `n` rows written.
     pub fn recent_mean(&self, n: usize) -> f64 {
-        let len = self.len();
-        let take = n.min(len);
+        let take = n.min(self.len());
         if take == 0 {
             return f64::NAN;
         }
-        let newest = (self.written as usize + len - 1) % len.max(1);
-        (0..take)
-            .map(|k| self.rows[((newest + len - k) % len) * self.width + self.width - 1] as f64)
+        self.recent_rows(n)
+            .map(|row| f64::from(row[self.width - 1]))
             .sum::<f64>()
             / take as f64
+    }
+
+    /// `columns` of the last `n` rows written, newest first, concatenated.
+    pub fn recent_columns(&self, n: usize, columns: Range<usize>) -> Vec<f32> {
+        self.recent_rows(n)
+            .flat_map(|row| row[columns.clone()].iter().copied())
+            .collect()
     }
 
     /// The raw state, for checkpoints.
@@ -174,6 +189,9 @@ mod tests {
         assert_eq!(cut.len(), 400);
         assert!(cut.chunks(2).zip(&rows).all(|(c, &f)| c == [f, f]));
         assert_eq!(r.recent_mean(2), 3.5);
+        // Newest first, across the ring's seam, and no more than are held.
+        assert_eq!(r.recent_columns(2, 0..1), [4.0, 3.0]);
+        assert_eq!(r.recent_columns(9, 0..1), [4.0, 3.0, 2.0]);
         // The statistics follow the held rows (2, 3 and 4) through the evictions.
         let (mean, std) = r.objective_stats();
         assert!((mean - 3.0).abs() < 1e-12 && (std - (2.0f64 / 3.0).sqrt()).abs() < 1e-12);

@@ -28,6 +28,9 @@ struct Header {
     #[serde(default)]
     more_critic_steps: Vec<i64>,
     buffer: bool,
+    /// The elites' flattened parameters (`elites.rs`).
+    #[serde(default)]
+    elites: Vec<f32>,
 }
 
 /// The name of critic `i`'s tensors: the first is `critic`, as with one critic.
@@ -113,6 +116,7 @@ impl Gc {
             ],
             more_critic_steps: self.critics[1..].iter().map(|c| c.adam.t).collect(),
             buffer: self.config.save_buffer,
+            elites: self.elites.clone(),
         };
         let mut tensors = Vec::new();
         // Saved from the CPU, so that any device reads them back.
@@ -153,6 +157,9 @@ impl Gc {
                 "the checkpoint is of {} with {} features and {} parameters; this is {} with {} and {}",
                 header.spec, header.feature_len, header.param_len, self.spec, self.feature_len, self.param_len
             );
+        }
+        if !header.elites.len().is_multiple_of(self.param_len.max(1)) {
+            return Err(bad());
         }
         let tensors =
             Tensor::load_multi_from_stream(Cursor::new(read_section(&mut rest).ok_or_else(bad)?))
@@ -202,6 +209,7 @@ impl Gc {
         }
         self.counters = header.counters;
         self.last = header.last;
+        self.elites = header.elites;
         Ok(())
     }
 }

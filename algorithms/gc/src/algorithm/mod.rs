@@ -18,6 +18,7 @@
 //! (11); the buffer is a ring (10).
 
 mod checkpoint;
+mod elites;
 mod train;
 
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
@@ -82,16 +83,25 @@ struct Last {
     skipped_steps: u64,
     /// A running mean of the critic's absolute error on results before it trains on
     /// them, in the objective's units (NaN until measured).
-    #[serde(default = "nan")]
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
     unseen_error: f64,
     /// The standard deviation over problems of the generator's mean parameters,
     /// averaged over the parameter values: how much the generator is conditional.
-    #[serde(default = "nan")]
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
     spread: f64,
+    /// A running share of the training calls that run the critics' pick in which the
+    /// pick is an elite, not the generator's mean (NaN until measured).
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
+    elite_share: f64,
 }
 
 fn nan() -> f64 {
     f64::NAN
+}
+
+/// A float of the header, where JSON writes a NaN (not measured yet) as `null`.
+fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    Option::<f64>::deserialize(d).map(|v| v.unwrap_or(f64::NAN))
 }
 
 /// GC: see the module documentation.
@@ -108,6 +118,8 @@ pub struct Gc {
     generator_adam: Adam,
     /// The moving average of the generator's parameters, with `average`.
     average: Option<Params>,
+    /// The elites' flattened parameters, `elites × param_len` values (`elites.rs`).
+    elites: Vec<f32>,
     critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
@@ -190,6 +202,7 @@ impl Gc {
             spec: args.canonical(),
             generator_adam: Adam::new(config.lr, &generator.params.flat()),
             average: (config.average > 0.0).then(|| generator.params.detached_copy()),
+            elites: Vec::new(),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -214,6 +227,7 @@ impl Gc {
             last: Last {
                 unseen_error: f64::NAN,
                 spread: f64::NAN,
+                elite_share: f64::NAN,
                 ..Last::default()
             },
             preset,
@@ -300,16 +314,20 @@ impl Gc {
         Tensor::from_slice(values).to_device(self.config.device)
     }
 
-    /// Converts sampled tensors (one per space, `(B, ...)`) to one `Parameters` per
-    /// problem, in one transfer from the device for the whole batch.
-    fn to_parameters(&self, values: &[Tensor], batch: usize) -> Result<Vec<Parameters>> {
+    /// Sampled tensors (one per space, `(B, ...)`) as one `(B, P)` tensor, the
+    /// parameters flattened as the critic and the buffer take them.
+    fn flatten(values: &[Tensor], batch: usize) -> Tensor {
         let rows: Vec<Tensor> = values
             .iter()
             .map(|v| v.reshape([batch as i64, -1]))
             .collect();
-        let all = Tensor::cat(&rows, 1)
-            .to_device(tch::Device::Cpu)
-            .contiguous();
+        Tensor::cat(&rows, 1)
+    }
+
+    /// Converts flattened parameters `(B, P)` to one `Parameters` per problem, in one
+    /// transfer from the device for the whole batch.
+    fn to_parameters(&self, flat: &Tensor, batch: usize) -> Result<Vec<Parameters>> {
+        let all = flat.to_device(tch::Device::Cpu).contiguous();
         let all = Vec::<f32>::try_from(all.view([-1])).map_err(|e| Error::new(e.to_string()))?;
         let width = self.param_len;
         (0..batch)
@@ -398,20 +416,24 @@ impl Gc {
             .on_device(&features)
             .view([SPREAD_PROBLEMS as i64, self.feature_len as i64]);
         let (values, _) = self.sample_with(self.deployed(), &features, None, Draw::Mean);
-        let flat: Vec<Tensor> = values
-            .iter()
-            .map(|v| v.view([SPREAD_PROBLEMS as i64, -1]))
-            .collect();
-        let spread = Tensor::cat(&flat, 1)
+        let spread = Gc::flatten(&values, SPREAD_PROBLEMS)
             .std_dim([0].as_slice(), false, false)
             .mean(Kind::Float);
         self.last.spread = spread.double_value(&[]);
     }
 
-    /// One training step, with the measurements that follow steps.
+    /// Whether training call `k` (counting from 0) runs the critics' pick: `exploit`
+    /// of them, spread evenly.
+    fn exploits(&self, k: u64) -> bool {
+        let share = self.config.exploit;
+        ((k + 1) as f64 * share + 1e-9).floor() > (k as f64 * share + 1e-9).floor()
+    }
+
+    /// One training step, with the measurements and the refreshes that follow steps.
     fn step(&mut self) {
         self.train_step();
         self.measure_spread();
+        self.refresh_elites();
     }
 
     fn diagnostics(&self) -> Diagnostics {
@@ -439,6 +461,13 @@ impl Gc {
                 ),
                 ("skipped_steps".to_string(), self.last.skipped_steps as f64),
             ]);
+            if self.config.elites > 0 {
+                let kept = self.elites.len() / self.param_len.max(1);
+                d.push(("elites".to_string(), kept as f64));
+            }
+            if self.last.elite_share.is_finite() {
+                d.push(("elite_share".to_string(), self.last.elite_share));
+            }
         }
         d
     }
@@ -461,10 +490,32 @@ impl Algorithm for Gc {
             "gc/propose",
             self.counters.proposals,
         ));
+        let first = self.counters.proposals;
         self.counters.proposals += problems.len() as u64;
+        let n = problems.len();
         let features = self.features(problems.iter())?;
         let (values, _) = self.sample(&features, None, Draw::Sample);
-        self.to_parameters(&values, problems.len())
+        let mut proposed = Gc::flatten(&values, n);
+        let exploit: Vec<bool> = (0..n as u64).map(|i| self.exploits(first + i)).collect();
+        if !self.elites.is_empty() && exploit.contains(&true) {
+            let (means, _) = self.sample(&features, None, Draw::Mean);
+            let (picked, is_elite) = self.pick(&features, &Gc::flatten(&means, n));
+            let mask = Tensor::from_slice(&exploit).to_device(self.config.device);
+            proposed = picked.where_self(&mask.view([n as i64, 1]), &proposed);
+            let chose =
+                Vec::<i64>::try_from(is_elite.to_kind(Kind::Int64).to_device(tch::Device::Cpu))
+                    .map_err(|e| Error::new(e.to_string()))?;
+            for (_, elite) in exploit.iter().zip(chose).filter(|(e, _)| **e) {
+                let x = elite as f64;
+                let s = &mut self.last.elite_share;
+                *s = if s.is_finite() {
+                    *s + 0.02 * (x - *s)
+                } else {
+                    x
+                };
+            }
+        }
+        self.to_parameters(&proposed, n)
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
@@ -519,7 +570,8 @@ impl Algorithm for Gc {
         for chunk in problems.chunks(GENERATE_CHUNK) {
             let features = self.features(chunk.iter())?;
             let (values, _) = self.sample_with(self.deployed(), &features, None, self.config.draw);
-            out.extend(self.to_parameters(&values, chunk.len())?);
+            let (picked, _) = self.pick(&features, &Gc::flatten(&values, chunk.len()));
+            out.extend(self.to_parameters(&picked, chunk.len())?);
         }
         Ok(out)
     }

@@ -355,6 +355,8 @@ fn gc_paper_carries_the_originals_configuration() {
         "set_items=0",
         "draw=sample",
         "buffer_mib=0",
+        "elites=0",
+        "exploit=0.0",
     ] {
         assert!(paper.contains(original), "{original} in {paper}");
     }
@@ -480,6 +482,91 @@ fn average_evaluates_a_moving_average_of_the_generator_and_saves_it() {
     assert!(
         err.message()
             .contains("gc's average must lie in [0, 1), got 1"),
+        "{err}"
+    );
+}
+
+#[test]
+fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4]";
+    let mut a = gc(spec);
+    for r in 0..6 {
+        round(&mut a, 8, 8 * r);
+    }
+    assert!(
+        a.elites.is_empty(),
+        "no refresh before step {}",
+        elites::REFRESH_EVERY
+    );
+    for r in 6..10 {
+        round(&mut a, 8, 8 * r);
+    }
+    let d = a.diagnostics();
+    assert_eq!(value(&d, "elites"), 4.0);
+    assert!((0.0..=1.0).contains(&value(&d, "elite_share")));
+    // Four distinct sets, each one the planner ran.
+    let p = a.param_len;
+    let sets: Vec<&[f32]> = a.elites.chunks(p).collect();
+    let tried = a
+        .buffer
+        .recent_columns(usize::MAX, a.feature_len..a.feature_len + p);
+    for (i, set) in sets.iter().enumerate() {
+        assert!(!sets[..i].contains(set), "elite {i} repeats");
+        assert!(tried.chunks(p).any(|row| row == *set), "elite {i} untried");
+    }
+    // generate gives, for each problem, the best rated of the generator's mean and the
+    // elites.
+    let ps = problems(6, 0);
+    let generated = a.generate(&ps, 0).unwrap();
+    let features = a.features(ps.iter()).unwrap();
+    let mean = Gc::flatten(
+        &a.sample_with(a.deployed(), &features, None, Draw::Mean).0,
+        6,
+    );
+    let elites = a.on_device(&a.elites).view([4, p as i64]);
+    let candidates = Tensor::cat(
+        &[
+            mean.unsqueeze(1),
+            elites.unsqueeze(0).expand([6, 4, p as i64], false),
+        ],
+        1,
+    );
+    let best = Vec::<i64>::try_from(a.rate(&features, None, &candidates).argmax(1, false)).unwrap();
+    for (b, g) in generated.iter().enumerate() {
+        let want = Vec::<f32>::try_from(candidates.get(b as i64).get(best[b])).unwrap();
+        let got: Vec<f32> = g.0.iter().flat_map(|t| t.data.iter().copied()).collect();
+        assert_eq!(got, want, "problem {b}");
+    }
+    // A checkpoint keeps them.
+    let mut b = gc(spec);
+    b.load(&a.save().unwrap()).unwrap();
+    assert_eq!(b.elites, a.elites);
+    assert_eq!(b.generate(&ps, 0).unwrap(), generated);
+    assert_eq!(round(&mut a, 8, 80), round(&mut b, 8, 80));
+}
+
+#[test]
+fn exploit_spreads_its_share_of_training_calls_evenly() {
+    let picks = |spec: &str| -> Vec<bool> {
+        let alg = gc(spec);
+        (0..8).map(|k| alg.exploits(k)).collect()
+    };
+    assert_eq!(picks("gc[exploit=0.5]"), [false, true].repeat(4));
+    assert_eq!(
+        picks("gc[exploit=0.25]"),
+        [false, false, false, true].repeat(2)
+    );
+    assert!(picks("gc[exploit=0]").iter().all(|&x| !x));
+    assert!(picks("gc[exploit=1]").iter().all(|&x| x));
+    let err = Gc::create(
+        &Gc::signature().parse("gc[exploit=1.5]").unwrap(),
+        &domain(),
+        0,
+    )
+    .err()
+    .unwrap();
+    assert!(
+        err.message().contains("gc's exploit must lie in [0, 1]"),
         "{err}"
     );
 }

@@ -69,8 +69,7 @@ impl Gc {
         // (`docs/original/algorithms.md` §3.6, with one critic the original's). The
         // critics' weights are constants here: no gradient is computed for them.
         let (values, entropy) = self.sample(&features, items, Draw::Sample);
-        let flat: Vec<Tensor> = values.iter().map(|v| v.view([batch as i64, -1])).collect();
-        let proposed = Tensor::cat(&flat, 1);
+        let proposed = Gc::flatten(&values, batch);
         for critic in &mut self.critics {
             critic.net.params.set_requires_grad(false);
         }
