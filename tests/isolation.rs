@@ -117,8 +117,12 @@ fn isolated_runs_match_in_process_runs() {
 
 #[test]
 fn timeouts_need_isolation_and_a_positive_duration() {
+    // The grid world's planners run in the host's threads: a timeout needs workers.
     let line = fails(&["probe", "--domain", "Maze2D[5]", "--call-timeout", "1"]);
-    assert!(line.contains("--isolate"), "{line}");
+    assert!(
+        line.contains("--call-timeout needs --isolate or --broker for Maze2D[5]: its planners run in the host's threads, where a call cannot be stopped"),
+        "{line}"
+    );
     let line = fails(&[
         "probe",
         "--domain",

@@ -272,6 +272,25 @@ fn workers_with(marker: &str) -> usize {
 
 #[test]
 fn a_hanging_python_planner_is_stopped_at_the_call_timeout_and_leaves_no_process() {
+    hanging_planner_is_stopped(
+        &["--isolate"],
+        "the planner took longer than the call timeout of 2 s: its worker process was killed and is restarted",
+    );
+}
+
+#[test]
+fn a_python_planner_keeps_the_call_timeout_without_isolate() {
+    // Its own process is what a late call kills: no worker process of the host's.
+    hanging_planner_is_stopped(
+        &[],
+        "the planner took longer than the call timeout of 2 s: its Python process was stopped and is restarted",
+    );
+}
+
+/// Trains on a Python planner that hangs on every tenth call, with `extra` arguments
+/// and a call timeout of 2 s: three calls fail with `reason`, and no Python process
+/// outlives the run.
+fn hanging_planner_is_stopped(extra: &[&str], reason: &str) {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("run");
     let marker = format!("OPOF_TEST_MARKER={}", tmp.path().display());
@@ -290,10 +309,10 @@ fn a_hanging_python_planner_is_stopped_at_the_call_timeout_and_leaves_no_process
         "1",
         "--out",
         arg(&dir),
-        "--isolate",
         "--call-timeout",
         "2",
     ];
+    let args: Vec<&str> = args.iter().chain(extra).copied().collect();
     let mut command = command(&args);
     command.env("OPOF_TEST_MARKER", tmp.path());
     let out = output(command);
@@ -301,11 +320,8 @@ fn a_hanging_python_planner_is_stopped_at_the_call_timeout_and_leaves_no_process
     let summary = json(&dir.join("summary.json"));
     assert_eq!(summary["status"], "finished");
     assert_eq!(summary["failed_calls"], 3);
-    assert_eq!(
-        summary["failures"][0][1],
-        "the planner took longer than the call timeout of 2 s: its worker process was killed and is restarted"
-    );
-    // The killed workers' Python processes went with them.
+    assert_eq!(summary["failures"][0][1], reason);
+    // The killed Python processes are gone.
     let mut left = workers_with(&marker);
     for _ in 0..50 {
         if left == 0 {

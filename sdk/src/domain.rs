@@ -130,6 +130,31 @@ pub trait Planner: Send {
     /// call can be replayed. A failure is an `Err` with a message, never a panic and
     /// never a non-finite objective.
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome>;
+
+    /// Whether this planner keeps a time limit itself, in
+    /// [`plan_within`](Self::plan_within): a planner that runs each call where it can
+    /// be stopped (a process of its own, as a Python domain's) answers `true`, and the
+    /// host's `--call-timeout` then needs no worker process of the host's
+    /// (`--isolate`). `false` by default.
+    fn keeps_time_limits(&self) -> bool {
+        false
+    }
+
+    /// Plans as [`plan`](Self::plan) does, but fails the call, with a message that
+    /// names `limit`, when it has not ended within `limit`, and is ready for the next
+    /// call afterwards. The host calls it only on a planner whose
+    /// [`keeps_time_limits`](Self::keeps_time_limits) is `true`; the default plans
+    /// without a limit.
+    fn plan_within(
+        &mut self,
+        problem: &Problem,
+        parameters: &Parameters,
+        seed: u64,
+        limit: std::time::Duration,
+    ) -> Result<Outcome> {
+        let _ = limit;
+        self.plan(problem, parameters, seed)
+    }
 }
 
 /// A domain type that can be created from a spec string: what [`crate::export_plugin!`]

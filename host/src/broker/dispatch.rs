@@ -442,7 +442,7 @@ impl Drop for Dispatcher {
 }
 
 impl PlannerSource for Arc<Dispatcher> {
-    fn planner(&self) -> Result<Box<dyn Planner>> {
+    fn planner(&self, _: &dyn opof_sdk::Domain) -> Result<Box<dyn Planner>> {
         Ok(Box::new(BrokeredPlanner(self.clone())))
     }
 

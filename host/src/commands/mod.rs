@@ -148,15 +148,14 @@ pub fn place(
         });
     }
     if !isolate.isolate {
-        return match timeout {
-            Some(_) => Err(opof_sdk::Error::new(
-                "--call-timeout needs --isolate or --broker: only a planner in a worker process can be stopped",
-            )),
-            None => Ok(Placement {
-                source: None,
-                dispatcher: None,
+        // The domain's own planners, given the limit if they keep one (else refused
+        // when the first is made, before any call).
+        return Ok(Placement {
+            source: timeout.map(|limit| {
+                Arc::new(crate::engine::TimeLimit::new(limit, spec)) as Arc<dyn PlannerSource>
             }),
-        };
+            dispatcher: None,
+        });
     }
     let isolation =
         crate::isolate::Isolation::new(library.to_path_buf(), spec.to_string(), timeout)?;

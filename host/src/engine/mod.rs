@@ -6,12 +6,14 @@ mod evaluate;
 mod pool;
 mod probe;
 mod source;
+mod time_limit;
 mod train;
 
 pub use evaluate::{checked_generate, Evaluator, DYNAMIC_TEST_PROBLEMS};
 pub use pool::Pool;
 pub use probe::{probe, ProbeReport};
 pub use source::PlannerSource;
+pub use time_limit::TimeLimit;
 pub use train::{Engine, RunSink, TrainSettings, DIAGNOSTICS_PER_SECOND};
 
 use opof_sdk::{Outcome, Result};

@@ -32,7 +32,7 @@ impl Pool {
             .map_err(|e| Error::new(format!("cannot start {workers} worker threads: {e}")))?;
         let planners = (0..workers)
             .map(|_| match &source {
-                Some(source) => source.planner(),
+                Some(source) => source.planner(domain),
                 None => domain.planner(),
             })
             .collect::<Result<_>>()?;

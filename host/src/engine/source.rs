@@ -1,13 +1,13 @@
 //! Where a pool's planners come from when they are not the domain's own in-process
-//! planners: worker processes of this host (`--isolate`) or workers reached through a
-//! broker (`--broker`).
+//! planners as they are: worker processes of this host (`--isolate`), workers reached
+//! through a broker (`--broker`), or the domain's own with a time limit on each call.
 
-use opof_sdk::{Error, Planner, Result};
+use opof_sdk::{Domain, Error, Planner, Result};
 
 /// A maker of planners that stand in for the domain's own.
 pub trait PlannerSource: Send + Sync {
-    /// A new planner.
-    fn planner(&self) -> Result<Box<dyn Planner>>;
+    /// A new planner; `domain` is the run's, for a source that wraps its planners.
+    fn planner(&self, domain: &dyn Domain) -> Result<Box<dyn Planner>>;
 
     /// An error that ends the run rather than one call (the broker gone for longer
     /// than its timeout). The engine asks after every call; planners of a source that

@@ -68,7 +68,7 @@ impl Isolation {
 }
 
 impl crate::engine::PlannerSource for Isolation {
-    fn planner(&self) -> Result<Box<dyn Planner>> {
+    fn planner(&self, _: &dyn opof_sdk::Domain) -> Result<Box<dyn Planner>> {
         Isolation::planner(self)
     }
 }

@@ -1,7 +1,7 @@
 //! `py[MODULE:CLASS, args...]`: the domain a Python class defines, its problems listed
 //! once by a Python process, its planners each a Python process of their own.
 
-use std::sync::Arc;
+use std::{sync::Arc, time::Duration};
 
 use opof_sdk::{
     bail, spec::Param, util::ProblemList, Args, Domain, DomainFactory, DomainInfo, Error,
@@ -11,7 +11,7 @@ use opof_sdk::{
 use serde_json::{json, Value as Json};
 
 use crate::{
-    process::{interpreter, start_timeout, PythonProcess},
+    process::{interpreter, start_timeout, Late, PythonProcess},
     wire::{Frame, PROTOCOL},
 };
 
@@ -168,8 +168,15 @@ impl PythonPlanner {
     }
 }
 
-impl Planner for PythonPlanner {
-    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+impl PythonPlanner {
+    /// One call, killed after `limit` if given.
+    fn call(
+        &mut self,
+        problem: &Problem,
+        parameters: &Parameters,
+        seed: u64,
+        limit: Option<Duration>,
+    ) -> Result<Outcome> {
         let mut process = match self.process.take() {
             Some(process) => process,
             None => self.start()?,
@@ -178,11 +185,41 @@ impl Planner for PythonPlanner {
         request.header["problem"] = request.problem(problem);
         let tensors: Vec<Json> = parameters.0.iter().map(|t| request.tensor(t)).collect();
         request.header["parameters"] = Json::Array(tensors);
-        let reply = process.call(&request);
+        let reply = match limit {
+            None => process.call(&request),
+            Some(limit) => process.call_killed_after(&request, limit).map_err(|late| match late {
+                Late::Stopped => Error::new(format!(
+                    "the planner took longer than the call timeout of {} s: its Python process was stopped and is restarted",
+                    limit.as_secs_f64()
+                )),
+                Late::Failed(e) => e,
+            }),
+        };
         if process.is_alive() {
             self.process = Some(process);
         }
         reply?.read_outcome()
+    }
+}
+
+impl Planner for PythonPlanner {
+    fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
+        self.call(problem, parameters, seed, None)
+    }
+
+    /// Each call runs in this planner's own Python process, which a late call kills.
+    fn keeps_time_limits(&self) -> bool {
+        true
+    }
+
+    fn plan_within(
+        &mut self,
+        problem: &Problem,
+        parameters: &Parameters,
+        seed: u64,
+        limit: Duration,
+    ) -> Result<Outcome> {
+        self.call(problem, parameters, seed, Some(limit))
     }
 }
 

@@ -52,6 +52,14 @@ pub fn start_timeout() -> Duration {
 }
 
 /// A running worker.
+/// Why [`PythonProcess::call_killed_after`] gave no reply.
+pub enum Late {
+    /// No reply within the limit: the process was killed.
+    Stopped,
+    /// The call failed before the limit.
+    Failed(Error),
+}
+
 pub struct PythonProcess {
     child: Child,
     input: BufWriter<ChildStdin>,
@@ -108,8 +116,25 @@ impl PythonProcess {
     }
 
     /// [`call`](Self::call), with the process killed if the reply has not come within
-    /// `limit`: a worker that hangs fails in one line instead of holding the host.
+    /// `limit`: a worker that hangs fails in one line instead of holding the host. The
+    /// line names the start-up's limit.
     pub fn call_within(&mut self, request: &Frame, limit: Duration) -> Result<Frame> {
+        self.call_killed_after(request, limit).map_err(|late| match late {
+            Late::Stopped => Error::new(format!(
+                "the Python worker did not answer within {} s and was stopped (set {START_TIMEOUT_VAR} to allow more)",
+                limit.as_secs_f64()
+            )),
+            Late::Failed(e) => e,
+        })
+    }
+
+    /// [`call`](Self::call), with the process killed if the reply has not come within
+    /// `limit`, the error then [`Late::Stopped`].
+    pub fn call_killed_after(
+        &mut self,
+        request: &Frame,
+        limit: Duration,
+    ) -> std::result::Result<Frame, Late> {
         let pid = self.child.id() as libc::pid_t;
         let (cancel, cancelled) = mpsc::channel::<()>();
         let watchdog = std::thread::spawn(move || {
@@ -126,11 +151,8 @@ impl PythonProcess {
         let _ = cancel.send(());
         let killed = watchdog.join().unwrap_or(false);
         match reply {
-            Err(_) if killed => Err(Error::new(format!(
-                "the Python worker did not answer within {} s and was stopped (set {START_TIMEOUT_VAR} to allow more)",
-                limit.as_secs_f64()
-            ))),
-            reply => reply,
+            Err(_) if killed => Err(Late::Stopped),
+            reply => reply.map_err(Late::Failed),
         }
     }
 

@@ -453,6 +453,30 @@ impl FfiPlanner for PlannerAdapter {
             Ok(ROutcome::from(&outcome))
         })
     }
+
+    fn keeps_time_limits(&self) -> bool {
+        catch_unwind(AssertUnwindSafe(|| self.0.keeps_time_limits())).unwrap_or(false)
+    }
+
+    fn plan_within(
+        &mut self,
+        problem: &RProblem,
+        parameters: &RVec<RTensor>,
+        seed: u64,
+        limit_s: f64,
+    ) -> RResult<ROutcome, RString> {
+        guard("planning", || {
+            let limit = std::time::Duration::try_from_secs_f64(limit_s)
+                .map_err(|e| Error::new(format!("a time limit of {limit_s} s: {e}")))?;
+            let outcome = self.0.plan_within(
+                &Problem::try_from(problem)?,
+                &parameters_from_ffi(parameters)?,
+                seed,
+                limit,
+            )?;
+            Ok(ROutcome::from(&outcome))
+        })
+    }
 }
 
 struct AlgorithmAdapter(Box<dyn Algorithm>);

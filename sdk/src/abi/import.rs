@@ -339,6 +339,26 @@ impl Planner for RemotePlanner {
         ))?;
         Ok(Outcome::from(&outcome))
     }
+
+    fn keeps_time_limits(&self) -> bool {
+        self.0.keeps_time_limits()
+    }
+
+    fn plan_within(
+        &mut self,
+        problem: &Problem,
+        parameters: &Parameters,
+        seed: u64,
+        limit: std::time::Duration,
+    ) -> Result<Outcome> {
+        let outcome = from_ffi(self.0.plan_within(
+            &RProblem::from(problem),
+            &parameters_to_ffi(parameters),
+            seed,
+            limit.as_secs_f64(),
+        ))?;
+        Ok(Outcome::from(&outcome))
+    }
 }
 
 struct RemoteAlgorithm {

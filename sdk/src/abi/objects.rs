@@ -109,6 +109,25 @@ pub trait FfiPlanner: Send {
         parameters: &RVec<RTensor>,
         seed: u64,
     ) -> RResult<ROutcome, RString>;
+
+    /// See [`crate::Planner::keeps_time_limits`]. Appended after the prefix, with a
+    /// default answering no (what a library built before it answers).
+    fn keeps_time_limits(&self) -> bool {
+        false
+    }
+
+    /// See [`crate::Planner::plan_within`], the limit in seconds. Appended after
+    /// `keeps_time_limits`, with a default that plans without a limit.
+    fn plan_within(
+        &mut self,
+        problem: &RProblem,
+        parameters: &RVec<RTensor>,
+        seed: u64,
+        limit_s: f64,
+    ) -> RResult<ROutcome, RString> {
+        let _ = limit_s;
+        self.plan(problem, parameters, seed)
+    }
 }
 
 /// An [`crate::Algorithm`] at the boundary.
