@@ -28,9 +28,9 @@ struct Header {
     #[serde(default)]
     more_critic_steps: Vec<i64>,
     buffer: bool,
-    /// The elites' flattened parameters (`elites.rs`).
+    /// The elites and what their calls scored (`elites.rs`).
     #[serde(default)]
-    elites: Vec<f32>,
+    elites: super::elites::Elites,
 }
 
 /// The name of critic `i`'s tensors: the first is `critic`, as with one critic.
@@ -158,7 +158,8 @@ impl Gc {
                 header.spec, header.feature_len, header.param_len, self.spec, self.feature_len, self.param_len
             );
         }
-        if !header.elites.len().is_multiple_of(self.param_len.max(1)) {
+        let e = &header.elites;
+        if e.sets.len() != e.len() * self.param_len || e.correction.len() != e.len() {
             return Err(bad());
         }
         let tensors =

@@ -12,14 +12,61 @@
 //! the generator knows better. `exploit` of the training calls run that pick (the others
 //! sample the generator, as without elites), so the critics learn the elites' outcomes
 //! on many problems and the generator learns from them; `generate` always picks.
+//!
+//! An elite that the picks ran is rated, as an algorithm configurator races its
+//! incumbent, by what its calls scored as well as by the critics: its rating over
+//! problems is the mean of its calls' objectives and the critics' mean prediction,
+//! weighted `calls` to [`PRIOR_CALLS`], and each problem's rating moves by the same
+//! amount. The critics' optimism about a set, which no number of steps removes, then
+//! gives way to what the planner measured.
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
     util::seed,
 };
+use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
 use super::Gc;
+
+/// The weight, in calls, of the critics' rating of an elite against the mean of its
+/// calls' objectives.
+const PRIOR_CALLS: f64 = 10.0;
+
+/// The elites and what their calls scored.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(super) struct Elites {
+    /// The sets' flattened parameters, one after the other.
+    pub sets: Vec<f32>,
+    /// Per set, the calls that ran it and the sum of their objectives.
+    pub runs: Vec<(u64, f64)>,
+    /// Per set, what its measured calls move the critics' rating by (standardised).
+    pub correction: Vec<f32>,
+}
+
+impl Elites {
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.sets.is_empty()
+    }
+
+    /// How many there are.
+    pub fn len(&self) -> usize {
+        self.runs.len()
+    }
+
+    /// Counts a call's `objective` to the elite whose parameters `params` are, if any.
+    pub fn count(&mut self, params: &[f32], objective: f64) {
+        let p = params.len();
+        if p == 0 {
+            return;
+        }
+        if let Some(i) = self.sets.chunks(p).position(|set| set == params) {
+            self.runs[i].0 += 1;
+            self.runs[i].1 += objective;
+        }
+    }
+}
 
 /// Training steps between two refreshes of the elites.
 pub(super) const REFRESH_EVERY: u64 = 50;
@@ -27,6 +74,18 @@ pub(super) const REFRESH_EVERY: u64 = 50;
 const POOL: usize = 256;
 /// Problems from the buffer a refresh rates the pool on.
 const PROBLEMS: usize = 16;
+
+/// An elite's rating over problems (standardised): the critics' `critic`, and the mean
+/// of its `runs` (calls and their objectives' sum, in the objective's units, standardised
+/// by `mean` and `scale`) weighted `calls` to [`PRIOR_CALLS`].
+fn rating(critic: f64, (calls, sum): (u64, f64), mean: f64, scale: f64) -> f64 {
+    if calls == 0 {
+        return critic;
+    }
+    let n = calls as f64;
+    let measured = (sum / n - mean) / scale;
+    (n * measured + PRIOR_CALLS * critic) / (n + PRIOR_CALLS)
+}
 
 impl Gc {
     /// The critics' prediction (standardised), the lowest over critics, of each of
@@ -70,7 +129,7 @@ impl Gc {
     /// refresh).
     fn elite_tensor(&self) -> Option<Tensor> {
         (!self.elites.is_empty()).then(|| {
-            self.on_device(&self.elites)
+            self.on_device(&self.elites.sets)
                 .view([-1, self.param_len as i64])
         })
     }
@@ -96,7 +155,17 @@ impl Gc {
             ],
             1,
         );
-        let best = self.rate(features, None, &candidates).argmax(1, false);
+        // The generator's output as the critics rate it; each elite moved by what its
+        // calls measured.
+        let correction = Tensor::cat(
+            &[
+                Tensor::zeros([1], (Kind::Float, generated.device())),
+                self.on_device(&self.elites.correction),
+            ],
+            0,
+        );
+        let best =
+            (self.rate(features, None, &candidates) + correction.unsqueeze(0)).argmax(1, false);
         let chosen = candidates
             .gather(1, &best.view([b, 1, 1]).expand([b, 1, p], false), false)
             .view([b, p]);
@@ -112,10 +181,14 @@ impl Gc {
         }
         let _guard = tch::no_grad_guard();
         let p = self.param_len;
-        let mut pool = self
-            .buffer
-            .recent_columns(POOL, self.feature_len..self.feature_len + p);
-        pool.extend_from_slice(&self.elites);
+        // The elites first, so that a set in both keeps what its calls scored.
+        let mut pool = self.elites.sets.clone();
+        let mut runs = self.elites.runs.clone();
+        pool.extend(
+            self.buffer
+                .recent_columns(POOL, self.feature_len..self.feature_len + p),
+        );
+        runs.resize(pool.len() / p, (0, 0.0));
         let c = (pool.len() / p) as i64;
         let mut rng =
             SmallRng::seed_from_u64(seed::derive(self.seed, "gc/elites", self.counters.steps));
@@ -133,20 +206,47 @@ impl Gc {
             .rate(&features, items, &candidates)
             .mean_dim([0].as_slice(), false, Kind::Float)
             .to_device(tch::Device::Cpu);
-        let score = Vec::<f32>::try_from(score).expect("a float vector");
-        let mut order: Vec<usize> = (0..score.len()).collect();
-        order.sort_by(|&a, &b| score[b].total_cmp(&score[a]));
-        // The pool holds the elites' own training calls too: each set once.
-        let mut kept: Vec<&[f32]> = Vec::with_capacity(m);
+        let critics = Vec::<f32>::try_from(score).expect("a float vector");
+        // What each set's calls measured, standardised as the critics' targets are.
+        let (mean, scale) = self.standardisation();
+        let rating: Vec<f64> = (critics.iter().zip(&runs))
+            .map(|(&critic, &runs)| rating(f64::from(critic), runs, mean, scale))
+            .collect();
+        let mut order: Vec<usize> = (0..rating.len()).collect();
+        order.sort_by(|&a, &b| rating[b].total_cmp(&rating[a]));
+        // The pool holds the elites' own training calls too: each set once, the first
+        // (the elite, with its calls) kept.
+        let mut kept = Elites::default();
+        let mut seen: Vec<&[f32]> = Vec::with_capacity(m);
         for i in order {
-            let row = &pool[i * p..(i + 1) * p];
-            if kept.len() == m {
+            if seen.len() == m {
                 break;
             }
-            if !kept.contains(&row) {
-                kept.push(row);
+            let row = &pool[i * p..(i + 1) * p];
+            if seen.contains(&row) {
+                continue;
             }
+            seen.push(row);
+            kept.sets.extend_from_slice(row);
+            kept.runs.push(runs[i]);
+            kept.correction
+                .push((rating[i] - f64::from(critics[i])) as f32);
         }
-        self.elites = kept.concat();
+        self.elites = kept;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_elites_rating_moves_from_the_critics_to_its_measured_mean_with_its_calls() {
+        // Objectives standardised by mean 10 and scale 2: a measured mean of 14 is 2.
+        assert_eq!(rating(0.5, (0, 0.0), 10.0, 2.0), 0.5);
+        let even = rating(0.5, (PRIOR_CALLS as u64, 14.0 * PRIOR_CALLS), 10.0, 2.0);
+        assert!((even - 1.25).abs() < 1e-12, "{even}");
+        let many = rating(0.5, (100_000, 14.0 * 100_000.0), 10.0, 2.0);
+        assert!((many - 2.0).abs() < 1e-3, "{many}");
     }
 }

@@ -118,8 +118,8 @@ pub struct Gc {
     generator_adam: Adam,
     /// The moving average of the generator's parameters, with `average`.
     average: Option<Params>,
-    /// The elites' flattened parameters, `elites × param_len` values (`elites.rs`).
-    elites: Vec<f32>,
+    /// The elites and what their calls scored (`elites.rs`).
+    elites: elites::Elites,
     critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
@@ -202,7 +202,7 @@ impl Gc {
             spec: args.canonical(),
             generator_adam: Adam::new(config.lr, &generator.params.flat()),
             average: (config.average > 0.0).then(|| generator.params.detached_copy()),
-            elites: Vec::new(),
+            elites: elites::Elites::default(),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -462,8 +462,7 @@ impl Gc {
                 ("skipped_steps".to_string(), self.last.skipped_steps as f64),
             ]);
             if self.config.elites > 0 {
-                let kept = self.elites.len() / self.param_len.max(1);
-                d.push(("elites".to_string(), kept as f64));
+                d.push(("elites".to_string(), self.elites.len() as f64));
             }
             if self.last.elite_share.is_finite() {
                 d.push(("elite_share".to_string(), self.last.elite_share));
@@ -543,6 +542,7 @@ impl Algorithm for Gc {
             // A failed call teaches the critic the domain's worst objective.
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
             self.measure_unseen(&features, &params, objective);
+            self.elites.count(&params, objective);
             self.buffer.push(&features, &params, objective as f32);
             self.counters.results += 1;
             // At least `updates` steps per result; those taken while calls ran count.

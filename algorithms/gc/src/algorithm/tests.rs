@@ -506,7 +506,7 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
     assert!((0.0..=1.0).contains(&value(&d, "elite_share")));
     // Four distinct sets, each one the planner ran.
     let p = a.param_len;
-    let sets: Vec<&[f32]> = a.elites.chunks(p).collect();
+    let sets: Vec<&[f32]> = a.elites.sets.chunks(p).collect();
     let tried = a
         .buffer
         .recent_columns(usize::MAX, a.feature_len..a.feature_len + p);
@@ -523,7 +523,7 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
         &a.sample_with(a.deployed(), &features, None, Draw::Mean).0,
         6,
     );
-    let elites = a.on_device(&a.elites).view([4, p as i64]);
+    let elites = a.on_device(&a.elites.sets).view([4, p as i64]);
     let candidates = Tensor::cat(
         &[
             mean.unsqueeze(1),
@@ -531,12 +531,25 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
         ],
         1,
     );
-    let best = Vec::<i64>::try_from(a.rate(&features, None, &candidates).argmax(1, false)).unwrap();
+    // Each elite's rating moves by what its calls measured; the generator's does not.
+    let mut moved = vec![0.0f32];
+    moved.extend_from_slice(&a.elites.correction);
+    let rating = a.rate(&features, None, &candidates) + Tensor::from_slice(&moved).unsqueeze(0);
+    let best = Vec::<i64>::try_from(rating.argmax(1, false)).unwrap();
     for (b, g) in generated.iter().enumerate() {
         let want = Vec::<f32>::try_from(candidates.get(b as i64).get(best[b])).unwrap();
         let got: Vec<f32> = g.0.iter().flat_map(|t| t.data.iter().copied()).collect();
         assert_eq!(got, want, "problem {b}");
     }
+    // The exploiting calls ran elites, and counted their objectives to them; an elite
+    // with calls has its rating moved.
+    let runs: u64 = a.elites.runs.iter().map(|r| r.0).sum();
+    assert!(runs > 0, "{:?}", a.elites.runs);
+    let before = a.elites.runs[0];
+    let first = a.elites.sets[..p].to_vec();
+    a.elites.count(&first, 0.5);
+    assert_eq!(a.elites.runs[0], (before.0 + 1, before.1 + 0.5));
+    a.elites.runs[0] = before;
     // A checkpoint keeps them.
     let mut b = gc(spec);
     b.load(&a.save().unwrap()).unwrap();
