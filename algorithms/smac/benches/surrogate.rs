@@ -37,6 +37,7 @@ fn surrogate(c: &mut Criterion) {
         let s = Surrogate {
             forest: &forest,
             eta,
+            context: &[],
         };
         let effort = Effort {
             random: 8,

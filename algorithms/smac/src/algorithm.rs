@@ -156,7 +156,12 @@ impl AlgorithmFactory for Smac {
 }
 
 /// `count` scrambled Sobol points in `[0, 1)^n` (uniform points beyond 256 dimensions).
-fn sobol_design(count: usize, n: usize, seed: u64, rng: &mut ChaCha8Rng) -> Vec<Vec<f64>> {
+pub(crate) fn sobol_design(
+    count: usize,
+    n: usize,
+    seed: u64,
+    rng: &mut ChaCha8Rng,
+) -> Vec<Vec<f64>> {
     if n > SOBOL_DIMENSIONS {
         return (0..count).map(|_| uniform(n, rng)).collect();
     }

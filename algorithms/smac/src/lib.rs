@@ -5,14 +5,16 @@
 
 pub mod acquisition;
 pub mod algorithm;
+pub mod conditional;
 pub mod forest;
 pub mod maximizer;
 pub mod race;
 pub mod selector;
 
 pub use algorithm::Smac;
+pub use conditional::SmacConditional;
 
 opof_sdk::export_plugin! {
     domains: [],
-    algorithms: [Smac],
+    algorithms: [Smac, SmacConditional],
 }

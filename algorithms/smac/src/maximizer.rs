@@ -34,12 +34,24 @@ pub struct Surrogate<'a> {
     pub forest: &'a Forest,
     /// The minimum predicted (log-scaled) cost over the evaluated configurations.
     pub eta: f64,
+    /// A problem's features, before a configuration in each row of the forest (empty
+    /// for a forest of configurations alone).
+    pub context: &'a [f64],
 }
 
 impl Surrogate<'_> {
+    /// The forest's predictive mean and variance at `point`, after the context.
+    pub fn predict(&self, point: &[f64]) -> (f64, f64) {
+        if self.context.is_empty() {
+            return self.forest.predict(point);
+        }
+        let row: Vec<f64> = self.context.iter().chain(point).copied().collect();
+        self.forest.predict(&row)
+    }
+
     /// Log expected improvement at `point`.
     pub fn ei(&self, point: &[f64]) -> f64 {
-        let (mean, var) = self.forest.predict(point);
+        let (mean, var) = self.predict(point);
         log_ei(mean, var, self.eta)
     }
 }
@@ -77,7 +89,7 @@ pub fn maximize(
         let by_ei = sorted_by_ei(scored, rng);
         let mut by_mean: Vec<(f64, Vec<f64>)> = evaluated
             .iter()
-            .map(|c| (surrogate.forest.predict(c).0, c.clone()))
+            .map(|c| (surrogate.predict(c).0, c.clone()))
             .collect();
         by_mean.shuffle(rng);
         by_mean.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -227,6 +239,7 @@ mod tests {
         let s = Surrogate {
             forest: &forest,
             eta,
+            context: &[],
         };
         let effort = Effort {
             random: 8,

@@ -143,7 +143,11 @@ impl Selector {
             starts: 10,
             plateau: 10,
         };
-        let surrogate = Surrogate { forest, eta };
+        let surrogate = Surrogate {
+            forest,
+            eta,
+            context: &[],
+        };
         self.list = maximize(&surrogate, &evaluated, self.dimension, effort, rng).into();
     }
 
