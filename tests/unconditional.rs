@@ -1,7 +1,7 @@
-//! The unconditional optimizers (`smac`, `cmaes`, `mmes`, `random`) through the real
-//! binary and plugins: each finds the known optimum of the `Bowl` fixture in every
-//! kind of parameter space, improves on uniform parameters on `Maze2D[5]`, and
-//! resumes from a checkpoint exactly.
+//! The configurators through the real binary and plugins: the unconditional ones
+//! (`smac`, `cmaes`, `mmes`, `random`) each find the known optimum of the `Bowl` fixture
+//! in every kind of parameter space, improve on uniform parameters on `Maze2D[5]`, and
+//! resume from a checkpoint exactly; `smac_conditional` learns a conditional bowl.
 
 mod support;
 
@@ -146,5 +146,29 @@ fn defaults_true_starts_every_optimizer_at_the_declared_defaults() {
     assert!(
         err.contains("smac[defaults=true] starts from the domain's default parameters, but Bowl declares none"),
         "{err}"
+    );
+}
+
+/// The conditional configurator, `smac_conditional`, learns a map from problems to
+/// parameters: on a bowl whose optimum moves with the problem it ends well above
+/// uniform random parameters.
+#[test]
+fn smac_conditional_learns_a_conditional_bowl() {
+    let tmp = tempfile::tempdir().unwrap();
+    let summary = train(
+        tmp.path(),
+        "Bowl[conditional=true, noise=0.05]",
+        "smac_conditional",
+        "1500",
+        "1",
+    );
+    let (last, uniform) = (
+        summary["final"]["objective"].as_f64().unwrap(),
+        summary["baseline"]["objective"].as_f64().unwrap(),
+    );
+    // Uniform parameters lose about 4/12 of a unit to the optimum.
+    assert!(
+        last > uniform + 0.15,
+        "smac_conditional {last} against uniform {uniform}"
     );
 }
