@@ -68,17 +68,17 @@ impl Curve {
 
 /// A horizontal reference line.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Level {
+pub struct ReferenceLine {
     /// The legend entry.
     pub label: String,
     /// The objective.
     pub objective: f64,
 }
 
-impl Level {
+impl ReferenceLine {
     /// The line of a published figure: `paper gc −0.518 (200K calls)`.
-    pub fn from_reference(reference: &Reference) -> Level {
-        Level {
+    pub fn from_reference(reference: &Reference) -> ReferenceLine {
+        ReferenceLine {
             label: format!(
                 "paper {} {:.3} ({})",
                 reference.algorithm,
@@ -98,7 +98,7 @@ pub struct Figure {
     /// The runs.
     pub curves: Vec<Curve>,
     /// Baselines and published figures.
-    pub levels: Vec<Level>,
+    pub reference_lines: Vec<ReferenceLine>,
 }
 
 const SIZE: (u32, u32) = (1280, 560);
@@ -124,7 +124,7 @@ const CURVE_COLORS: [RGBColor; 6] = [
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
 ];
-const LEVEL_COLORS: [RGBColor; 8] = [
+const REFERENCE_COLORS: [RGBColor; 8] = [
     RGBColor(110, 110, 110),
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
@@ -195,7 +195,7 @@ impl Axis {
 }
 
 impl Figure {
-    /// The objective range to show: every point and level, with a margin.
+    /// The objective range to show: every point and reference line, with a margin.
     fn y_range(&self) -> (f64, f64) {
         let bands = (self.curves.iter())
             .flat_map(|c| c.band.iter().flatten())
@@ -204,7 +204,7 @@ impl Figure {
             .curves
             .iter()
             .flat_map(|c| c.points.iter().map(|p| p.2)))
-        .chain(self.levels.iter().map(|l| l.objective))
+        .chain(self.reference_lines.iter().map(|l| l.objective))
         .chain(bands)
         .filter(|v| v.is_finite());
         let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
@@ -240,7 +240,7 @@ impl Figure {
         let root = root
             .titled(&self.title, (FONT, 22).into_font().style(FontStyle::Bold))
             .map_err(fail)?;
-        let entries = self.levels.len() + self.curves.len();
+        let entries = self.reference_lines.len() + self.curves.len();
         let columns = self.legend_columns(&root).map_err(fail)?;
         let rows = entries.div_ceil(columns).max(1) as u32;
         // The panels keep at least half the figure; a longer legend is cut at the bottom.
@@ -269,11 +269,11 @@ impl Figure {
                 .bold_line_style(RGBColor(215, 215, 215))
                 .draw()
                 .map_err(fail)?;
-            for (i, level) in self.levels.iter().enumerate() {
-                let color = LEVEL_COLORS[i % LEVEL_COLORS.len()];
+            for (i, line) in self.reference_lines.iter().enumerate() {
+                let color = REFERENCE_COLORS[i % REFERENCE_COLORS.len()];
                 chart
                     .draw_series(DashedLineSeries::new(
-                        [(0.0, level.objective), (x_max * 1.02, level.objective)],
+                        [(0.0, line.objective), (x_max * 1.02, line.objective)],
                         8,
                         5,
                         color.stroke_width(2),
@@ -322,7 +322,7 @@ impl Figure {
         area: &DrawingArea<DB, Shift>,
     ) -> std::result::Result<usize, DrawingAreaErrorKind<DB::ErrorType>> {
         let font = TextStyle::from((FONT, LEGEND_FONT).into_font());
-        let labels = self.levels.iter().map(|l| &l.label);
+        let labels = self.reference_lines.iter().map(|l| &l.label);
         let mut widest = 0;
         for label in labels.chain(self.curves.iter().map(|c| &c.label)) {
             widest = widest.max(area.estimate_text_size(label, &font)?.0);
@@ -339,11 +339,11 @@ impl Figure {
         area: &DrawingArea<DB, Shift>,
         columns: usize,
     ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-        let levels = self
-            .levels
+        let reference_lines = self
+            .reference_lines
             .iter()
             .enumerate()
-            .map(|(i, l)| (l.label.as_str(), LEVEL_COLORS[i % LEVEL_COLORS.len()], true));
+            .map(|(i, l)| (l.label.as_str(), REFERENCE_COLORS[i % REFERENCE_COLORS.len()], true));
         let curves = self.curves.iter().enumerate().map(|(i, c)| {
             (
                 c.label.as_str(),
@@ -352,7 +352,7 @@ impl Figure {
             )
         });
         let width = LEGEND_WIDTH / columns as u32;
-        for (i, (label, color, dashed)) in levels.chain(curves).enumerate() {
+        for (i, (label, color, dashed)) in reference_lines.chain(curves).enumerate() {
             let x = (LEGEND_MARGIN + width * (i % columns) as u32) as i32;
             let y = (8 + LEGEND_ROW * (i / columns) as u32 + LEGEND_ROW / 2) as i32;
             let style = color.stroke_width(3);
@@ -440,7 +440,7 @@ pub fn runs_figure(runs: &[RunLine<'_>]) -> Figure {
             }
         }
         for &(label, b) in &shown {
-            figure.levels.push(Level {
+            figure.reference_lines.push(ReferenceLine {
                 label: match shown.len() {
                     1 => format!("{name} {b:.3}"),
                     _ => format!("{name} {b:.3} ({label})"),
@@ -450,9 +450,9 @@ pub fn runs_figure(runs: &[RunLine<'_>]) -> Figure {
         }
     }
     for reference in runs.iter().flat_map(|r| r.references) {
-        let level = Level::from_reference(reference);
-        if !figure.levels.contains(&level) {
-            figure.levels.push(level);
+        let line = ReferenceLine::from_reference(reference);
+        if !figure.reference_lines.contains(&line) {
+            figure.reference_lines.push(line);
         }
     }
     figure.curves = (runs.iter())
@@ -531,7 +531,11 @@ mod tests {
             },
         ]);
         assert_eq!(figure.title, "RandomWalk2D[5]");
-        let labels: Vec<&str> = figure.levels.iter().map(|l| l.label.as_str()).collect();
+        let labels: Vec<&str> = figure
+            .reference_lines
+            .iter()
+            .map(|l| l.label.as_str())
+            .collect();
         assert_eq!(
             labels,
             [
@@ -613,7 +617,7 @@ mod tests {
             })
             .collect();
         let figure = runs_figure(&runs);
-        assert_eq!(figure.levels.len() + figure.curves.len(), 80);
+        assert_eq!(figure.reference_lines.len() + figure.curves.len(), 80);
         figure.write(&dir.path().join("many")).unwrap();
         assert!(dir.path().join("many.png").is_file());
     }

@@ -11,7 +11,7 @@ use opof_sbmp::{
     collision::{Checker, Contacts, RobotShapes, SELF_ALLOWANCE},
     dataset::{original_problems, Basis, Folder, World},
     env::Env,
-    release::Release,
+    profile::Profile,
     robot::source::RobotSource,
 };
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
@@ -21,8 +21,8 @@ fn checks(c: &mut Criterion) {
         let robot = Arc::new(env.robot().robot().unwrap());
         let shapes = Arc::new(RobotShapes::new(robot.clone(), SELF_ALLOWANCE));
         let mut rng = SmallRng::seed_from_u64(1);
-        let scene = env.random_scene(&mut rng, Release::Paper);
-        let checker = Checker::new(shapes, &env.obstacles(&scene, Release::Paper).unwrap(), 0.0);
+        let scene = env.random_scene(&mut rng, Profile::Paper);
+        let checker = Checker::new(shapes, &env.obstacles(&scene, Profile::Paper).unwrap(), 0.0);
         let states: Vec<Vec<f64>> = (0..1024)
             .map(|_| robot.random_configuration(&mut rng))
             .collect();
@@ -39,7 +39,7 @@ fn original_checks(c: &mut Criterion) {
         let source = RobotSource::original(env.robot(), &dir);
         for (rule, contacts) in [("exact", Contacts::default()), ("bullet", Contacts::Bullet)] {
             let world =
-                World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts)
+                World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts)
                     .unwrap();
             let folder =
                 Folder::read(&original_problems(&dir, env), env, world.robot().dof()).unwrap();

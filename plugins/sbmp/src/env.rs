@@ -8,7 +8,7 @@ use opof_sdk::{bail, rand::Rng, Result};
 use parry3d::{bounding_volume::Aabb, shape::SharedShape};
 use serde::{Deserialize, Serialize};
 
-use crate::release::Release;
+use crate::profile::Profile;
 use crate::robot::builtin::Builtin;
 
 /// An environment of the paper.
@@ -136,10 +136,10 @@ const BARS_RIGHT: [[f64; 2]; 2] = [[0.01722, -0.34502], [0.14024, -0.43006]];
 const CAN_RADIUS: f64 = 0.03;
 const CAN_HEIGHT: f64 = 0.14;
 
-fn shelves(geometry: Release) -> Vec<Part> {
+fn shelves(geometry: Profile) -> Vec<Part> {
     let (levels, side_z, side_h) = match geometry {
-        Release::Package => ([0.525, 0.825, 1.125, 1.425], 0.75, 1.5),
-        Release::Paper => ([0.70, 1.00, 1.30, 1.60], 0.82, 1.64),
+        Profile::Package => ([0.525, 0.825, 1.125, 1.425], 0.75, 1.5),
+        Profile::Paper => ([0.70, 1.00, 1.30, 1.60], 0.82, 1.64),
     };
     let mut parts: Vec<Part> = levels
         .iter()
@@ -158,10 +158,10 @@ fn shelves(geometry: Release) -> Vec<Part> {
 }
 
 /// The can rows' heights.
-fn can_levels(geometry: Release) -> [f64; 3] {
+fn can_levels(geometry: Profile) -> [f64; 3] {
     match geometry {
-        Release::Package => [1.205, 0.905, 0.605],
-        Release::Paper => [1.38, 1.08, 0.78],
+        Profile::Package => [1.205, 0.905, 0.605],
+        Profile::Paper => [1.38, 1.08, 0.78],
     }
 }
 
@@ -262,7 +262,7 @@ impl Env {
     }
 
     /// The obstacles of `scene`.
-    pub fn obstacles(self, scene: &Layout, geometry: Release) -> Result<Vec<Obstacle>> {
+    pub fn obstacles(self, scene: &Layout, geometry: Profile) -> Result<Vec<Obstacle>> {
         let pose = |name: &str| {
             scene
                 .pose(name)
@@ -303,7 +303,7 @@ impl Env {
     }
 
     /// A random scene (`rand_scene`, `docs/original/sbmp.md` §3).
-    pub fn random_scene<R: Rng + ?Sized>(self, rng: &mut R, geometry: Release) -> Layout {
+    pub fn random_scene<R: Rng + ?Sized>(self, rng: &mut R, geometry: Profile) -> Layout {
         let objects = match self {
             Env::Cage => {
                 let r = rng.gen_range(0.5..0.9);
@@ -418,20 +418,20 @@ mod tests {
     fn scenes_have_the_spec_feature_sizes() {
         let mut rng = SmallRng::seed_from_u64(3);
         for env in [Env::Cage, Env::Bookshelf, Env::Table] {
-            let s = env.random_scene(&mut rng, Release::Paper);
+            let s = env.random_scene(&mut rng, Profile::Paper);
             assert_eq!(env.scene_features(&s).len(), env.scene_feature_len());
             assert_eq!(
                 s.objects.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(),
                 env.objects()
             );
-            assert!(!env.obstacles(&s, Release::Paper).unwrap().is_empty());
+            assert!(!env.obstacles(&s, Profile::Paper).unwrap().is_empty());
         }
     }
 
     #[test]
     fn the_cage_target_is_above_the_cube_pointing_down() {
         let mut rng = SmallRng::seed_from_u64(4);
-        let s = Env::Cage.random_scene(&mut rng, Release::Paper);
+        let s = Env::Cage.random_scene(&mut rng, Profile::Paper);
         let cube = s.pose("cube").unwrap().translation.vector;
         let t = Env::Cage.targets(&s, &mut rng)[0];
         assert!((t.translation.vector - (cube + Vector3::new(0.0, 0.0, 0.2))).norm() < 1e-12);
@@ -445,7 +445,7 @@ mod tests {
     #[test]
     fn table_features_are_zero_unless_fixed() {
         let mut rng = SmallRng::seed_from_u64(5);
-        let s = Env::Table.random_scene(&mut rng, Release::Paper);
+        let s = Env::Table.random_scene(&mut rng, Profile::Paper);
         assert_eq!(Env::Table.scene_features(&s), vec![0.0, 0.0]);
         // What was meant: the groups' y offsets, which do vary.
         for group in ["bars_left", "bars_right"] {
@@ -456,7 +456,7 @@ mod tests {
     #[test]
     fn cans_sit_at_the_shelf_rows_of_the_profile() {
         let mut rng = SmallRng::seed_from_u64(6);
-        let s = Env::Bookshelf.random_scene(&mut rng, Release::Package);
+        let s = Env::Bookshelf.random_scene(&mut rng, Profile::Package);
         let z: Vec<f64> = (0..9)
             .map(|i| s.pose(&format!("can{i}")).unwrap().translation.z)
             .collect();

@@ -11,7 +11,7 @@ pub mod env;
 pub mod motion;
 pub mod parameters;
 pub mod planner;
-pub mod release;
+pub mod profile;
 pub mod render;
 pub mod robot;
 pub mod space;

@@ -20,7 +20,7 @@ use opof_sbmp::{
     collision::Contacts,
     dataset::{original_problems, Basis, Folder, World},
     env::Env,
-    release::Release,
+    profile::Profile,
     robot::source::RobotSource,
 };
 use opof_sbmp_tools::audit::Audit;
@@ -64,7 +64,7 @@ fn run(
     } else {
         RobotSource::Builtin(env.robot())
     };
-    let world = World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts)?;
+    let world = World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts)?;
     let d = world.robot().dof();
     let problems = Folder::read(&original_problems(dir, env), env, d)?.into_all();
     let audit = Audit::of(&world, &problems, problems.len())?;

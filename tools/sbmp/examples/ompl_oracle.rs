@@ -18,7 +18,7 @@ use opof_sbmp::{
     dataset::{original_problems, Basis, Folder, Instance, World},
     env::{Env, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
-    release::Release,
+    profile::Profile,
     robot::source::RobotSource,
     space::Component,
 };
@@ -47,7 +47,7 @@ fn world(env: Env) -> Option<Arc<World>> {
     let source = RobotSource::Builtin(env.robot());
     let exact = Contacts::default();
     let m =
-        Arc::new(World::from_source(env, Release::Paper, &source, Basis::Waypoints, exact).ok()?);
+        Arc::new(World::from_source(env, Profile::Paper, &source, Basis::Waypoints, exact).ok()?);
     worlds.push(m.clone());
     Some(m)
 }
@@ -130,7 +130,7 @@ pub unsafe extern "C" fn oracle_candidate(
             return Some(None);
         };
         let skipped: Vec<&str> = skip.split(',').map(str::trim).collect();
-        let mut obstacles = env.obstacles(&instance.scene, Release::Paper).ok()?;
+        let mut obstacles = env.obstacles(&instance.scene, Profile::Paper).ok()?;
         obstacles.retain(|o| !skipped.contains(&o.object));
         let checker = Checker::new(world.shapes.clone(), &obstacles, 0.0);
         Some(Some(Current {
@@ -167,7 +167,7 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
     let root = std::path::Path::new(dir);
     let source = RobotSource::original(env.robot(), root);
     let world = Arc::new(
-        World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts).ok()?,
+        World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts).ok()?,
     );
     let d = world.robot().dof();
     let problems = Folder::read(&original_problems(root, env), env, d)
@@ -232,7 +232,7 @@ pub unsafe extern "C" fn oracle_original(
         let Some(instance) = original.problems.get(index).cloned() else {
             return Some(None);
         };
-        let obstacles = env.obstacles(&instance.scene, Release::Package).ok()?;
+        let obstacles = env.obstacles(&instance.scene, Profile::Package).ok()?;
         let checker = Checker::new(original.world.shapes.clone(), &obstacles, margin);
         Some(Some(Current {
             world: original.world.clone(),

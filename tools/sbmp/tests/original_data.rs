@@ -16,7 +16,7 @@ use opof_sbmp::{
     collision::Contacts,
     dataset::{original_problems, Basis, Folder, World},
     env::Env,
-    release::Release,
+    profile::Profile,
     robot::source::RobotSource,
 };
 use opof_sbmp_tools::audit::Audit;
@@ -35,7 +35,7 @@ fn audit(env: Env, with_bases: usize, contacts: Contacts) -> Audit {
     let dir = original();
     let source = RobotSource::original(env.robot(), &dir);
     let world =
-        World::from_source(env, Release::Package, &source, Basis::Waypoints, contacts).unwrap();
+        World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts).unwrap();
     let d = world.robot().dof();
     let folder = Folder::read(&original_problems(&dir, env), env, d).unwrap();
     assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
@@ -88,7 +88,7 @@ fn candidate_radii(scenes: u64, contacts: Contacts) -> Vec<f64> {
     let source = RobotSource::original(Env::Cage.robot(), &original());
     let world = World::from_source(
         Env::Cage,
-        Release::Paper,
+        Profile::Paper,
         &source,
         Basis::Waypoints,
         contacts,

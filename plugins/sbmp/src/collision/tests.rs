@@ -7,13 +7,13 @@ use parry3d::shape::SharedShape;
 use super::*;
 use crate::{
     env::{Env, Layout},
-    release::Release,
+    profile::Profile,
     robot::builtin::Builtin,
 };
 
 fn checker(env: Env, scene: &Layout) -> Checker {
     let robot = Arc::new(env.robot().robot().unwrap());
-    let obstacles = env.obstacles(scene, Release::Paper).unwrap();
+    let obstacles = env.obstacles(scene, Profile::Paper).unwrap();
     Checker::new(
         Arc::new(RobotShapes::new(robot, SELF_ALLOWANCE)),
         &obstacles,

@@ -16,7 +16,7 @@ use crate::{
     collision::{Checker, Contacts, RobotShapes},
     env::{Env, Layout},
     planner::{interpolate_path, lbkpiece, Budget, Query, Termination},
-    release::Release,
+    profile::Profile,
     robot::{
         ik::IkSettings,
         source::{fnv1a, RobotSource},
@@ -29,8 +29,8 @@ use crate::{
 pub struct World {
     /// The environment.
     pub env: Env,
-    /// Its geometry release.
-    pub geometry: Release,
+    /// The profile its geometry follows.
+    pub geometry: Profile,
     /// The robot's collision tables.
     pub shapes: Arc<RobotShapes>,
     /// Everything that decides the robot model ([`RobotSource::description`](crate::robot::source::RobotSource::description)).
@@ -66,7 +66,7 @@ impl World {
     /// ([`Contacts::default`]), accepting within [`ACCEPT_ITERATIONS`].
     pub fn new(
         env: Env,
-        geometry: Release,
+        geometry: Profile,
         robot: Arc<Robot>,
         robot_description: String,
         basis: Basis,
@@ -78,7 +78,7 @@ impl World {
     /// As [`World::new`], shapes colliding as `contacts` says.
     pub fn with_contacts(
         env: Env,
-        geometry: Release,
+        geometry: Profile,
         robot: Arc<Robot>,
         robot_description: String,
         basis: Basis,
@@ -99,7 +99,7 @@ impl World {
     /// As [`World::with_contacts`], with the robot of `source` (loaded and described).
     pub fn from_source(
         env: Env,
-        geometry: Release,
+        geometry: Profile,
         source: &RobotSource,
         basis: Basis,
         contacts: Contacts,
@@ -328,7 +328,7 @@ pub(super) mod tests {
         let robot = Arc::new(source.load().unwrap());
         World::new(
             env,
-            Release::Paper,
+            Profile::Paper,
             robot,
             source.description().unwrap(),
             Basis::Waypoints,

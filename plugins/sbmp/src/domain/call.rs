@@ -10,22 +10,22 @@ use opof_sdk::{
     Error, Outcome, Parameters, Planner, Problem, Result,
 };
 
-use super::{PlannerKind, Release, Setting};
+use super::{PlannerKind, Profile, Shared};
 use crate::{
     dataset::Instance,
     parameters,
     planner::{experience::ExperienceSampler, lbkpiece, rrt_connect, Budget, Query, Termination},
-    release::package_range,
+    profile::package_range,
 };
 
 /// One planner call per problem.
 pub(super) struct SbmpPlanner {
-    pub(super) setting: Arc<Setting>,
+    pub(super) shared: Arc<Shared>,
 }
 
 impl Planner for SbmpPlanner {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
-        let s = &self.setting;
+        let s = &self.shared;
         let spaces = s.spaces();
         parameters.validate(&spaces)?;
         let instance: Instance = serde_json::from_slice(&problem.payload)
@@ -51,8 +51,8 @@ impl Planner for SbmpPlanner {
         let solution = match s.planner {
             PlannerKind::RrtConnect => {
                 let (range, weights) = match s.profile {
-                    Release::Paper => (parameters::RANGE.decode(p[0].data[0]), &p[1]),
-                    Release::Package => (package_range(s.env), &p[0]),
+                    Profile::Paper => (parameters::RANGE.decode(p[0].data[0]), &p[1]),
+                    Profile::Package => (package_range(s.env), &p[0]),
                 };
                 let weights: Vec<f64> = weights.row(0).iter().map(|&w| w as f64).collect();
                 let sampler = ExperienceSampler::new(s.library()?, &weights, s.sigma)?;

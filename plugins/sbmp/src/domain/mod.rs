@@ -1,5 +1,5 @@
 //! `SBMPHyp[env, planner, ...]`: the domain the host loads. This module holds its
-//! arguments and its info; `setting` is what every problem set and call shares,
+//! arguments and its info; `shared` is what every problem set and call shares,
 //! `problems` the generated training problems, `call` one planner call (the settings
 //! decoded, the planner run, the result scored), `robots` the choice of the robot it
 //! plans for.
@@ -30,20 +30,20 @@ use crate::{
 mod call;
 mod problems;
 mod robots;
-mod setting;
+mod shared;
 
 use call::SbmpPlanner;
 use problems::Generated;
 use robots::{original_robot, robot_source};
-use setting::Setting;
+use shared::Shared;
 
-use crate::release::{iterations, seconds};
-pub use crate::release::{PlannerKind, Release};
+use crate::profile::{iterations, seconds};
+pub use crate::profile::{PlannerKind, Profile};
 
 /// `SBMPHyp[env, planner]`.
 pub struct SbmpHyp {
     spec: String,
-    setting: Arc<Setting>,
+    shared: Arc<Shared>,
 }
 
 impl DomainFactory for SbmpHyp {
@@ -119,15 +119,15 @@ impl DomainFactory for SbmpHyp {
             other => bail!("SBMPHyp has no planner '{other}': use RRTConnect or LBKPIECE1"),
         };
         let profile = match args.get::<String>("profile")?.as_str() {
-            "paper" => Release::Paper,
-            "package" => Release::Package,
+            "paper" => Profile::Paper,
+            "package" => Profile::Package,
             other => bail!("unknown profile '{other}': use paper or package"),
         };
         let budget = match (args.get::<String>("budget")?.as_str(), profile) {
-            ("time", _) | ("default", Release::Paper) => {
+            ("time", _) | ("default", Profile::Paper) => {
                 Budget::Time(Duration::from_secs_f64(seconds(env)))
             }
-            ("iterations", _) | ("default", Release::Package) => {
+            ("iterations", _) | ("default", Profile::Package) => {
                 Budget::Iterations(iterations(env, planner))
             }
             (other, _) => bail!("unknown budget '{other}': use time, iterations or default"),
@@ -190,7 +190,7 @@ impl DomainFactory for SbmpHyp {
             geometry,
             robot,
             source.description()?,
-            if profile == Release::Package && env == Env::Bookshelf {
+            if profile == Profile::Package && env == Env::Bookshelf {
                 Basis::Interpolated
             } else {
                 Basis::Waypoints
@@ -199,7 +199,7 @@ impl DomainFactory for SbmpHyp {
         );
         Ok(SbmpHyp {
             spec: args.canonical(),
-            setting: Arc::new(Setting {
+            shared: Arc::new(Shared {
                 env,
                 planner,
                 profile,
@@ -230,7 +230,7 @@ impl SbmpHyp {
         outcome: Option<&Outcome>,
         draw: impl FnOnce(&render::Picture<'_>) -> T,
     ) -> Result<T> {
-        let s = &self.setting;
+        let s = &self.shared;
         let instance: Instance = serde_json::from_slice(&problem.payload)
             .map_err(|e| Error::new(format!("not an SBMPHyp problem: {e}")))?;
         let path: Vec<Vec<f64>> = outcome
@@ -252,7 +252,7 @@ impl SbmpHyp {
 
 impl Domain for SbmpHyp {
     fn info(&self) -> DomainInfo {
-        let s = &self.setting;
+        let s = &self.shared;
         let dim = s.env.scene_feature_len() + 2 * s.world.space.dim();
         DomainInfo {
             spec: self.spec.clone(),
@@ -272,7 +272,7 @@ impl Domain for SbmpHyp {
     }
 
     fn problem_set(&self, split: Split, seed: u64) -> Result<Box<dyn ProblemSet>> {
-        let s = &self.setting;
+        let s = &self.shared;
         let n = match split {
             Split::Train => s.train,
             Split::Test => s.test,
@@ -289,7 +289,7 @@ impl Domain for SbmpHyp {
         let mut rng = SmallRng::seed_from_u64(seed);
         order.shuffle(&mut rng);
         Ok(Box::new(Generated {
-            setting: self.setting.clone(),
+            shared: self.shared.clone(),
             order,
             cursor: 0,
             rng,
@@ -298,7 +298,7 @@ impl Domain for SbmpHyp {
 
     fn planner(&self) -> Result<Box<dyn Planner>> {
         Ok(Box::new(SbmpPlanner {
-            setting: self.setting.clone(),
+            shared: self.shared.clone(),
         }))
     }
 
@@ -406,9 +406,9 @@ mod tests {
     #[test]
     fn budgets_follow_the_profiles() {
         let paper = domain("SBMPHyp[Bookshelf, RRTConnect]").unwrap();
-        assert_eq!(paper.setting.budget, Budget::Time(Duration::from_secs(2)));
+        assert_eq!(paper.shared.budget, Budget::Time(Duration::from_secs(2)));
         let package = domain("SBMPHyp[Cage, LBKPIECE1, profile=package]").unwrap();
-        assert_eq!(package.setting.budget, Budget::Iterations(2000));
+        assert_eq!(package.shared.budget, Budget::Iterations(2000));
         assert_eq!(package.info().objective_range, [-1.0, 0.0]);
     }
 
@@ -466,7 +466,7 @@ mod tests {
         };
         let srdf = format!(", srdf=\"{}\"", dir.path().join("ur5.srdf").display());
         let d = domain(&spec(&srdf)).unwrap();
-        let robot = d.setting.world.robot();
+        let robot = d.shared.world.robot();
         let base = &robot.links[robot.link("base_link").unwrap()];
         assert!(base.colliders[0].shape.as_convex_polyhedron().is_some());
         assert!(!robot.disabled.is_empty(), "the SRDF's pairs");
@@ -475,14 +475,14 @@ mod tests {
                 .unwrap();
         assert_eq!(d.info().parameters, own.info().parameters);
         assert_eq!(d.info().features, own.info().features);
-        assert_ne!(d.setting.key, own.setting.key, "its own generated problems");
+        assert_ne!(d.shared.key, own.shared.key, "its own generated problems");
         // Its problems are generated with it, and it plans.
         let set = d.problem_set(Split::Test, 0).unwrap();
         let problem = set.get(0).unwrap();
         let outcome = d
             .planner()
             .unwrap()
-            .plan(&problem, &d.setting.defaults(), 0)
+            .plan(&problem, &d.shared.defaults(), 0)
             .unwrap();
         assert!(
             (-1.0..0.0).contains(&outcome.objective),

@@ -7,11 +7,11 @@ use opof_sdk::{
     Problem, ProblemSet, Record, Result, Split,
 };
 
-use super::Setting;
+use super::Shared;
 
 /// Training problems made when first visited, in an order reshuffled every pass.
 pub(super) struct Generated {
-    pub(super) setting: Arc<Setting>,
+    pub(super) shared: Arc<Shared>,
     pub(super) order: Vec<usize>,
     pub(super) cursor: usize,
     pub(super) rng: SmallRng,
@@ -25,8 +25,8 @@ impl ProblemSet for Generated {
         }
         let index = self.order[self.cursor];
         self.cursor += 1;
-        let solved = self.setting.problem(Split::Train, index)?;
-        self.setting.to_problem(index, &solved)
+        let solved = self.shared.problem(Split::Train, index)?;
+        self.shared.to_problem(index, &solved)
     }
 
     fn len(&self) -> Option<usize> {
@@ -34,7 +34,7 @@ impl ProblemSet for Generated {
     }
 
     fn get(&self, index: usize) -> Option<Problem> {
-        let solved = self.setting.problem(Split::Train, index).ok()?;
-        self.setting.to_problem(index, &solved).ok()
+        let solved = self.shared.problem(Split::Train, index).ok()?;
+        self.shared.to_problem(index, &solved).ok()
     }
 }

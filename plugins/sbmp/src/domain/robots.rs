@@ -6,7 +6,7 @@ use std::path::Path;
 use nalgebra::Isometry3;
 use opof_sdk::{bail, Args, Result};
 
-use super::Release;
+use super::Profile;
 use crate::{
     dataset::original_problems,
     env::Env,
@@ -21,7 +21,7 @@ pub(super) fn original_robot(
     args: &Args,
     env: Env,
     dir: &Path,
-    profile: Release,
+    profile: Profile,
 ) -> Result<RobotSource> {
     let given = [
         ("data", args.get::<Option<String>>("data")?.is_some()),
@@ -34,7 +34,7 @@ pub(super) fn original_robot(
     if let Some((name, _)) = given.iter().find(|(_, g)| *g) {
         bail!("original=DIR brings its own data and robot: leave out {name}=");
     }
-    if env == Env::Bookshelf && profile == Release::Paper {
+    if env == Env::Bookshelf && profile == Profile::Paper {
         bail!("the original package's Bookshelf problems stand on its lowered shelf: add profile=package");
     }
     if !original_problems(dir, env).is_dir() {

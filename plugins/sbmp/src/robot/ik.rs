@@ -147,7 +147,7 @@ mod tests {
     use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 
     use super::*;
-    use crate::{dataset::reaches, env::Env, release::Release, robot::builtin::Builtin};
+    use crate::{dataset::reaches, env::Env, profile::Profile, robot::builtin::Builtin};
 
     /// Baxter's crossed-arm Table targets (`docs/original/sbmp.md` §3.3): how many of 60
     /// solves from random seeds end within the joint limits and on their target, with and
@@ -159,7 +159,7 @@ mod tests {
             ..IkSettings::default()
         };
         let mut rng = SmallRng::seed_from_u64(11);
-        let scene = Env::Table.random_scene(&mut rng, Release::Paper);
+        let scene = Env::Table.random_scene(&mut rng, Profile::Paper);
         let mut hits = 0;
         for _ in 0..60 {
             let targets = Env::Table.targets(&scene, &mut rng);

@@ -19,7 +19,7 @@ pub enum PlannerKind {
 /// parameters and budgets, and its geometry (only Bookshelf's differs: v0.3.0 lowers
 /// the shelves by 0.175 m from the paper's z 0.70 / 1.00 / 1.30 / 1.60).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-pub enum Release {
+pub enum Profile {
     /// v0.2.0: the paper's. RRTConnect learns its range too; time budgets.
     Paper,
     /// v0.3.0: RRTConnect's range fixed per robot; iteration budgets.

@@ -11,18 +11,18 @@ use crate::{
     planner::{experience::Library, lbkpiece, Budget},
 };
 
-pub use crate::release::{PlannerKind, Release};
+pub use crate::profile::{PlannerKind, Profile};
 use crate::{
     parameters,
-    release::{self},
+    profile::{self},
 };
 
-/// A domain's setting, shared by its problem sets and planners: the environment, the
+/// What a domain shares with its problem sets and planners: the environment, the
 /// planner and its budget, the world problems are made in, and where they come from.
-pub(super) struct Setting {
+pub(super) struct Shared {
     pub(super) env: Env,
     pub(super) planner: PlannerKind,
-    pub(super) profile: Release,
+    pub(super) profile: Profile,
     pub(super) budget: Budget,
     pub(super) world: World,
     pub(super) key: String,
@@ -35,7 +35,7 @@ pub(super) struct Setting {
     pub(super) library: OnceLock<std::result::Result<Library, String>>,
 }
 
-impl Setting {
+impl Shared {
     pub(super) fn problem(&self, split: Split, index: usize) -> Result<Arc<Solved>> {
         match &self.folder {
             Some(folder) => {
@@ -109,14 +109,14 @@ impl Setting {
     pub(super) fn spaces(&self) -> Vec<ParameterSpace> {
         let d = self.world.space.dim();
         match (self.planner, self.profile) {
-            (PlannerKind::RrtConnect, Release::Paper) => vec![
+            (PlannerKind::RrtConnect, Profile::Paper) => vec![
                 ParameterSpace::Interval { count: 1 },
                 ParameterSpace::Simplex {
                     count: 1,
                     dim: self.experiences,
                 },
             ],
-            (PlannerKind::RrtConnect, Release::Package) => vec![ParameterSpace::Simplex {
+            (PlannerKind::RrtConnect, Profile::Package) => vec![ParameterSpace::Simplex {
                 count: 1,
                 dim: self.experiences,
             }],
@@ -130,8 +130,8 @@ impl Setting {
     /// The paper's figures, for the paper profile under its time budget (the only
     /// setting they were measured in).
     pub(super) fn paper_references(&self) -> Vec<Reference> {
-        match self.profile == Release::Paper && matches!(self.budget, Budget::Time(_)) {
-            true => release::paper_references(self.env, self.planner),
+        match self.profile == Profile::Paper && matches!(self.budget, Budget::Time(_)) {
+            true => profile::paper_references(self.env, self.planner),
             false => Vec::new(),
         }
     }
@@ -155,8 +155,8 @@ impl Setting {
             opof_sdk::Tensor::new(vec![n, 1], values).expect("an n × 1 tensor of n values")
         };
         Parameters(match (self.planner, self.profile) {
-            (PlannerKind::RrtConnect, Release::Paper) => vec![column(vec![auto_range]), weights()],
-            (PlannerKind::RrtConnect, Release::Package) => vec![weights()],
+            (PlannerKind::RrtConnect, Profile::Paper) => vec![column(vec![auto_range]), weights()],
+            (PlannerKind::RrtConnect, Profile::Package) => vec![weights()],
             (PlannerKind::Lbkpiece1, _) => {
                 let ompl = lbkpiece::Settings::defaults(d);
                 let border = parameters::BORDER_FRACTION.encode(ompl.border_fraction);
