@@ -70,6 +70,11 @@ pub struct Config {
     /// The share of training calls that run the critics' pick of the generator's mean
     /// and the elites instead of a sample of the generator.
     pub exploit: f64,
+    /// The share of training calls that run challengers, uniform parameter sets raced
+    /// for the elites.
+    pub explore: f64,
+    /// Calls a challenger runs on.
+    pub explore_calls: u64,
     /// Where the tensors live.
     pub device: tch::Device,
 }
@@ -214,6 +219,16 @@ pub fn signature(preset: Preset) -> Signature {
             "share of training calls that run the critics' pick of the generator's mean and the elites",
         )
         .optional(
+            "explore",
+            pick(Value::Float(0.25), Value::Float(0.0)),
+            "share of training calls that race uniform parameter sets (challengers) for the elites",
+        )
+        .optional(
+            "explore_calls",
+            Value::Int(10),
+            "calls each challenger runs on",
+        )
+        .optional(
             "normalize",
             pick(Value::Bool(true), Value::Bool(false)),
             "train the critic on objectives standardised by the replay buffer's",
@@ -279,13 +294,22 @@ impl Config {
             average: args.get("average")?,
             elites: args.get("elites")?,
             exploit: args.get("exploit")?,
+            explore: args.get("explore")?,
+            explore_calls: positive("explore_calls", args.get("explore_calls")?)? as u64,
             device: crate::device::parse(&args.get::<String>("device")?)?,
         };
         if !(0.0..1.0).contains(&config.average) {
             bail!("gc's average must lie in [0, 1), got {}", config.average);
         }
-        if !(0.0..=1.0).contains(&config.exploit) {
-            bail!("gc's exploit must lie in [0, 1], got {}", config.exploit);
+        if !(0.0..=1.0).contains(&config.exploit)
+            || !(0.0..=1.0).contains(&config.explore)
+            || config.exploit + config.explore > 1.0
+        {
+            bail!(
+                "gc's exploit ({}) and explore ({}) are shares of the training calls: each in [0, 1], together at most 1",
+                config.exploit,
+                config.explore
+            );
         }
         if !(lr > 0.0 && config.alpha_lr > 0.0) {
             bail!("gc needs positive learning rates");

@@ -339,11 +339,13 @@ impl Figure {
         area: &DrawingArea<DB, Shift>,
         columns: usize,
     ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-        let reference_lines = self
-            .reference_lines
-            .iter()
-            .enumerate()
-            .map(|(i, l)| (l.label.as_str(), REFERENCE_COLORS[i % REFERENCE_COLORS.len()], true));
+        let reference_lines = self.reference_lines.iter().enumerate().map(|(i, l)| {
+            (
+                l.label.as_str(),
+                REFERENCE_COLORS[i % REFERENCE_COLORS.len()],
+                true,
+            )
+        });
         let curves = self.curves.iter().enumerate().map(|(i, c)| {
             (
                 c.label.as_str(),

@@ -19,6 +19,13 @@
 //! weighted `calls` to [`PRIOR_CALLS`], and each problem's rating moves by the same
 //! amount. The critics' optimism about a set, which no number of steps removes, then
 //! gives way to what the planner measured.
+//!
+//! The generator explores near what it has learned; `explore` of the training calls
+//! search the whole space instead, as a configurator's random configurations do: each
+//! *challenger*, a uniform parameter set, runs on `explore_calls` calls (different
+//! problems), and the raced challengers join the pool of the next refreshes with what
+//! their calls scored, so a good region the generator would take thousands of calls to
+//! reach becomes an elite after a few of them.
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
@@ -33,6 +40,9 @@ use super::Gc;
 /// calls' objectives.
 const PRIOR_CALLS: f64 = 10.0;
 
+/// Raced challengers kept for the refreshes' pool, the newest.
+const RACED: usize = 64;
+
 /// The elites and what their calls scored.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(super) struct Elites {
@@ -42,6 +52,17 @@ pub(super) struct Elites {
     pub runs: Vec<(u64, f64)>,
     /// Per set, what its measured calls move the critics' rating by (standardised).
     pub correction: Vec<f32>,
+    /// The challenger whose calls are being handed out: its set, how many calls were
+    /// handed out, and what those that came back scored.
+    #[serde(default)]
+    pub challenger: Option<(Vec<f32>, u64, (u64, f64))>,
+    /// Challengers made so far (each one's draw is seeded by its number).
+    #[serde(default)]
+    pub challengers: u64,
+    /// The newest [`RACED`] challengers whose calls were all handed out, with what
+    /// their calls scored.
+    #[serde(default)]
+    pub raced: Vec<(Vec<f32>, (u64, f64))>,
 }
 
 impl Elites {
@@ -55,7 +76,8 @@ impl Elites {
         self.runs.len()
     }
 
-    /// Counts a call's `objective` to the elite whose parameters `params` are, if any.
+    /// Counts a call's `objective` to the elite and the raced challenger whose
+    /// parameters `params` are, if any.
     pub fn count(&mut self, params: &[f32], objective: f64) {
         let p = params.len();
         if p == 0 {
@@ -65,6 +87,36 @@ impl Elites {
             self.runs[i].0 += 1;
             self.runs[i].1 += objective;
         }
+        let current = self.challenger.iter_mut().map(|(set, _, runs)| (set, runs));
+        let raced = self.raced.iter_mut().map(|(set, runs)| (set, runs));
+        for (_, runs) in current.chain(raced).filter(|(set, _)| set[..] == *params) {
+            runs.0 += 1;
+            runs.1 += objective;
+        }
+    }
+
+    /// The parameters of the next call that explores: the current challenger's,
+    /// drawn by `draw` (given the challenger's number) when there is none or it has
+    /// had `calls` calls handed out, which then joins the raced ones (its results still
+    /// to come are counted there).
+    pub fn challenge(&mut self, calls: u64, draw: impl FnOnce(u64) -> Vec<f32>) -> Vec<f32> {
+        if self
+            .challenger
+            .as_ref()
+            .is_none_or(|(_, handed, _)| *handed >= calls)
+        {
+            if let Some((set, _, runs)) = self.challenger.take() {
+                self.raced.push((set, runs));
+                if self.raced.len() > RACED {
+                    self.raced.remove(0);
+                }
+            }
+            self.challenger = Some((draw(self.challengers), 0, (0, 0.0)));
+            self.challengers += 1;
+        }
+        let (set, handed, _) = self.challenger.as_mut().expect("made above");
+        *handed += 1;
+        set.clone()
     }
 }
 
@@ -181,9 +233,14 @@ impl Gc {
         }
         let _guard = tch::no_grad_guard();
         let p = self.param_len;
-        // The elites first, so that a set in both keeps what its calls scored.
+        // The elites first, then the raced challengers, so that a set in several keeps
+        // what its calls scored.
         let mut pool = self.elites.sets.clone();
         let mut runs = self.elites.runs.clone();
+        for (set, raced) in &self.elites.raced {
+            pool.extend_from_slice(set);
+            runs.push(*raced);
+        }
         pool.extend(
             self.buffer
                 .recent_columns(POOL, self.feature_len..self.feature_len + p),
@@ -216,7 +273,12 @@ impl Gc {
         order.sort_by(|&a, &b| rating[b].total_cmp(&rating[a]));
         // The pool holds the elites' own training calls too: each set once, the first
         // (the elite, with its calls) kept.
-        let mut kept = Elites::default();
+        let mut kept = Elites {
+            challenger: self.elites.challenger.take(),
+            challengers: self.elites.challengers,
+            raced: std::mem::take(&mut self.elites.raced),
+            ..Elites::default()
+        };
         let mut seen: Vec<&[f32]> = Vec::with_capacity(m);
         for i in order {
             if seen.len() == m {

@@ -65,6 +65,17 @@ struct Counters {
     idle_steps: u64,
 }
 
+/// What a training call runs ([`Gc::role`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Role {
+    /// A sample of the generator.
+    Sample,
+    /// The critics' pick of the generator's mean and the elites.
+    Exploit,
+    /// The current challenger.
+    Explore,
+}
+
 /// Results between two measurements of the critic's error on unseen calls.
 const UNSEEN_EVERY: u64 = 8;
 /// Weight of the newest measurement in the running mean of that error.
@@ -422,11 +433,34 @@ impl Gc {
         self.last.spread = spread.double_value(&[]);
     }
 
-    /// Whether training call `k` (counting from 0) runs the critics' pick: `exploit`
-    /// of them, spread evenly.
-    fn exploits(&self, k: u64) -> bool {
-        let share = self.config.exploit;
-        ((k + 1) as f64 * share + 1e-9).floor() > (k as f64 * share + 1e-9).floor()
+    /// What training call `k` (counting from 0) runs: `explore` of the calls a
+    /// challenger, `exploit` the critics' pick, the others a sample of the generator,
+    /// spread evenly (by the golden ratio's sequence).
+    fn role(&self, k: u64) -> Role {
+        let u = ((k + 1) as f64 * 0.618_033_988_749_894_8).fract();
+        if u < self.config.explore {
+            Role::Explore
+        } else if u < self.config.explore + self.config.exploit {
+            Role::Exploit
+        } else {
+            Role::Sample
+        }
+    }
+
+    /// A challenger's parameters: a uniform point of the space, drawn from the run's
+    /// seed and the challenger's number `n`.
+    fn uniform_set(&self, n: u64) -> Result<Vec<f32>> {
+        use opof_sdk::rand::Rng;
+        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger", n));
+        let unit: Vec<f64> = (0..opof_sdk::space::unit_inputs(&self.domain.parameters))
+            .map(|_| rng.gen::<f64>())
+            .collect();
+        let parameters = Parameters::from_unit(&self.domain.parameters, &unit)?;
+        Ok(parameters
+            .0
+            .iter()
+            .flat_map(|t| t.data.iter().copied())
+            .collect())
     }
 
     /// One training step, with the measurements and the refreshes that follow steps.
@@ -463,6 +497,8 @@ impl Gc {
             ]);
             if self.config.elites > 0 {
                 d.push(("elites".to_string(), self.elites.len() as f64));
+                let challengers = self.elites.challengers as f64;
+                d.push(("challengers".to_string(), challengers));
             }
             if self.last.elite_share.is_finite() {
                 d.push(("elite_share".to_string(), self.last.elite_share));
@@ -495,7 +531,8 @@ impl Algorithm for Gc {
         let features = self.features(problems.iter())?;
         let (values, _) = self.sample(&features, None, Draw::Sample);
         let mut proposed = Gc::flatten(&values, n);
-        let exploit: Vec<bool> = (0..n as u64).map(|i| self.exploits(first + i)).collect();
+        let roles: Vec<Role> = (0..n as u64).map(|i| self.role(first + i)).collect();
+        let exploit: Vec<bool> = roles.iter().map(|r| *r == Role::Exploit).collect();
         if !self.elites.is_empty() && exploit.contains(&true) {
             let (means, _) = self.sample(&features, None, Draw::Mean);
             let (picked, is_elite) = self.pick(&features, &Gc::flatten(&means, n));
@@ -513,6 +550,22 @@ impl Algorithm for Gc {
                     x
                 };
             }
+        }
+        if roles.contains(&Role::Explore) {
+            let mut rows = Vec::<f32>::try_from(proposed.to_device(tch::Device::Cpu).view([-1]))
+                .map_err(|e| Error::new(e.to_string()))?;
+            let p = self.param_len;
+            for (i, _) in roles
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| **r == Role::Explore)
+            {
+                let next = self.elites.challengers;
+                let drawn = self.uniform_set(next)?;
+                let set = self.elites.challenge(self.config.explore_calls, |_| drawn);
+                rows[i * p..(i + 1) * p].copy_from_slice(&set);
+            }
+            proposed = self.on_device(&rows).view([n as i64, p as i64]);
         }
         self.to_parameters(&proposed, n)
     }

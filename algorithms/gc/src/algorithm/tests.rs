@@ -198,7 +198,7 @@ fn defaults_true_centres_the_untrained_generator_on_the_defaults_or_the_space() 
         SdkTensor::new(vec![1, 3], vec![0.0, 0.6, -0.8]).unwrap(),
     ]);
     with.defaults = Some(defaults.clone());
-    let spec = "gc[latent=16, blocks=1, defaults=true, draw=mean]";
+    let spec = "gc[latent=16, blocks=1, defaults=true, draw=mean, explore=0]";
     let mut alg = Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
     // Whatever the features, the means are the defaults.
     for generated in alg.generate(&problems(4, 0), 0).unwrap() {
@@ -224,7 +224,7 @@ fn defaults_true_centres_the_untrained_generator_on_the_defaults_or_the_space() 
 
     // Without declared defaults, every space starts uniform: Beta(1, 1), whose values
     // have the standard deviation 1/√12 and the mean 1/2, for every problem.
-    let mut alg = gc("gc[latent=16, blocks=1, defaults=true]");
+    let mut alg = gc("gc[latent=16, blocks=1, defaults=true, explore=0]");
     let proposals = alg.propose(&problems(2000, 0)).unwrap();
     let values: Vec<f32> = proposals.iter().map(|p| p.0[0].data[1]).collect();
     let mean = values.iter().sum::<f32>() / 2000.0;
@@ -357,6 +357,7 @@ fn gc_paper_carries_the_originals_configuration() {
         "buffer_mib=0",
         "elites=0",
         "exploit=0.0",
+        "explore=0.0",
     ] {
         assert!(paper.contains(original), "{original} in {paper}");
     }
@@ -559,29 +560,69 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
 }
 
 #[test]
-fn exploit_spreads_its_share_of_training_calls_evenly() {
-    let picks = |spec: &str| -> Vec<bool> {
+fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
+    let roles = |spec: &str| -> Vec<Role> {
         let alg = gc(spec);
-        (0..8).map(|k| alg.exploits(k)).collect()
+        (0..1000).map(|k| alg.role(k)).collect()
     };
-    assert_eq!(picks("gc[exploit=0.5]"), [false, true].repeat(4));
-    assert_eq!(
-        picks("gc[exploit=0.25]"),
-        [false, false, false, true].repeat(2)
-    );
-    assert!(picks("gc[exploit=0]").iter().all(|&x| !x));
-    assert!(picks("gc[exploit=1]").iter().all(|&x| x));
-    let err = Gc::create(
-        &Gc::signature().parse("gc[exploit=1.5]").unwrap(),
-        &domain(),
-        0,
-    )
-    .err()
-    .unwrap();
-    assert!(
-        err.message().contains("gc's exploit must lie in [0, 1]"),
-        "{err}"
-    );
+    let share = |roles: &[Role], role: Role| {
+        roles.iter().filter(|r| **r == role).count() as f64 / roles.len() as f64
+    };
+    let mixed = roles("gc[exploit=0.5, explore=0.25]");
+    assert!((share(&mixed, Role::Exploit) - 0.5).abs() < 0.01);
+    assert!((share(&mixed, Role::Explore) - 0.25).abs() < 0.01);
+    // Spread evenly: no four calls in a row without a sample or a pick.
+    assert!(mixed
+        .windows(4)
+        .all(|w| w.iter().any(|r| *r != Role::Explore)));
+    assert!(roles("gc[exploit=0, explore=0]")
+        .iter()
+        .all(|r| *r == Role::Sample));
+    assert!(roles("gc[exploit=1, explore=0]")
+        .iter()
+        .all(|r| *r == Role::Exploit));
+    for bad in ["gc[exploit=1.5]", "gc[exploit=0.8, explore=0.3]"] {
+        let err = Gc::create(&Gc::signature().parse(bad).unwrap(), &domain(), 0)
+            .err()
+            .unwrap();
+        assert!(
+            err.message().contains("are shares of the training calls"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn challengers_are_uniform_sets_each_raced_on_its_calls_and_counted() {
+    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, explore=0.5, exploit=0, explore_calls=3]");
+    for r in 0..4 {
+        round(&mut alg, 8, 8 * r);
+    }
+    // 32 calls, about half of them challengers' in runs of 3: all but the last raced.
+    let explored = (0..32).filter(|&k| alg.role(k) == Role::Explore).count() as u64;
+    assert!((14..=18).contains(&explored), "{explored}");
+    let e = &alg.elites;
+    assert_eq!(e.challengers, explored.div_ceil(3));
+    assert_eq!(e.raced.len() as u64, e.challengers - 1);
+    for (set, runs) in &e.raced {
+        assert_eq!(runs.0, 3, "each raced on its calls");
+        let params = alg
+            .to_parameters(&alg.on_device(set).view([1, -1]), 1)
+            .unwrap();
+        params[0].validate(&domain().parameters).unwrap();
+    }
+    let sets: Vec<&Vec<f32>> = e.raced.iter().map(|(s, _)| s).collect();
+    assert!(sets.windows(2).all(|w| w[0] != w[1]), "each its own draw");
+    // The buffer holds the challengers' calls: each raced set three times.
+    let tried = alg
+        .buffer
+        .recent_columns(usize::MAX, alg.feature_len..alg.feature_len + alg.param_len);
+    for set in sets {
+        assert_eq!(
+            tried.chunks(alg.param_len).filter(|row| row == set).count(),
+            3
+        );
+    }
 }
 
 /// The GPU check (`scripts/check-gpu.sh` runs it on a machine with a GPU): the same
