@@ -14,11 +14,12 @@
 //! on many problems and the generator learns from them; `generate` always picks.
 //!
 //! An elite that the picks ran is rated, as an algorithm configurator races its
-//! incumbent, by what its calls scored as well as by the critics: its rating over
-//! problems is the mean of its calls' objectives and the critics' mean prediction,
-//! weighted `calls` to [`PRIOR_CALLS`], and each problem's rating moves by the same
-//! amount. The critics' optimism about a set, which no number of steps removes, then
-//! gives way to what the planner measured.
+//! incumbent, by what its calls scored as well as by the critics: each of its calls
+//! leaves a residual, its objective less what the critics predicted for that problem
+//! and set before training on it, and the set's rating (over problems, and for each
+//! problem) moves by the mean residual, weighted `calls` to [`PRIOR_CALLS`]. The
+//! critics' optimism about a set, which no number of steps removes, then gives way to
+//! what the planner measured, on whichever problems the set was run.
 //!
 //! The generator explores near what it has learned; `explore` of the training calls
 //! search the whole space instead, as a configurator's random configurations do: each
@@ -48,19 +49,19 @@ const RACED: usize = 64;
 pub(super) struct Elites {
     /// The sets' flattened parameters, one after the other.
     pub sets: Vec<f32>,
-    /// Per set, the calls that ran it and the sum of their objectives.
+    /// Per set, the calls that ran it and the sum of their residuals (standardised).
     pub runs: Vec<(u64, f64)>,
     /// Per set, what its measured calls move the critics' rating by (standardised).
     pub correction: Vec<f32>,
     /// The challenger whose calls are being handed out: its set, how many calls were
-    /// handed out, and what those that came back scored.
+    /// handed out, and the residuals of those that came back.
     #[serde(default)]
     pub challenger: Option<(Vec<f32>, u64, (u64, f64))>,
     /// Challengers made so far (each one's draw is seeded by its number).
     #[serde(default)]
     pub challengers: u64,
-    /// The newest [`RACED`] challengers whose calls were all handed out, with what
-    /// their calls scored.
+    /// The newest [`RACED`] challengers whose calls were all handed out, with their
+    /// calls' residuals.
     #[serde(default)]
     pub raced: Vec<(Vec<f32>, (u64, f64))>,
 }
@@ -76,22 +77,32 @@ impl Elites {
         self.runs.len()
     }
 
-    /// Counts a call's `objective` to the elite and the raced challenger whose
-    /// parameters `params` are, if any.
-    pub fn count(&mut self, params: &[f32], objective: f64) {
+    /// Whether `params` are an elite's, the challenger's or a raced one's: a call
+    /// whose residual [`count`](Self::count) takes.
+    pub fn tracks(&self, params: &[f32]) -> bool {
+        let p = params.len();
+        p > 0
+            && (self.sets.chunks(p).any(|set| set == params)
+                || self.challenger.iter().any(|(set, _, _)| set[..] == *params)
+                || self.raced.iter().any(|(set, _)| set[..] == *params))
+    }
+
+    /// Counts a call's `residual` to the elite and the challenger (current or raced)
+    /// whose parameters `params` are, if any.
+    pub fn count(&mut self, params: &[f32], residual: f64) {
         let p = params.len();
         if p == 0 {
             return;
         }
         if let Some(i) = self.sets.chunks(p).position(|set| set == params) {
             self.runs[i].0 += 1;
-            self.runs[i].1 += objective;
+            self.runs[i].1 += residual;
         }
         let current = self.challenger.iter_mut().map(|(set, _, runs)| (set, runs));
         let raced = self.raced.iter_mut().map(|(set, runs)| (set, runs));
         for (_, runs) in current.chain(raced).filter(|(set, _)| set[..] == *params) {
             runs.0 += 1;
-            runs.1 += objective;
+            runs.1 += residual;
         }
     }
 
@@ -127,16 +138,10 @@ const POOL: usize = 256;
 /// Problems from the buffer a refresh rates the pool on.
 const PROBLEMS: usize = 16;
 
-/// An elite's rating over problems (standardised): the critics' `critic`, and the mean
-/// of its `runs` (calls and their objectives' sum, in the objective's units, standardised
-/// by `mean` and `scale`) weighted `calls` to [`PRIOR_CALLS`].
-fn rating(critic: f64, (calls, sum): (u64, f64), mean: f64, scale: f64) -> f64 {
-    if calls == 0 {
-        return critic;
-    }
-    let n = calls as f64;
-    let measured = (sum / n - mean) / scale;
-    (n * measured + PRIOR_CALLS * critic) / (n + PRIOR_CALLS)
+/// What a set's `runs` (its calls and the sum of their residuals) move the critics'
+/// rating of it by: the mean residual, weighted `calls` to [`PRIOR_CALLS`].
+fn correction((calls, sum): (u64, f64)) -> f64 {
+    sum / (calls as f64 + PRIOR_CALLS)
 }
 
 impl Gc {
@@ -264,10 +269,9 @@ impl Gc {
             .mean_dim([0].as_slice(), false, Kind::Float)
             .to_device(tch::Device::Cpu);
         let critics = Vec::<f32>::try_from(score).expect("a float vector");
-        // What each set's calls measured, standardised as the critics' targets are.
-        let (mean, scale) = self.standardisation();
+        // The critics' rating, moved by what each set's calls measured.
         let rating: Vec<f64> = (critics.iter().zip(&runs))
-            .map(|(&critic, &runs)| rating(f64::from(critic), runs, mean, scale))
+            .map(|(&critic, &runs)| f64::from(critic) + correction(runs))
             .collect();
         let mut order: Vec<usize> = (0..rating.len()).collect();
         order.sort_by(|&a, &b| rating[b].total_cmp(&rating[a]));
@@ -303,12 +307,12 @@ mod tests {
     use super::*;
 
     #[test]
-    fn an_elites_rating_moves_from_the_critics_to_its_measured_mean_with_its_calls() {
-        // Objectives standardised by mean 10 and scale 2: a measured mean of 14 is 2.
-        assert_eq!(rating(0.5, (0, 0.0), 10.0, 2.0), 0.5);
-        let even = rating(0.5, (PRIOR_CALLS as u64, 14.0 * PRIOR_CALLS), 10.0, 2.0);
-        assert!((even - 1.25).abs() < 1e-12, "{even}");
-        let many = rating(0.5, (100_000, 14.0 * 100_000.0), 10.0, 2.0);
-        assert!((many - 2.0).abs() < 1e-3, "{many}");
+    fn a_sets_correction_moves_to_its_mean_residual_with_its_calls() {
+        assert_eq!(correction((0, 0.0)), 0.0);
+        // Calls that scored 1.5 above the critics' predictions, on average.
+        let even = correction((PRIOR_CALLS as u64, 1.5 * PRIOR_CALLS));
+        assert!((even - 0.75).abs() < 1e-12, "{even}");
+        let many = correction((100_000, 1.5 * 100_000.0));
+        assert!((many - 1.5).abs() < 1e-3, "{many}");
     }
 }

@@ -411,6 +411,17 @@ impl Gc {
         };
     }
 
+    /// `objective` less the critics' (lowest) prediction for a problem's `features` and
+    /// `params`, standardised: what a call tells about the critics' error on its set.
+    fn residual(&self, features: &[f32], params: &[f32], objective: f64) -> f64 {
+        let _guard = tch::no_grad_guard();
+        let f = self.on_device(features).view([1, -1]);
+        let p = self.on_device(params).view([1, 1, -1]);
+        let predicted = self.rate(&f, None, &p).double_value(&[0, 0]);
+        let (mean, scale) = self.standardisation();
+        (objective - mean) / scale - predicted
+    }
+
     /// Measures the generator's spread over problems of the buffer, after the first
     /// step and every [`SPREAD_EVERY`] steps.
     fn measure_spread(&mut self) {
@@ -595,7 +606,12 @@ impl Algorithm for Gc {
             // A failed call teaches the critic the domain's worst objective.
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
             self.measure_unseen(&features, &params, objective);
-            self.elites.count(&params, objective);
+            // Against a critic that has trained (before that, its predictions say
+            // nothing).
+            if self.counters.steps > 0 && self.elites.tracks(&params) {
+                let residual = self.residual(&features, &params, objective);
+                self.elites.count(&params, residual);
+            }
             self.buffer.push(&features, &params, objective as f32);
             self.counters.results += 1;
             // At least `updates` steps per result; those taken while calls ran count.
