@@ -2,9 +2,10 @@
 //! `versioned` fixture) are packed, signed and published into an index directory that a
 //! server on 127.0.0.1 serves; users search, install by name and by pin, and upgrade.
 //! A tampered package, a forged signature, an untrusted key, an unsigned package, a
-//! truncated download, an index that lies about a checksum and a server that goes away
-//! mid-download are each refused in one line, with nothing installed half-way; the
-//! interrupted download resumes once the server is back.
+//! truncated download, an index that lies about a checksum, an index rolled back to an
+//! older copy and a server that goes away mid-download are each refused in one line,
+//! with nothing installed half-way; the interrupted download resumes once the server is
+//! back.
 
 mod support;
 
@@ -82,7 +83,7 @@ impl User {
                 entries
                     .filter_map(|e| e.ok())
                     .map(|e| e.file_name().to_string_lossy().into_owned())
-                    .filter(|n| n != ".trusted-keys")
+                    .filter(|n| n != ".trusted-keys" && n != ".index-sequences.json")
                     .collect()
             })
             .unwrap_or_default();
@@ -325,6 +326,42 @@ fn package_file(index: &Path) -> PathBuf {
 }
 
 #[test]
+fn an_index_rolled_back_to_an_older_copy_is_refused() {
+    let (publisher, server, user) = served(|_| {});
+    let index = publisher.path("index");
+    let first = std::fs::read(index.join("index.json")).unwrap();
+    assert_eq!(index_json(&index)["sequence"], 1);
+    user.ok(&[
+        "plugin",
+        "install",
+        "fixture-versioned",
+        "--index",
+        &server.url(),
+    ]);
+    publisher.publish(&index, &publisher.pack(2), Some(&publisher.path("lab.key")));
+    assert_eq!(index_json(&index)["sequence"], 2);
+    user.ok(&["plugin", "update", "--index", &server.url()]);
+    let mut installed = user.installed();
+    installed.sort();
+    assert_eq!(
+        installed,
+        [
+            "opof-fixture-versioned@1.0.0",
+            "opof-fixture-versioned@1.1.0"
+        ]
+    );
+    // A mirror serves the first copy again: it hides nothing from this registry.
+    std::fs::write(index.join("index.json"), first).unwrap();
+    let line = user.fails(&["plugin", "update", "--index", &server.url()]);
+    assert!(
+        line.contains(
+            "is at sequence 1, older than the sequence 2 this registry read from it before"
+        ),
+        "{line}"
+    );
+}
+
+#[test]
 fn a_tampered_package_is_refused() {
     let (_publisher, server, user) = served(|index| {
         // Other contents at the same path: the bytes no longer match the index.
@@ -366,6 +403,15 @@ fn a_forged_signature_and_a_lying_checksum_are_refused() {
     document["releases"][0]["sha256"] = lie.clone().into();
     write_index(&index, &document);
     let url = server.url();
+    // The index's own signature, by the trusted key, covers its releases.
+    let line = user.fails(&["plugin", "install", "fixture-versioned", "--index", &url]);
+    assert!(
+        line.contains("the index was changed after signing"),
+        "{line}"
+    );
+    // Without it, the release's signature is what refuses the lie.
+    document["signatures"] = serde_json::json!([]);
+    write_index(&index, &document);
     let line = user.fails(&["plugin", "install", "fixture-versioned", "--index", &url]);
     assert!(line.contains("does not match this package"), "{line}");
     // With no signature and --allow-unsigned, the download itself is checked.

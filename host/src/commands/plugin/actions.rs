@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use crate::plugins::registry::{
     fetch::{self, Location},
+    freshness,
     index::{self, Index, Published, Release},
     package,
     signing::{PublicKey, SecretKey, TrustedKeys, Verdict},
@@ -57,6 +58,7 @@ pub fn install(
     };
     let location = index::locate(from.index)?;
     let index = Index::fetch(&location)?;
+    freshness::check(registry.dir(), &location.show(index::INDEX_FILE), &index)?;
     let release = index.choose(name, pin)?;
     let present = registry.installed().0.into_iter().find(|i| {
         i.manifest.plugin.plugin == release.manifest.plugin.plugin
@@ -146,6 +148,7 @@ pub fn update(registry: Option<&Registry>, names: &[String], from: &FromIndex) -
     }
     let location = index::locate(from.index)?;
     let index = Index::fetch(&location)?;
+    freshness::check(registry.dir(), &location.show(index::INDEX_FILE), &index)?;
     let mut out = String::new();
     for installed in &newest {
         let plugin = &installed.manifest.plugin.plugin;

@@ -48,8 +48,14 @@ pub const CONFIG_VAR: &str = "OPOF_CONFIG";
 pub struct Index {
     /// The index format.
     pub format: u32,
+    /// Raised by every publish that changes the index (see [`super::freshness`]).
+    #[serde(default)]
+    pub sequence: u64,
     /// Every release, in the order published.
     pub releases: Vec<Release>,
+    /// The last publisher's signature of [`Index::statement`], if it signed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub signatures: Vec<PackageSignature>,
 }
 
 /// One published package.
@@ -208,8 +214,14 @@ impl Index {
     fn empty() -> Index {
         Index {
             format: FORMAT,
-            releases: Vec::new(),
+            ..Index::default()
         }
+    }
+
+    /// What a publisher signs for the whole index: its sequence and its releases.
+    pub fn statement(&self) -> String {
+        let releases = serde_json::to_vec(&self.releases).expect("plain data");
+        super::signing::index_statement(self.sequence, &package::sha256_hex(&releases))
     }
 
     /// The releases of plugin `name` (with or without its `opof-` prefix).
@@ -354,6 +366,11 @@ pub fn publish(
         crate::run::dir::write_atomic(&target, &bytes)?;
     }
     if outcome != Published::Unchanged {
+        index.sequence += 1;
+        index.signatures = key
+            .map(|k| k.sign(&index.statement()))
+            .into_iter()
+            .collect();
         let mut json = serde_json::to_vec_pretty(&index).expect("plain data");
         json.push(b'\n');
         let path = dir.join(INDEX_FILE);
@@ -362,11 +379,21 @@ pub fn publish(
     Ok((release, outcome))
 }
 
+/// An index of one release, for tests.
+#[cfg(test)]
+pub fn publish_for_tests() -> Index {
+    Index {
+        format: FORMAT,
+        releases: vec![tests::release("opof-x", "1.0.0", HOST_TARGET, SDK_VERSION)],
+        ..Index::default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn release(plugin: &str, version: &str, target: &str, sdk: &str) -> Release {
+    pub(super) fn release(plugin: &str, version: &str, target: &str, sdk: &str) -> Release {
         Release {
             file: format!("packages/{plugin}-{version}.tar.gz"),
             size: 1,
@@ -404,6 +431,7 @@ mod tests {
                 release("opof-x", "0.12.0", HOST_TARGET, "99.0.0"),
                 release("opof-y", "1.0.0", HOST_TARGET, SDK_VERSION),
             ],
+            ..Index::default()
         };
         assert_eq!(index.choose("x", None).unwrap().label(), "opof-x@0.10.0");
         assert_eq!(

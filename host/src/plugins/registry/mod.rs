@@ -6,6 +6,7 @@
 //! of every installed plugin; `NAME@VERSION:Spec` pins another.
 
 pub mod fetch;
+pub mod freshness;
 pub mod index;
 pub mod package;
 pub mod signing;

@@ -63,6 +63,15 @@ pub enum Verdict {
     Unsigned,
 }
 
+/// The first line of an index's signed statement.
+const INDEX_TAG: &str = "opof-index-signature-v1";
+
+/// The statement a publisher signs for an index: its sequence and the SHA-256 of its
+/// releases.
+pub fn index_statement(sequence: u64, releases_sha256: &str) -> String {
+    format!("{INDEX_TAG}\n{sequence}\n{releases_sha256}\n")
+}
+
 /// The statement a publisher signs for one package.
 pub fn statement(plugin: &str, version: &str, target: &str, archive_sha256: &str) -> String {
     format!("{STATEMENT_TAG}\n{plugin}\n{version}\n{target}\n{archive_sha256}\n")
