@@ -220,7 +220,7 @@ pub fn signature(preset: Preset) -> Signature {
         )
         .optional(
             "explore",
-            pick(Value::Float(0.25), Value::Float(0.0)),
+            Value::Float(0.0),
             "share of training calls that race uniform parameter sets (challengers) for the elites",
         )
         .optional(
