@@ -110,7 +110,11 @@ impl Elites {
     /// drawn by `draw` (given the challenger's number) when there is none or it has
     /// had `calls` calls handed out, which then joins the raced ones (its results still
     /// to come are counted there).
-    pub fn challenge(&mut self, calls: u64, draw: impl FnOnce(u64) -> Vec<f32>) -> Vec<f32> {
+    pub fn challenge(
+        &mut self,
+        calls: u64,
+        draw: impl FnOnce(u64) -> opof_sdk::Result<Vec<f32>>,
+    ) -> opof_sdk::Result<Vec<f32>> {
         if self
             .challenger
             .as_ref()
@@ -122,12 +126,12 @@ impl Elites {
                     self.raced.remove(0);
                 }
             }
-            self.challenger = Some((draw(self.challengers), 0, (0, 0.0)));
+            self.challenger = Some((draw(self.challengers)?, 0, (0, 0.0)));
             self.challengers += 1;
         }
         let (set, handed, _) = self.challenger.as_mut().expect("made above");
         *handed += 1;
-        set.clone()
+        Ok(set.clone())
     }
 }
 

@@ -115,6 +115,22 @@ fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f6
     Option::<f64>::deserialize(d).map(|v| v.unwrap_or(f64::NAN))
 }
 
+/// A challenger's parameters, flattened: a uniform point of `spaces`, drawn from the
+/// run's `seed` and the challenger's number `n`.
+fn uniform_set(seed: u64, spaces: &[opof_sdk::ParameterSpace], n: u64) -> Result<Vec<f32>> {
+    use opof_sdk::rand::Rng;
+    let mut rng = SmallRng::seed_from_u64(seed::derive(seed, "gc/challenger", n));
+    let unit: Vec<f64> = (0..opof_sdk::space::unit_inputs(spaces))
+        .map(|_| rng.gen::<f64>())
+        .collect();
+    let parameters = Parameters::from_unit(spaces, &unit)?;
+    Ok(parameters
+        .0
+        .iter()
+        .flat_map(|t| t.data.iter().copied())
+        .collect())
+}
+
 /// GC: see the module documentation.
 pub struct Gc {
     spec: String,
@@ -458,22 +474,6 @@ impl Gc {
         }
     }
 
-    /// A challenger's parameters: a uniform point of the space, drawn from the run's
-    /// seed and the challenger's number `n`.
-    fn uniform_set(&self, n: u64) -> Result<Vec<f32>> {
-        use opof_sdk::rand::Rng;
-        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger", n));
-        let unit: Vec<f64> = (0..opof_sdk::space::unit_inputs(&self.domain.parameters))
-            .map(|_| rng.gen::<f64>())
-            .collect();
-        let parameters = Parameters::from_unit(&self.domain.parameters, &unit)?;
-        Ok(parameters
-            .0
-            .iter()
-            .flat_map(|t| t.data.iter().copied())
-            .collect())
-    }
-
     /// One training step, with the measurements and the refreshes that follow steps.
     fn step(&mut self) {
         self.train_step();
@@ -571,9 +571,9 @@ impl Algorithm for Gc {
                 .enumerate()
                 .filter(|(_, r)| **r == Role::Explore)
             {
-                let next = self.elites.challengers;
-                let drawn = self.uniform_set(next)?;
-                let set = self.elites.challenge(self.config.explore_calls, |_| drawn);
+                let (seed, spaces) = (self.seed, &self.domain.parameters);
+                let draw = |n| uniform_set(seed, spaces, n);
+                let set = self.elites.challenge(self.config.explore_calls, draw)?;
                 rows[i * p..(i + 1) * p].copy_from_slice(&set);
             }
             proposed = self.on_device(&rows).view([n as i64, p as i64]);
