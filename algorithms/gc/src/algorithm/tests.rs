@@ -594,11 +594,12 @@ fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
 
 #[test]
 fn challengers_are_uniform_sets_each_raced_on_its_calls_and_counted() {
-    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, explore=0.5, exploit=0, explore_calls=3]");
+    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=1, replay_batch=8, explore=0.5, exploit=0, explore_calls=3]");
     for r in 0..4 {
         round(&mut alg, 8, 8 * r);
     }
-    // 32 calls, about half of them challengers' in runs of 3: all but the last raced.
+    // 32 calls, about half of them challengers' in runs of 3: all but the last raced,
+    // each with its calls' residuals (the critics train from the first result on).
     let explored = (0..32).filter(|&k| alg.role(k) == Role::Explore).count() as u64;
     assert!((14..=18).contains(&explored), "{explored}");
     let e = &alg.elites;
