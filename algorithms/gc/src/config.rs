@@ -70,6 +70,8 @@ pub struct Config {
     /// The share of training calls that run the critics' pick of the generator's mean
     /// and the elites instead of a sample of the generator.
     pub exploit: f64,
+    /// Whether an elite's rating moves by its calls' residuals against the critics.
+    pub race: bool,
     /// The share of training calls that run challengers, uniform parameter sets raced
     /// for the elites.
     pub explore: f64,
@@ -219,6 +221,11 @@ pub fn signature(preset: Preset) -> Signature {
             "share of training calls that run the critics' pick of the generator's mean and the elites",
         )
         .optional(
+            "race",
+            Value::Bool(false),
+            "move an elite's rating by its calls' residuals against the critics' predictions",
+        )
+        .optional(
             "explore",
             Value::Float(0.0),
             "share of training calls that race uniform parameter sets (challengers) for the elites",
@@ -294,6 +301,7 @@ impl Config {
             average: args.get("average")?,
             elites: args.get("elites")?,
             exploit: args.get("exploit")?,
+            race: args.get("race")?,
             explore: args.get("explore")?,
             explore_calls: positive("explore_calls", args.get("explore_calls")?)? as u64,
             device: crate::device::parse(&args.get::<String>("device")?)?,

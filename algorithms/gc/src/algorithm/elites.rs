@@ -13,13 +13,13 @@
 //! sample the generator, as without elites), so the critics learn the elites' outcomes
 //! on many problems and the generator learns from them; `generate` always picks.
 //!
-//! An elite that the picks ran is rated, as an algorithm configurator races its
-//! incumbent, by what its calls scored as well as by the critics: each of its calls
-//! leaves a residual, its objective less what the critics predicted for that problem
-//! and set before training on it, and the set's rating (over problems, and for each
-//! problem) moves by the mean residual, weighted `calls` to [`PRIOR_CALLS`]. The
-//! critics' optimism about a set, which no number of steps removes, then gives way to
-//! what the planner measured, on whichever problems the set was run.
+//! With `race`, an elite that the picks ran is rated, as an algorithm configurator
+//! races its incumbent, by what its calls scored as well as by the critics: each of its
+//! calls leaves a residual, its objective less what the critics predicted for that
+//! problem and set before training on it, and the set's rating (over problems, and for
+//! each problem) moves by the mean residual, weighted `calls` to [`PRIOR_CALLS`]. The
+//! critics' optimism about a set then gives way to what the planner measured, on
+//! whichever problems the set was run. Without it, the critics alone rate the sets.
 //!
 //! The generator explores near what it has learned; `explore` of the training calls
 //! search the whole space instead, as a configurator's random configurations do: each

@@ -608,7 +608,7 @@ impl Algorithm for Gc {
             self.measure_unseen(&features, &params, objective);
             // Against a critic that has trained (before that, its predictions say
             // nothing).
-            if self.counters.steps > 0 && self.elites.tracks(&params) {
+            if self.config.race && self.counters.steps > 0 && self.elites.tracks(&params) {
                 let residual = self.residual(&features, &params, objective);
                 self.elites.count(&params, residual);
             }

@@ -489,7 +489,7 @@ fn average_evaluates_a_moving_average_of_the_generator_and_saves_it() {
 
 #[test]
 fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
-    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4]";
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, race=true]";
     let mut a = gc(spec);
     for r in 0..6 {
         round(&mut a, 8, 8 * r);
@@ -594,7 +594,7 @@ fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
 
 #[test]
 fn challengers_are_uniform_sets_each_raced_on_its_calls_and_counted() {
-    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=1, replay_batch=8, explore=0.5, exploit=0, explore_calls=3]");
+    let mut alg = gc("gc[latent=16, blocks=1, min_buffer=1, replay_batch=8, explore=0.5, exploit=0, explore_calls=3, race=true]");
     for r in 0..4 {
         round(&mut alg, 8, 8 * r);
     }
