@@ -148,6 +148,29 @@ fn a_brokered_run_gives_the_same_results_as_a_local_one() {
 }
 
 #[test]
+fn a_server_with_little_storage_keeps_its_streams_unreserved_and_serves() {
+    // 300 MB of file store: one stream's reservation fits, the others' do not (as on a
+    // machine with 400 MB of free disk, whose server takes three quarters of it).
+    let dir = tempfile::tempdir().unwrap();
+    let conf = dir.path().join("small.conf");
+    std::fs::write(&conf, "jetstream { max_file_store: 300MB }\n").unwrap();
+    let nats = Nats::start(&["-c", arg(&conf)]);
+    let worker = Worker::start(&nats.url(), 1, &[]);
+    worker.wait_for("cannot reserve");
+    let out = dir.path().join("run");
+    let url = nats.url();
+    ok(&train_args(
+        "RandomWalk2D[5, count=10]",
+        "40",
+        &out,
+        Some(&url),
+        "20",
+        Some("1"),
+    ));
+    assert_eq!(json(&out.join("summary.json"))["calls"], 40);
+}
+
+#[test]
 fn a_python_domain_plans_on_brokered_workers_as_it_does_locally() {
     let nats = Nats::start(&[]);
     let mut worker = command(&[]);

@@ -121,17 +121,22 @@ impl Worker {
             .spawn()
             .unwrap();
         let mut lines = BufReader::new(child.stderr.take().unwrap()).lines();
+        let mut printed = Vec::new();
         loop {
-            let line = lines
-                .next()
-                .expect("the worker printed why it stopped")
-                .unwrap();
+            let Some(line) = lines.next().map(|l| l.unwrap()) else {
+                panic!("the worker stopped before serving:\n{}", printed.join("\n"));
+            };
             if line.contains("slot(s) for") {
                 break;
             }
+            printed.push(line);
         }
-        // Keep draining its log so that it never blocks on a full pipe.
+        // Keep draining its log so that it never blocks on a full pipe; what it said
+        // before serving comes first.
         let (send, log) = std::sync::mpsc::channel();
+        for line in printed {
+            let _ = send.send(line);
+        }
         std::thread::spawn(move || {
             for line in lines.map_while(|l| l.ok()) {
                 let _ = send.send(line);

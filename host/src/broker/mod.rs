@@ -63,7 +63,7 @@ const STREAM_MAX_AGE: Duration = Duration::from_secs(7 * 24 * 3600);
 
 /// The most bytes each stream holds; when full, a publish is refused (and retried by
 /// its sender) rather than an older message dropped.
-const STREAM_MAX_BYTES: i64 = 1 << 30;
+const STREAM_MAX_BYTES: i64 = 256 << 20;
 
 /// How long the server keeps message ids to drop a message published twice.
 const DUPLICATE_WINDOW: Duration = Duration::from_secs(120);
@@ -275,7 +275,7 @@ pub fn consumer_name(plugin: &str, version: &str) -> String {
     format!("calls-{}-{}", token(plugin), token(version))
 }
 
-/// Creates the two streams if the server does not have them yet.
+/// Creates the streams if the server does not have them yet.
 pub async fn ensure_streams(js: &jetstream::Context) -> Result<()> {
     for (name, subjects) in [
         (CALLS_STREAM, "opof.call.>"),
@@ -292,11 +292,7 @@ pub async fn ensure_streams(js: &jetstream::Context) -> Result<()> {
             discard: stream::DiscardPolicy::New,
             ..Default::default()
         };
-        js.get_or_create_stream(config).await.map_err(|e| {
-            Error::new(format!(
-                "the broker cannot keep the stream {name} ({e}): start nats-server with JetStream enabled (-js)"
-            ))
-        })?;
+        ensure_stream(js, config).await?;
     }
     // Every host reads every advisory (each keeps those of its own calls): kept for a
     // day, not consumed away.
@@ -309,12 +305,53 @@ pub async fn ensure_streams(js: &jetstream::Context) -> Result<()> {
         max_bytes: STREAM_MAX_BYTES,
         ..Default::default()
     };
-    js.get_or_create_stream(advisories).await.map_err(|e| {
+    ensure_stream(js, advisories).await
+}
+
+/// Creates one stream if the server does not have it yet. A server reserves a stream's
+/// `max_bytes` in its file store up front (by default three quarters of its free disk):
+/// where it cannot, the stream is made without a reservation of its own, bounded by
+/// the server's store alone (a full store refuses a publish as a full stream would).
+async fn ensure_stream(js: &jetstream::Context, config: stream::Config) -> Result<()> {
+    let name = config.name.clone();
+    let refused = |e: &dyn std::fmt::Display| {
         Error::new(format!(
-            "the broker cannot keep the stream {ADVISORIES_STREAM} ({e}): start nats-server with JetStream enabled (-js)"
+            "the broker cannot keep the stream {name} ({e}): start nats-server with JetStream enabled (-js)"
         ))
-    })?;
-    Ok(())
+    };
+    let unreserved = stream::Config {
+        max_bytes: -1,
+        ..config.clone()
+    };
+    match js.get_or_create_stream(config).await {
+        Ok(_) => Ok(()),
+        Err(e) if cannot_reserve(&e) => {
+            let why = format!(
+                "the broker cannot reserve {} MiB for the stream {name}: it keeps it within its whole file store (free disk on the server, or raise its jetstream max_file_store)",
+                STREAM_MAX_BYTES >> 20
+            );
+            // A worker logs through tracing; a host prints its warnings.
+            if tracing::dispatcher::has_been_set() {
+                tracing::warn!("{why}");
+            } else {
+                eprintln!("warning: {why}");
+            }
+            js.get_or_create_stream(unreserved)
+                .await
+                .map(|_| ())
+                .map_err(|e| refused(&e))
+        }
+        Err(e) => Err(refused(&e)),
+    }
+}
+
+/// Whether a stream was refused because the server's store cannot reserve its bytes.
+fn cannot_reserve(e: &jetstream::context::CreateStreamError) -> bool {
+    matches!(
+        e.kind(),
+        jetstream::context::CreateStreamErrorKind::JetStream(error)
+            if error.error_code() == jetstream::ErrorCode::STORAGE_RESOURCES_EXCEEDED
+    )
 }
 
 /// Why a JetStream operation failed, as one line.
