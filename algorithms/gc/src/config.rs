@@ -43,6 +43,8 @@ pub struct Config {
     pub set_items: Option<usize>,
     /// How `generate` draws parameters.
     pub draw: Draw,
+    /// What `generate` gives each problem, with elites.
+    pub deploy: Deploy,
     /// Whether checkpoints hold the replay buffer (needed for an exact resume).
     pub save_buffer: bool,
     /// Clamp `log_alpha` to [−50, 20] after each step (the original's bounds are soft).
@@ -181,6 +183,11 @@ pub fn signature(preset: Preset) -> Signature {
             "what generate returns: sample or mean",
         )
         .optional(
+            "deploy",
+            Value::Str("pick".into()),
+            "what generate gives with elites: pick (per problem, the critics' best of the generator's output and the elites), elite (the best-rated elite for every problem), generator, or measured (the best of those three on the exploit calls, which run each in turn)",
+        )
+        .optional(
             "save_buffer",
             Value::Bool(true),
             "keep the replay buffer in checkpoints",
@@ -242,6 +249,21 @@ pub fn signature(preset: Preset) -> Signature {
         )
 }
 
+/// What `generate` gives each problem when GC keeps elites.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Deploy {
+    /// The critics' best, for that problem, of the generator's output and the elites.
+    Pick,
+    /// The elite the critics rate best over problems, for every problem: one set, as an
+    /// algorithm configurator's incumbent.
+    Elite,
+    /// The generator's output alone.
+    Generator,
+    /// Whichever of the generator's output, the pick and the elites scored best on the
+    /// training calls that ran each in turn (`algorithm/measured.rs`).
+    Measured,
+}
+
 impl Config {
     /// The buffer's capacity in rows of `row_values` floats: `max_buffer`, lowered to
     /// what `buffer_mib` holds (at least `min_buffer`, so training can start).
@@ -291,6 +313,15 @@ impl Config {
                 "sample" => Draw::Sample,
                 "mean" => Draw::Mean,
                 other => bail!("gc's draw must be sample or mean, got {other}"),
+            },
+            deploy: match args.get::<String>("deploy")?.as_str() {
+                "pick" => Deploy::Pick,
+                "elite" => Deploy::Elite,
+                "generator" => Deploy::Generator,
+                "measured" => Deploy::Measured,
+                other => {
+                    bail!("gc's deploy must be pick, elite, generator or measured, got {other}")
+                }
             },
             save_buffer: args.get("save_buffer")?,
             alpha_clamp: args.get("alpha_clamp")?,

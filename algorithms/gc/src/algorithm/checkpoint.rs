@@ -31,6 +31,9 @@ struct Header {
     /// The elites and what their calls scored (`elites.rs`).
     #[serde(default)]
     elites: super::elites::Elites,
+    /// The answers' measured tallies, with `deploy=measured` (`measured.rs`).
+    #[serde(default)]
+    measured: super::measured::Measured,
 }
 
 /// The name of critic `i`'s tensors: the first is `critic`, as with one critic.
@@ -53,18 +56,18 @@ fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
     Some(data)
 }
 
-/// A spec without its `draw` argument, canonical: what the saved state depends on.
+/// A spec without its `draw`, `deploy` and `device` arguments, canonical: what the saved state depends on.
 /// A spec that does not parse as `preset`'s stays as it is (and so matches only
 /// itself).
 pub(super) fn state_spec(spec: &str, preset: Preset) -> String {
     let Ok(mut parsed) = Spec::parse(spec) else {
         return spec.to_string();
     };
-    // What a checkpoint does not depend on: how `generate` draws, and where the
+    // What a checkpoint does not depend on: how `generate` draws and deploys, and where the
     // tensors were (a run trained on a GPU resumes on the CPU, and the other way).
     parsed
         .args
-        .retain(|a| !matches!(a.key.as_deref(), Some("draw" | "device")));
+        .retain(|a| !matches!(a.key.as_deref(), Some("draw" | "deploy" | "device")));
     config::signature(preset)
         .bind(&parsed)
         .map_or_else(|_| spec.to_string(), |args| args.canonical())
@@ -117,6 +120,7 @@ impl Gc {
             more_critic_steps: self.critics[1..].iter().map(|c| c.adam.t).collect(),
             buffer: self.config.save_buffer,
             elites: self.elites.clone(),
+            measured: self.measured.clone(),
         };
         let mut tensors = Vec::new();
         // Saved from the CPU, so that any device reads them back.
@@ -211,6 +215,7 @@ impl Gc {
         self.counters = header.counters;
         self.last = header.last;
         self.elites = header.elites;
+        self.measured = header.measured;
         Ok(())
     }
 }

@@ -19,6 +19,7 @@
 
 mod checkpoint;
 mod elites;
+mod measured;
 mod train;
 
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
@@ -31,7 +32,7 @@ use tch::{Kind, Tensor};
 
 use crate::{
     adam::Adam,
-    config::{self, Config, Preset},
+    config::{self, Config, Deploy, Preset},
     heads::{softplus_pos, Draw, Head},
     network::{feature_len, Encoder, FcResNet, Params},
     replay::Replay,
@@ -147,6 +148,9 @@ pub struct Gc {
     average: Option<Params>,
     /// The elites and what their calls scored (`elites.rs`).
     elites: elites::Elites,
+    /// What the answers `generate` can give scored, with `deploy=measured`
+    /// (`measured.rs`).
+    measured: measured::Measured,
     critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
@@ -230,6 +234,7 @@ impl Gc {
             generator_adam: Adam::new(config.lr, &generator.params.flat()),
             average: (config.average > 0.0).then(|| generator.params.detached_copy()),
             elites: elites::Elites::default(),
+            measured: measured::Measured::default(),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -511,6 +516,18 @@ impl Gc {
                 let challengers = self.elites.challengers as f64;
                 d.push(("challengers".to_string(), challengers));
             }
+            if self.config.deploy == Deploy::Measured {
+                if let Some((answer, mean)) = self.measured.best(&self.elites.sets, self.param_len)
+                {
+                    let which = match answer {
+                        measured::Answer::Generator => 0.0,
+                        measured::Answer::Pick => 1.0,
+                        measured::Answer::Elite(_) => 2.0,
+                    };
+                    d.push(("deployed".to_string(), which));
+                    d.push(("deployed_objective".to_string(), mean));
+                }
+            }
             if self.last.elite_share.is_finite() {
                 d.push(("elite_share".to_string(), self.last.elite_share));
             }
@@ -544,7 +561,15 @@ impl Algorithm for Gc {
         let mut proposed = Gc::flatten(&values, n);
         let roles: Vec<Role> = (0..n as u64).map(|i| self.role(first + i)).collect();
         let exploit: Vec<bool> = roles.iter().map(|r| *r == Role::Exploit).collect();
-        if !self.elites.is_empty() && exploit.contains(&true) {
+        let mut answers = Vec::new();
+        if self.config.deploy == Deploy::Measured {
+            if !self.elites.is_empty() && exploit.contains(&true) {
+                let (proposed_rows, turns) =
+                    self.measure_answers(&features, &proposed, &exploit)?;
+                proposed = proposed_rows;
+                answers = turns;
+            }
+        } else if !self.elites.is_empty() && exploit.contains(&true) {
             let (means, _) = self.sample(&features, None, Draw::Mean);
             let (picked, is_elite) = self.pick(&features, &Gc::flatten(&means, n));
             let mask = Tensor::from_slice(&exploit).to_device(self.config.device);
@@ -578,7 +603,12 @@ impl Algorithm for Gc {
             }
             proposed = self.on_device(&rows).view([n as i64, p as i64]);
         }
-        self.to_parameters(&proposed, n)
+        let parameters = self.to_parameters(&proposed, n)?;
+        for (i, answer) in answers {
+            let flat = parameters[i].0.iter().flat_map(|t| t.data.iter().copied());
+            self.measured.hand_out(flat.collect(), answer);
+        }
+        Ok(parameters)
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
@@ -606,6 +636,7 @@ impl Algorithm for Gc {
             // A failed call teaches the critic the domain's worst objective.
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
             self.measure_unseen(&features, &params, objective);
+            self.measured.count(&params, objective);
             // Against a critic that has trained (before that, its predictions say
             // nothing).
             if self.config.race && self.counters.steps > 0 && self.elites.tracks(&params) {
@@ -639,8 +670,22 @@ impl Algorithm for Gc {
         for chunk in problems.chunks(GENERATE_CHUNK) {
             let features = self.features(chunk.iter())?;
             let (values, _) = self.sample_with(self.deployed(), &features, None, self.config.draw);
-            let (picked, _) = self.pick(&features, &Gc::flatten(&values, chunk.len()));
-            out.extend(self.to_parameters(&picked, chunk.len())?);
+            let generated = Gc::flatten(&values, chunk.len());
+            let deployed = match self.config.deploy {
+                Deploy::Pick => self.pick(&features, &generated).0,
+                Deploy::Elite => self.incumbent(&generated),
+                Deploy::Generator => generated,
+                Deploy::Measured => match self.measured.best(&self.elites.sets, self.param_len) {
+                    Some((measured::Answer::Generator, _)) => generated,
+                    Some((measured::Answer::Elite(set), _)) => self
+                        .on_device(&set)
+                        .unsqueeze(0)
+                        .expand_as(&generated)
+                        .copy(),
+                    Some((measured::Answer::Pick, _)) | None => self.pick(&features, &generated).0,
+                },
+            };
+            out.extend(self.to_parameters(&deployed, chunk.len())?);
         }
         Ok(out)
     }

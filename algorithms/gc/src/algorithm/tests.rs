@@ -560,6 +560,67 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
 }
 
 #[test]
+fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, deploy=measured]";
+    let mut a = gc(spec);
+    for r in 0..10 {
+        round(&mut a, 8, 8 * r);
+    }
+    assert_eq!(a.elites.len(), 4);
+    // Once there are elites, the exploit calls run the generator, the pick and each
+    // elite in turn; every result came back and was counted.
+    let p = a.param_len;
+    assert!(a.measured.awaited().is_empty(), "every result counted");
+    let ps = problems(6, 1000);
+    let params = a.propose(&ps).unwrap();
+    let flat =
+        |x: &Parameters| -> Vec<f32> { x.0.iter().flat_map(|t| t.data.iter().copied()).collect() };
+    let answers = a.measured.awaited();
+    assert_eq!(answers.len(), 6, "{answers:?}");
+    for (k, (x, (set, answer))) in params.iter().zip(answers).enumerate() {
+        assert_eq!(flat(x), *set, "call {k}");
+        if let measured::Answer::Elite(elite) = answer {
+            assert_eq!(flat(x), *elite, "call {k} runs its elite");
+            assert!(a.elites.sets.chunks(p).any(|e| e == elite.as_slice()));
+        }
+    }
+    let kinds: Vec<u8> = answers
+        .iter()
+        .map(|(_, a)| match a {
+            measured::Answer::Generator => 0,
+            measured::Answer::Pick => 1,
+            measured::Answer::Elite(_) => 2,
+        })
+        .collect();
+    let turn = kinds.iter().position(|&k| k == 0).unwrap();
+    assert_eq!(
+        &kinds[turn..(turn + 6).min(6)],
+        &[0, 1, 2, 2, 2, 2][..6 - turn]
+    );
+    // An elite measured best on enough calls is given for every problem.
+    let elite = a.elites.sets[2 * p..3 * p].to_vec();
+    for _ in 0..measured::MIN_CALLS as usize {
+        a.measured
+            .hand_out(elite.clone(), measured::Answer::Elite(elite.clone()));
+        a.measured.count(&elite, 10.0);
+    }
+    let generated = a.generate(&problems(5, 0), 0).unwrap();
+    assert!(generated.iter().all(|g| flat(g) == elite));
+    let d = a.diagnostics();
+    assert_eq!(value(&d, "deployed"), 2.0);
+    // Its mean: the thirty calls of 10 and what its training calls scored before.
+    let (best, mean) = a.measured.best(&a.elites.sets, p).unwrap();
+    assert_eq!(best, measured::Answer::Elite(elite.clone()));
+    assert!(mean > 5.0 && mean <= 10.0, "{mean}");
+    assert_eq!(value(&d, "deployed_objective"), mean);
+    // A checkpoint keeps the tallies.
+    let mut b = gc(spec);
+    b.load(&a.save().unwrap()).unwrap();
+    assert_eq!(b.measured, a.measured);
+    assert_eq!(b.generate(&problems(5, 0), 0).unwrap(), generated);
+}
+
+#[test]
 fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
     let roles = |spec: &str| -> Vec<Role> {
         let alg = gc(spec);
