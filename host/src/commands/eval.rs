@@ -59,16 +59,16 @@ impl EvalArgs {
     pub fn run(self, context: &Context) -> Result<String> {
         let newest;
         let source = match (&self.dir, &self.checkpoint, &self.algo) {
-            (Some(dir), _, None) if self.domain.is_none() => Source::Run(dir),
+            (Some(dir), _, None) if self.domain.is_none() => SavedGenerator::Run(dir),
             (Some(dir), _, algo) => {
                 newest = RunDir::open(dir)?.newest_checkpoint()?;
-                Source::Checkpoint {
+                SavedGenerator::Checkpoint {
                     file: &newest,
                     domain: self.domain.as_deref(),
                     algorithm: algo.as_deref(),
                 }
             }
-            (None, Some(file), algo) => Source::Checkpoint {
+            (None, Some(file), algo) => SavedGenerator::Checkpoint {
                 file,
                 domain: self.domain.as_deref(),
                 algorithm: algo.as_deref(),
@@ -85,7 +85,7 @@ impl EvalArgs {
 }
 
 /// Where the generator comes from.
-pub enum Source<'a> {
+pub enum SavedGenerator<'a> {
     /// A run directory (its newest checkpoint).
     Run(&'a Path),
     /// A checkpoint file, with the domain to evaluate on and the algorithm's spec
@@ -100,13 +100,13 @@ pub enum Source<'a> {
 /// Evaluates the generator and formats the report.
 pub fn run(
     plugins: &Plugins,
-    source: Source<'_>,
+    source: SavedGenerator<'_>,
     workers: usize,
     seed: u64,
     json: bool,
 ) -> Result<String> {
     let (domain, algorithm, checkpoint_path, calls) = match source {
-        Source::Run(dir) => {
+        SavedGenerator::Run(dir) => {
             let run = RunDir::open(dir)?;
             let config = run.read_config()?;
             let r = super::train::restore(plugins, &run, &config)?;
@@ -117,7 +117,7 @@ pub fn run(
                 r.checkpoint.header.host.calls,
             )
         }
-        Source::Checkpoint {
+        SavedGenerator::Checkpoint {
             file,
             domain,
             algorithm,

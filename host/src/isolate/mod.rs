@@ -82,7 +82,8 @@ struct Process {
 
 impl Process {
     fn start(isolation: &Isolation) -> Result<Process> {
-        let mut child = Command::new(&isolation.exe)
+        let mut command = Command::new(&isolation.exe);
+        command
             .arg(WORKER_COMMAND)
             .arg("--library")
             .arg(&isolation.library)
@@ -90,14 +91,15 @@ impl Process {
             .arg(&isolation.spec)
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .map_err(|e| {
-                Error::new(format!(
-                    "cannot start a worker process ({}): {e}",
-                    isolation.exe.display()
-                ))
-            })?;
+            .stderr(Stdio::inherit());
+        // Killed by the kernel when this process ends, even in a call that never
+        // returns: a worker has no use without the process that sends it calls.
+        let mut child = opof_sdk::util::child::spawn_tied(command).map_err(|e| {
+            Error::new(format!(
+                "cannot start a worker process ({}): {e}",
+                isolation.exe.display()
+            ))
+        })?;
         let stdin = child.stdin.take().expect("piped");
         let mut stdout = BufReader::new(child.stdout.take().expect("piped"));
         let (send, responses) = channel();

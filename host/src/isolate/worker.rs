@@ -35,34 +35,9 @@ fn create(library: &Path, spec: &str) -> Result<Box<dyn Planner>> {
     library.create_domain(spec)?.planner()
 }
 
-/// How often a worker process checks that its parent is alive.
-const PARENT_CHECK: std::time::Duration = std::time::Duration::from_millis(100);
-
-/// Ends this process as soon as its parent is gone (it is adopted by another process),
-/// even in the middle of a planner call that never returns: a worker has no use
-/// without the process that sends it calls.
-pub fn exit_with_parent() {
-    // SAFETY: getppid has no preconditions and cannot fail.
-    let parent = unsafe { libc::getppid() };
-    let watch = move || loop {
-        std::thread::sleep(PARENT_CHECK);
-        // SAFETY: as above.
-        if unsafe { libc::getppid() } != parent {
-            // SAFETY: _exit ends the process at once, without running destructors or
-            // atexit handlers that a planner thread may be in the middle of.
-            unsafe { libc::_exit(3) };
-        }
-    };
-    // A worker that cannot start the thread still ends when the host closes its pipe.
-    let _ = std::thread::Builder::new()
-        .name("opof-parent-watch".into())
-        .spawn(watch);
-}
-
 /// Serves requests until the host closes the pipe. Returns the error that ended it
 /// early, if any.
 pub fn serve(library: &Path, spec: &str) -> Result<String> {
-    exit_with_parent();
     let mut output = BufWriter::new(protocol_output()?);
     let mut input = BufReader::new(std::io::stdin().lock());
     let io = |e: std::io::Error| Error::new(format!("the worker's pipe to the host broke: {e}"));

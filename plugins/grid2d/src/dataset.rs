@@ -19,14 +19,14 @@ use crate::{
 };
 
 /// The `train` and `test` problems of a domain instance.
-pub struct Lists {
+pub struct Splits {
     /// Training problems.
     pub train: Vec<Problem>,
     /// Evaluation problems, in order.
     pub test: Vec<Problem>,
 }
 
-impl Lists {
+impl Splits {
     /// The list of a split.
     pub fn get(&self, split: Split) -> &[Problem] {
         match split {
@@ -43,7 +43,7 @@ pub fn generated(
     data_seed: u64,
     stream: &str,
     generate: impl Fn(&mut SmallRng) -> Grid,
-) -> Lists {
+) -> Splits {
     let list = |split: Split| -> Vec<Problem> {
         (0..count as u64)
             .map(|i| {
@@ -53,7 +53,7 @@ pub fn generated(
             })
             .collect()
     };
-    Lists {
+    Splits {
         train: list(Split::Train),
         test: list(Split::Test),
     }
@@ -72,7 +72,7 @@ pub fn pooled(
     workers: usize,
     stream: &str,
     generate: impl Fn(&mut SmallRng, &mut SmallRng) -> Grid,
-) -> Lists {
+) -> Splits {
     assert!(workers >= 1, "a pool has at least one worker");
     let points_seed = seed::derive(data_seed, &format!("{stream}/points"), 0);
     let list = |split: Split| -> Vec<Problem> {
@@ -91,7 +91,7 @@ pub fn pooled(
             .map(|(i, grid)| grid.expect("every slot has a worker").to_problem(i as u64))
             .collect()
     };
-    Lists {
+    Splits {
         train: list(Split::Train),
         test: list(Split::Test),
     }
@@ -110,22 +110,22 @@ pub const MAX_LINE_BYTES: usize = 1 << 20;
 /// Instances from a JSON Lines file, one per line (blank lines skipped). A line's
 /// optional `"split"` puts it in `train` or `test`; without it, it is in both. Every
 /// instance must have the domain's `size`.
-pub fn from_file(path: &Path, size: usize) -> Result<Lists> {
+pub fn from_file(path: &Path, size: usize) -> Result<Splits> {
     let file = std::fs::File::open(path)
         .map_err(|e| Error::new(format!("cannot read instance file {}: {e}", path.display())))?;
     read_lines(std::io::BufReader::new(file), size).map_err(|e| e.context(path.display()))
 }
 
 /// [`from_file`] on text already read.
-pub fn parse_lines(text: &str, size: usize) -> Result<Lists> {
+pub fn parse_lines(text: &str, size: usize) -> Result<Splits> {
     read_lines(text.as_bytes(), size)
 }
 
 /// [`from_file`] on any reader: line by line, each line read only up to the limit
 /// ([`MAX_LINE_BYTES`]), so that a file without line breaks (`/dev/zero`) is refused
 /// at once.
-pub fn read_lines(mut input: impl BufRead, size: usize) -> Result<Lists> {
-    let mut lists = Lists {
+pub fn read_lines(mut input: impl BufRead, size: usize) -> Result<Splits> {
+    let mut lists = Splits {
         train: Vec::new(),
         test: Vec::new(),
     };
@@ -196,7 +196,7 @@ pub fn read_lines(mut input: impl BufRead, size: usize) -> Result<Lists> {
 /// `DIR/datasets/FOLDER/SIZE/{train,test}/*.pt` in name order (`docs/original/grid2d.md`
 /// §3.3), where DIR is what `scripts/fetch-original.sh` prints and FOLDER is
 /// `random_walk2d` or `maze2d`.
-pub fn original(dir: &Path, folder: &str, size: usize) -> Result<Lists> {
+pub fn original(dir: &Path, folder: &str, size: usize) -> Result<Splits> {
     let list = |split: Split| -> Result<Vec<Problem>> {
         let split_dir = dir
             .join("datasets")
@@ -233,7 +233,7 @@ pub fn original(dir: &Path, folder: &str, size: usize) -> Result<Lists> {
             })
             .collect()
     };
-    Ok(Lists {
+    Ok(Splits {
         train: list(Split::Train)?,
         test: list(Split::Test)?,
     })

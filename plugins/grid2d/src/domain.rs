@@ -10,7 +10,7 @@ use opof_sdk::{
 
 use crate::{
     astar::MazePlanner,
-    dataset::{self, Lists},
+    dataset::{self, Splits},
     generate,
     grid::Grid,
     paper,
@@ -19,7 +19,7 @@ use crate::{
 };
 
 /// The arguments both domains share: where the instances come from.
-struct Source {
+struct InstanceSource {
     count: usize,
     data_seed: u64,
     data: Option<PathBuf>,
@@ -50,7 +50,7 @@ fn with_source(signature: Signature) -> Signature {
         )
 }
 
-impl Source {
+impl InstanceSource {
     fn from_args(args: &Args) -> Result<Self> {
         let count: usize = args.get("count")?;
         if !(1..=dataset::MAX_INSTANCES).contains(&count) {
@@ -66,7 +66,7 @@ impl Source {
         if data.is_some() && original.is_some() {
             bail!("data= and original= both name the instances: give one");
         }
-        Ok(Source {
+        Ok(InstanceSource {
             count,
             data_seed: args.get("data_seed")?,
             data,
@@ -91,7 +91,7 @@ impl Source {
         size: usize,
         stream: &str,
         generate: impl Fn(&mut opof_sdk::rand::rngs::SmallRng) -> Grid,
-    ) -> Result<Lists> {
+    ) -> Result<Splits> {
         match (&self.data, &self.original) {
             (Some(path), _) => dataset::from_file(path, size),
             (_, Some(dir)) => dataset::original(dir, stream, size),
@@ -111,7 +111,7 @@ fn grid_features(size: usize) -> Vec<FeatureSpec> {
     }]
 }
 
-fn problem_set(lists: &Lists, split: Split, seed: u64) -> Box<dyn ProblemSet> {
+fn problem_set(lists: &Splits, split: Split, seed: u64) -> Box<dyn ProblemSet> {
     Box::new(ProblemList::new(lists.get(split).to_vec(), split, seed))
 }
 
@@ -121,7 +121,7 @@ pub struct RandomWalk2D {
     spec: String,
     size: usize,
     rule: IllegalMove,
-    lists: Lists,
+    lists: Splits,
 }
 
 impl DomainFactory for RandomWalk2D {
@@ -150,7 +150,7 @@ impl DomainFactory for RandomWalk2D {
         } else {
             IllegalMove::Absorb
         };
-        let source = Source::from_args(args)?;
+        let source = InstanceSource::from_args(args)?;
         let lists = source.lists(size, "random_walk2d", |rng| {
             generate::random_obstacles(size, size / 2, rng)
         })?;
@@ -211,7 +211,7 @@ impl Domain for RandomWalk2D {
 pub struct Maze2D {
     spec: String,
     size: usize,
-    lists: Lists,
+    lists: Splits,
 }
 
 impl DomainFactory for Maze2D {
@@ -235,7 +235,7 @@ impl DomainFactory for Maze2D {
         if size < 5 || size.is_multiple_of(2) || size > 255 {
             bail!("Maze2D needs an odd size between 5 and 255, got {size}");
         }
-        let source = Source::from_args(args)?;
+        let source = InstanceSource::from_args(args)?;
         let pool: usize = args.get("pool")?;
         let lists = match (pool, source.data.is_some() || source.original.is_some()) {
             (0, _) => source.lists(size, "maze2d", |rng| generate::maze(size, rng))?,

@@ -3,7 +3,6 @@
 
 use std::{
     io::{BufRead, BufReader, BufWriter, Write},
-    os::unix::process::CommandExt,
     path::PathBuf,
     process::{Child, ChildStdin, ChildStdout, Command, Stdio},
     sync::{mpsc, Arc, Mutex},
@@ -88,17 +87,9 @@ impl PythonProcess {
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .stderr(Stdio::piped());
-        // SAFETY: prctl is async-signal-safe and touches no memory of the parent. It
-        // asks the kernel to kill the worker when the thread that started it ends
-        // (with its process, or when a host that timed a call out kills it), so that
-        // a planner stuck in Python never outlives the run.
-        unsafe {
-            command.pre_exec(|| {
-                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
-                Ok(())
-            });
-        }
-        let mut child = command.spawn().map_err(|e| {
+        // Killed by the kernel when the host ends, so that a planner stuck in Python
+        // never outlives the run.
+        let mut child = opof_sdk::util::child::spawn_tied(command).map_err(|e| {
             Error::new(format!(
                 "cannot start the Python interpreter {} ({e}): install python3 with NumPy, or set OPOF_PYTHON to your environment's python",
                 python.display()

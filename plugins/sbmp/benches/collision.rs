@@ -9,7 +9,7 @@ use std::{path::PathBuf, sync::Arc};
 use criterion::{criterion_group, criterion_main, Criterion};
 use opof_sbmp::{
     collision::{Checker, Contacts, RobotShapes, SELF_ALLOWANCE},
-    dataset::{original_problems, Basis, Folder, World},
+    dataset::{original_problems, Basis, OriginalProblems, World},
     env::Env,
     profile::Profile,
     robot::source::RobotSource,
@@ -42,7 +42,8 @@ fn original_checks(c: &mut Criterion) {
                 World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts)
                     .unwrap();
             let folder =
-                Folder::read(&original_problems(&dir, env), env, world.robot().dof()).unwrap();
+                OriginalProblems::read(&original_problems(&dir, env), env, world.robot().dof())
+                    .unwrap();
             let problem = &folder.train[0];
             // The solution path at a hundred states per segment: consecutive checks
             // close together, as a planner's motion checks are.

@@ -1,8 +1,10 @@
 //! Helpers that plugins share, apart from the contract: a fixed problem list dealt in
 //! a seeded order ([`ProblemList`]), candidates' batches of calls for unconditional
-//! optimizers ([`Trials`]), derived seeds ([`seed`]) and versioned algorithm states
-//! ([`saved`]). A plugin may use them or not; the host relies on none of them.
+//! optimizers ([`Trials`]), derived seeds ([`seed`]), versioned algorithm states
+//! ([`saved`]) and planner processes that end with their parent ([`child`], which the
+//! host uses too). A plugin may use them or not.
 
+pub mod child;
 mod problem_list;
 pub mod saved;
 pub mod seed;

@@ -18,7 +18,7 @@ use std::path::Path;
 
 use opof_sbmp::{
     collision::Contacts,
-    dataset::{original_problems, Basis, Folder, World},
+    dataset::{original_problems, Basis, OriginalProblems, World},
     env::Env,
     profile::Profile,
     robot::source::RobotSource,
@@ -66,7 +66,7 @@ fn run(
     };
     let world = World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts)?;
     let d = world.robot().dof();
-    let problems = Folder::read(&original_problems(dir, env), env, d)?.into_all();
+    let problems = OriginalProblems::read(&original_problems(dir, env), env, d)?.into_all();
     let audit = Audit::of(&world, &problems, problems.len())?;
     println!("{audit}");
     Ok(())

@@ -15,7 +15,7 @@ use std::{
 
 use opof_sbmp::{
     collision::{Checker, Contacts},
-    dataset::{original_problems, Basis, Folder, Instance, World},
+    dataset::{original_problems, Basis, Instance, OriginalProblems, World},
     env::{Env, Obstacle},
     planner::{lbkpiece, rrt_connect, Budget, Query, Termination},
     profile::Profile,
@@ -170,7 +170,7 @@ fn original(env: Env, dir: &str, contacts: Contacts) -> Option<Arc<Original>> {
         World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts).ok()?,
     );
     let d = world.robot().dof();
-    let problems = Folder::read(&original_problems(root, env), env, d)
+    let problems = OriginalProblems::read(&original_problems(root, env), env, d)
         .ok()?
         .into_all()
         .into_iter()

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 
 use opof_sbmp::{
     collision::Contacts,
-    dataset::{original_problems, Basis, Folder, World},
+    dataset::{original_problems, Basis, OriginalProblems, World},
     env::Env,
     profile::Profile,
     robot::source::RobotSource,
@@ -37,7 +37,7 @@ fn audit(env: Env, with_bases: usize, contacts: Contacts) -> Audit {
     let world =
         World::from_source(env, Profile::Package, &source, Basis::Waypoints, contacts).unwrap();
     let d = world.robot().dof();
-    let folder = Folder::read(&original_problems(&dir, env), env, d).unwrap();
+    let folder = OriginalProblems::read(&original_problems(&dir, env), env, d).unwrap();
     assert_eq!((folder.train.len(), folder.test.len()), (900, 100));
     let problems = folder.into_all();
     Audit::of(&world, &problems, with_bases).unwrap()

@@ -21,7 +21,7 @@ use parry3d::{
     query::{self, PointQuery},
 };
 
-use self::piece::{depth, touch, Piece, Warm};
+use self::piece::{depth, touch, LastSeparation, Piece};
 use crate::{env::Obstacle, robot::Robot};
 
 /// A state-validity test, as the planners use it.
@@ -290,8 +290,8 @@ pub struct Checker {
     boxes: Vec<Aabb>,
     /// Per (robot shape, obstacle) pair, row by row, and per self pair: what its last
     /// exact test learned.
-    warm_scene: Vec<Warm>,
-    warm_self: Vec<Warm>,
+    warm_scene: Vec<LastSeparation>,
+    warm_self: Vec<LastSeparation>,
     checks: u64,
 }
 
@@ -324,8 +324,8 @@ impl Checker {
             .collect();
         let n = shapes.parts.len();
         let allowance = contacts.allowance();
-        let warm_scene = vec![Warm::default(); n * obstacles.len()];
-        let warm_self = vec![Warm::default(); shapes.self_pairs.len()];
+        let warm_scene = vec![LastSeparation::default(); n * obstacles.len()];
+        let warm_self = vec![LastSeparation::default(); shapes.self_pairs.len()];
         Checker {
             warm_scene,
             warm_self,

@@ -6,7 +6,7 @@
 //! all; [`Climbing`] walks the hull's edges instead, from where the pair's last answer
 //! was, and on a convex polytope ends at the same farthest vertex after a few steps. A
 //! planner tests the same pairs in nearby configurations over and over, so each pair
-//! also keeps the direction that last separated it ([`Warm`]): when the pieces are
+//! also keeps the direction that last separated it ([`LastSeparation`]): when the pieces are
 //! still apart along it, two support points settle the test without GJK.
 
 use std::cell::Cell;
@@ -122,7 +122,7 @@ impl SupportMap for Support<'_> {
 /// What a pair's last test learned, for its next one: the direction (in the first
 /// piece's frame) that separated the pieces, and where each hull's climb ended.
 #[derive(Clone, Default)]
-pub struct Warm {
+pub struct LastSeparation {
     dir: Option<Unit<Vector3<f32>>>,
     at: [u32; 2],
 }
@@ -168,7 +168,7 @@ pub fn touch(
     pb: &Isometry3<f32>,
     b: &Piece,
     near: f32,
-    warm: &mut Warm,
+    warm: &mut LastSeparation,
 ) -> bool {
     // Pairs of primitives go to parry's own tests, which know closed forms for many.
     let climbed = a.climbing.is_some() || b.climbing.is_some();
@@ -308,7 +308,8 @@ mod tests {
         let a = Piece::new(SharedShape::new(random_hull(1000, &mut rng)));
         let b = Piece::new(SharedShape::cuboid(0.05, 0.2, 0.1));
         assert!(a.climbing.is_some() && b.climbing.is_none());
-        let (mut warm_near, mut warm_touch) = (Warm::default(), Warm::default());
+        let (mut warm_near, mut warm_touch) =
+            (LastSeparation::default(), LastSeparation::default());
         let (mut x, mut angles) = (Vector3::zeros(), Vector3::zeros());
         let (mut near_misses, mut overlaps) = (0, 0);
         for step in 0..4000 {

@@ -46,5 +46,5 @@ mod original;
 mod world;
 
 pub use cache::{disk_dir, Cache};
-pub use original::{original_problems, Folder};
+pub use original::{original_problems, OriginalProblems};
 pub use world::*;

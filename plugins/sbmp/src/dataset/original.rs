@@ -9,21 +9,21 @@ use super::{Instance, Rejected, Solved};
 use crate::env::{Env, Layout};
 
 /// Problems read from a folder of the original's files.
-pub struct Folder {
+pub struct OriginalProblems {
     /// Training problems with their bases, in file order.
     pub train: Vec<Solved>,
     /// Test problems.
     pub test: Vec<Solved>,
 }
 
-impl Folder {
+impl OriginalProblems {
     /// Reads `dir` in the paper's layout (`train/` and `test/`, the first 100 test
     /// files) or the package's (one folder, files 000–899 train and 900–999 test).
-    pub fn read(dir: &Path, env: Env, d: usize) -> Result<Folder> {
+    pub fn read(dir: &Path, env: Env, d: usize) -> Result<OriginalProblems> {
         if dir.join("train").is_dir() {
             let train = read_list(&dir.join("train"), env, d, None)?;
             let test = read_list(&dir.join("test"), env, d, Some(100))?;
-            Ok(Folder { train, test })
+            Ok(OriginalProblems { train, test })
         } else {
             let mut all = read_list(dir, env, d, None)?;
             if all.len() < 2 {
@@ -35,12 +35,12 @@ impl Folder {
             }
             let cut = (all.len() * 9 / 10).max(1);
             let test = all.split_off(cut);
-            Ok(Folder { train: all, test })
+            Ok(OriginalProblems { train: all, test })
         }
     }
 }
 
-impl Folder {
+impl OriginalProblems {
     /// Every problem: the training problems, then the test problems.
     pub fn into_all(self) -> Vec<Solved> {
         self.train.into_iter().chain(self.test).collect()

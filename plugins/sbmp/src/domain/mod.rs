@@ -20,7 +20,7 @@ use opof_sdk::{
 
 use crate::{
     collision::Contacts,
-    dataset::{original_problems, Basis, Folder, Instance, World},
+    dataset::{original_problems, Basis, Instance, OriginalProblems, World},
     env::Env,
     planner::Budget,
     render,
@@ -163,7 +163,9 @@ impl DomainFactory for SbmpHyp {
             Some(dir) => Some(original_problems(dir, env)),
             None => args.get::<Option<String>>("data")?.map(PathBuf::from),
         };
-        let folder = data.map(|dir| Folder::read(&dir, env, d)).transpose()?;
+        let folder = data
+            .map(|dir| OriginalProblems::read(&dir, env, d))
+            .transpose()?;
         if folder.is_none() && env == Env::Table && matches!(source, RobotSource::Builtin(_)) {
             bail!(
                 "Table problems with the built-in Baxter take over 15 CPU-minutes each to generate: pass original=DIR (the original package, plugins/sbmp/scripts/fetch-original.sh), data=DIR or robot=FILE.urdf (its primitives reject 43 % of the original's own Table goals, and LBKPIECE1 solves almost none of the crossed-arm goals it accepts)"

@@ -6,7 +6,7 @@ use std::sync::{Arc, OnceLock};
 use opof_sdk::{Error, ParameterSpace, Parameters, Problem, Reference, Result, Split};
 
 use crate::{
-    dataset::{Cache, Folder, Solved, World},
+    dataset::{Cache, OriginalProblems, Solved, World},
     env::Env,
     planner::{experience::Library, lbkpiece, Budget},
 };
@@ -31,7 +31,7 @@ pub(super) struct Shared {
     pub(super) test: usize,
     pub(super) experiences: usize,
     pub(super) sigma: f64,
-    pub(super) folder: Option<Folder>,
+    pub(super) folder: Option<OriginalProblems>,
     pub(super) library: OnceLock<std::result::Result<Library, String>>,
 }
 
