@@ -6,14 +6,18 @@
 #     against the ideal slots / 0.05 s;
 #  2. overhead: RandomWalk2D[5] with one call in flight, through the broker against
 #     --isolate (the same worker process per call, reached by pipes);
-#  3. the learner: GC and SMAC training on the sleeping fixture with 64 slots.
-# Prints a Markdown report. Needs the release build of the host, grid2d, the fixture,
+#  3. the learner: GC and SMAC training on the sleeping fixture with 64 slots;
+#  4. latency: the sleeping fixture at 8 and 32 slots, with the host and the workers
+#     behind a proxy that delays every byte by 10 ms each way (a 20 ms round trip;
+#     scripts/lib/delay_proxy.py), against the same without the proxy.
+# Prints a Markdown report; with "latency" as the second argument, only part 4. Needs the release build of the host, grid2d, the fixture,
 # random, smac and gc:
 #   cargo build --release -p opof-host -p opof-grid2d -p opof-fixture-faulty \
 #       -p opof-random -p opof-smac -p opof-gc
-#   scripts/bench-broker.sh [SECONDS_PER_MEASUREMENT]
+#   scripts/bench-broker.sh [SECONDS_PER_MEASUREMENT] [latency]
 set -euo pipefail
 seconds="${1:-10}"
+only="${2:-}"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 host="$root/target/release/opof-host"
 [ -x "$host" ] || { echo "build the release host first (see the header)" >&2; exit 1; }
@@ -32,10 +36,10 @@ for _ in $(seq 100); do ls "$work"/*.ports >/dev/null 2>&1 && break; sleep 0.05;
 url="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["nats"][0])' "$work"/*.ports)"
 export OPOF_REGISTRY="$work/no-registry"
 
-start_workers() { # processes slots-each
+start_workers() { # processes slots-each [broker URL]
     workers=()
     for i in $(seq "$1"); do
-        "$host" --quiet worker --broker "$url" --slots "$2" >"$work/worker-$i.log" 2>&1 &
+        "$host" --quiet worker --broker "${3:-$url}" --slots "$2" >"$work/worker-$i.log" 2>&1 &
         workers+=("$!")
     done
     for i in $(seq "$1"); do
@@ -55,11 +59,50 @@ print(v)' "$1"; }
 echo "# Brokered planner calls"
 echo
 echo "$(date -u +%Y-%m-%d), $(nproc) cores, $(uname -m), nats-server $("$server" --version | grep -oE 'v[0-9]+\.[0-9.]+'), commit $(git -C "$root" rev-parse --short HEAD)"
-echo "Command: \`scripts/bench-broker.sh $seconds\`"
+echo "Command: \`scripts/bench-broker.sh $seconds${only:+ $only}\`"
 echo
+
+latency() {
+    echo "## Latency: a planner that sleeps 50 ms, behind a 20 ms round trip"
+    echo
+    echo "The host and the workers reach the server through a proxy that delays every byte"
+    echo "by 10 ms each way; in flight, as by default, twice the slots."
+    echo
+    echo "| slots | round trip | calls | calls/s | of the same without delay |"
+    echo "|---:|---|---:|---:|---:|"
+    local port proxy slots calls report rate base
+    port="$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+    python3 "$root/scripts/lib/delay_proxy.py" "$port" "${url#nats://}" 10 &
+    proxy=$!
+    sleep 0.5
+    for slots in 8 32; do
+        calls=$((slots * 20 * seconds))
+        base=""
+        for broker in "$url" "nats://127.0.0.1:$port"; do
+            start_workers 1 "$slots" "$broker"
+            report="$("$host" --quiet probe --domain 'Faulty[every=0, sleep_ms=50]' \
+                --calls "$calls" --broker "$broker" --json)"
+            stop_workers
+            rate="$(field calls_per_s <<<"$report")"
+            if [ -z "$base" ]; then
+                base="$rate"
+                python3 -c "print(f'| $slots | none | $calls | {$rate:.0f} | |')"
+            else
+                python3 -c "print(f'| $slots | 20 ms | $calls | {$rate:.0f} | {$rate / $base * 100:.1f} % |')"
+            fi
+        done
+    done
+    kill "$proxy" 2>/dev/null || true
+    echo
+}
+if [ "$only" = latency ]; then
+    latency
+    exit 0
+fi
+
 echo "## Throughput: a planner that sleeps 50 ms"
 echo
-echo "In flight: the slots and an eighth more, waiting at the server. The last column is"
+echo "In flight: twice the slots (a call running and one fetched ahead per slot). The last column is"
 echo "the time a call spends outside the planner, waiting at the server for a slot included."
 echo
 echo "| slots | worker processes | calls | calls/s | ideal | of ideal | outside the planner, ms/call |"
@@ -69,7 +112,7 @@ for setting in "1 1" "4 1" "4 4" "16 2" "16 4" "64 4" "64 1"; do
     start_workers "$processes" $((slots / processes))
     calls=$((slots * 20 * seconds))
     report="$("$host" --quiet probe --domain 'Faulty[every=0, sleep_ms=50]' --calls "$calls" \
-        --broker "$url" --workers "$(python3 -c "print($slots + -(-$slots // 8))")" --json)"
+        --broker "$url" --json)"
     stop_workers
     rate="$(field calls_per_s <<<"$report")"
     overhead="$(field broker.overhead_ms <<<"$report")"
@@ -115,3 +158,6 @@ print(f"| {sys.argv[2]} | {s['calls']} | {s['wall_s']:.1f} | {s['calls_per_s']:.
 EOF
 done
 stop_workers
+
+echo
+latency

@@ -553,7 +553,9 @@ fn a_result_that_does_not_echo_its_calls_token_is_rejected() {
     let report: serde_json::Value = serde_json::from_str(&probed.stdout).unwrap();
     assert_eq!(report["broker"]["rejected"], forged, "{report}");
     assert_eq!(report["broker"]["calls"], 4, "{report}");
-    assert!(!probed.stdout.contains("1000000"), "{report}");
+    // No forged objective (1e6) among the outcomes: the fixture's lie in [-1, 0].
+    let mean = report["objective_mean"].as_f64().unwrap();
+    assert!((-1.0..=0.0).contains(&mean), "{report}");
 }
 
 #[test]

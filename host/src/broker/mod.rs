@@ -215,11 +215,11 @@ impl BrokerSettings {
     }
 }
 
-/// The calls a host keeps in flight for workers with `slots` slots in all: every slot
-/// busy, and a few more waiting at the server so that a slot that finishes finds its
-/// next call there at once.
+/// The calls a host keeps in flight for workers with `slots` slots in all: one running
+/// in every slot and one that the slot fetched ahead, so that the broker's round trips
+/// hide behind the planner.
 pub fn in_flight(slots: usize) -> usize {
-    (slots.saturating_add(slots.div_ceil(8))).min(crate::limits::MAX_WORKERS)
+    slots.saturating_mul(2).min(crate::limits::MAX_WORKERS)
 }
 
 /// The slots of several workers in all, as they announce them: a sum that cannot

@@ -310,55 +310,136 @@ async fn watch_pending(
     }
 }
 
-/// One slot: takes one call at a time. It stays with the consumer that last gave it a
-/// call, with a pull request waiting at the server, so that a run's next call reaches
-/// it at once; when that consumer has nothing for it, it moves to one that has calls
-/// waiting.
+/// A call taken from the server, with its lease renewed until it is dropped.
+struct Taken {
+    message: Arc<jetstream::Message>,
+    renewal: tokio::task::JoinHandle<()>,
+}
+
+impl Drop for Taken {
+    fn drop(&mut self) {
+        self.renewal.abort();
+    }
+}
+
+/// What one pull for a call gave.
+enum Fetch {
+    /// A call, its lease renewed from now on.
+    Call(Taken),
+    /// None within the pull's time.
+    Empty,
+    /// The pull failed (the consumer or the broker is away).
+    Failed,
+}
+
+/// Asks `consumer` for one call, waiting up to [`PULL_EXPIRY`] or half a `lease`,
+/// whichever is shorter (so that the pull of a worker that died cannot take the call
+/// the server delivers again once its lease runs out); a call that comes has its
+/// lease renewed three times a `lease` until the slot is done with it.
+async fn fetch(consumer: jetstream::consumer::Consumer<pull::Config>, lease: Duration) -> Fetch {
+    let batch = consumer
+        .batch()
+        .max_messages(1)
+        .expires(PULL_EXPIRY.min(lease / 2))
+        .messages()
+        .await;
+    let Ok(mut batch) = batch else {
+        return Fetch::Failed;
+    };
+    let Some(message) = batch.next().await else {
+        return Fetch::Empty;
+    };
+    let Ok(message) = message else {
+        return Fetch::Failed;
+    };
+    let message = Arc::new(message);
+    let renewal = {
+        let message = message.clone();
+        tokio::spawn(async move {
+            loop {
+                tokio::time::sleep(lease / 3).await;
+                let _ = message.ack_with(AckKind::Progress).await;
+            }
+        })
+    };
+    Fetch::Call(Taken { message, renewal })
+}
+
+/// One slot: runs one call at a time, and hides the broker's round trips behind the
+/// planner: while a call runs, the slot's next call is fetched, and a call's result is
+/// stored (then the call acknowledged) while the next one runs. It stays with the
+/// consumer that last gave it a call, so that a run's next call reaches it at once;
+/// when that consumer has nothing for it, it moves to one that has calls waiting.
 async fn slot(
     number: usize,
     shared: Arc<Shared>,
     consumers: Vec<jetstream::consumer::Consumer<pull::Config>>,
     pending: Arc<Pending>,
 ) {
+    let lease = shared.settings.lease;
     let mut planners: Planners = Planners::default();
     let mut current: Option<usize> = None;
+    // The next call's fetch, started while a call ran, and its consumer.
+    let mut ahead: Option<(usize, tokio::task::JoinHandle<Fetch>)> = None;
+    // The last call's result being stored.
+    let mut storing: Option<tokio::task::JoinHandle<()>> = None;
     while !shared.stopping.load(Ordering::SeqCst) {
-        let index = match current {
-            Some(index) => index,
+        let (index, fetched) = match ahead.take() {
+            Some((index, next)) => (index, next.await.unwrap_or(Fetch::Failed)),
             None => {
-                let waiting = pending.0.lock().expect("not poisoned").clone();
-                match waiting.get(number % waiting.len().max(1)) {
-                    Some(&index) => index,
+                let index = match current {
+                    Some(index) => index,
                     None => {
-                        tokio::time::sleep(PENDING_CHECK).await;
-                        continue;
+                        let waiting = pending.0.lock().expect("not poisoned").clone();
+                        match waiting.get(number % waiting.len().max(1)) {
+                            Some(&index) => index,
+                            None => {
+                                tokio::time::sleep(PENDING_CHECK).await;
+                                continue;
+                            }
+                        }
                     }
-                }
+                };
+                (index, fetch(consumers[index].clone(), lease).await)
             }
         };
-        let batch = consumers[index]
-            .batch()
-            .max_messages(1)
-            .expires(PULL_EXPIRY)
-            .messages()
-            .await;
-        let Ok(mut batch) = batch else {
-            shared.restore_consumer(index).await;
-            current = None;
-            tokio::time::sleep(PENDING_CHECK).await;
-            continue;
-        };
-        let mut took = false;
-        while let Some(message) = batch.next().await {
-            let Ok(message) = message else {
+        let taken = match fetched {
+            Fetch::Call(taken) => taken,
+            Fetch::Empty => {
+                current = (consumers.len() == 1).then_some(index);
+                continue;
+            }
+            Fetch::Failed => {
                 shared.restore_consumer(index).await;
-                break;
-            };
-            took = true;
-            planners = handle(&shared, message, planners).await;
-            shared.done.fetch_add(1, Ordering::SeqCst);
+                current = None;
+                tokio::time::sleep(PENDING_CHECK).await;
+                continue;
+            }
+        };
+        if shared.stopping.load(Ordering::SeqCst) {
+            // Fetched ahead as the worker was told to stop: back to the server at once.
+            let _ = taken.message.ack_with(AckKind::Nak(None)).await;
+            break;
         }
-        current = (took || consumers.len() == 1).then_some(index);
+        current = Some(index);
+        ahead = Some((index, tokio::spawn(fetch(consumers[index].clone(), lease))));
+        let (kept, result) = plan(&shared, taken, planners).await;
+        planners = kept;
+        if let Some(previous) = storing.take() {
+            let _ = previous.await;
+        }
+        if let Some(result) = result {
+            storing = Some(tokio::spawn(store(shared.clone(), result)));
+        }
+        shared.done.fetch_add(1, Ordering::SeqCst);
+    }
+    if let Some(previous) = storing.take() {
+        let _ = previous.await;
+    }
+    if let Some((_, next)) = ahead.take() {
+        if let Ok(Fetch::Call(taken)) = next.await {
+            let _ = taken.message.ack_with(AckKind::Nak(None)).await;
+        }
     }
 }
 
@@ -388,8 +469,22 @@ impl Planners {
     }
 }
 
-/// Runs one call and publishes its result; returns the slot's planners.
-async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Planners) -> Planners {
+/// A call's result to store, and the call to acknowledge once it is stored.
+struct Outcome {
+    message: Arc<jetstream::Message>,
+    run: String,
+    call: String,
+    payload: bytes::Bytes,
+}
+
+/// Runs one call; returns the slot's planners and the result to store (none for a
+/// message that is not a call, which is dropped).
+async fn plan(
+    shared: &Shared,
+    taken: Taken,
+    mut planners: Planners,
+) -> (Planners, Option<Outcome>) {
+    let message = taken.message.clone();
     let call = decode::<CallMessage>(&message.payload)
         .and_then(|call| call.check(message.subject.as_str()).map(|()| call));
     let call = match call {
@@ -398,7 +493,7 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             // Not a call of this protocol: nothing to answer, and no use delivering it again.
             tracing::warn!("worker {}: dropped {why}", shared.name);
             let _ = message.ack_with(AckKind::Term).await;
-            return planners;
+            return (planners, None);
         }
     };
     if shared.settings.verbose {
@@ -409,7 +504,6 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             call.call
         );
     }
-    let message = Arc::new(message);
     let served = shared
         .served
         .iter()
@@ -434,17 +528,6 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
                 None => shared.settings.call_timeout,
             };
             let key = (served.library.clone(), call.domain.clone(), timeout);
-            // The lease is renewed while the planner runs.
-            let renewing = {
-                let message = message.clone();
-                let period = shared.settings.lease / 3;
-                tokio::spawn(async move {
-                    loop {
-                        tokio::time::sleep(period).await;
-                        let _ = message.ack_with(AckKind::Progress).await;
-                    }
-                })
-            };
             let Request::Plan {
                 problem,
                 parameters,
@@ -459,7 +542,6 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
                 (planners, crate::engine::checked(outcome))
             })
             .await;
-            renewing.abort();
             match planned {
                 Ok((kept, outcome)) => {
                     planners = kept;
@@ -472,6 +554,8 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
             }
         }
     };
+    // The lease is renewed while the planner runs, and no longer.
+    drop(taken);
     let mut result = ResultMessage {
         call: call.call.clone(),
         token: call.token.clone(),
@@ -488,9 +572,26 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
         ));
         payload = encode(&result);
     }
-    // Stored by the server before the call is acknowledged; the call id makes a
-    // result published twice one result. Tried for one lease (a few seconds once the
-    // worker is stopping); then the call is left to be delivered again.
+    let outcome = Outcome {
+        message,
+        run: call.run,
+        call: call.call,
+        payload,
+    };
+    (planners, Some(outcome))
+}
+
+/// Stores a call's result, then acknowledges the call. The server stores the result
+/// before the call is acknowledged; the call id makes a result published twice one
+/// result. Tried for one lease (a few seconds once the worker is stopping); then the
+/// call is left to be delivered again.
+async fn store(shared: Arc<Shared>, outcome: Outcome) {
+    let Outcome {
+        message,
+        run,
+        call,
+        payload,
+    } = outcome;
     let started = Instant::now();
     let patience = |stopping: bool| match stopping {
         true => shared.settings.lease.min(STOPPING_PATIENCE),
@@ -500,10 +601,10 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
         let published = shared
             .js
             .send_publish(
-                result_subject(&call.run),
+                result_subject(&run),
                 jetstream::message::PublishMessage::build()
                     .payload(payload.clone())
-                    .message_id(&call.call),
+                    .message_id(&call),
             )
             .await;
         if let Ok(ack) = published {
@@ -513,20 +614,18 @@ async fn handle(shared: &Shared, message: jetstream::Message, mut planners: Plan
         }
         if started.elapsed() >= patience(shared.stopping.load(Ordering::SeqCst)) {
             tracing::warn!(
-                "worker {}: the broker did not store the result of call {} within {} s: the call goes back to be delivered again",
+                "worker {}: the broker did not store the result of call {call} within {} s: the call goes back to be delivered again",
                 shared.name,
-                call.call,
                 started.elapsed().as_secs()
             );
             let _ = message.ack_with(AckKind::Nak(None)).await;
-            return planners;
+            return;
         }
         tokio::time::sleep(Duration::from_millis(200)).await;
     }
     // A lost acknowledgement only makes the server deliver the call again, and the
     // host drops the second result: no need to wait for the server's word here.
     let _ = message.ack().await;
-    planners
 }
 
 impl WorkerSettings {
