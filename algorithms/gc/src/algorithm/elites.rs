@@ -36,6 +36,7 @@ use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
 use super::Gc;
+use crate::config::Deploy;
 
 /// The weight, in calls, of the critics' rating of an elite against the mean of its
 /// calls' objectives.
@@ -310,6 +311,21 @@ impl Gc {
             kept.runs.push(runs[i]);
             kept.correction
                 .push((rating[i] - f64::from(critics[i])) as f32);
+        }
+        // With measured deployment, the set measured best stays, in the last place.
+        if self.config.deploy == Deploy::Measured {
+            if let Some(incumbent) = self.measured.incumbent() {
+                if !kept.sets.chunks(p).any(|set| set == incumbent) {
+                    if kept.len() == m {
+                        kept.sets.truncate((m - 1) * p);
+                        kept.runs.pop();
+                        kept.correction.pop();
+                    }
+                    kept.sets.extend_from_slice(incumbent);
+                    kept.runs.push((0, 0.0));
+                    kept.correction.push(0.0);
+                }
+            }
         }
         self.elites = kept;
     }

@@ -12,7 +12,9 @@
 //! answers on the same problems; the generator's and the pick's tallies forget their
 //! older calls (they change as GC trains), an elite's keeps all of them. `generate`
 //! gives the answer with the best mean of those measured on at least
-//! [`MIN_CALLS`] calls, and the critics' pick before any is.
+//! [`MIN_CALLS`] calls, and the critics' pick before any is. The set measured best
+//! (the incumbent, as a configurator calls it) stays an elite, whatever the critics
+//! rate higher, until another answer's calls beat it.
 
 use opof_sdk::{Error, Result};
 use serde::{Deserialize, Serialize};
@@ -27,8 +29,9 @@ pub(super) const MIN_CALLS: f64 = 30.0;
 /// new call: a window of about 100 calls.
 const KEEP: f64 = 0.99;
 
-/// Elite sets whose tallies are kept (the newest), so that a set that leaves the
-/// elites and comes back keeps its calls.
+/// Elite sets whose tallies are kept, so that a set that leaves the elites and comes
+/// back keeps its calls; when more have been run, the one with the fewest calls (the
+/// oldest of those) goes.
 const SETS: usize = 64;
 
 /// Calls handed out whose results are awaited, at most (older ones are forgotten: a
@@ -122,7 +125,10 @@ impl Measured {
                     Some(at) => at,
                     None => {
                         if self.sets.len() == SETS {
-                            self.sets.remove(0);
+                            let fewest = (self.sets.iter().enumerate())
+                                .min_by(|a, b| a.1 .1.weight.total_cmp(&b.1 .1.weight))
+                                .map_or(0, |(i, _)| i);
+                            self.sets.remove(fewest);
                         }
                         self.sets.push((set, Tally::default()));
                         self.sets.len() - 1
@@ -131,6 +137,14 @@ impl Measured {
                 self.sets[at].1.add(objective, 1.0);
             }
         }
+    }
+
+    /// The set measured best of those run as elites on at least [`MIN_CALLS`] calls.
+    pub fn incumbent(&self) -> Option<&[f32]> {
+        (self.sets.iter())
+            .filter_map(|(set, tally)| Some((set, tally.mean()?)))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(set, _)| set.as_slice())
     }
 
     /// The answer with the best measured mean among the generator, the pick and

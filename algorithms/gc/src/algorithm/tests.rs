@@ -618,6 +618,27 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     b.load(&a.save().unwrap()).unwrap();
     assert_eq!(b.measured, a.measured);
     assert_eq!(b.generate(&problems(5, 0), 0).unwrap(), generated);
+    // A tried set measured better still stays an elite through the refreshes, whatever
+    // the critics rate higher, and is given.
+    let tried = a
+        .buffer
+        .recent_columns(usize::MAX, a.feature_len..a.feature_len + p);
+    let outsider = (tried.chunks(p))
+        .find(|row| !a.elites.sets.chunks(p).any(|e| e == *row))
+        .expect("a tried set that is not an elite")
+        .to_vec();
+    for _ in 0..measured::MIN_CALLS as usize {
+        a.measured
+            .hand_out(outsider.clone(), measured::Answer::Elite(outsider.clone()));
+        a.measured.count(&outsider, 20.0);
+    }
+    assert_eq!(a.measured.incumbent(), Some(outsider.as_slice()));
+    a.counters.steps = a.counters.steps.next_multiple_of(elites::REFRESH_EVERY);
+    a.refresh_elites();
+    assert_eq!(a.elites.len(), 4);
+    assert!(a.elites.sets.chunks(p).any(|e| e == outsider.as_slice()));
+    let generated = a.generate(&problems(5, 0), 0).unwrap();
+    assert!(generated.iter().all(|g| flat(g) == outsider));
 }
 
 #[test]
