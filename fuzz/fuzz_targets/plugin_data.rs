@@ -1,11 +1,11 @@
 //! Data that comes back from a plugin or a worker process: tensors whose shape and
 //! data may disagree, JSON manifests and infos, package manifests, and the frames of
-//! isolated and brokered workers. Each is decoded or refused with a message, never a panic.
+//! isolated workers. Each is decoded or refused with a message, never a panic.
 #![no_main]
 
 use abi_stable::std_types::RVec;
 use libfuzzer_sys::fuzz_target;
-use opof_host::{broker::wire, isolate::protocol, plugins::registry::PackageManifest};
+use opof_host::{isolate::protocol, plugins::registry::PackageManifest};
 use opof_sdk::{
     abi::{parameters_from_ffi, RProblem, RTensor},
     AlgorithmInfo, DomainInfo, Manifest, Problem,
@@ -54,9 +54,4 @@ fuzz_target!(|data: &[u8]| {
     while let Ok(Some(_)) = protocol::read_frame::<protocol::Response>(&mut input) {}
     let mut input = data;
     while let Ok(Some(_)) = protocol::read_frame::<protocol::Request>(&mut input) {}
-    if let Ok(call) = wire::decode::<wire::CallMessage>(data) {
-        let _ = call.check("opof.call.plugin.version.run");
-    }
-    let _ = wire::decode::<wire::ResultMessage>(data);
-    let _ = wire::decode::<wire::Hello>(data);
 });
