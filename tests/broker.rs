@@ -722,6 +722,53 @@ fn a_call_that_runs_out_of_deliveries_while_the_host_is_cut_off_still_fails() {
 }
 
 #[test]
+fn a_call_held_by_a_cut_off_worker_runs_again_elsewhere_at_the_end_of_a_segment() {
+    let nats = Nats::start(&[]);
+    let url = nats.url();
+    let proxy = support::proxy::Proxy::start(&url);
+    // A lease far longer than the run: without sending its calls again, the run would
+    // wait for the lease of the worker that is cut off.
+    let cut = Worker::start(&proxy.url(), 1, &["--lease", "60", "--verbose"]);
+    let _other = Worker::start(&url, 1, &["--lease", "60"]);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let host = command(&[
+        "train",
+        "--domain",
+        "Faulty[every=0, sleep_ms=100]",
+        "--algo",
+        "random[batch=4]",
+        "--calls",
+        "40",
+        "--eval-every",
+        "40",
+        "--out",
+        arg(&out),
+        "--broker",
+        &url,
+    ])
+    .stdout(Stdio::null())
+    .stderr(Stdio::piped())
+    .spawn()
+    .unwrap();
+    cut.wait_for("took call");
+    proxy.silence();
+    let done = host.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(done.status.success(), "{stderr}");
+    assert!(stderr.contains("sent again for another worker"), "{stderr}");
+    let summary = json(&out.join("summary.json"));
+    assert_eq!(summary["calls"], 40, "{summary}");
+    assert!(
+        summary["broker"]["resent"].as_u64().unwrap() >= 1,
+        "{summary}"
+    );
+    // Well within the cut-off worker's lease.
+    assert!(summary["wall_s"].as_f64().unwrap() < 45.0, "{summary}");
+    proxy.restore();
+}
+
+#[test]
 fn the_documented_server_configuration_admits_hosts_and_workers() {
     let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../deploy/nats/opof.conf");
     let nats = Nats::start(&["-c", config.to_str().unwrap()]);

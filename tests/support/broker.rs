@@ -111,10 +111,13 @@ impl Worker {
         Self::start_with(command(&[]), url, slots, extra)
     }
 
+    /// Starts `command` as a worker; a lease of a second unless `extra` sets one.
     pub fn start_with(mut command: Command, url: &str, slots: usize, extra: &[&str]) -> Worker {
+        command.args(["worker", "--connect", url, "--slots", &slots.to_string()]);
+        if !extra.contains(&"--lease") {
+            command.args(["--lease", "1"]);
+        }
         let mut child = command
-            .args(["worker", "--connect", url, "--slots", &slots.to_string()])
-            .args(["--lease", "1"])
             .args(extra)
             .stdout(Stdio::null())
             .stderr(Stdio::piped())

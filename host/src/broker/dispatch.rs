@@ -49,6 +49,10 @@ pub struct BrokerStats {
     pub rejected: u64,
     /// Calls that failed because no worker finished them within the deliveries allowed.
     pub undelivered: u64,
+    /// Calls published again at the end of a training segment, having waited several
+    /// times as long as calls take (their worker may be cut off from the broker).
+    #[serde(default)]
+    pub resent: u64,
     /// Mean milliseconds a call spent outside the planner: from publishing it to
     /// reading its result, less the planner's own time on the worker.
     pub overhead_ms: f64,
@@ -63,6 +67,9 @@ struct Ledger {
     sequences: HashMap<u64, String>,
     stats: BrokerStats,
     overhead_s: f64,
+    /// The planners' own seconds, over the calls that came back with a duration.
+    planned_s: f64,
+    planned: u64,
     /// When the last result (or the first call) came, for the warning of workers gone.
     heard: Option<Instant>,
 }
@@ -97,10 +104,20 @@ pub struct Dispatcher {
     ledger: Arc<Mutex<Ledger>>,
     link: Arc<Link>,
     settings: BrokerSettings,
+    /// The engine grants no more calls until those in flight end ([`PlannerSource::draining`]).
+    draining: std::sync::atomic::AtomicBool,
 }
 
 /// How often a waiting call checks whether the run must stop.
 const POLL: Duration = Duration::from_millis(200);
+
+/// At a segment's end, a call is published again once it has waited this many times
+/// as long as calls take on average, and at least [`STRAGGLER_MIN`].
+const STRAGGLER_FACTOR: f64 = 4.0;
+/// See [`STRAGGLER_FACTOR`].
+const STRAGGLER_MIN: Duration = Duration::from_secs(2);
+/// Times a call is published again at most.
+const MAX_RESENDS: u32 = 2;
 
 impl Dispatcher {
     /// Connects to the broker for the run `run`, clears what an earlier session of the
@@ -155,6 +172,7 @@ impl Dispatcher {
             ledger,
             link,
             settings: settings.clone(),
+            draining: std::sync::atomic::AtomicBool::new(false),
         });
         dispatcher.start_readers(run)?;
         Ok(dispatcher)
@@ -316,6 +334,51 @@ impl Dispatcher {
         stats
     }
 
+    /// Publishes a call's `payload` with the message id `message_id`, again until the
+    /// server stores it (the message id lets the server drop a second copy of a
+    /// publish whose acknowledgement was lost), and notes its stream sequence for the
+    /// call `id`.
+    fn publish(&self, id: &str, payload: &bytes::Bytes, message_id: &str) -> Result<()> {
+        loop {
+            if let Some(e) = self.fatal() {
+                return Err(e);
+            }
+            let published = self.runtime.block_on(async {
+                let ack = self
+                    .js
+                    .send_publish(
+                        self.subject.clone(),
+                        jetstream::message::PublishMessage::build()
+                            .payload(payload.clone())
+                            .message_id(message_id),
+                    )
+                    .await?;
+                ack.await
+                    .map_err(|e| Box::new(e) as Box<dyn std::error::Error + Send + Sync>)
+            });
+            match published {
+                Ok(ack) => {
+                    let mut ledger = self.ledger.lock().expect("not poisoned");
+                    if ledger.waiting.contains_key(id) {
+                        ledger.sequences.insert(ack.sequence, id.to_string());
+                    }
+                    return Ok(());
+                }
+                Err(_) => std::thread::sleep(POLL),
+            }
+        }
+    }
+
+    /// How long a call waits at a segment's end before it is published again.
+    fn straggler_after(&self) -> Duration {
+        let ledger = self.ledger.lock().expect("not poisoned");
+        let mean = match ledger.planned {
+            0 => 0.0,
+            n => ledger.planned_s / n as f64,
+        };
+        Duration::from_secs_f64(STRAGGLER_FACTOR * mean).max(STRAGGLER_MIN)
+    }
+
     /// Publishes one call and waits for its outcome.
     fn call(&self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
         let id = format!(
@@ -360,36 +423,8 @@ impl Dispatcher {
             .waiting
             .insert(id.clone(), (token, sender));
         let started = Instant::now();
-        // Published again until the server stores it: the message id lets the server
-        // drop a second copy of a call whose first acknowledgement was lost.
-        loop {
-            if let Some(e) = self.fatal() {
-                return Err(e);
-            }
-            let published = self.runtime.block_on(async {
-                let ack = self
-                    .js
-                    .send_publish(
-                        self.subject.clone(),
-                        jetstream::message::PublishMessage::build()
-                            .payload(payload.clone())
-                            .message_id(&id),
-                    )
-                    .await?;
-                ack.await
-                    .map_err(|e| Box::new(e) as Box<dyn std::error::Error + Send + Sync>)
-            });
-            match published {
-                Ok(ack) => {
-                    let mut ledger = self.ledger.lock().expect("not poisoned");
-                    if ledger.waiting.contains_key(&id) {
-                        ledger.sequences.insert(ack.sequence, id.clone());
-                    }
-                    break;
-                }
-                Err(_) => std::thread::sleep(POLL),
-            }
-        }
+        self.publish(&id, &payload, &id)?;
+        let (mut since, mut resends) = (Instant::now(), 0);
         loop {
             match receiver.recv_timeout(POLL) {
                 Ok(reply) => {
@@ -397,9 +432,29 @@ impl Dispatcher {
                     if reply.duration_s > 0.0 || reply.outcome.is_ok() {
                         ledger.overhead_s +=
                             (started.elapsed().as_secs_f64() - reply.duration_s).max(0.0);
+                        ledger.planned_s += reply.duration_s;
+                        ledger.planned += 1;
                     }
                     drop(ledger);
                     return reply.outcome.map_err(Error::new);
+                }
+                Err(mpsc::RecvTimeoutError::Timeout)
+                    if resends < MAX_RESENDS
+                        && self.draining.load(Ordering::SeqCst)
+                        && since.elapsed() >= self.straggler_after() =>
+                {
+                    // Every other call of the segment may be done and every worker idle
+                    // behind this one, whose worker may be cut off and keep its lease
+                    // until the lease runs out: another worker runs it too, and the
+                    // first result counts.
+                    resends += 1;
+                    eprintln!(
+                        "warning: call {id} has waited {:.0} s at the end of a segment, several times as long as calls take: sent again for another worker (the one that took it may be cut off from the broker)",
+                        started.elapsed().as_secs_f64()
+                    );
+                    self.publish(&id, &payload, &format!("{id}.again{resends}"))?;
+                    self.ledger.lock().expect("not poisoned").stats.resent += 1;
+                    since = Instant::now();
                 }
                 Err(mpsc::RecvTimeoutError::Timeout) => {
                     if let Some(e) = self.fatal() {
@@ -448,6 +503,10 @@ impl PlannerSource for Arc<Dispatcher> {
 
     fn fatal(&self) -> Option<Error> {
         Dispatcher::fatal(self)
+    }
+
+    fn draining(&self, draining: bool) {
+        self.draining.store(draining, Ordering::SeqCst);
     }
 }
 

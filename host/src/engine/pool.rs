@@ -64,7 +64,9 @@ impl Pool {
     }
 
     /// Runs `job(worker, planner, range)` on every worker in parallel, splitting
-    /// `0..n` into contiguous ranges, and returns the results in worker order.
+    /// `0..n` into contiguous ranges, and returns the results in worker order. Once a
+    /// worker is done while others still plan, the source is told that the calls in
+    /// flight are the last ([`PlannerSource::draining`]).
     pub fn split<T: Send>(
         &mut self,
         n: usize,
@@ -72,14 +74,26 @@ impl Pool {
     ) -> Vec<T> {
         use rayon::prelude::*;
         let workers = self.planners.len();
-        let job = &job;
-        self.threads.install(|| {
+        let (job, source) = (&job, self.source.as_deref());
+        let done = std::sync::atomic::AtomicUsize::new(0);
+        let results = self.threads.install(|| {
             self.planners
                 .par_iter_mut()
                 .enumerate()
-                .map(|(w, planner)| job(w, planner.as_mut(), share(n, w, workers)))
+                .map(|(w, planner)| {
+                    let result = job(w, planner.as_mut(), share(n, w, workers));
+                    let before = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                    if let (Some(source), 0) = (source, before) {
+                        source.draining(workers > 1);
+                    }
+                    result
+                })
                 .collect()
-        })
+        });
+        if let Some(source) = source {
+            source.draining(false);
+        }
+        results
     }
 }
 

@@ -15,4 +15,10 @@ pub trait PlannerSource: Send + Sync {
     fn fatal(&self) -> Option<Error> {
         None
     }
+
+    /// Told `true` when the engine grants no more calls until those in flight end (a
+    /// training segment's end, where one slow call holds every worker), and `false`
+    /// when it grants again: a source may then run a call that waits far longer than
+    /// calls take a second time elsewhere.
+    fn draining(&self, _draining: bool) {}
 }

@@ -34,6 +34,8 @@ pub(super) struct Learner<'a> {
     pub(super) invalid_in_a_row: u64,
     /// Whether the algorithm may work while calls run.
     pub(super) idle_work: bool,
+    /// The planners' source, if not the domain, told when the segment stops granting.
+    pub(super) source: Option<&'a dyn super::PlannerSource>,
 }
 
 impl Learner<'_> {
@@ -53,6 +55,8 @@ impl Learner<'_> {
         let mut timings: Vec<(usize, f64)> = Vec::new();
         // Whether the algorithm has idle work to do, until the next result says again.
         let mut idle_work = self.idle_work;
+        // Whether some workers were told to stop, and what the source was told last.
+        let (mut stopping, mut draining) = (false, false);
         loop {
             let planning = issued > state.calls;
             let first = match self.inbox.try_recv() {
@@ -117,10 +121,12 @@ impl Learner<'_> {
             } else {
                 (stop.calls - issued).min(asks.len() as u64) as usize
             };
+            stopping |= grant < asks.len();
             for (worker, _) in asks.drain(grant..) {
                 let _ = self.replies[worker].send(ToWorker::Stop);
             }
             if asks.is_empty() {
+                self.tell_source(stopping, &mut draining);
                 continue;
             }
             let in_flight = issued - state.calls;
@@ -150,8 +156,19 @@ impl Learner<'_> {
                     }
                 }
             }
+            self.tell_source(stopping || !asks.is_empty(), &mut draining);
         }
         error.map_or(Ok(()), Err)
+    }
+
+    /// Tells the planners' source whether the workers wait on the calls in flight
+    /// alone (`waiting`: at the segment's end, or while the algorithm waits for results
+    /// before it proposes again), when that changes from what it was told (`told`).
+    fn tell_source(&self, waiting: bool, told: &mut bool) {
+        if let (Some(source), true) = (self.source, waiting != *told) {
+            source.draining(waiting);
+            *told = waiting;
+        }
     }
 
     /// Checks one proposal against the parameter space: `None` if it may be planned,

@@ -282,6 +282,10 @@ impl<'a> Engine<'a> {
             .collect::<Result<Vec<_>>>()?;
         let (to_learner, inbox) = channel();
         let (replies, inboxes): (Vec<_>, Vec<_>) = (0..workers).map(|_| channel()).unzip();
+        let source = self.pool.source();
+        if let Some(source) = &source {
+            source.draining(false);
+        }
         let mut learner = Learner {
             info: &self.info,
             diagnosed: None,
@@ -293,8 +297,8 @@ impl<'a> Engine<'a> {
             progress,
             invalid_in_a_row: 0,
             idle_work: settings_idle_work,
+            source: source.as_deref(),
         };
-        let source = self.pool.source();
         let (threads, planners) = self.pool.parts();
         threads.in_place_scope(|scope| {
             for (w, ((planner, set), inbox)) in
@@ -314,7 +318,11 @@ impl<'a> Engine<'a> {
                 });
             }
             drop(to_learner);
-            learner.learn(algorithm, state, stop, sink)
+            let learned = learner.learn(algorithm, state, stop, sink);
+            if let Some(source) = &source {
+                source.draining(false);
+            }
+            learned
         })
     }
 }
