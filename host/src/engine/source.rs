@@ -16,9 +16,10 @@ pub trait PlannerSource: Send + Sync {
         None
     }
 
-    /// Told `true` when the engine grants no more calls until those in flight end (a
-    /// training segment's end, where one slow call holds every worker), and `false`
-    /// when it grants again: a source may then run a call that waits far longer than
-    /// calls take a second time elsewhere.
+    /// Told `true` when the engine's workers wait on the calls in flight alone (the
+    /// end of a training segment or of an evaluation, or a learner that waits for
+    /// results before it proposes again), where one slow call holds every worker, and
+    /// `false` when they work again: a source may then run a call that waits far
+    /// longer than calls take a second time elsewhere.
     fn draining(&self, _draining: bool) {}
 }

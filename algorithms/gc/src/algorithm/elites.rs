@@ -234,15 +234,6 @@ impl Gc {
         (chosen, best.gt(0))
     }
 
-    /// The best-rated elite (the first: the refreshes keep them best first) for each
-    /// row of `generated` `(B, P)`; `generated` itself before the first refresh.
-    pub(super) fn incumbent(&self, generated: &Tensor) -> Tensor {
-        match self.elite_tensor() {
-            Some(elites) => elites.get(0).unsqueeze(0).expand_as(generated).copy(),
-            None => generated.shallow_clone(),
-        }
-    }
-
     /// Rates the newest results' parameters and the elites on problems of the buffer
     /// and keeps the best `elites` of them, every [`REFRESH_EVERY`] steps.
     pub(super) fn refresh_elites(&mut self) {

@@ -16,7 +16,7 @@
 //! (the incumbent, as a configurator calls it) stays an elite, whatever the critics
 //! rate higher, until another answer's calls beat it.
 
-use opof_sdk::{Error, Result};
+use opof_sdk::Result;
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
 
@@ -180,12 +180,11 @@ impl Gc {
         let (values, _) = self.sample_with(self.deployed(), features, None, self.config.draw);
         let generated = Gc::flatten(&values, n);
         let (picked, _) = self.pick(features, &generated);
-        let rows_of = |t: &Tensor| {
-            Vec::<f32>::try_from(t.to_device(tch::Device::Cpu).contiguous().view([-1]))
-                .map_err(|e| Error::new(e.to_string()))
-        };
-        let (mut rows, generated, picked) =
-            (rows_of(proposed)?, rows_of(&generated)?, rows_of(&picked)?);
+        let (mut rows, generated, picked) = (
+            Gc::values_of(proposed)?,
+            Gc::values_of(&generated)?,
+            Gc::values_of(&picked)?,
+        );
         let mut answers = Vec::new();
         for i in (0..n).filter(|&i| exploit[i]) {
             let answer = self.measured.next_turn(&self.elites.sets, p);

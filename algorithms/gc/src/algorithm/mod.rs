@@ -116,6 +116,15 @@ fn nan_if_null<'de, D: serde::Deserializer<'de>>(d: D) -> std::result::Result<f6
     Option::<f64>::deserialize(d).map(|v| v.unwrap_or(f64::NAN))
 }
 
+/// The values of `tensors` one after the other: a problem's features or a parameter
+/// set flattened, as the critic and the buffer take them.
+fn flat_values(tensors: &[opof_sdk::Tensor]) -> Vec<f32> {
+    tensors
+        .iter()
+        .flat_map(|t| t.data.iter().copied())
+        .collect()
+}
+
 /// A challenger's parameters, flattened: a uniform point of `spaces`, drawn from the
 /// run's `seed` and the challenger's number `n`.
 fn uniform_set(seed: u64, spaces: &[opof_sdk::ParameterSpace], n: u64) -> Result<Vec<f32>> {
@@ -124,12 +133,7 @@ fn uniform_set(seed: u64, spaces: &[opof_sdk::ParameterSpace], n: u64) -> Result
     let unit: Vec<f64> = (0..opof_sdk::space::unit_inputs(spaces))
         .map(|_| rng.gen::<f64>())
         .collect();
-    let parameters = Parameters::from_unit(spaces, &unit)?;
-    Ok(parameters
-        .0
-        .iter()
-        .flat_map(|t| t.data.iter().copied())
-        .collect())
+    Ok(flat_values(&Parameters::from_unit(spaces, &unit)?.0))
 }
 
 /// GC: see the module documentation.
@@ -341,6 +345,11 @@ impl Gc {
         (out.select(1, 0), softplus_pos(&out.select(1, 1)))
     }
 
+    /// One parameter set `set` (P values) for each problem of `like` `(B, P)`.
+    fn for_every_problem(&self, set: &[f32], like: &Tensor) -> Tensor {
+        self.on_device(set).unsqueeze(0).expand_as(like).copy()
+    }
+
     /// `values` as a tensor on the run's device: one transfer.
     fn on_device(&self, values: &[f32]) -> Tensor {
         Tensor::from_slice(values).to_device(self.config.device)
@@ -356,11 +365,16 @@ impl Gc {
         Tensor::cat(&rows, 1)
     }
 
+    /// A tensor's values, row after row, in one transfer from the device.
+    fn values_of(t: &Tensor) -> Result<Vec<f32>> {
+        let on_cpu = t.to_device(tch::Device::Cpu).contiguous();
+        Vec::<f32>::try_from(on_cpu.view([-1])).map_err(|e| Error::new(e.to_string()))
+    }
+
     /// Converts flattened parameters `(B, P)` to one `Parameters` per problem, in one
     /// transfer from the device for the whole batch.
     fn to_parameters(&self, flat: &Tensor, batch: usize) -> Result<Vec<Parameters>> {
-        let all = flat.to_device(tch::Device::Cpu).contiguous();
-        let all = Vec::<f32>::try_from(all.view([-1])).map_err(|e| Error::new(e.to_string()))?;
+        let all = Gc::values_of(flat)?;
         let width = self.param_len;
         (0..batch)
             .map(|b| {
@@ -588,8 +602,7 @@ impl Algorithm for Gc {
             }
         }
         if roles.contains(&Role::Explore) {
-            let mut rows = Vec::<f32>::try_from(proposed.to_device(tch::Device::Cpu).view([-1]))
-                .map_err(|e| Error::new(e.to_string()))?;
+            let mut rows = Gc::values_of(&proposed)?;
             let p = self.param_len;
             for (i, _) in roles
                 .iter()
@@ -605,26 +618,16 @@ impl Algorithm for Gc {
         }
         let parameters = self.to_parameters(&proposed, n)?;
         for (i, answer) in answers {
-            let flat = parameters[i].0.iter().flat_map(|t| t.data.iter().copied());
-            self.measured.hand_out(flat.collect(), answer);
+            self.measured
+                .hand_out(flat_values(&parameters[i].0), answer);
         }
         Ok(parameters)
     }
 
     fn observe(&mut self, records: &[Record]) -> Result<Diagnostics> {
         for record in records {
-            let features: Vec<f32> = record
-                .problem
-                .features
-                .iter()
-                .flat_map(|f| f.data.iter().copied())
-                .collect();
-            let params: Vec<f32> = record
-                .parameters
-                .0
-                .iter()
-                .flat_map(|t| t.data.iter().copied())
-                .collect();
+            let features = flat_values(&record.problem.features);
+            let params = flat_values(&record.parameters.0);
             if features.len() != self.feature_len || params.len() != self.param_len {
                 bail!(
                     "a record does not fit {}: {} features and {} parameters",
@@ -673,15 +676,17 @@ impl Algorithm for Gc {
             let generated = Gc::flatten(&values, chunk.len());
             let deployed = match self.config.deploy {
                 Deploy::Pick => self.pick(&features, &generated).0,
-                Deploy::Elite => self.incumbent(&generated),
+                // The first elite is the best rated: the refreshes keep them best first.
+                Deploy::Elite => match self.elites.sets.get(..self.param_len) {
+                    Some(first) => self.for_every_problem(first, &generated),
+                    None => generated,
+                },
                 Deploy::Generator => generated,
                 Deploy::Measured => match self.measured.best(&self.elites.sets, self.param_len) {
                     Some((measured::Answer::Generator, _)) => generated,
-                    Some((measured::Answer::Elite(set), _)) => self
-                        .on_device(&set)
-                        .unsqueeze(0)
-                        .expand_as(&generated)
-                        .copy(),
+                    Some((measured::Answer::Elite(set), _)) => {
+                        self.for_every_problem(&set, &generated)
+                    }
                     Some((measured::Answer::Pick, _)) | None => self.pick(&features, &generated).0,
                 },
             };

@@ -539,7 +539,7 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
     let best = Vec::<i64>::try_from(rating.argmax(1, false)).unwrap();
     for (b, g) in generated.iter().enumerate() {
         let want = Vec::<f32>::try_from(candidates.get(b as i64).get(best[b])).unwrap();
-        let got: Vec<f32> = g.0.iter().flat_map(|t| t.data.iter().copied()).collect();
+        let got = flat_values(&g.0);
         assert_eq!(got, want, "problem {b}");
     }
     // The exploiting calls ran elites, and counted their objectives to them; an elite
@@ -573,8 +573,7 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     assert!(a.measured.awaited().is_empty(), "every result counted");
     let ps = problems(6, 1000);
     let params = a.propose(&ps).unwrap();
-    let flat =
-        |x: &Parameters| -> Vec<f32> { x.0.iter().flat_map(|t| t.data.iter().copied()).collect() };
+    let flat = |x: &Parameters| flat_values(&x.0);
     let answers = a.measured.awaited();
     assert_eq!(answers.len(), 6, "{answers:?}");
     for (k, (x, (set, answer))) in params.iter().zip(answers).enumerate() {

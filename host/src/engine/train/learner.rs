@@ -158,6 +158,7 @@ impl Learner<'_> {
             }
             self.tell_source(stopping || !asks.is_empty(), &mut draining);
         }
+        self.tell_source(false, &mut draining);
         error.map_or(Ok(()), Err)
     }
 

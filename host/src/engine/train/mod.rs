@@ -283,9 +283,6 @@ impl<'a> Engine<'a> {
         let (to_learner, inbox) = channel();
         let (replies, inboxes): (Vec<_>, Vec<_>) = (0..workers).map(|_| channel()).unzip();
         let source = self.pool.source();
-        if let Some(source) = &source {
-            source.draining(false);
-        }
         let mut learner = Learner {
             info: &self.info,
             diagnosed: None,
@@ -318,11 +315,7 @@ impl<'a> Engine<'a> {
                 });
             }
             drop(to_learner);
-            let learned = learner.learn(algorithm, state, stop, sink);
-            if let Some(source) = &source {
-                source.draining(false);
-            }
-            learned
+            learner.learn(algorithm, state, stop, sink)
         })
     }
 }
