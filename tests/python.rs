@@ -252,6 +252,46 @@ fn a_python_planner_that_fails_costs_the_call_and_the_run_goes_on() {
     }
 }
 
+#[test]
+fn a_probe_sends_a_python_planner_batches_whose_calls_fail_one_by_one() {
+    // A probe holds its calls at once and sends a Python planner up to 32 in one frame
+    // (100 calls: frames of 32, 32, 32 and 4). A call that raises fails alone: every
+    // fifth, 20. A call that ends its process fails alone too, and the rest of its
+    // batch runs again one by one in new processes, each of which ends at its fifth
+    // call: 6 of each 32 (the 5th, ..., the 30th, the last process left with two
+    // calls, so the next frame's third ends it), none of the last 4: 18.
+    for (mode, reason, failures) in [
+        ("raise", "RuntimeError: planner failed on call 5", 20),
+        (
+            "exit",
+            "the Python worker process ended (exit status: 7)",
+            18,
+        ),
+    ] {
+        let domain = format!("py[faulty_planners:Faulty, mode={mode}, every=5]");
+        let out = ok(&[
+            "probe",
+            "--domain",
+            &domain,
+            "--calls",
+            "100",
+            "--workers",
+            "1",
+            "--json",
+        ]);
+        let report: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
+        assert_eq!(report["calls"], 100, "{mode}");
+        assert_eq!(report["failures"], failures, "{mode}");
+        let reasons = report["failure_reasons"].as_object().unwrap();
+        assert!(
+            reasons
+                .values()
+                .any(|r| r[1].as_str().unwrap().starts_with(reason)),
+            "{mode}: {reasons:?}"
+        );
+    }
+}
+
 /// The processes of this user that run the worker module with `marker` in their
 /// environment.
 fn workers_with(marker: &str) -> usize {

@@ -183,6 +183,19 @@ class Worker:
         objective, metrics = outcome_of(self.planner(problem, parameters, request["seed"]))
         return {"objective": objective, "metrics": metrics}
 
+    def plan_batch(self, request, blobs, out):
+        """Several calls in one frame, one result each: a call that raises fails alone."""
+        planner, results = self.planner, []
+        for call in request["calls"]:
+            try:
+                problem = problem_of(call["problem"], blobs)
+                parameters = [tensor_of(t, blobs) for t in call["parameters"]]
+                objective, metrics = outcome_of(planner(problem, parameters, call["seed"]))
+                results.append({"ok": True, "objective": objective, "metrics": metrics})
+            except Exception as error:  # the user's code fails: this call reports it
+                results.append({"ok": False, "error": last_line(error)})
+        return {"results": results}
+
 
 def serve(frames):
     worker = Worker()
@@ -192,6 +205,7 @@ def serve(frames):
         "problems": worker.problems,
         "planner": worker.planner_,
         "plan": worker.plan,
+        "plan_batch": worker.plan_batch,
     }
     while True:
         try:

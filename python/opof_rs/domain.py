@@ -176,5 +176,7 @@ def outcome_of(value):
     for name, v in metrics.items():
         if not isinstance(v, (int, float, np.integer, np.floating)):
             raise TypeError(f"the planner's metric {name!r} is {type(v).__name__}, not a number")
-        checked.append([str(name), float(v)])
+        v = float(v)
+        if math.isfinite(v):  # as for every domain, a non-finite metric is left out
+            checked.append([str(name), v])
     return objective, checked

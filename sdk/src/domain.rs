@@ -155,6 +155,25 @@ pub trait Planner: Send {
         let _ = limit;
         self.plan(problem, parameters, seed)
     }
+
+    /// How many calls this planner would take at once in
+    /// [`plan_batch`](Self::plan_batch): more than one for a planner whose every call
+    /// pays a fixed cost to reach it (a process of its own, as a Python domain's),
+    /// which a batch pays once. 1, the default, for a planner that gains nothing.
+    fn batch_size(&self) -> usize {
+        1
+    }
+
+    /// Plans every call, one result per call in order, as [`plan`](Self::plan) would
+    /// one by one (the default). The host sends at most
+    /// [`batch_size`](Self::batch_size) calls, of those it holds at once (a probe's or
+    /// an evaluation's), and never with a call timeout. A call that fails is an `Err`
+    /// with the reason and fails no other call.
+    fn plan_batch(&mut self, calls: &[PlannerCall]) -> Vec<Result<Outcome>> {
+        (calls.iter())
+            .map(|c| self.plan(&c.problem, &c.parameters, c.seed))
+            .collect()
+    }
 }
 
 /// A domain type that can be created from a spec string: what [`crate::export_plugin!`]

@@ -10,7 +10,7 @@ use opof_sdk::{
     Problem, Result, Split,
 };
 
-use super::{checked, Pool};
+use super::{batches::plan_each, Pool};
 use std::sync::Arc;
 
 use super::PlannerSource;
@@ -138,12 +138,15 @@ impl Evaluator {
         let outcomes: Vec<std::result::Result<Outcome, String>> = self
             .pool
             .split(problems.len(), |_, planner, range| {
-                range
-                    .map(|i| {
+                plan_each(
+                    planner,
+                    range,
+                    |i| {
                         let call_seed = seed::derive(seed, "eval/call", i as u64);
-                        checked(planner.plan(&problems[i], &params[i], call_seed))
-                    })
-                    .collect::<Vec<_>>()
+                        (&problems[i], &params[i], call_seed)
+                    },
+                    |_| {},
+                )
             })
             .into_iter()
             .flatten()
@@ -208,16 +211,16 @@ impl Planners for PoolPlanners<'_> {
     fn plan(&mut self, calls: &[PlannerCall]) -> Vec<Result<Outcome>> {
         self.0
             .split(calls.len(), |_, planner, range| {
-                range
-                    .map(|i| {
-                        let call = &calls[i];
-                        checked(planner.plan(&call.problem, &call.parameters, call.seed))
-                            .map_err(Error::new)
-                    })
-                    .collect::<Vec<_>>()
+                plan_each(
+                    planner,
+                    range,
+                    |i| (&calls[i].problem, &calls[i].parameters, calls[i].seed),
+                    |_| {},
+                )
             })
             .into_iter()
             .flatten()
+            .map(|outcome| outcome.map_err(Error::new))
             .collect()
     }
 }

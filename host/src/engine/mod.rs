@@ -1,6 +1,7 @@
 //! The run engine: planner workers, the learner loop, evaluation and probing. It knows
 //! the SDK traits only, never a domain's or an algorithm's types.
 
+mod batches;
 pub mod cpu;
 mod evaluate;
 mod pool;

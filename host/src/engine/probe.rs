@@ -11,7 +11,7 @@ use opof_sdk::{
 };
 use serde::Serialize;
 
-use super::{checked, pool::share, Pool};
+use super::{batches::plan_each, pool::share, Pool};
 use std::sync::Arc;
 
 use super::PlannerSource;
@@ -123,13 +123,28 @@ pub fn probe(
             reasons: FailureKinds::default(),
             metrics: BTreeMap::new(),
         };
-        for (k, i) in range.enumerate() {
-            let problem = &per_worker[w][k];
-            match checked(planner.plan(
-                problem,
-                &params[i],
-                seed::derive(run_seed, "probe/call", i as u64),
-            )) {
+        let first = range.start;
+        let mut unreported = 0;
+        let outcomes = plan_each(
+            planner,
+            range,
+            |i| {
+                (
+                    &per_worker[w][i - first],
+                    &params[i],
+                    seed::derive(run_seed, "probe/call", i as u64),
+                )
+            },
+            |n| {
+                unreported += n;
+                if unreported >= 256 {
+                    progress.inc(unreported as u64);
+                    unreported = 0;
+                }
+            },
+        );
+        for outcome in outcomes {
+            match outcome {
                 Ok(o) => {
                     t.n += 1;
                     t.sum += o.objective;
@@ -144,9 +159,6 @@ pub fn probe(
                     t.failures += 1;
                     t.reasons.count(&message);
                 }
-            }
-            if k % 256 == 255 {
-                progress.inc(256);
             }
         }
         t

@@ -5,8 +5,8 @@ use std::{sync::Arc, time::Duration};
 
 use opof_sdk::{
     bail, spec::Param, util::ProblemList, Args, Domain, DomainFactory, DomainInfo, Error,
-    FeatureSpec, Outcome, Parameters, Planner, Problem, ProblemSet, Result, Signature, Spec, Split,
-    Value,
+    FeatureSpec, Outcome, Parameters, Planner, PlannerCall, Problem, ProblemSet, Result, Signature,
+    Spec, Split, Value,
 };
 use serde_json::{json, Value as Json};
 
@@ -150,6 +150,11 @@ impl Domain for PythonDomain {
     }
 }
 
+/// The most calls a Python planner takes in one frame ([`Planner::plan_batch`]): enough
+/// that a frame's fixed cost is a small share of each call's, few enough that a batch of
+/// slow calls does not leave other workers idle at the end of an evaluation.
+const CALLS_PER_FRAME: usize = 32;
+
 /// A planner: a Python worker process that has called `create_planner()`. A process
 /// that dies costs the call it was making; the next call starts a new one.
 struct PythonPlanner {
@@ -181,10 +186,9 @@ impl PythonPlanner {
             Some(process) => process,
             None => self.start()?,
         };
-        let mut request = Frame::request(json!({"op": "plan", "seed": seed}));
-        request.header["problem"] = request.problem(problem);
-        let tensors: Vec<Json> = parameters.0.iter().map(|t| request.tensor(t)).collect();
-        request.header["parameters"] = Json::Array(tensors);
+        let mut request = Frame::default();
+        request.header = request.call(problem, parameters, seed);
+        request.header["op"] = json!("plan");
         let reply = match limit {
             None => process.call(&request),
             Some(limit) => process.call_killed_after(&request, limit).map_err(|late| match late {
@@ -200,11 +204,46 @@ impl PythonPlanner {
         }
         reply?.read_outcome()
     }
+
+    /// `calls` in one frame; `Err` where the frame as a whole failed.
+    fn batch(&mut self, calls: &[PlannerCall]) -> Result<Vec<Result<Outcome>>> {
+        let mut process = match self.process.take() {
+            Some(process) => process,
+            None => self.start()?,
+        };
+        let mut request = Frame::request(json!({"op": "plan_batch"}));
+        let wire: Vec<Json> = (calls.iter())
+            .map(|c| request.call(&c.problem, &c.parameters, c.seed))
+            .collect();
+        request.header["calls"] = Json::Array(wire);
+        let reply = process.call(&request);
+        if process.is_alive() {
+            self.process = Some(process);
+        }
+        Ok(reply?.read_outcomes(calls.len()))
+    }
 }
 
 impl Planner for PythonPlanner {
     fn plan(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Result<Outcome> {
         self.call(problem, parameters, seed, None)
+    }
+
+    fn batch_size(&self) -> usize {
+        CALLS_PER_FRAME
+    }
+
+    /// The calls in one frame each way: the process pays its wake-up and a frame's
+    /// reading and writing once for the batch. Where the batch fails as a whole (its
+    /// process died in one of its calls), its calls run again one by one, so that only
+    /// the call that ended the process fails, as without batches.
+    fn plan_batch(&mut self, calls: &[PlannerCall]) -> Vec<Result<Outcome>> {
+        match self.batch(calls) {
+            Ok(outcomes) => outcomes,
+            Err(_) => (calls.iter())
+                .map(|c| self.call(&c.problem, &c.parameters, c.seed, None))
+                .collect(),
+        }
     }
 
     /// Each call runs in this planner's own Python process, which a late call kills.

@@ -9,7 +9,7 @@
 
 use std::io::{Read, Write};
 
-use opof_sdk::{bail, Error, Outcome, Problem, Result, Tensor};
+use opof_sdk::{bail, Error, Outcome, Parameters, Problem, Result, Tensor};
 use serde_json::{json, Value as Json};
 
 /// The protocol version both ends check in their first exchange.
@@ -68,6 +68,13 @@ impl Frame {
             "features": features,
             "payload": self.blob(problem.payload.clone()),
         })
+    }
+
+    /// Adds a planner call (its problem, parameters and seed) and returns its JSON form.
+    pub fn call(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Json {
+        let problem = self.problem(problem);
+        let tensors: Vec<Json> = parameters.0.iter().map(|t| self.tensor(t)).collect();
+        json!({"problem": problem, "parameters": tensors, "seed": seed})
     }
 
     /// Writes the frame.
@@ -180,24 +187,55 @@ impl Frame {
 
     /// The outcome of a `plan` reply.
     pub fn read_outcome(&self) -> Result<Outcome> {
-        let objective = self.header["objective"]
-            .as_f64()
-            .ok_or_else(|| Error::new("the Python worker's reply has no objective"))?;
-        if !objective.is_finite() {
-            bail!("the Python planner's objective is {objective}, not a finite number");
+        outcome_of(&self.header)
+    }
+
+    /// The outcomes of a `plan_batch` reply to `calls` calls, one per call: a call
+    /// whose planner failed is that call's `Err`.
+    pub fn read_outcomes(&self, calls: usize) -> Vec<Result<Outcome>> {
+        let results = self.header["results"]
+            .as_array()
+            .map_or(&[][..], Vec::as_slice);
+        if results.len() != calls {
+            let why = format!(
+                "the Python worker answered {calls} calls with {} results",
+                results.len()
+            );
+            return (0..calls).map(|_| Err(Error::new(why.clone()))).collect();
         }
-        let metrics = serde_json::from_value(self.header["metrics"].clone())
-            .map_err(|_| Error::new("the Python worker's metrics are not [name, value] pairs"))?;
-        Ok(Outcome {
-            objective,
-            metrics,
-            artifact: None,
-        })
+        (results.iter())
+            .map(|result| match result["ok"].as_bool() {
+                Some(true) => outcome_of(result),
+                _ => {
+                    Err(Error::new(result["error"].as_str().unwrap_or(
+                        "the Python worker sent a result without \"ok\"",
+                    )))
+                }
+            })
+            .collect()
     }
 
     fn blob_at(&self, index: &Json) -> Option<&[u8]> {
         self.blobs.get(index.as_u64()? as usize).map(Vec::as_slice)
     }
+}
+
+/// The outcome a reply (or one result of a batch) describes: `"objective"` and
+/// `"metrics"`.
+fn outcome_of(reply: &Json) -> Result<Outcome> {
+    let objective = reply["objective"]
+        .as_f64()
+        .ok_or_else(|| Error::new("the Python worker's reply has no objective"))?;
+    if !objective.is_finite() {
+        bail!("the Python planner's objective is {objective}, not a finite number");
+    }
+    let metrics = serde_json::from_value(reply["metrics"].clone())
+        .map_err(|_| Error::new("the Python worker's metrics are not [name, value] pairs"))?;
+    Ok(Outcome {
+        objective,
+        metrics,
+        artifact: None,
+    })
 }
 
 fn read_all(input: &mut impl Read, buffer: &mut [u8]) -> Result<()> {
@@ -287,5 +325,29 @@ mod tests {
             Frame::request(json!({"ok": true, "objective": -0.5, "metrics": [["steps", 3.0]]}));
         let outcome = planned.check().unwrap().read_outcome().unwrap();
         assert_eq!(outcome, Outcome::new(-0.5).with_metric("steps", 3.0));
+    }
+
+    #[test]
+    fn a_batch_reply_carries_one_result_per_call() {
+        let reply = Frame::request(json!({"ok": true, "results": [
+            {"ok": true, "objective": -0.5, "metrics": [["steps", 3.0]]},
+            {"ok": false, "error": "ValueError: no (walk.py:3)"},
+            {"ok": true, "objective": 2.0, "metrics": []},
+        ]}));
+        let outcomes = reply.read_outcomes(3);
+        assert_eq!(
+            outcomes[0].as_ref().unwrap(),
+            &Outcome::new(-0.5).with_metric("steps", 3.0)
+        );
+        assert_eq!(
+            outcomes[1].as_ref().unwrap_err().to_string(),
+            "ValueError: no (walk.py:3)"
+        );
+        assert_eq!(outcomes[2].as_ref().unwrap(), &Outcome::new(2.0));
+        // Another number of results than calls fails every call, saying so.
+        for outcome in reply.read_outcomes(2) {
+            let e = outcome.unwrap_err().to_string();
+            assert!(e.contains("answered 2 calls with 3 results"), "{e}");
+        }
     }
 }

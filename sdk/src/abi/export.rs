@@ -10,12 +10,15 @@ use std::{
 use abi_stable::{
     prefix_type::PrefixTypeTrait,
     sabi_trait::TD_Opaque,
-    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2, Tuple3},
+    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2},
 };
 
 use super::{
     objects::*,
-    types::{parameters_from_ffi, parameters_to_ffi, ROutcome, RProblem, RRecord, RTensor},
+    types::{
+        calls_from_ffi, calls_to_ffi, parameters_from_ffi, parameters_to_ffi, results_from_ffi,
+        results_to_ffi, ROutcome, RPlannerCall, RProblem, RRecord, RTensor,
+    },
     PluginMod, PluginModRef, SDK_VERSION,
 };
 use crate::{
@@ -378,31 +381,7 @@ struct LentPlanners<'a>(FfiPlannersMut<'a>);
 
 impl crate::Planners for LentPlanners<'_> {
     fn plan(&mut self, calls: &[crate::PlannerCall]) -> Vec<Result<Outcome>> {
-        let sent = (calls.iter())
-            .map(|c| {
-                Tuple3(
-                    RProblem::from(&c.problem),
-                    parameters_to_ffi(&c.parameters),
-                    c.seed,
-                )
-            })
-            .collect();
-        let results = self.0.plan(sent);
-        if results.len() != calls.len() {
-            let why = format!(
-                "the host answered {} planner calls with {} results",
-                calls.len(),
-                results.len()
-            );
-            return calls.iter().map(|_| Err(Error::new(why.clone()))).collect();
-        }
-        (results.into_iter())
-            .map(|r| {
-                r.into_result()
-                    .map(|o| Outcome::from(&o))
-                    .map_err(|e| Error::new(e.into_string()))
-            })
-            .collect()
+        results_from_ffi(self.0.plan(calls_to_ffi(calls)), calls.len(), "the host")
     }
 }
 
@@ -476,6 +455,31 @@ impl FfiPlanner for PlannerAdapter {
             )?;
             Ok(ROutcome::from(&outcome))
         })
+    }
+
+    fn batch_size(&self) -> u64 {
+        catch_unwind(AssertUnwindSafe(|| self.0.batch_size())).map_or(1, |n| n.max(1) as u64)
+    }
+
+    fn plan_batch(&mut self, calls: RVec<RPlannerCall>) -> RVec<RResult<ROutcome, RString>> {
+        let count = calls.len();
+        let planned = guard("planning a batch", || {
+            let results = self.0.plan_batch(&calls_from_ffi(&calls)?);
+            Ok(results_to_ffi(results))
+        });
+        match planned {
+            RResult::ROk(results) if results.len() == count => results,
+            RResult::ROk(results) => {
+                let why = format!(
+                    "the planner answered {count} calls with {} results: fix its plan_batch",
+                    results.len()
+                );
+                (0..count)
+                    .map(|_| RResult::RErr(RString::from(why.as_str())))
+                    .collect()
+            }
+            RResult::RErr(why) => (0..count).map(|_| RResult::RErr(why.clone())).collect(),
+        }
     }
 }
 

@@ -5,12 +5,15 @@ use std::path::{Path, PathBuf};
 
 use abi_stable::{
     library::{lib_header_from_path, LibraryError},
-    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2, Tuple3},
+    std_types::{ROption, RResult, RStr, RString, RVec, Tuple2},
 };
 
 use super::{
     objects::*,
-    types::{parameters_from_ffi, parameters_to_ffi, ROutcome, RProblem, RRecord, RTensor},
+    types::{
+        calls_from_ffi, calls_to_ffi, parameters_from_ffi, parameters_to_ffi, results_from_ffi,
+        results_to_ffi, ROutcome, RPlannerCall, RProblem, RRecord, RTensor,
+    },
     PluginModRef, SDK_VERSION,
 };
 use crate::{
@@ -277,30 +280,14 @@ struct PlannersAdapter<'a>(&'a mut dyn crate::Planners);
 impl FfiPlanners for PlannersAdapter<'_> {
     fn plan(&mut self, calls: RVec<RPlannerCall>) -> RVec<RResult<ROutcome, RString>> {
         let count = calls.len();
-        let run = || -> Result<Vec<Result<Outcome>>> {
-            let calls = (calls.iter())
-                .map(|Tuple3(problem, parameters, seed)| {
-                    Ok(crate::PlannerCall {
-                        problem: Problem::try_from(problem)?,
-                        parameters: parameters_from_ffi(parameters)?,
-                        seed: *seed,
-                    })
-                })
-                .collect::<Result<Vec<_>>>()?;
-            Ok(self.0.plan(&calls))
-        };
+        let run = || -> Result<Vec<Result<Outcome>>> { Ok(self.0.plan(&calls_from_ffi(&calls)?)) };
         let failed = |why: &str| {
             (0..count)
                 .map(|_| RResult::RErr(RString::from(why)))
                 .collect()
         };
         match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
-            Ok(Ok(results)) => (results.into_iter())
-                .map(|r| match r {
-                    Ok(o) => RResult::ROk(ROutcome::from(&o)),
-                    Err(e) => RResult::RErr(RString::from(e.message())),
-                })
-                .collect(),
+            Ok(Ok(results)) => results_to_ffi(results),
             Ok(Err(e)) => failed(e.message()),
             Err(_) => failed("the host's planners panicked"),
         }
@@ -358,6 +345,18 @@ impl Planner for RemotePlanner {
             limit.as_secs_f64(),
         ))?;
         Ok(Outcome::from(&outcome))
+    }
+
+    fn batch_size(&self) -> usize {
+        usize::try_from(self.0.batch_size()).map_or(1, |n| n.max(1))
+    }
+
+    fn plan_batch(&mut self, calls: &[crate::PlannerCall]) -> Vec<Result<Outcome>> {
+        results_from_ffi(
+            self.0.plan_batch(calls_to_ffi(calls)),
+            calls.len(),
+            "the planner",
+        )
     }
 }
 

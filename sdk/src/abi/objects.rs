@@ -11,7 +11,7 @@ use abi_stable::{
     RMut,
 };
 
-use super::types::{ROutcome, RProblem, RRecord, RTensor};
+use super::types::{ROutcome, RPlannerCall, RProblem, RRecord, RTensor};
 
 /// A [`crate::Domain`] at the boundary.
 #[sabi_trait]
@@ -70,9 +70,6 @@ pub trait FfiGenerator {
 /// A borrowed [`FfiGenerator`] object.
 pub type FfiGeneratorMut<'a> = FfiGenerator_TO<'a, RMut<'a, ()>>;
 
-/// A [`crate::PlannerCall`] at the boundary: problem, parameters, seed.
-pub type RPlannerCall = Tuple3<RProblem, RVec<RTensor>, u64>;
-
 /// The host's [`crate::Planners`] lent across the boundary for one evaluation.
 #[sabi_trait]
 pub trait FfiPlanners {
@@ -127,6 +124,20 @@ pub trait FfiPlanner: Send {
     ) -> RResult<ROutcome, RString> {
         let _ = limit_s;
         self.plan(problem, parameters, seed)
+    }
+
+    /// See [`crate::Planner::batch_size`]. Appended after `plan_within`, with a default
+    /// of one call.
+    fn batch_size(&self) -> u64 {
+        1
+    }
+
+    /// See [`crate::Planner::plan_batch`]: each call is (problem, parameters, seed).
+    /// Appended after `batch_size`, with a default that plans the calls one by one.
+    fn plan_batch(&mut self, calls: RVec<RPlannerCall>) -> RVec<RResult<ROutcome, RString>> {
+        (calls.iter())
+            .map(|Tuple3(problem, parameters, seed)| self.plan(problem, parameters, *seed))
+            .collect()
     }
 }
 

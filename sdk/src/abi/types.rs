@@ -5,11 +5,11 @@
 //! fields without changing the ABI.
 
 use abi_stable::{
-    std_types::{ROption, RResult, RString, RVec, Tuple2},
+    std_types::{ROption, RResult, RString, RVec, Tuple2, Tuple3},
     StableAbi,
 };
 
-use crate::{Error, Outcome, Parameters, Problem, Record, Result, Tensor};
+use crate::{Error, Outcome, Parameters, PlannerCall, Problem, Record, Result, Tensor};
 
 /// A [`Tensor`] at the boundary.
 #[repr(C)]
@@ -122,6 +122,68 @@ pub fn parameters_from_ffi(p: &RVec<RTensor>) -> Result<Parameters> {
         .map(|(i, t)| Tensor::try_from(t).map_err(|e| e.context(format!("parameters, space {i}"))))
         .collect::<Result<_>>()
         .map(Parameters)
+}
+
+/// A [`crate::PlannerCall`] at the boundary: problem, parameters, seed.
+pub type RPlannerCall = Tuple3<RProblem, RVec<RTensor>, u64>;
+
+/// Planner calls at the boundary.
+pub fn calls_to_ffi(calls: &[PlannerCall]) -> RVec<RPlannerCall> {
+    (calls.iter())
+        .map(|c| {
+            Tuple3(
+                RProblem::from(&c.problem),
+                parameters_to_ffi(&c.parameters),
+                c.seed,
+            )
+        })
+        .collect()
+}
+
+/// Planner calls from the boundary, each checked as [`Problem`] and [`Parameters`] are.
+pub fn calls_from_ffi(calls: &RVec<RPlannerCall>) -> Result<Vec<PlannerCall>> {
+    (calls.iter())
+        .map(|Tuple3(problem, parameters, seed)| {
+            Ok(PlannerCall {
+                problem: Problem::try_from(problem)?,
+                parameters: parameters_from_ffi(parameters)?,
+                seed: *seed,
+            })
+        })
+        .collect()
+}
+
+/// Planner results at the boundary, one per call.
+pub fn results_to_ffi(results: Vec<Result<Outcome>>) -> RVec<RResult<ROutcome, RString>> {
+    (results.into_iter())
+        .map(|r| match r {
+            Ok(o) => RResult::ROk(ROutcome::from(&o)),
+            Err(e) => RResult::RErr(RString::from(e.message())),
+        })
+        .collect()
+}
+
+/// Planner results from the boundary for `calls` calls: every call fails, saying why,
+/// if the other side answered with another number of results.
+pub fn results_from_ffi(
+    results: RVec<RResult<ROutcome, RString>>,
+    calls: usize,
+    answerer: &str,
+) -> Vec<Result<Outcome>> {
+    if results.len() != calls {
+        let why = format!(
+            "{answerer} answered {calls} planner calls with {} results",
+            results.len()
+        );
+        return (0..calls).map(|_| Err(Error::new(why.clone()))).collect();
+    }
+    (results.into_iter())
+        .map(|r| {
+            r.into_result()
+                .map(|o| Outcome::from(&o))
+                .map_err(|e| Error::new(e.into_string()))
+        })
+        .collect()
 }
 
 impl From<&Outcome> for ROutcome {
