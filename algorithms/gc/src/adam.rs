@@ -1,6 +1,6 @@
 //! Adam, as PyTorch's (β = (0.9, 0.999), ε = 1e-8, bias-corrected), with its moments
 //! held as plain tensors so checkpoints can save them; and global-norm gradient
-//! clipping that skips a step whose gradient is not finite (`docs/original/algorithms.md` §3.8).
+//! clipping that skips a step whose gradient is not finite (`docs/original/algorithms.md` §3.6).
 //!
 //! A network's step runs as one loop over its parameters, gradients and moments in
 //! place ([`Adam::step_params`]): libtorch would run it as a dozen passes over

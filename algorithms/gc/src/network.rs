@@ -1,5 +1,5 @@
 //! The networks: linear layers with PyTorch's default initialisation, the FCResNet
-//! trunk (`docs/original/algorithms.md` §3.10) and the feature encoder built from a
+//! trunk (`docs/original/algorithms.md` §3.7) and the feature encoder built from a
 //! domain's `FeatureSpec`s.
 
 use opof_sdk::{bail, FeatureKind, FeatureSpec, Result};
@@ -182,7 +182,7 @@ pub struct Shape {
     pub block_size: usize,
 }
 
-/// The FCResNet of `docs/original/algorithms.md` §3.10: a GELU input layer, `blocks`
+/// The FCResNet of `docs/original/algorithms.md` §3.7: a GELU input layer, `blocks`
 /// residual blocks of
 /// `block_size` GELU linear layers, and a linear head.
 pub struct FcResNet {

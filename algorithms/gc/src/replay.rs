@@ -1,4 +1,4 @@
-//! The replay buffer (`docs/original/algorithms.md` §3.4): a FIFO ring of `(features,
+//! The replay buffer (`docs/original/algorithms.md` §3.2): a FIFO ring of `(features,
 //! parameters, objective)` rows,
 //! sampled uniformly with replacement.
 

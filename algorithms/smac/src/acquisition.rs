@@ -1,5 +1,5 @@
 //! SMAC3's log-scaled cost encoding and its expected improvement on it
-//! (`docs/original/algorithms.md` §4.2).
+//! (`docs/original/algorithms.md` §4).
 
 /// Log-scales raw costs: shift below the minimum by its distance to the 5th
 /// percentile, then `ln((y − y_min′)/(y_max − y_min′))`, so every value is `≤ 0`.

@@ -1,5 +1,5 @@
 //! `Forest`: the random forest surrogate of SMAC3 (pyrfr's binary RSS forest,
-//! `docs/original/algorithms.md` §4.2): bootstrapped trees grown breadth-first on every
+//! `docs/original/algorithms.md` §4): bootstrapped trees grown breadth-first on every
 //! feature, random thresholds
 //! between the best cut's neighbours, and with `log_y` predictions that average each
 //! leaf in the original scale and take mean and variance across trees.

@@ -1,4 +1,4 @@
-//! SMAC3's acquisition maximizer (`docs/original/algorithms.md` §4.2): a sorted random
+//! SMAC3's acquisition maximizer (`docs/original/algorithms.md` §4): a sorted random
 //! search plus a local
 //! search (one-exchange neighbourhoods with plateau walks) from the most promising
 //! evaluated configurations, merged into one list, best expected improvement first.

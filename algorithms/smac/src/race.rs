@@ -1,4 +1,4 @@
-//! The run history and SMAC3's racing intensifier (`docs/original/algorithms.md` §4.2):
+//! The run history and SMAC3's racing intensifier (`docs/original/algorithms.md` §4):
 //! challengers are run on
 //! the incumbent's keys (1, then 2, then all 3 of them) and replace it only when their
 //! mean cost over its keys is strictly lower; the incumbent is topped up to 3 keys.

@@ -1,4 +1,4 @@
-//! SMAC3's configuration selector (`docs/original/algorithms.md` §4.2): the initial design
+//! SMAC3's configuration selector (`docs/original/algorithms.md` §4): the initial design
 //! first, then lists
 //! from the acquisition maximizer, refitting the forest every `retrain_after`
 //! configurations and interleaving uniform ones.

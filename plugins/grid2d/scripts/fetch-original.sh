@@ -3,7 +3,7 @@
 # its instance files (RandomWalk2D and Maze2D, sizes 5 to 51, 1000 train and 1000 test
 # instances each) into one folder, for RandomWalk2D[size, original=DIR] and
 # Maze2D[size, original=DIR]. Nothing of it is installed: only the files are kept, and
-# they are read as data (docs/original/grid2d.md §3.3), never unpickled by Python.
+# they are read as data (docs/original/grid2d.md §1.2), never unpickled by Python.
 #
 #   plugins/grid2d/scripts/fetch-original.sh [DIR]
 #

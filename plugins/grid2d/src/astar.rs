@@ -1,4 +1,4 @@
-//! The Maze2D planner: A* with one heuristic value per cell (`docs/original/grid2d.md` §6).
+//! The Maze2D planner: A* with one heuristic value per cell (`docs/original/grid2d.md` §3).
 
 use std::{cmp::Reverse, collections::BinaryHeap};
 

@@ -60,7 +60,7 @@ pub fn generated(
 }
 
 /// `count` instances per split as the original's dataset script made them on a pool
-/// of `workers` processes (`docs/original/grid2d.md` §3.2): worker `w` of a split makes
+/// of `workers` processes (`docs/original/grid2d.md` §1.1): worker `w` of a split makes
 /// every `workers`-th
 /// instance, starting at `w`, with its own instance stream `(data_seed, split, w)`,
 /// while every worker of both splits draws from one shared candidate stream
@@ -194,7 +194,7 @@ pub fn read_lines(mut input: impl BufRead, size: usize) -> Result<Splits> {
 
 /// The original package's instances of one domain and size: the files
 /// `DIR/datasets/FOLDER/SIZE/{train,test}/*.pt` in name order (`docs/original/grid2d.md`
-/// §3.3), where DIR is what `scripts/fetch-original.sh` prints and FOLDER is
+/// §1.2), where DIR is what `scripts/fetch-original.sh` prints and FOLDER is
 /// `random_walk2d` or `maze2d`.
 pub fn original(dir: &Path, folder: &str, size: usize) -> Result<Splits> {
     let list = |split: Split| -> Result<Vec<Problem>> {

@@ -175,7 +175,7 @@ impl Domain for RandomWalk2D {
             parameters: vec![ParameterSpace::Simplex { count: 1, dim: 4 }],
             features: grid_features(self.size),
             objective_range: [-1.0, -1.0 / (4 * self.size * self.size) as f64],
-            // The paper ran the as-coded absorbing walk (`docs/original/grid2d.md` §5.1).
+            // The paper ran the as-coded absorbing walk (`docs/original/grid2d.md` §2.1).
             defaults: None,
             references: match self.rule {
                 IllegalMove::Absorb => paper::random_walk(self.size),
@@ -389,7 +389,7 @@ mod tests {
     fn zero_heuristic_on_generated_mazes_matches_the_reference_level() {
         // Shipped data: h ≡ 0 gives −0.5405 (5) and −0.5533 (11). Its splits hold only
         // 115–178 distinct (start, goal) pairs (the forked-RNG artifact of
-        // `docs/original/grid2d.md` §3.2),
+        // `docs/original/grid2d.md` §1.1),
         // so its means carry a sampling error of a few hundredths; ours are drawn
         // independently (generated means: −0.56 and −0.52 on train).
         for (size, reference) in [(5, -0.5405), (11, -0.5533)] {
@@ -422,7 +422,7 @@ mod tests {
     #[test]
     fn pooled_mazes_repeat_their_pairs_within_and_across_splits() {
         // The shipped splits of 1000 hold 115–178 distinct pairs, most in both splits
-        // (`docs/original/grid2d.md` §3.2); drawn independently, a size-11 split has nearly 1000.
+        // (`docs/original/grid2d.md` §1.1); drawn independently, a size-11 split has nearly 1000.
         let pooled = maze("Maze2D[11, pool=16]");
         let (train, test) = (pairs(&pooled.lists.train), pairs(&pooled.lists.test));
         assert!((100..=200).contains(&train.len()), "{}", train.len());

@@ -1,5 +1,5 @@
 //! Instance generators: sparse random obstacles (RandomWalk2D) and Wilson's perfect
-//! mazes (Maze2D), as `docs/original/grid2d.md` §3 describes them.
+//! mazes (Maze2D), as `docs/original/grid2d.md` §1 describes them.
 
 use opof_sdk::rand::Rng;
 
@@ -54,7 +54,7 @@ pub fn maze<R: Rng>(size: usize, rng: &mut R) -> Grid {
 /// [`maze`] with the mazes drawn from `mazes` and the start/goal candidates from
 /// `points`: the original dataset script's worker process, whose maze library was
 /// reseeded at fork while its start/goal generator was not (`docs/original/grid2d.md`
-/// §3.2), so every worker
+/// §1.1), so every worker
 /// replays one candidate stream, passed here as the same `points` seed.
 pub fn maze_with_points<R: Rng, P: Rng>(size: usize, mazes: &mut R, points: &mut P) -> Grid {
     loop {

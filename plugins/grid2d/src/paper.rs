@@ -1,5 +1,5 @@
 //! The OPOF paper's results on the grid world (Lee et al. 2023, Table 2;
-//! `docs/original/grid2d.md` §11.1), with the budgets they were trained on.
+//! `docs/original/grid2d.md` §4), with the budgets they were trained on.
 
 use opof_sdk::Reference;
 

@@ -1,5 +1,5 @@
 //! A reader of the original package's instance files: Python pickles of
-//! `(board, start, goal)`, the board a NumPy array (`docs/original/grid2d.md` §3.3).
+//! `(board, start, goal)`, the board a NumPy array (`docs/original/grid2d.md` §1.2).
 //!
 //! It is not an unpickler. It runs the few pickle opcodes those files use on a stack
 //! of plain values and admits exactly three globals, the ones NumPy's array

@@ -1,5 +1,5 @@
 //! The RandomWalk2D planner: a walk with fixed direction probabilities
-//! (`docs/original/grid2d.md` §5).
+//! (`docs/original/grid2d.md` §2).
 
 use opof_sdk::{
     bail,

@@ -1,7 +1,7 @@
 //! The original package's own instances (`RandomWalk2D[size, original=DIR]`,
-//! `Maze2D[size, original=DIR]`, `docs/original/grid2d.md` §3.3): the counts per split,
+//! `Maze2D[size, original=DIR]`, `docs/original/grid2d.md` §1.2): the counts per split,
 //! the first instances cell by cell, and the objectives of fixed parameters on the
-//! 1000 test instances against the reference values of §11.2.
+//! 1000 test instances against the reference values of §5.
 //!
 //! Needs the original package's files, which the project does not ship:
 //! `OPOF_GRID2D_ORIGINAL=$(plugins/grid2d/scripts/fetch-original.sh) cargo test -p
@@ -104,7 +104,7 @@ fn heuristic(size: usize, value: impl Fn(usize, usize) -> usize) -> Parameters {
 #[test]
 #[ignore = "needs the original package's files (OPOF_GRID2D_ORIGINAL)"]
 fn fixed_heuristics_score_the_reference_values_exactly() {
-    // (size, h ≡ 0, h = Manhattan distance to the goal), §11.2.
+    // (size, h ≡ 0, h = Manhattan distance to the goal), `docs/original/grid2d.md` §5.
     let table = [
         (5, -0.5405, -0.3984),
         (11, -0.5533, -0.3597),
@@ -128,8 +128,8 @@ fn fixed_heuristics_score_the_reference_values_exactly() {
 #[test]
 #[ignore = "needs the original package's files (OPOF_GRID2D_ORIGINAL)"]
 fn uniform_walks_score_the_reference_expectations() {
-    // Expectations over random walks (§11.2): 8 walks per instance put the sampling
-    // error near 0.003.
+    // Expectations over random walks (`docs/original/grid2d.md` §5): 8 walks per
+    // instance put the sampling error near 0.003.
     for (size, expected) in [(5, -0.8931), (11, -0.9403), (21, -0.9607)] {
         let walk: RandomWalk2D = create(&spec("RandomWalk2D", size));
         let uniform = Parameters(vec![Tensor::new(vec![1, 4], vec![0.25; 4]).unwrap()]);

@@ -1,4 +1,4 @@
-//! The particle belief (`docs/original/pomdp.md` §2.3): a fixed number of equally weighted
+//! The particle belief (`docs/original/pomdp.md` §2.2): a fixed number of equally weighted
 //! particles, updated by sampling each live particle's successor, weighting it by the
 //! observation's likelihood and resampling multinomially, on every update.
 
@@ -103,12 +103,12 @@ where
     /// particles are dropped, each live one steps to a successor scored by the
     /// observation, and the belief is resampled from the successors by their softmax
     /// weights, even when all are equal (as the original, whose beliefs thin out in the
-    /// dark; `docs/original/pomdp.md` §2.3).
+    /// dark; `docs/original/pomdp.md` §2.2).
     ///
     /// When no successor can explain the observation (every log-likelihood is −∞) the
     /// original's softmax is NaN and its resampler returns the first successor every time;
     /// this port does the same, so the belief collapses onto that successor (the faithful
-    /// reading, `docs/original/pomdp.md` §2.3). A belief with no live particle is left as
+    /// reading, `docs/original/pomdp.md` §2.2). A belief with no live particle is left as
     /// it is.
     pub fn update(
         &mut self,

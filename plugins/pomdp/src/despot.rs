@@ -214,7 +214,7 @@ impl<M: Model> Search<'_, M> {
         (value, action)
     }
 
-    /// A V-node with its bounds initialized (`docs/original/pomdp.md` §6.3).
+    /// A V-node with its bounds initialized (`docs/original/pomdp.md` §6.2).
     fn new_vnode(
         &mut self,
         particles: Vec<Particle<M::State>>,

@@ -85,7 +85,7 @@ impl<T: PomdpTask> Instance<T> {
     }
 
     /// An instance from its problem; every state decodes live (`docs/original/pomdp.md`
-    /// §2.4).
+    /// §2.3).
     pub fn from_problem(problem: &Problem) -> Result<Self> {
         let name = T::NAME;
         let (payload, width) = (&problem.payload, T::PARTICLE_FLOATS);
@@ -183,7 +183,7 @@ mod tests {
         assert_eq!(back.state.position, instance.state.position);
         assert!(
             !back.state.terminal,
-            "flags are not encoded (docs/original/pomdp.md §2.4)"
+            "flags are not encoded (docs/original/pomdp.md §2.3)"
         );
         assert_eq!(back.belief.particles().len(), 200);
         for (b, p) in back

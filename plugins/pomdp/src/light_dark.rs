@@ -61,7 +61,7 @@ impl State {
         [self.step as f32, self.position[0], self.position[1]]
     }
 
-    /// A state from `[step, x, y]`: always live (`docs/original/pomdp.md` §2.4, the
+    /// A state from `[step, x, y]`: always live (`docs/original/pomdp.md` §2.3, the
     /// lost-flags quirk).
     pub fn decode(encoded: [f32; 3]) -> State {
         State {
@@ -85,7 +85,7 @@ pub enum Action {
 /// An observation: the noisy position in the light, `None` in the dark.
 pub type Observation = Option<[f32; 2]>;
 
-/// The cell an observation branches to in DESPOT (`docs/original/pomdp.md` §3.7); the dark
+/// The cell an observation branches to in DESPOT (`docs/original/pomdp.md` §3.3); the dark
 /// has its own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum ObservationCell {
@@ -96,7 +96,7 @@ pub enum ObservationCell {
 }
 
 impl LightDark {
-    /// Draws task parameters (`docs/original/pomdp.md` §3.2): start mean, goal and light
+    /// Draws task parameters (`docs/original/pomdp.md` §3.1): start mean, goal and light
     /// uniform in `[−4, 4]`, redrawn until the start is 4 from the goal and both are 4 from
     /// the light horizontally. Returns them with the number of draws it took.
     pub fn random(rng: &mut SmallRng) -> (LightDark, u32) {
@@ -131,7 +131,7 @@ impl LightDark {
         distance(position, self.goal)
     }
 
-    /// `log p(observation | state)` (`docs/original/pomdp.md` §3.6).
+    /// `log p(observation | state)` (`docs/original/pomdp.md` §3.2).
     pub fn log_likelihood(&self, observation: &Observation, state: &State) -> f32 {
         match (self.in_light(state.position), observation) {
             (true, Some([x, y])) => {
@@ -154,7 +154,7 @@ impl LightDark {
         ])
     }
 
-    /// DESPOT's branch of an observation (`docs/original/pomdp.md` §3.7).
+    /// DESPOT's branch of an observation (`docs/original/pomdp.md` §3.3).
     pub fn cell(observation: &Observation) -> ObservationCell {
         match observation {
             None => ObservationCell::Dark,
@@ -164,7 +164,7 @@ impl LightDark {
         }
     }
 
-    /// The upper bound of a particle's value (`docs/original/pomdp.md` §3.8), with the
+    /// The upper bound of a particle's value (`docs/original/pomdp.md` §3.4), with the
     /// original's `(1 − n)` denominator kept (a looser, still valid bound).
     pub fn upper_bound(&self, state: &State) -> f64 {
         if state.terminal {
@@ -333,7 +333,7 @@ mod tests {
 
     #[test]
     fn the_upper_bound_keeps_the_original_formula() {
-        // Spec §3.8: at distance 3.0 from the goal, n = 5.
+        // `docs/original/pomdp.md` §3.4: at distance 3.0 from the goal, n = 5.
         let bound = task().upper_bound(&at(0.0, 0.0));
         assert!((bound - 92.238757).abs() < 1e-5, "{bound}");
         assert_eq!(task().upper_bound(&at(3.4, 0.0)), 100.0);

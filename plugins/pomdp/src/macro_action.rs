@@ -92,7 +92,7 @@ impl Curve {
     }
 
     /// Cuts the curve, scaled by `scale`, into at most `n` successive chords of length just
-    /// under 1 (`docs/original/pomdp.md` §5.3); a chord that would end at or after `t = 1`
+    /// under 1 (`docs/original/pomdp.md` §5.1); a chord that would end at or after `t = 1`
     /// is dropped.
     pub fn discretize(&self, scale: f32, n: usize) -> Vec<[f32; 2]> {
         let curve = self.scaled(scale);
@@ -233,7 +233,7 @@ impl Curve {
         n as f32 * shortest_chord > scale * arc
     }
 
-    /// The curve cut into exactly `n` chords (`docs/original/pomdp.md` §5.4), and the
+    /// The curve cut into exactly `n` chords (`docs/original/pomdp.md` §5.2), and the
     /// stretch factor used. The bisection visits the original's scales; a scale whose curve
     /// is provably too short for `n` chords is decided without walking it.
     pub fn stretch(&self, n: usize) -> (Vec<[f32; 2]>, f32) {
@@ -266,7 +266,7 @@ impl Curve {
         (chords, hi)
     }
 
-    /// The `n` headings of the curve's macro-action (`docs/original/pomdp.md` §5.5).
+    /// The `n` headings of the curve's macro-action (`docs/original/pomdp.md` §5.3).
     pub fn headings(&self, n: usize) -> Vec<f32> {
         self.stretch(n).0.iter().map(|[x, y]| y.atan2(*x)).collect()
     }
@@ -307,8 +307,8 @@ mod tests {
         Curve::from_row(&row.map(|v| v / norm)).unwrap()
     }
 
-    /// The original's macro-actions for reference rows (`docs/original/pomdp.md` §5.3
-    /// to §5.5): (row, n, final σ, headings), to 1e-3 rad.
+    /// The original's macro-actions for reference rows (`docs/original/pomdp.md` §5.1
+    /// to §5.3): (row, n, final σ, headings), to 1e-3 rad.
     #[test]
     fn reference_vectors() {
         let s3 = 1.0 / 3f32.sqrt();
@@ -371,7 +371,7 @@ mod tests {
         }
     }
 
-    /// The original's walk, one step at a time (`docs/original/pomdp.md` §5.3).
+    /// The original's walk, one step at a time (`docs/original/pomdp.md` §5.1).
     fn discretize_step_by_step(curve: &Curve, scale: f32, n: usize) -> Vec<[f32; 2]> {
         let curve = curve.scaled(scale);
         let mut t = 0.0f32;

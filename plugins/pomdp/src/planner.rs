@@ -58,7 +58,7 @@ impl<T: PomdpTask> Model for MacroModel<'_, T> {
 }
 
 /// Plans on a belief with the macro-actions of `parameters` (48 floats). The belief is
-/// bootstrapped first (every decoded particle is live; `docs/original/pomdp.md` §2.4), then
+/// bootstrapped first (every decoded particle is live; `docs/original/pomdp.md` §2.3), then
 /// the scenarios are drawn from it.
 pub fn solve<T: PomdpTask>(
     task: &T,

@@ -30,7 +30,7 @@ pub const BOT_START: [f32; 2] = [300.0, 299.0];
 pub const PUCK_START: [f32; 2] = [450.0, 299.0];
 /// The standard deviation of the start around the nominal one, per coordinate.
 pub const START_NOISE: f32 = 4.0;
-/// Dynamics (`docs/original/pomdp.md` §4.5).
+/// Dynamics (`docs/original/pomdp.md` §4.2).
 pub const DELTA: f32 = 2.0;
 pub const BOT_SPEED: f32 = 50.0;
 pub const BOT_SPEED_NOISE: f32 = 2.5;
@@ -38,7 +38,7 @@ pub const HEADING_NOISE: f32 = 0.05;
 pub const ROLL_CONSTANT: f32 = 0.01;
 pub const ROLL_CONSTANT_NOISE: f32 = 0.003;
 pub const ROLL_DISPLACEMENT_NOISE: f32 = 0.03;
-/// Observations (`docs/original/pomdp.md` §4.7).
+/// Observations (`docs/original/pomdp.md` §4.3).
 pub const BOT_OBSERVATION_NOISE: f32 = 3.0;
 pub const PUCK_OBSERVATION_NOISE: f32 = 5.0;
 pub const PUCK_FLICKER: f32 = 0.1;
@@ -83,7 +83,7 @@ impl State {
         ]
     }
 
-    /// A state from its encoding: always live (`docs/original/pomdp.md` §2.4).
+    /// A state from its encoding: always live (`docs/original/pomdp.md` §2.3).
     pub fn decode(e: [f32; 5]) -> State {
         State {
             step: decode_step(e[0]),
@@ -104,7 +104,7 @@ pub struct Observation {
     pub puck: Option<[f32; 2]>,
 }
 
-/// DESPOT's branch of an observation (`docs/original/pomdp.md` §4.8): unit cells, a hidden
+/// DESPOT's branch of an observation (`docs/original/pomdp.md` §4.4): unit cells, a hidden
 /// puck its own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub struct ObservationCell {
@@ -130,7 +130,7 @@ fn truncated(rng: &mut SmallRng, mean: f32, sd: f32, keep: impl Fn(f32) -> bool)
 }
 
 /// The first ratio `r ∈ [0, 1]` at which the segment `a + rΔ` comes within `CONTACT` of
-/// `puck` (`docs/original/pomdp.md` §4.5's root rule), if any.
+/// `puck` (`docs/original/pomdp.md` §4.2's root rule), if any.
 pub fn contact(a: [f32; 2], delta: [f32; 2], puck: [f32; 2]) -> Option<f32> {
     let rel = [a[0] - puck[0], a[1] - puck[1]];
     let qa = delta[0] * delta[0] + delta[1] * delta[1];
@@ -167,7 +167,7 @@ fn wrap(angle: f32) -> f32 {
 }
 
 impl PuckPush {
-    /// Draws the goal in the white area on the right (`docs/original/pomdp.md` §4.2).
+    /// Draws the goal in the white area on the right (`docs/original/pomdp.md` §4.1).
     pub fn random(rng: &mut SmallRng) -> PuckPush {
         PuckPush {
             goal: [rng.gen_range(980.0..=1167.0), rng.gen_range(125.0..=475.0)],
@@ -186,7 +186,7 @@ impl PuckPush {
         })
     }
 
-    /// `log p(observation | state)` (`docs/original/pomdp.md` §4.7), without the original's
+    /// `log p(observation | state)` (`docs/original/pomdp.md` §4.3), without the original's
     /// missing `ln 0.9` for a visible puck that did not flicker (kept, as the original has
     /// it).
     pub fn log_likelihood(&self, observation: &Observation, state: &State) -> f32 {
@@ -231,7 +231,7 @@ impl PuckPush {
         }
     }
 
-    /// The upper bound of a particle's value (`docs/original/pomdp.md` §4.9), the `(1 − n)`
+    /// The upper bound of a particle's value (`docs/original/pomdp.md` §4.5), the `(1 − n)`
     /// quirk kept.
     pub fn upper_bound(&self, state: &State) -> f64 {
         if state.terminal {
@@ -242,7 +242,7 @@ impl PuckPush {
         optimistic_value(n, STEP_REWARD, GOAL_REWARD)
     }
 
-    /// The move of `docs/original/pomdp.md` §4.5 with given noise: heading `θ + η`, speed
+    /// The move of `docs/original/pomdp.md` §4.2 with given noise: heading `θ + η`, speed
     /// `v`, roll constant `k` and roll displacement `δ`. Returns the new robot and puck
     /// centres.
     pub fn push(

@@ -1,4 +1,4 @@
-//! SVG pictures of a decision point (`docs/original/pomdp.md` §11, drawn as vector graphics
+//! SVG pictures of a decision point (`docs/original/pomdp.md` §10, drawn as vector graphics
 //! instead of BGR frames): the world, a sample of the belief, the true state and, with
 //! parameters, the macro-actions drawn from the robot.
 

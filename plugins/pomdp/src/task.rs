@@ -45,7 +45,7 @@ pub trait Task {
     fn sample_prior(&self, rng: &mut SmallRng) -> Self::State;
 }
 
-/// What executing a macro-action did (`docs/original/pomdp.md` §2.2).
+/// What executing a macro-action did (`docs/original/pomdp.md` §2.1).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Executed<S, O> {
     /// The state after each executed primitive step; the last is the final state.
@@ -153,7 +153,7 @@ pub fn log_normal(v: f32, mean: f32, sd: f32) -> f32 {
 }
 
 /// The tasks' upper-bound heuristic for a live particle that needs at least `steps` more
-/// primitive steps to succeed (`docs/original/pomdp.md` §3.8, §4.9), with the original's
+/// primitive steps to succeed (`docs/original/pomdp.md` §3.4, §4.5), with the original's
 /// `(1 − n)` denominator kept (a looser, still valid bound).
 pub fn optimistic_value(steps: f64, step_reward: f64, goal_reward: f64) -> f64 {
     if steps <= 1.0 {

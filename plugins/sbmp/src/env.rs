@@ -1,4 +1,4 @@
-//! The three environments (`docs/original/sbmp.md` §3): their obstacles, randomization,
+//! The three environments (`docs/original/sbmp.md` §4): their obstacles, randomization,
 //! inverse-kinematics targets and scene features.
 
 use std::f64::consts::PI;
@@ -198,7 +198,7 @@ fn cylinder(object: &'static str, at: &Isometry3<f64>, radius: f64, height: f64)
 }
 
 /// The convex hull of two z cylinders (32-gons), as the original's single-object OBJ
-/// collides (`docs/original/sbmp.md` §3.3).
+/// collides (`docs/original/sbmp.md` §4.3).
 fn bar_pair(object: &'static str, at: &Isometry3<f64>, bars: [[f64; 2]; 2]) -> Obstacle {
     let mut points = Vec::with_capacity(128);
     for [x, y] in bars {
@@ -302,7 +302,7 @@ impl Env {
         })
     }
 
-    /// A random scene (`rand_scene`, `docs/original/sbmp.md` §3).
+    /// A random scene (`rand_scene`, `docs/original/sbmp.md` §4).
     pub fn random_scene<R: Rng + ?Sized>(self, rng: &mut R, geometry: Profile) -> Layout {
         let objects = match self {
             Env::Cage => {
@@ -348,7 +348,7 @@ impl Env {
     }
 
     /// One inverse-kinematics target per end effector (`rand_target`,
-    /// `docs/original/sbmp.md` §3).
+    /// `docs/original/sbmp.md` §4).
     pub fn targets<R: Rng + ?Sized>(self, scene: &Layout, rng: &mut R) -> Vec<Isometry3<f64>> {
         match self {
             Env::Cage => {
@@ -378,7 +378,7 @@ impl Env {
         }
     }
 
-    /// The scene features (`docs/original/sbmp.md` §3; Table's are the bar groups' z,
+    /// The scene features (`docs/original/sbmp.md` §4; Table's are the bar groups' z,
     /// always 0, as the original's: their y offsets were meant).
     pub fn scene_features(self, scene: &Layout) -> Vec<f32> {
         match self {

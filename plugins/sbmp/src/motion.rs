@@ -1,4 +1,4 @@
-//! Motion validation at the state-validity resolution (`docs/original/sbmp.md` §7.4): a
+//! Motion validation at the state-validity resolution (`docs/original/sbmp.md` §7.1): a
 //! straight motion is valid if its states every 1% of each joint's extent are.
 
 use crate::{collision::Validity, space::Space};
@@ -32,7 +32,7 @@ pub fn check_motion(space: &Space, checker: &mut dyn Validity, a: &[f64], b: &[f
 }
 
 /// Checks the motion `a → b` in order from `a`; on failure returns the fraction of the last
-/// valid point and that state (`docs/original/sbmp.md` §7.4, OMPL's checkMotion with last
+/// valid point and that state (`docs/original/sbmp.md` §7.1, OMPL's checkMotion with last
 /// valid).
 pub fn check_motion_last_valid(
     space: &Space,

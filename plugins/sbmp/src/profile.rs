@@ -1,4 +1,4 @@
-//! The two releases of the original the domain can follow (`docs/original/sbmp.md` §0),
+//! The two releases of the original the domain can follow (`docs/original/sbmp.md` §1),
 //! their budgets, and the paper's figures for the release it measured them with.
 
 use opof_sdk::Reference;
@@ -15,7 +15,7 @@ pub enum PlannerKind {
     Lbkpiece1,
 }
 
-/// Which release of the original the domain follows (`docs/original/sbmp.md` §0): its
+/// Which release of the original the domain follows (`docs/original/sbmp.md` §1): its
 /// parameters and budgets, and its geometry (only Bookshelf's differs: v0.3.0 lowers
 /// the shelves by 0.175 m from the paper's z 0.70 / 1.00 / 1.30 / 1.60).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -49,7 +49,7 @@ pub fn iterations(env: Env, planner: PlannerKind) -> u64 {
 }
 
 /// The OPOF paper's Table 2 for the paper profile under its time budgets
-/// (`docs/original/sbmp.md` §13): (env, planner, GC objective, GC hours, SMAC objective,
+/// (`docs/original/sbmp.md` §11): (env, planner, GC objective, GC hours, SMAC objective,
 /// SMAC hours), 100K calls on 16 workers.
 const PAPER_TABLE: [(Env, PlannerKind, f64, f64, f64, f64); 6] = [
     (Env::Cage, PlannerKind::RrtConnect, -0.473, 1.1, -0.604, 3.0),

@@ -1,5 +1,5 @@
 //! The configuration space of a planning group with OMPL 1.5.2 semantics
-//! (`docs/original/sbmp.md` §2.4, §7, §7.4): one SO(2) component per revolute joint
+//! (`docs/original/sbmp.md` §3.2, §7, §7.1): one SO(2) component per revolute joint
 //! (limits are left to the validity checker), one bounded interval per prismatic joint, an
 //! L1 metric with wrap-around, per-component samplers driven with importance 1/d, and the
 //! per-joint motion resolution of 1% of each component's extent.

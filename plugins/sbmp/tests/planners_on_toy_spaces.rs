@@ -1,5 +1,5 @@
 //! The planners on a toy space: SO(2) × SO(2) with a box obstacle in joint space
-//! (`docs/original/sbmp.md` §14.5). Every returned path must be a valid motion from start
+//! (`docs/original/sbmp.md` §12). Every returned path must be a valid motion from start
 //! to goal.
 
 use opof_sbmp::{

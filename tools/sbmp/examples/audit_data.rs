@@ -1,5 +1,5 @@
 //! Audits a folder of the original's problems with a collision model
-//! (`docs/original/sbmp.md` §5.3): how many starts, goals, basis waypoints and motions it
+//! (`docs/original/sbmp.md` §6.1): how many starts, goals, basis waypoints and motions it
 //! rejects, which pairs collide, and the smallest clearance.
 //!
 //! ```text

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""OMPL as a reference oracle for our planners (docs/original/sbmp.md §14.5), on our
+"""OMPL as a reference oracle for our planners (docs/original/sbmp.md §12), on our
 own problems.
 
 Draws the generator's candidate problems (scene, start, IK goal; before the LBKPIECE1

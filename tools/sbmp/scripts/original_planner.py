@@ -87,7 +87,7 @@ def main():
         return lib.oracle_valid(vector(*x), dim) == 1
 
     # The experience library: the first 50 basis files, sorted by name
-    # (docs/original/sbmp.md §8.3).
+    # (docs/original/sbmp.md §8.2).
     bases = [yaml.safe_load(open(p)) for p in
              sorted(glob.glob(str(root / "datasets" / args.env / "basis*.yaml")))[:50]]
     budget = BUDGET[args.planner][args.env]

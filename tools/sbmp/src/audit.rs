@@ -1,4 +1,4 @@
-//! What a collision model says of a dataset's problems (`docs/original/sbmp.md` §5.3): the
+//! What a collision model says of a dataset's problems (`docs/original/sbmp.md` §6.1): the
 //! original accepted every start, goal and basis waypoint as valid and every consecutive
 //! pair of waypoints as a valid motion, so a faithful model must too, and the smallest
 //! clearance over those states shows the original's effective margin.
@@ -24,7 +24,7 @@ pub struct Audit {
     /// Motions between consecutive basis waypoints looked at.
     pub motions: usize,
     /// Those motions the model rejects at the validity resolution (`docs/original/sbmp.md`
-    /// §7.4).
+    /// §7.1).
     pub invalid_motions: usize,
     /// The smallest distance of the robot's moving links to the scene over all starts
     /// and goals (metres).

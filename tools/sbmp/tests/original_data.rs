@@ -1,10 +1,10 @@
 //! The original's own problems against our collision model with the original's robots
-//! (`docs/original/sbmp.md` §5.3): every start and goal of the package's 3 × 1000 problems
+//! (`docs/original/sbmp.md` §6.1): every start and goal of the package's 3 × 1000 problems
 //! must be valid, and the waypoints and motions of their bases (the first 200 problems'
 //! here, all of them with `examples/audit_data.rs`), and the smallest clearance shows the
 //! original's effective margin (a few millimetres, not Bullet's 2 cm). With the package's
 //! robot and Bullet's contact rule our generator finds no goal where the original's found
-//! none (`docs/original/sbmp.md` §3.4's truncated distribution).
+//! none (`docs/original/sbmp.md` §4.4's truncated distribution).
 //!
 //! Needs the original package's files, which the project does not ship:
 //! `OPOF_SBMP_ORIGINAL=$(plugins/sbmp/scripts/fetch-original.sh) cargo test -p

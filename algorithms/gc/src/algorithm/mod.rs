@@ -11,7 +11,7 @@
 //! distributions centred on the domain's default parameters ([`Head::centred_on`],
 //! [`FcResNet::start_at`]).
 //!
-//! The original's bugs (`docs/original/algorithms.md` §3.11) are fixed: a step whose
+//! The original's bugs (`docs/original/algorithms.md` §3.8) are fixed: a step whose
 //! gradient is not finite is
 //! skipped (1); the temperature is not updated from a non-finite entropy (2); an
 //! optional hard clamp bounds `log_alpha` (3); `min_buffer > max_buffer` is refused

@@ -1,5 +1,5 @@
 //! One training step of GC: the critic, the generator and the temperatures
-//! (`docs/original/algorithms.md` §3.5 to §3.7), on a batch from the replay buffer.
+//! (`docs/original/algorithms.md` §3.3 to §3.5), on a batch from the replay buffer.
 
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
@@ -44,7 +44,7 @@ impl Gc {
         let y = (rows.select(1, (features_len + self.param_len) as i64) - y_mean) / y_scale;
 
         // Critics: maximum likelihood of the objectives (`docs/original/algorithms.md`
-        // §3.5), each on the same batch.
+        // §3.3), each on the same batch.
         let mut ll_sum = 0.0;
         for critic in &mut self.critics {
             let (loc, scale) = Gc::criticise(&critic.net, &features, items, &params);
@@ -66,7 +66,7 @@ impl Gc {
         self.last.critic_ll = ll_sum / self.critics.len() as f64;
 
         // Generator: the critics' lowest predicted mean plus the entropy bonus
-        // (`docs/original/algorithms.md` §3.6, with one critic the original's). The
+        // (`docs/original/algorithms.md` §3.4, with one critic the original's). The
         // critics' weights are constants here: no gradient is computed for them.
         let (values, entropy) = self.sample(&features, items, Draw::Sample);
         let proposed = Gc::flatten(&values, batch);
@@ -99,8 +99,8 @@ impl Gc {
             average.average_towards(&self.generator.params, self.config.average);
         }
 
-        // Temperatures (`docs/original/algorithms.md` §3.7), skipped when the entropy is
-        // not finite (a quirk of the original, fixed: §3.11 there).
+        // Temperatures (`docs/original/algorithms.md` §3.5), skipped when the entropy is
+        // not finite (a quirk of the original, fixed: §3.8 there).
         let entropy = entropy.detach();
         self.last.entropy = entropy.mean(Kind::Float).double_value(&[]);
         temperature_step(
@@ -144,7 +144,7 @@ pub(super) fn temperature_step(
 }
 
 /// Takes an Adam step of `net` on the gradients of `loss`, clipped; skips it (and
-/// counts it) when the gradient is not finite (`docs/original/algorithms.md` §3.11,
+/// counts it) when the gradient is not finite (`docs/original/algorithms.md` §3.8,
 /// fixed). The gradients are computed for `net`'s parameters alone and handed to the
 /// optimizer, never accumulated into the parameters' `.grad`, so no step zeroes them.
 fn step_net(net: &mut Net, adam: &mut Adam, loss: Tensor, skipped: &mut u64) {

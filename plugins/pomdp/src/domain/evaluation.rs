@@ -1,5 +1,5 @@
 //! The paper's evaluation: closed-loop episodes, the generator asked at every step,
-//! their mean undiscounted return (`docs/original/pomdp.md` §10).
+//! their mean undiscounted return (`docs/original/pomdp.md` §9).
 
 use opof_sdk::{
     bail,
@@ -133,7 +133,7 @@ impl<T: PomdpTask> Episode<T> {
     }
 }
 
-/// The metrics of `docs/original/pomdp.md` §10 over finished episodes; `objective` = mean
+/// The metrics of `docs/original/pomdp.md` §9 over finished episodes; `objective` = mean
 /// `reward`.
 fn summarize<T: PomdpTask>(episodes: &[Episode<T>]) -> Evaluated {
     let n = episodes.len().max(1) as f64;

@@ -2,9 +2,9 @@
 //! Each planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
 //! learned `Sphere(8, 6)` parameter (plus stop in LightDark); the objective is DESPOT's
 //! root lower bound. Training problems follow episodes: each worker's set steps its episode
-//! with the macro-action its planner chose (`docs/original/pomdp.md` §9). Evaluation runs
+//! with the macro-action its planner chose (`docs/original/pomdp.md` §8). Evaluation runs
 //! closed-loop episodes and reports their mean undiscounted return
-//! (`docs/original/pomdp.md` §10), the paper's measure.
+//! (`docs/original/pomdp.md` §9), the paper's measure.
 
 use std::time::Duration;
 
@@ -33,7 +33,7 @@ pub const PLANNING_TIME: Duration = Duration::from_millis(100);
 /// The seed of the evaluation episodes, the same for every run.
 const TEST_SEED: u64 = 0x7e57;
 
-/// Episodes of an evaluation (`docs/original/pomdp.md` §10).
+/// Episodes of an evaluation (`docs/original/pomdp.md` §9).
 pub const EPISODES: usize = 50;
 
 /// The two tasks.
@@ -213,7 +213,7 @@ impl Domain for PomdpMacro {
         }))
     }
 
-    /// Closed-loop episodes (`docs/original/pomdp.md` §10): the generator is called at
+    /// Closed-loop episodes (`docs/original/pomdp.md` §9): the generator is called at
     /// every macro step of every running episode (batched), DESPOT plans with its
     /// macro-actions and the chosen one is executed. All the episodes run to their end, so
     /// unlike the original (the first 50 of more to finish) short episodes are not

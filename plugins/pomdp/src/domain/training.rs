@@ -1,5 +1,5 @@
 //! Training problems that follow episodes: each worker's set steps its episode with the
-//! macro-action its planner chose (`docs/original/pomdp.md` §9).
+//! macro-action its planner chose (`docs/original/pomdp.md` §8).
 
 use std::marker::PhantomData;
 
@@ -11,7 +11,7 @@ use opof_sdk::{
 use super::{evaluation::chosen_macro, Settings};
 use crate::{episode::Instance, task::PomdpTask};
 
-/// The progressive problem set (`docs/original/pomdp.md` §9): a fresh episode, then the
+/// The progressive problem set (`docs/original/pomdp.md` §8): a fresh episode, then the
 /// same episode stepped with each planner call's chosen macro-action until it ends.
 pub(super) struct Episodes<T: PomdpTask> {
     rng: SmallRng,

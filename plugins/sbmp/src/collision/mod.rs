@@ -1,4 +1,4 @@
-//! State validity (`docs/original/sbmp.md` §5): joint limits, then robot–environment and
+//! State validity (`docs/original/sbmp.md` §6): joint limits, then robot–environment and
 //! robot self collisions with parry3d.
 //!
 //! Only pairs whose answer can change are tested: robot links that never move are not

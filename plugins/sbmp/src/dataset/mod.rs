@@ -1,7 +1,7 @@
 //! Problem instances: generated the way the original made its datasets
-//! (`docs/original/sbmp.md` §3.4), one instance per (data seed, split, index) so that any
+//! (`docs/original/sbmp.md` §4.4), one instance per (data seed, split, index) so that any
 //! instance can be made on its own, or read from a folder of the original's YAML files
-//! (`docs/original/sbmp.md` §4).
+//! (`docs/original/sbmp.md` §5).
 
 use serde::{Deserialize, Serialize};
 
@@ -29,7 +29,7 @@ pub struct Solved {
     pub rejected: Rejected,
 }
 
-/// Candidate problems rejected while making one (`docs/original/sbmp.md` §3.4's rejection
+/// Candidate problems rejected while making one (`docs/original/sbmp.md` §4.4's rejection
 /// scheme).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Rejected {

@@ -1,4 +1,4 @@
-//! The original's own problems: a folder of its YAML files (`docs/original/sbmp.md` §4).
+//! The original's own problems: a folder of its YAML files (`docs/original/sbmp.md` §5).
 
 use std::path::{Path, PathBuf};
 

@@ -1,6 +1,6 @@
 //! The world problems are made in and planned in: the environment, its robot, the
 //! collision tables and the configuration space; and the making of a problem
-//! (`docs/original/sbmp.md` §3.4).
+//! (`docs/original/sbmp.md` §4.4).
 
 use std::sync::Arc;
 
@@ -52,7 +52,7 @@ pub enum Basis {
     Interpolated,
 }
 
-/// Start draws per scene, IK attempts per start (`docs/original/sbmp.md` §3.4).
+/// Start draws per scene, IK attempts per start (`docs/original/sbmp.md` §4.4).
 const START_DRAWS: usize = 100;
 const IK_ATTEMPTS: usize = 100;
 

@@ -1,6 +1,6 @@
 //! One planner call: the learned settings decoded (`docs/original/sbmp.md` §9), the
 //! planner run from the problem's start to its goal in its scene, and the result scored
-//! (`docs/original/sbmp.md` §11).
+//! (`docs/original/sbmp.md` §10).
 
 use std::sync::Arc;
 

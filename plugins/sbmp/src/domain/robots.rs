@@ -14,7 +14,7 @@ use crate::{
 };
 
 /// The robot of `SBMPHyp[env, ..., original=DIR]`: the original package's own description
-/// of the environment's robot, set up as ours (`docs/original/sbmp.md` §2.2). `original`
+/// of the environment's robot, set up as ours (`docs/original/sbmp.md` §3.1). `original`
 /// replaces `data`, `robot` and the arguments that describe a robot file; the package's
 /// Bookshelf data was made with the package's shelf (`profile=package`).
 pub(super) fn original_robot(

@@ -1,5 +1,5 @@
 //! The experience ("path basis") sampler of SBMPHyp's RRTConnect (`docs/original/sbmp.md`
-//! §8.3): pick a stored path by the learned weights, a waypoint uniformly, and a Gaussian
+//! §8.2): pick a stored path by the learned weights, a waypoint uniformly, and a Gaussian
 //! sample around it (σ passed to the compound sampler, i.e. σ/d per joint by default).
 
 use std::sync::Arc;

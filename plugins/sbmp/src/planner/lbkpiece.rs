@@ -1,4 +1,4 @@
-//! LBKPIECE1 (`docs/original/sbmp.md` §8.4, §8.5): lazy bi-directional KPIECE on a 2-D grid
+//! LBKPIECE1 (`docs/original/sbmp.md` §8.3, §8.4): lazy bi-directional KPIECE on a 2-D grid
 //! of a linear projection. Each tree keeps its motions in grid cells scored by importance;
 //! new motions are checked only when the two trees meet in a cell.
 
@@ -220,7 +220,7 @@ struct Projection {
 }
 
 impl Projection {
-    /// Cell sizes from 100 uniform samples (`docs/original/sbmp.md` §8.5): the projected
+    /// Cell sizes from 100 uniform samples (`docs/original/sbmp.md` §8.4): the projected
     /// range widened by 5% each side, over 20.
     fn infer<R: Rng + ?Sized>(space: &Space, rows: [Vec<f64>; 2], rng: &mut R) -> Self {
         let mut lo = [f64::INFINITY; 2];

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use crate::{collision::Validity, space::Space};
 
-/// When a planner call stops (`docs/original/sbmp.md` §7.5).
+/// When a planner call stops (`docs/original/sbmp.md` §7.2).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Budget {
     /// Wall-clock time, counted from before planner setup (the paper profile).
@@ -120,7 +120,7 @@ pub fn check_ends(query: &mut Query, stop: &mut Termination) -> Option<Solution>
 }
 
 /// The interpolated path: between consecutive waypoints the interior points at the
-/// validity resolution (`docs/original/sbmp.md` §7.4).
+/// validity resolution (`docs/original/sbmp.md` §7.1).
 pub fn interpolate_path(space: &Space, path: &[Vec<f64>]) -> Vec<Vec<f64>> {
     let mut out = Vec::new();
     for w in path.windows(2) {

@@ -1,6 +1,6 @@
 //! The paper's three robots as shipped with this crate (`robots/*.urdf`, `*.srdf`):
 //! kinematics from their public descriptions, one primitive per collision mesh, and
-//! the planning setup of `docs/original/sbmp.md` §2.2.
+//! the planning setup of `docs/original/sbmp.md` §3.1.
 
 use nalgebra::Isometry3;
 use opof_sdk::Result;
@@ -38,7 +38,7 @@ impl Builtin {
     }
 
     /// The planning setup: group, held joints, placement, end effectors
-    /// (`docs/original/sbmp.md` §2.2).
+    /// (`docs/original/sbmp.md` §3.1).
     pub fn setup(self) -> Setup {
         let names = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
         match self {

@@ -1,6 +1,6 @@
 //! Inverse kinematics by damped least squares with a null-space pull towards a rest pose,
 //! the scheme of PyBullet's `calculateInverseKinematics` the original used to make goal
-//! configurations (`docs/original/sbmp.md` §3.4). Only the joints on the end effector's
+//! configurations (`docs/original/sbmp.md` §4.4). Only the joints on the end effector's
 //! chain move.
 
 use nalgebra::{DVector, Isometry3, Matrix6, Vector6};
@@ -149,7 +149,7 @@ mod tests {
     use super::*;
     use crate::{dataset::reaches, env::Env, profile::Profile, robot::builtin::Builtin};
 
-    /// Baxter's crossed-arm Table targets (`docs/original/sbmp.md` §3.3): how many of 60
+    /// Baxter's crossed-arm Table targets (`docs/original/sbmp.md` §4.3): how many of 60
     /// solves from random seeds end within the joint limits and on their target, with and
     /// without the refinement within the limits.
     fn within_and_on_target(refine: bool) -> usize {

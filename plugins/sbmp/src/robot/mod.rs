@@ -130,7 +130,7 @@ impl Robot {
         self.group.iter().map(|&j| &self.joints[j])
     }
 
-    /// The configuration space (`docs/original/sbmp.md` §2.4): SO(2) per revolute joint,
+    /// The configuration space (`docs/original/sbmp.md` §3.2): SO(2) per revolute joint,
     /// the prismatic joints as bounded intervals of their limits.
     pub fn space(&self) -> Space {
         Space::new(
@@ -161,7 +161,7 @@ impl Robot {
     }
 
     /// A configuration drawn uniformly within the joint limits (`docs/original/sbmp.md`
-    /// §3.4).
+    /// §4.4).
     pub fn random_configuration<R: opof_sdk::rand::Rng + ?Sized>(&self, rng: &mut R) -> Vec<f64> {
         self.group_joints()
             .map(|j| rng.gen_range(j.limits.0..=j.limits.1))

@@ -32,7 +32,7 @@ pub enum RobotSource {
 impl RobotSource {
     /// The original package's own description of `robot` (its URDF, SRDF and meshes,
     /// the meshes collided as convex hulls) in the unpacked package at `dir`, set up as
-    /// ours (`docs/original/sbmp.md` §2.2).
+    /// ours (`docs/original/sbmp.md` §3.1).
     pub fn original(robot: Builtin, dir: &Path) -> RobotSource {
         let (urdf, srdf) = robot.original_files();
         RobotSource::File {

@@ -236,7 +236,7 @@ fn topological(joints: Vec<Joint>, root: usize, links: usize) -> Result<Vec<Join
 
 /// The link pairs of the SRDF's `disable_collisions` entries, as sorted index pairs;
 /// entries naming links this robot does not have are ignored (`docs/original/sbmp.md`
-/// §2.5).
+/// §3.3).
 pub fn disabled_pairs(srdf: &str, links: &HashMap<&str, usize>) -> Result<Vec<(usize, usize)>> {
     let doc = roxmltree::Document::parse(srdf)
         .map_err(|e| Error::new(format!("not a readable SRDF: {e}")))?;
