@@ -133,9 +133,16 @@ fn gc_runs_resume_exactly() {
     let (whole, split) = (tmp.path().join("whole"), tmp.path().join("split"));
     train(&whole, "RandomWalk2D[5]", "90");
     train(&split, "RandomWalk2D[5]", "60");
-    // Continued with the device named (where a GPU run resumes on a CPU): the same run.
-    let on_cpu = SMALL.replace(']', ", device=cpu]");
-    ok(&["resume", arg(&split), "--calls", "90", "--algo", &on_cpu]);
+    // Continued with the device named (where a GPU run resumes on a CPU), the rest of
+    // the spec as recorded: the same run.
+    ok(&[
+        "resume",
+        arg(&split),
+        "--calls",
+        "90",
+        "--algo",
+        "gc[device=cpu]",
+    ]);
     let (w, s) = (
         json(&whole.join("summary.json")),
         json(&split.join("summary.json")),

@@ -611,6 +611,56 @@ fn a_trained_generator_gives_the_same_parameters_from_python() {
 }
 
 #[test]
+fn a_gc_generator_gives_its_means_or_with_draw_sample_its_draws() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("run");
+    support::ok(&[
+        "train",
+        "--domain",
+        "RandomWalk2D[5, count=50]",
+        "--algo",
+        "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10]",
+        "--calls",
+        "200",
+        "--eval-every",
+        "200",
+        "--out",
+        arg(&dir),
+    ]);
+    let script = r#"
+import json, sys
+import numpy as np
+import opof_rs
+
+source, plugins = sys.argv[1], sys.argv[2]
+features = np.zeros(29, dtype=np.float32)  # the 5 x 5 board, start and goal
+features[[0, 7, 25, 28]] = 1.0
+out = {}
+# The generator's own draws: not the elites a pick may prefer (deploy=generator).
+for name, algo in [("mean", None), ("sample", "gc[draw=sample, deploy=generator]")]:
+    g = opof_rs.Generator.load(source, plugin_dirs=[plugins], algo=algo)
+    out[name] = [g.generate(features, seed=s)[0].tolist() for s in (0, 1, 0)]
+    out[name + "_algorithm"] = g.algorithm
+print(json.dumps(out))
+"#;
+    let printed = run_python(script, &[arg(&dir), arg(&support::plugin_dir())]);
+    let got: serde_json::Value = serde_json::from_str(&printed).unwrap();
+    let (mean, sample) = (&got["mean"], &got["sample"]);
+    // The means do not depend on the seed; the draws do, and repeat with it.
+    assert_eq!(mean[0], mean[1]);
+    assert_ne!(sample[0], sample[1]);
+    assert_eq!(sample[0], sample[2]);
+    assert_ne!(sample[0], mean[0]);
+    assert!(
+        got["sample_algorithm"]
+            .as_str()
+            .unwrap()
+            .contains("draw=sample"),
+        "{got}"
+    );
+}
+
+#[test]
 fn a_generator_explains_what_it_cannot_load_or_read() {
     let script = r#"
 import sys

@@ -36,19 +36,23 @@ impl Generator {
     /// `OPOF_PLUGIN_PATH` and the plugin registry, as `opof-host` looks them up.
     /// A generator trained on a Python domain (`py[MODULE:CLASS, ...]`) needs that
     /// domain named in `domain`: a run directory may come from anyone, and its domain
-    /// is code that would run.
+    /// is code that would run. `algo` restores the state with other arguments of its
+    /// algorithm (those it names changed in the recorded spec, or a whole spec): GC's
+    /// generator gives its distributions' means by default, and draws from them with
+    /// `algo="gc[draw=sample, deploy=generator]"`.
     #[staticmethod]
-    #[pyo3(signature = (path, plugin_dirs = None, domain = None))]
+    #[pyo3(signature = (path, plugin_dirs = None, domain = None, algo = None))]
     fn load(
         path: PathBuf,
         plugin_dirs: Option<Vec<PathBuf>>,
         domain: Option<String>,
+        algo: Option<String>,
     ) -> PyResult<Self> {
         let registry = Registry::locate(None);
         let dirs = search_dirs(&plugin_dirs.unwrap_or_default(), registry.as_ref());
         let mut plugins = Plugins::discover(&dirs, registry);
         plugins.trust(domain.as_deref());
-        let inner = TrainedGenerator::load(&plugins, &path)
+        let inner = TrainedGenerator::load(&plugins, &path, algo.as_deref())
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
         Ok(Generator {
             inner: Mutex::new(inner),

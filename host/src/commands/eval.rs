@@ -41,7 +41,8 @@ pub struct EvalArgs {
     #[arg(long)]
     pub domain: Option<String>,
     /// The algorithm's spec to evaluate with [default: the checkpoint's]: the same
-    /// algorithm, with arguments that do not change its saved state (gc's draw=mean).
+    /// algorithm, with arguments that do not change its saved state; keyword arguments
+    /// alone change the checkpoint's spec (gc[draw=sample]).
     #[arg(long)]
     pub algo: Option<String>,
     #[arg(long, value_name = "N", help = WORKERS_HELP)]
@@ -133,7 +134,10 @@ pub fn run(
                 )?)?,
             };
             let resolved = match algorithm {
-                Some(argument) => plugins.resolve(Kind::Algorithm, argument)?,
+                Some(argument) => plugins.resolve(
+                    Kind::Algorithm,
+                    &super::on_recorded(&checkpoint.header.algorithm, argument),
+                )?,
                 None => plugins.reopen(Kind::Algorithm, None, &checkpoint.header.algorithm)?,
             };
             let (mut algorithm, _, algorithm_plugin) =

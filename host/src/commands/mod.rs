@@ -71,6 +71,28 @@ pub fn open_algorithm(
     )
 }
 
+/// The spec a saved state is restored with when the user names `given` for it
+/// (`eval --algo`, `resume --algo`, `Generator.load(algo=)`): where `given` names the
+/// recorded spec's algorithm with keyword arguments only (`gc[draw=sample]`), the
+/// recorded spec with those arguments set; otherwise `given` as written.
+pub fn on_recorded(recorded: &str, given: &str) -> String {
+    use opof_sdk::spec::Spec;
+    let (Ok(mut spec), Ok(changes)) = (Spec::parse(recorded), Spec::parse(given)) else {
+        return given.to_string();
+    };
+    if spec.name != changes.name || changes.args.iter().any(|a| a.key.is_none()) {
+        return given.to_string();
+    }
+    for change in changes.args {
+        match spec.args.iter_mut().find(|a| a.key == change.key) {
+            Some(arg) => arg.value = change.value,
+            None => spec.args.push(change),
+        }
+    }
+    let args: Vec<String> = spec.args.iter().map(ToString::to_string).collect();
+    format!("{}[{}]", spec.name, args.join(", "))
+}
+
 /// The algorithm of a resolved spec for `domain`, with its library and version.
 pub fn create_algorithm(
     resolved: Resolved,
@@ -202,4 +224,26 @@ pub fn new_run_id() -> String {
     let digest = sha2::Sha256::digest(format!("{host}/{}/{now}", std::process::id()));
     let hex: String = digest[..8].iter().map(|b| format!("{b:02x}")).collect();
     format!("r{hex}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_given_spec_of_keywords_changes_the_recorded_one() {
+        let recorded = "gc[latent=32, blocks=1, draw=mean]";
+        assert_eq!(
+            on_recorded(recorded, "gc[draw=sample, device=cpu]"),
+            "gc[latent=32, blocks=1, draw=sample, device=cpu]"
+        );
+        // Another algorithm, positional arguments or a library path: as written.
+        for given in [
+            "smac[seed=1]",
+            "gc[32]",
+            "lib/libopof_gc.so:gc[draw=sample]",
+        ] {
+            assert_eq!(on_recorded(recorded, given), given);
+        }
+    }
 }

@@ -94,7 +94,8 @@ pub struct ResumeArgs {
     #[arg(long = "minutes", value_name = "MINUTES", value_parser = minutes_as_seconds)]
     pub time_limit_s: Option<f64>,
     /// The algorithm's spec to continue with [default: the run's]: the same algorithm,
-    /// with arguments that do not change its saved state (gc's device or draw).
+    /// with arguments that do not change its saved state; keyword arguments alone
+    /// change the run's spec (gc[device=cpu]).
     #[arg(long)]
     pub algo: Option<String>,
     /// The run's domain, as recorded: needed to resume a run whose domain runs code
@@ -307,7 +308,7 @@ pub fn resume(plugins: &Plugins, dir: &Path, extension: Extension, quiet: bool) 
     let mut config = run.read_config()?;
     extension.broker.apply(&run, &mut config)?;
     if let Some(algorithm) = &extension.algorithm {
-        config.algorithm = algorithm.clone();
+        config.algorithm = super::on_recorded(&config.algorithm, algorithm);
     }
     if let Some(limit) = extension.time_limit_s {
         config.time_limit_s = Some(limit);

@@ -25,8 +25,11 @@ pub struct TrainedGenerator {
 impl TrainedGenerator {
     /// Restores the generator of `path`: a run directory (its newest checkpoint, with
     /// the algorithm library its config names if that is among `plugins`) or a
-    /// checkpoint file (its algorithm looked up by name among `plugins`).
-    pub fn load(plugins: &Plugins, path: &Path) -> Result<Self> {
+    /// checkpoint file (its algorithm looked up by name among `plugins`). `algorithm`,
+    /// if given, restores the state with another spec of the same algorithm, or with
+    /// the recorded spec and the arguments it names (GC's `gc[draw=sample]`, which
+    /// samples where the defaults give the mean), as `opof-host eval --algo` does.
+    pub fn load(plugins: &Plugins, path: &Path, algorithm: Option<&str>) -> Result<Self> {
         let (checkpoint_path, library, seed) = if path.is_dir() {
             let run = RunDir::open(path)?;
             let config = run.read_config()?;
@@ -49,7 +52,13 @@ impl TrainedGenerator {
                 domain.info()
             }
         };
-        let resolved = plugins.reopen(Kind::Algorithm, library.as_deref(), &header.algorithm)?;
+        let resolved = match algorithm {
+            Some(spec) => plugins.resolve(
+                Kind::Algorithm,
+                &crate::commands::on_recorded(&header.algorithm, spec),
+            )?,
+            None => plugins.reopen(Kind::Algorithm, library.as_deref(), &header.algorithm)?,
+        };
         let version = resolved.library.manifest().version.clone();
         let domain_version = header
             .versions
