@@ -42,7 +42,12 @@ class Frames:
         if length > MAX_HEADER:
             raise ValueError(f"a frame header of {length} bytes")
         header = json.loads(self._exact(length))
-        blobs = [self._exact(n) for n in header.get("blobs", [])]
+        # One read for all the blobs, sliced without copies.
+        lengths = header.get("blobs", [])
+        data, blobs, at = memoryview(self._exact(sum(lengths))), [], 0
+        for n in lengths:
+            blobs.append(data[at : at + n])
+            at += n
         return header, blobs
 
     def write(self, header, blobs=()):
@@ -78,7 +83,7 @@ def tensor_of(wire, blobs):
 def problem_of(wire, blobs):
     return Problem(
         features=[tensor_of(t, blobs) for t in wire["features"]],
-        payload=blobs[wire["payload"]],
+        payload=bytes(blobs[wire["payload"]]),
         id=wire["id"],
     )
 
@@ -186,14 +191,15 @@ class Worker:
     def plan_batch(self, request, blobs, out):
         """Several calls in one frame, one result each: a call that raises fails alone."""
         planner, results = self.planner, []
+        problem_, tensor_, outcome_, add = problem_of, tensor_of, outcome_of, results.append
         for call in request["calls"]:
             try:
-                problem = problem_of(call["problem"], blobs)
-                parameters = [tensor_of(t, blobs) for t in call["parameters"]]
-                objective, metrics = outcome_of(planner(problem, parameters, call["seed"]))
-                results.append({"ok": True, "objective": objective, "metrics": metrics})
+                problem = problem_(call["problem"], blobs)
+                parameters = [tensor_(t, blobs) for t in call["parameters"]]
+                objective, metrics = outcome_(planner(problem, parameters, call["seed"]))
+                add({"ok": True, "objective": objective, "metrics": metrics})
             except Exception as error:  # the user's code fails: this call reports it
-                results.append({"ok": False, "error": last_line(error)})
+                add({"ok": False, "error": last_line(error)})
         return {"results": results}
 
 

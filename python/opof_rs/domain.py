@@ -154,6 +154,8 @@ class Domain:
 
 def outcome_of(value):
     """The :class:`Outcome` a planner's return value stands for."""
+    if type(value) is float and math.isfinite(value):  # the common case, first
+        return value, []
     if isinstance(value, Outcome):
         objective, metrics = value.objective, dict(value.metrics)
     elif isinstance(value, dict):

@@ -12,7 +12,7 @@ use serde_json::{json, Value as Json};
 
 use crate::{
     process::{interpreter, start_timeout, Late, PythonProcess},
-    wire::{Frame, PROTOCOL},
+    wire::{Frame, Plan, PROTOCOL},
 };
 
 /// What every worker process of a domain is told: the class and its bound arguments.
@@ -186,9 +186,7 @@ impl PythonPlanner {
             Some(process) => process,
             None => self.start()?,
         };
-        let mut request = Frame::default();
-        request.header = request.call(problem, parameters, seed);
-        request.header["op"] = json!("plan");
+        let request = Plan::one(problem, parameters, seed);
         let reply = match limit {
             None => process.call(&request),
             Some(limit) => process.call_killed_after(&request, limit).map_err(|late| match late {
@@ -211,12 +209,7 @@ impl PythonPlanner {
             Some(process) => process,
             None => self.start()?,
         };
-        let mut request = Frame::request(json!({"op": "plan_batch"}));
-        let wire: Vec<Json> = (calls.iter())
-            .map(|c| request.call(&c.problem, &c.parameters, c.seed))
-            .collect();
-        request.header["calls"] = Json::Array(wire);
-        let reply = process.call(&request);
+        let reply = process.call(&Plan::batch(calls));
         if process.is_alive() {
             self.process = Some(process);
         }

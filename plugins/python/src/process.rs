@@ -11,7 +11,10 @@ use std::{
 
 use opof_sdk::{Error, Result};
 
-use crate::{package, wire::Frame};
+use crate::{
+    package,
+    wire::{Frame, Outgoing},
+};
 
 /// The interpreter the workers run: `OPOF_PYTHON` (the `python` of a virtual
 /// environment, say), else `python3` on the `PATH`.
@@ -109,7 +112,7 @@ impl PythonProcess {
     /// [`call`](Self::call), with the process killed if the reply has not come within
     /// `limit`: a worker that hangs fails in one line instead of holding the host. The
     /// line names the start-up's limit.
-    pub fn call_within(&mut self, request: &Frame, limit: Duration) -> Result<Frame> {
+    pub fn call_within(&mut self, request: &dyn Outgoing, limit: Duration) -> Result<Frame> {
         self.call_killed_after(request, limit).map_err(|late| match late {
             Late::Stopped => Error::new(format!(
                 "the Python worker did not answer within {} s and was stopped (set {START_TIMEOUT_VAR} to allow more)",
@@ -123,7 +126,7 @@ impl PythonProcess {
     /// `limit`, the error then [`Late::Stopped`].
     pub fn call_killed_after(
         &mut self,
-        request: &Frame,
+        request: &dyn Outgoing,
         limit: Duration,
     ) -> std::result::Result<Frame, Late> {
         let pid = self.child.id() as libc::pid_t;
@@ -167,11 +170,11 @@ impl PythonProcess {
     /// Sends a request and reads the reply. A reply that reports a Python error is an
     /// `Err` with that error and leaves the process usable; a process that died or
     /// sent garbage is an `Err` saying so, and [`is_alive`](Self::is_alive) turns false.
-    pub fn call(&mut self, request: &Frame) -> Result<Frame> {
+    pub fn call(&mut self, request: &dyn Outgoing) -> Result<Frame> {
         if !self.alive {
             return Err(Error::new("the Python worker process is gone"));
         }
-        let reply = match request.write(&mut self.input) {
+        let reply = match request.write_to(&mut self.input) {
             Ok(()) => Frame::read(&mut self.output),
             Err(_) => Ok(None),
         };

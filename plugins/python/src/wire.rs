@@ -9,7 +9,8 @@
 
 use std::io::{Read, Write};
 
-use opof_sdk::{bail, Error, Outcome, Parameters, Problem, Result, Tensor};
+use opof_sdk::{bail, Error, Outcome, Parameters, PlannerCall, Problem, Result, Tensor};
+use serde::Serialize;
 use serde_json::{json, Value as Json};
 
 /// The protocol version both ends check in their first exchange.
@@ -48,35 +49,6 @@ impl Frame {
         }
     }
 
-    /// Adds a blob and returns its index.
-    pub fn blob(&mut self, bytes: Vec<u8>) -> usize {
-        self.blobs.push(bytes);
-        self.blobs.len() - 1
-    }
-
-    /// Adds a tensor's values as a blob and returns its JSON reference.
-    pub fn tensor(&mut self, tensor: &Tensor) -> Json {
-        let bytes = tensor.data.iter().flat_map(|v| v.to_le_bytes()).collect();
-        json!({"shape": tensor.shape, "blob": self.blob(bytes)})
-    }
-
-    /// Adds a problem (its features and payload as blobs) and returns its JSON form.
-    pub fn problem(&mut self, problem: &Problem) -> Json {
-        let features: Vec<Json> = problem.features.iter().map(|t| self.tensor(t)).collect();
-        json!({
-            "id": problem.id,
-            "features": features,
-            "payload": self.blob(problem.payload.clone()),
-        })
-    }
-
-    /// Adds a planner call (its problem, parameters and seed) and returns its JSON form.
-    pub fn call(&mut self, problem: &Problem, parameters: &Parameters, seed: u64) -> Json {
-        let problem = self.problem(problem);
-        let tensors: Vec<Json> = parameters.0.iter().map(|t| self.tensor(t)).collect();
-        json!({"problem": problem, "parameters": tensors, "seed": seed})
-    }
-
     /// Writes the frame.
     pub fn write(&self, out: &mut impl Write) -> std::io::Result<()> {
         let mut header = self.header.clone();
@@ -84,13 +56,7 @@ impl Frame {
             let lengths = self.blobs.iter().map(|b| json!(b.len())).collect();
             map.insert("blobs".into(), Json::Array(lengths));
         }
-        let text = serde_json::to_vec(&header).map_err(std::io::Error::other)?;
-        out.write_all(&(text.len() as u32).to_le_bytes())?;
-        out.write_all(&text)?;
-        for blob in &self.blobs {
-            out.write_all(blob)?;
-        }
-        out.flush()
+        write_framed(out, &header, self.blobs.iter().map(Vec::as_slice))
     }
 
     /// Reads a frame; `Ok(None)` at the end of the stream before a frame begins.
@@ -220,6 +186,184 @@ impl Frame {
     }
 }
 
+/// What the plugin sends a worker: a [`Frame`], or a [`Plan`] of planner calls.
+pub trait Outgoing {
+    /// Writes it as one frame.
+    fn write_to(&self, out: &mut dyn Write) -> std::io::Result<()>;
+}
+
+impl Outgoing for Frame {
+    fn write_to(&self, mut out: &mut dyn Write) -> std::io::Result<()> {
+        self.write(&mut out)
+    }
+}
+
+/// Writes a frame: the header's length and text, then the blobs, and flushes.
+fn write_framed<'a>(
+    out: &mut impl Write,
+    header: &impl Serialize,
+    blobs: impl Iterator<Item = &'a [u8]>,
+) -> std::io::Result<()> {
+    let text = serde_json::to_vec(header).map_err(std::io::Error::other)?;
+    out.write_all(&(text.len() as u32).to_le_bytes())?;
+    out.write_all(&text)?;
+    for blob in blobs {
+        out.write_all(blob)?;
+    }
+    out.flush()
+}
+
+/// A tensor in a request's header: its shape and the blob of its values.
+#[derive(Serialize)]
+struct WireTensor<'a> {
+    shape: &'a [usize],
+    blob: usize,
+}
+
+/// A problem in a request's header.
+#[derive(Serialize)]
+struct WireProblem<'a> {
+    id: u64,
+    features: Vec<WireTensor<'a>>,
+    payload: usize,
+}
+
+/// A planner call in a request's header.
+#[derive(Serialize)]
+struct WireCall<'a> {
+    problem: WireProblem<'a>,
+    parameters: Vec<WireTensor<'a>>,
+    seed: u64,
+}
+
+/// A `plan` request (one call, its fields in the header) or a `plan_batch` request
+/// (`"calls"`), serialised from the calls as they are: no JSON tree is built and no
+/// payload copied, which is most of what a call costs the plugin.
+pub struct Plan<'a> {
+    calls: Vec<WireCall<'a>>,
+    /// The blobs in order: a payload's bytes, or a tensor's values.
+    blobs: Vec<Blob<'a>>,
+    batch: bool,
+}
+
+enum Blob<'a> {
+    Bytes(&'a [u8]),
+    Values(&'a [f32]),
+}
+
+impl Blob<'_> {
+    fn len(&self) -> usize {
+        match self {
+            Blob::Bytes(b) => b.len(),
+            Blob::Values(v) => 4 * v.len(),
+        }
+    }
+}
+
+impl<'a> Plan<'a> {
+    /// A `plan` request for one call.
+    pub fn one(problem: &'a Problem, parameters: &'a Parameters, seed: u64) -> Self {
+        let mut plan = Plan {
+            calls: Vec::with_capacity(1),
+            blobs: Vec::new(),
+            batch: false,
+        };
+        plan.add(problem, parameters, seed);
+        plan
+    }
+
+    /// A `plan_batch` request for `calls`.
+    pub fn batch(calls: &'a [PlannerCall]) -> Self {
+        let mut plan = Plan {
+            calls: Vec::with_capacity(calls.len()),
+            blobs: Vec::new(),
+            batch: true,
+        };
+        for c in calls {
+            plan.add(&c.problem, &c.parameters, c.seed);
+        }
+        plan
+    }
+
+    fn add(&mut self, problem: &'a Problem, parameters: &'a Parameters, seed: u64) {
+        let features = problem.features.iter().map(|t| self.tensor(t)).collect();
+        self.blobs.push(Blob::Bytes(&problem.payload));
+        let payload = self.blobs.len() - 1;
+        let parameters = parameters.0.iter().map(|t| self.tensor(t)).collect();
+        self.calls.push(WireCall {
+            problem: WireProblem {
+                id: problem.id,
+                features,
+                payload,
+            },
+            parameters,
+            seed,
+        });
+    }
+
+    fn tensor(&mut self, tensor: &'a Tensor) -> WireTensor<'a> {
+        self.blobs.push(Blob::Values(&tensor.data));
+        WireTensor {
+            shape: &tensor.shape,
+            blob: self.blobs.len() - 1,
+        }
+    }
+}
+
+impl Outgoing for Plan<'_> {
+    fn write_to(&self, mut out: &mut dyn Write) -> std::io::Result<()> {
+        #[derive(Serialize)]
+        struct One<'b> {
+            op: &'static str,
+            #[serde(flatten)]
+            call: &'b WireCall<'b>,
+            blobs: Vec<usize>,
+        }
+        #[derive(Serialize)]
+        struct Batch<'b> {
+            op: &'static str,
+            calls: &'b [WireCall<'b>],
+            blobs: Vec<usize>,
+        }
+        let blobs = self.blobs.iter().map(Blob::len).collect();
+        // Values as little-endian bytes, all of them in one buffer.
+        let mut values = Vec::new();
+        let mut ranges = Vec::with_capacity(self.blobs.len());
+        for blob in &self.blobs {
+            if let Blob::Values(v) = blob {
+                let start = values.len();
+                values.extend(v.iter().flat_map(|x| x.to_le_bytes()));
+                ranges.push(start..values.len());
+            }
+        }
+        let mut ranges = ranges.into_iter();
+        let bytes = self.blobs.iter().map(|blob| match blob {
+            Blob::Bytes(b) => *b,
+            Blob::Values(_) => &values[ranges.next().expect("one range per tensor")],
+        });
+        match (self.batch, self.calls.as_slice()) {
+            (false, [call]) => write_framed(
+                &mut out,
+                &One {
+                    op: "plan",
+                    call,
+                    blobs,
+                },
+                bytes,
+            ),
+            _ => write_framed(
+                &mut out,
+                &Batch {
+                    op: "plan_batch",
+                    calls: &self.calls,
+                    blobs,
+                },
+                bytes,
+            ),
+        }
+    }
+}
+
 /// The outcome a reply (or one result of a batch) describes: `"objective"` and
 /// `"metrics"`.
 fn outcome_of(reply: &Json) -> Result<Outcome> {
@@ -250,21 +394,54 @@ mod tests {
 
     #[test]
     fn frames_round_trip_with_their_blobs() {
-        let mut frame = Frame::request(json!({"op": "plan", "seed": 7}));
+        let mut frame = Frame::request(json!({"op": "create", "args": {"size": 5}}));
+        frame.blobs.push(vec![9, 8, 7]);
+        let mut bytes = Vec::new();
+        frame.write(&mut bytes).unwrap();
+        let back = Frame::read(&mut bytes.as_slice()).unwrap().unwrap();
+        assert_eq!(back.header["args"]["size"], 5);
+        assert_eq!(back.header["blobs"], json!([3]));
+        assert_eq!(back.blobs, vec![vec![9, 8, 7]]);
+        assert_eq!(Frame::read(&mut &[][..]).unwrap(), None);
+    }
+
+    #[test]
+    fn plan_requests_carry_their_calls_problems_parameters_and_seeds() {
         let problem = Problem {
             id: 3,
             features: vec![Tensor::new(vec![2, 2], vec![1.0, -2.5, 0.0, 4.0]).unwrap()],
             payload: vec![9, 8, 7],
         };
-        let wire = frame.problem(&problem);
-        frame.header["problem"] = wire.clone();
-        let mut bytes = Vec::new();
-        frame.write(&mut bytes).unwrap();
-        let back = Frame::read(&mut bytes.as_slice()).unwrap().unwrap();
-        assert_eq!(back.header["seed"], 7);
-        assert_eq!(back.header["blobs"], json!([16, 3]));
-        assert_eq!(back.read_problem(&back.header["problem"]).unwrap(), problem);
-        assert_eq!(Frame::read(&mut &[][..]).unwrap(), None);
+        let parameters = Parameters(vec![Tensor::new(vec![1, 2], vec![0.25, 0.75]).unwrap()]);
+        let written = |request: &dyn Outgoing| {
+            let mut bytes = Vec::new();
+            request.write_to(&mut bytes).unwrap();
+            Frame::read(&mut bytes.as_slice()).unwrap().unwrap()
+        };
+        let one = written(&Plan::one(&problem, &parameters, 7));
+        assert_eq!(one.header["op"], "plan");
+        assert_eq!(one.header["seed"], 7);
+        assert_eq!(one.header["blobs"], json!([16, 3, 8]));
+        assert_eq!(one.read_problem(&one.header["problem"]).unwrap(), problem);
+        let read = one.read_tensor(&one.header["parameters"][0]).unwrap();
+        assert_eq!(read, parameters.0[0]);
+        let calls: Vec<PlannerCall> = (0..3)
+            .map(|seed| PlannerCall {
+                problem: problem.clone(),
+                parameters: parameters.clone(),
+                seed,
+            })
+            .collect();
+        let batch = written(&Plan::batch(&calls));
+        assert_eq!(batch.header["op"], "plan_batch");
+        let wire = batch.header["calls"].as_array().unwrap();
+        assert_eq!(wire.len(), 3);
+        for (i, call) in wire.iter().enumerate() {
+            assert_eq!(call["seed"], i);
+            assert_eq!(batch.read_problem(&call["problem"]).unwrap(), problem);
+            let read = batch.read_tensor(&call["parameters"][0]).unwrap();
+            assert_eq!(read, parameters.0[0]);
+        }
     }
 
     #[test]
