@@ -288,35 +288,46 @@ impl Gc {
             raced: std::mem::take(&mut self.elites.raced),
             ..Elites::default()
         };
+        // With measured deployment, the planner's defaults (where the domain declares
+        // them) and the set measured best stay, in the last places, whatever the
+        // critics rate higher: the race then deploys nothing its calls measured below
+        // either.
+        let mut standing: Vec<Vec<f32>> = Vec::new();
+        if self.config.deploy == Deploy::Measured {
+            let defaults = (self.domain.defaults.as_ref()).map(|d| super::flat_values(&d.0));
+            let incumbent = self.measured.incumbent().map(<[f32]>::to_vec);
+            for set in [defaults, incumbent].into_iter().flatten() {
+                if set.len() == p && !standing.contains(&set) {
+                    standing.push(set);
+                }
+            }
+            standing.drain(..standing.len().saturating_sub(m));
+        }
         let mut seen: Vec<&[f32]> = Vec::with_capacity(m);
-        for i in order {
-            if seen.len() == m {
+        let keep = |kept: &mut Elites, row: &[f32], i: Option<usize>| {
+            kept.sets.extend_from_slice(row);
+            kept.runs.push(i.map_or((0, 0.0), |i| runs[i]));
+            kept.correction
+                .push(i.map_or(0.0, |i| (rating[i] - f64::from(critics[i])) as f32));
+        };
+        for &i in &order {
+            if seen.len() + standing.len() == m {
                 break;
             }
             let row = &pool[i * p..(i + 1) * p];
-            if seen.contains(&row) {
+            if seen.contains(&row) || standing.iter().any(|s| s == row) {
                 continue;
             }
             seen.push(row);
-            kept.sets.extend_from_slice(row);
-            kept.runs.push(runs[i]);
-            kept.correction
-                .push((rating[i] - f64::from(critics[i])) as f32);
+            keep(&mut kept, row, Some(i));
         }
-        // With measured deployment, the set measured best stays, in the last place.
-        if self.config.deploy == Deploy::Measured {
-            if let Some(incumbent) = self.measured.incumbent() {
-                if !kept.sets.chunks(p).any(|set| set == incumbent) {
-                    if kept.len() == m {
-                        kept.sets.truncate((m - 1) * p);
-                        kept.runs.pop();
-                        kept.correction.pop();
-                    }
-                    kept.sets.extend_from_slice(incumbent);
-                    kept.runs.push((0, 0.0));
-                    kept.correction.push(0.0);
-                }
-            }
+        for set in &standing {
+            // A standing set in the pool keeps what its calls scored.
+            let i = order
+                .iter()
+                .copied()
+                .find(|&i| &pool[i * p..(i + 1) * p] == set);
+            keep(&mut kept, set, i);
         }
         self.elites = kept;
     }

@@ -641,6 +641,39 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
 }
 
 #[test]
+fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them() {
+    let mut with = domain();
+    let defaults = Parameters(vec![
+        SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
+        SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
+    ]);
+    with.defaults = Some(defaults.clone());
+    let known = flat_values(&defaults.0);
+    let create = |spec: &str| Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1";
+    let mut measured = create(&format!("{spec}, deploy=measured]"));
+    let mut picked = create(&format!("{spec}]"));
+    for r in 0..10 {
+        round(&mut measured, 8, 8 * r);
+        round(&mut picked, 8, 8 * r);
+    }
+    let p = measured.param_len;
+    let has = |a: &Gc| a.elites.sets.chunks(p).any(|e| e == known.as_slice());
+    assert_eq!(measured.elites.len(), 4);
+    assert!(has(&measured), "the defaults stand among the elites");
+    // Only the critics rate the elites of deploy=pick: the defaults, never run as they
+    // are (training calls sample around them), are not among them.
+    assert!(!has(&picked));
+    // Measured best on enough calls, the defaults are given for every problem.
+    for _ in 0..measured::MIN_CALLS as usize {
+        (measured.measured).hand_out(known.clone(), measured::Answer::Elite(known.clone()));
+        measured.measured.count(&known, 10.0);
+    }
+    let generated = measured.generate(&problems(5, 0), 0).unwrap();
+    assert!(generated.iter().all(|g| flat_values(&g.0) == known));
+}
+
+#[test]
 fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
     let roles = |spec: &str| -> Vec<Role> {
         let alg = gc(spec);
