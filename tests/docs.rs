@@ -45,13 +45,14 @@ fn sections(page: &str) -> BTreeSet<String> {
         .collect()
 }
 
-/// The text files of the repository, outside build outputs.
+/// The text files of the repository, outside build outputs and hidden folders (Git's,
+/// the installed libtorch's).
 fn text_files(folder: &Path, out: &mut Vec<PathBuf>) {
     for entry in fs::read_dir(folder).expect("a readable folder").flatten() {
         let path = entry.path();
-        let name = entry.file_name();
+        let name = entry.file_name().to_string_lossy().into_owned();
         if path.is_dir() {
-            if !matches!(name.to_str(), Some("target" | ".git" | "runs")) {
+            if !(name.starts_with('.') || matches!(name.as_str(), "target" | "runs")) {
                 text_files(&path, out);
             }
         } else if (path.extension().and_then(|e| e.to_str())).is_some_and(|e| TEXT.contains(&e)) {
