@@ -2,8 +2,12 @@
 #![allow(non_local_definitions)]
 //! The FFI trait objects a plugin hands to the host.
 //!
-//! Each `#[sabi_trait]` marks its last method `last_prefix_field`, so later SDK
-//! versions can append methods and still load libraries built before them.
+//! Each `#[sabi_trait]` marks its first methods' end with `last_prefix_field`, and a
+//! later SDK appends methods after them, with defaults, so that a plugin's source
+//! compiles unchanged. abi_stable's load check still refuses a library whose trait
+//! objects have fewer methods than the host's (abi_stable issue 118): a plugin built
+//! against an SDK before an appended method is refused in one line and must be
+//! rebuilt.
 
 use abi_stable::{
     sabi_trait,
