@@ -6,27 +6,23 @@ use opof_sdk::{Outcome, Parameters, Planner, PlannerCall, Problem};
 use super::checked;
 
 /// Plans the calls `call(i)` for every `i` of `range` on `planner`, in batches of at
-/// most its [`Planner::batch_size`], each result [`checked`]; `done(n)` after every `n`
-/// calls planned. A planner that takes one call at a time is given references, never
-/// copies.
+/// most its [`Planner::batch_size`], and hands each result, [`checked`], to `each` in
+/// the order of `range`. A planner that takes one call at a time is given references,
+/// never copies.
 pub fn plan_each<'a>(
     planner: &mut dyn Planner,
     range: std::ops::Range<usize>,
     call: impl Fn(usize) -> (&'a Problem, &'a Parameters, u64),
-    mut done: impl FnMut(usize),
-) -> Vec<Result<Outcome, String>> {
+    mut each: impl FnMut(Result<Outcome, String>),
+) {
     let batch = planner.batch_size().max(1);
     if batch == 1 {
-        return range
-            .map(|i| {
-                let (problem, parameters, seed) = call(i);
-                let outcome = checked(planner.plan(problem, parameters, seed));
-                done(1);
-                outcome
-            })
-            .collect();
+        for i in range {
+            let (problem, parameters, seed) = call(i);
+            each(checked(planner.plan(problem, parameters, seed)));
+        }
+        return;
     }
-    let mut results = Vec::with_capacity(range.len());
     let indices: Vec<usize> = range.collect();
     for chunk in indices.chunks(batch) {
         let calls: Vec<PlannerCall> = (chunk.iter())
@@ -41,17 +37,26 @@ pub fn plan_each<'a>(
             .collect();
         let planned = planner.plan_batch(&calls);
         if planned.len() == calls.len() {
-            results.extend(planned.into_iter().map(checked));
+            planned.into_iter().map(checked).for_each(&mut each);
         } else {
             let why = format!(
                 "the planner answered {} calls with {} results",
                 calls.len(),
                 planned.len()
             );
-            results.extend(calls.iter().map(|_| Err(why.clone())));
+            calls.iter().for_each(|_| each(Err(why.clone())));
         }
-        done(chunk.len());
     }
+}
+
+/// [`plan_each`]'s results, collected in order.
+pub fn plan_all<'a>(
+    planner: &mut dyn Planner,
+    range: std::ops::Range<usize>,
+    call: impl Fn(usize) -> (&'a Problem, &'a Parameters, u64),
+) -> Vec<Result<Outcome, String>> {
+    let mut results = Vec::with_capacity(range.len());
+    plan_each(planner, range, call, |r| results.push(r));
     results
 }
 
@@ -92,7 +97,7 @@ mod tests {
         }
     }
 
-    fn run(batch: usize) -> (Vec<Result<Outcome, String>>, Vec<usize>, usize) {
+    fn run(batch: usize) -> (Vec<Result<Outcome, String>>, Vec<usize>) {
         let problem = Problem {
             id: 0,
             features: vec![],
@@ -104,21 +109,14 @@ mod tests {
             batches: vec![],
             fail_every: 7,
         };
-        let mut done = 0;
-        let results = plan_each(
-            &mut planner,
-            3..73,
-            |i| (&problem, &parameters, i as u64),
-            |n| done += n,
-        );
-        (results, planner.batches, done)
+        let results = plan_all(&mut planner, 3..73, |i| (&problem, &parameters, i as u64));
+        (results, planner.batches)
     }
 
     #[test]
     fn calls_go_in_batches_of_the_planners_size_with_one_result_each() {
-        let (results, batches, done) = run(32);
+        let (results, batches) = run(32);
         assert_eq!(batches, vec![32, 32, 6]);
-        assert_eq!(done, 70);
         assert_eq!(results.len(), 70);
         for (k, result) in results.iter().enumerate() {
             let seed = 3 + k as u64;
@@ -131,9 +129,9 @@ mod tests {
 
     #[test]
     fn a_planner_of_single_calls_is_called_one_by_one() {
-        let (results, batches, done) = run(1);
+        let (results, batches) = run(1);
         assert!(batches.is_empty());
-        assert_eq!(done, 70);
+        assert_eq!(results.len(), 70);
         let failed = results.iter().filter(|r| r.is_err()).count();
         assert_eq!(failed, 10);
         assert!(results.iter().flatten().all(|o| o.objective == 1.0));

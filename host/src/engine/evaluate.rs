@@ -10,7 +10,7 @@ use opof_sdk::{
     Problem, Result, Split,
 };
 
-use super::{batches::plan_each, Pool};
+use super::{batches::plan_all, Pool};
 use std::sync::Arc;
 
 use super::PlannerSource;
@@ -138,15 +138,10 @@ impl Evaluator {
         let outcomes: Vec<std::result::Result<Outcome, String>> = self
             .pool
             .split(problems.len(), |_, planner, range| {
-                plan_each(
-                    planner,
-                    range,
-                    |i| {
-                        let call_seed = seed::derive(seed, "eval/call", i as u64);
-                        (&problems[i], &params[i], call_seed)
-                    },
-                    |_| {},
-                )
+                plan_all(planner, range, |i| {
+                    let call_seed = seed::derive(seed, "eval/call", i as u64);
+                    (&problems[i], &params[i], call_seed)
+                })
             })
             .into_iter()
             .flatten()
@@ -211,12 +206,9 @@ impl Planners for PoolPlanners<'_> {
     fn plan(&mut self, calls: &[PlannerCall]) -> Vec<Result<Outcome>> {
         self.0
             .split(calls.len(), |_, planner, range| {
-                plan_each(
-                    planner,
-                    range,
-                    |i| (&calls[i].problem, &calls[i].parameters, calls[i].seed),
-                    |_| {},
-                )
+                plan_all(planner, range, |i| {
+                    (&calls[i].problem, &calls[i].parameters, calls[i].seed)
+                })
             })
             .into_iter()
             .flatten()

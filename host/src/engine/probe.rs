@@ -124,8 +124,8 @@ pub fn probe(
             metrics: BTreeMap::new(),
         };
         let first = range.start;
-        let mut unreported = 0;
-        let outcomes = plan_each(
+        let mut unreported = 0u64;
+        plan_each(
             planner,
             range,
             |i| {
@@ -135,32 +135,30 @@ pub fn probe(
                     seed::derive(run_seed, "probe/call", i as u64),
                 )
             },
-            |n| {
-                unreported += n;
-                if unreported >= 256 {
-                    progress.inc(unreported as u64);
+            |outcome| {
+                match outcome {
+                    Ok(o) => {
+                        t.n += 1;
+                        t.sum += o.objective;
+                        t.sum_sq += o.objective * o.objective;
+                        for (name, v) in o.metrics {
+                            let e = t.metrics.entry(name).or_default();
+                            e.0 += v;
+                            e.1 += 1;
+                        }
+                    }
+                    Err(message) => {
+                        t.failures += 1;
+                        t.reasons.count(&message);
+                    }
+                }
+                unreported += 1;
+                if unreported == 256 {
+                    progress.inc(unreported);
                     unreported = 0;
                 }
             },
         );
-        for outcome in outcomes {
-            match outcome {
-                Ok(o) => {
-                    t.n += 1;
-                    t.sum += o.objective;
-                    t.sum_sq += o.objective * o.objective;
-                    for (name, v) in o.metrics {
-                        let e = t.metrics.entry(name).or_default();
-                        e.0 += v;
-                        e.1 += 1;
-                    }
-                }
-                Err(message) => {
-                    t.failures += 1;
-                    t.reasons.count(&message);
-                }
-            }
-        }
         t
     });
     let wall_s = wall.elapsed().as_secs_f64();
