@@ -1,7 +1,7 @@
 //! Calls the host holds at once (a probe's, an evaluation's), planned in the batches a
 //! planner takes ([`Planner::batch_size`]).
 
-use opof_sdk::{Outcome, Parameters, Planner, PlannerCall, Problem};
+use opof_sdk::{util::one_per_call, Outcome, Parameters, Planner, PlannerCall, Problem};
 
 use super::checked;
 
@@ -35,17 +35,8 @@ pub fn plan_each<'a>(
                 }
             })
             .collect();
-        let planned = planner.plan_batch(&calls);
-        if planned.len() == calls.len() {
-            planned.into_iter().map(checked).for_each(&mut each);
-        } else {
-            let why = format!(
-                "the planner answered {} calls with {} results",
-                calls.len(),
-                planned.len()
-            );
-            calls.iter().for_each(|_| each(Err(why.clone())));
-        }
+        let planned = one_per_call(planner.plan_batch(&calls), calls.len(), "the planner");
+        planned.into_iter().map(checked).for_each(&mut each);
     }
 }
 

@@ -159,17 +159,7 @@ impl Frame {
     /// The outcomes of a `plan_batch` reply to `calls` calls, one per call: a call
     /// whose planner failed is that call's `Err`.
     pub fn read_outcomes(&self, calls: usize) -> Vec<Result<Outcome>> {
-        let results = self.header["results"]
-            .as_array()
-            .map_or(&[][..], Vec::as_slice);
-        if results.len() != calls {
-            let why = format!(
-                "the Python worker answered {calls} calls with {} results",
-                results.len()
-            );
-            return (0..calls).map(|_| Err(Error::new(why.clone()))).collect();
-        }
-        (results.iter())
+        let results = (self.header["results"].as_array().into_iter().flatten())
             .map(|result| match result["ok"].as_bool() {
                 Some(true) => outcome_of(result),
                 _ => {
@@ -178,7 +168,8 @@ impl Frame {
                     )))
                 }
             })
-            .collect()
+            .collect();
+        opof_sdk::util::one_per_call(results, calls, "the Python worker")
     }
 
     fn blob_at(&self, index: &Json) -> Option<&[u8]> {

@@ -465,19 +465,14 @@ impl FfiPlanner for PlannerAdapter {
         let count = calls.len();
         let planned = guard("planning a batch", || {
             let results = self.0.plan_batch(&calls_from_ffi(&calls)?);
-            Ok(results_to_ffi(results))
+            Ok(results_to_ffi(crate::util::one_per_call(
+                results,
+                count,
+                "the planner",
+            )))
         });
         match planned {
-            RResult::ROk(results) if results.len() == count => results,
-            RResult::ROk(results) => {
-                let why = format!(
-                    "the planner answered {count} calls with {} results: fix its plan_batch",
-                    results.len()
-                );
-                (0..count)
-                    .map(|_| RResult::RErr(RString::from(why.as_str())))
-                    .collect()
-            }
+            RResult::ROk(results) => results,
             RResult::RErr(why) => (0..count).map(|_| RResult::RErr(why.clone())).collect(),
         }
     }

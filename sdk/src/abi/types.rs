@@ -163,27 +163,21 @@ pub fn results_to_ffi(results: Vec<Result<Outcome>>) -> RVec<RResult<ROutcome, R
         .collect()
 }
 
-/// Planner results from the boundary for `calls` calls: every call fails, saying why,
-/// if the other side answered with another number of results.
+/// Planner results from the boundary for `calls` calls
+/// ([`crate::util::one_per_call`]).
 pub fn results_from_ffi(
     results: RVec<RResult<ROutcome, RString>>,
     calls: usize,
     answerer: &str,
 ) -> Vec<Result<Outcome>> {
-    if results.len() != calls {
-        let why = format!(
-            "{answerer} answered {calls} planner calls with {} results",
-            results.len()
-        );
-        return (0..calls).map(|_| Err(Error::new(why.clone()))).collect();
-    }
-    (results.into_iter())
+    let results = (results.into_iter())
         .map(|r| {
             r.into_result()
                 .map(|o| Outcome::from(&o))
                 .map_err(|e| Error::new(e.into_string()))
         })
-        .collect()
+        .collect();
+    crate::util::one_per_call(results, calls, answerer)
 }
 
 impl From<&Outcome> for ROutcome {
