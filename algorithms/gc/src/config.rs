@@ -79,6 +79,9 @@ pub struct Config {
     pub explore: f64,
     /// Calls a challenger runs on.
     pub explore_calls: u64,
+    /// The share of problems held out of training: their calls race the answers
+    /// `generate` can give, and their results reach only the race's tallies.
+    pub holdout: f64,
     /// Where the tensors live.
     pub device: tch::Device,
 }
@@ -243,6 +246,11 @@ pub fn signature(preset: Preset) -> Signature {
             "calls each challenger runs on",
         )
         .optional(
+            "holdout",
+            Value::Float(0.0),
+            "share of problems held out of training, whose calls race the answers generate can give (with deploy=measured, what it gives is what they measured best)",
+        )
+        .optional(
             "normalize",
             pick(Value::Bool(true), Value::Bool(false)),
             "train the critic on objectives standardised by the replay buffer's",
@@ -260,7 +268,8 @@ pub enum Deploy {
     /// The generator's output alone.
     Generator,
     /// Whichever of the generator's output, the pick and the elites scored best on the
-    /// training calls that ran each in turn (`algorithm/measured.rs`).
+    /// training calls that ran each in turn: the exploit calls, or with `holdout` the
+    /// calls on held-out problems (`algorithm/measured.rs`).
     Measured,
 }
 
@@ -335,6 +344,7 @@ impl Config {
             race: args.get("race")?,
             explore: args.get("explore")?,
             explore_calls: positive("explore_calls", args.get("explore_calls")?)? as u64,
+            holdout: args.get("holdout")?,
             device: crate::device::parse(&args.get::<String>("device")?)?,
         };
         if !(0.0..1.0).contains(&config.average) {
@@ -348,6 +358,12 @@ impl Config {
                 "gc's exploit ({}) and explore ({}) are shares of the training calls: each in [0, 1], together at most 1",
                 config.exploit,
                 config.explore
+            );
+        }
+        if !(0.0..1.0).contains(&config.holdout) {
+            bail!(
+                "gc's holdout is the share of problems held out of training: it must lie in [0, 1), got {}",
+                config.holdout
             );
         }
         if !(lr > 0.0 && config.alpha_lr > 0.0) {

@@ -149,8 +149,12 @@ impl Gc {
         let mut rest = state
             .strip_prefix(CHECKPOINT_MAGIC.as_slice())
             .ok_or_else(bad)?;
-        let header: Header =
-            serde_json::from_slice(read_section(&mut rest).ok_or_else(bad)?).map_err(|_| bad())?;
+        let header: Header = serde_json::from_slice(read_section(&mut rest).ok_or_else(bad)?)
+            .map_err(|e| {
+                Error::new(format!(
+                    "the gc checkpoint's header does not read ({e}): a damaged file, or one written by another version of gc"
+                ))
+            })?;
         // Arguments that only change how `generate` draws do not change the state: a
         // checkpoint trained with draw=sample evaluates with draw=mean.
         if state_spec(&header.spec, self.preset) != state_spec(&self.spec, self.preset)

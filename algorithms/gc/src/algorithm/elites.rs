@@ -36,7 +36,6 @@ use serde::{Deserialize, Serialize};
 use tch::{Kind, Tensor};
 
 use super::Gc;
-use crate::config::Deploy;
 
 /// The weight, in calls, of the critics' rating of an elite against the mean of its
 /// calls' objectives.
@@ -293,7 +292,7 @@ impl Gc {
         // critics rate higher: the race then deploys nothing its calls measured below
         // either.
         let mut standing: Vec<Vec<f32>> = Vec::new();
-        if self.config.deploy == Deploy::Measured {
+        if self.races() {
             let defaults = (self.domain.defaults.as_ref()).map(|d| super::flat_values(&d.0));
             let incumbent = self.measured.incumbent().map(<[f32]>::to_vec);
             for set in [defaults, incumbent].into_iter().flatten() {

@@ -168,15 +168,15 @@ impl Measured {
 
 impl Gc {
     /// `proposed` `(B, P)` for the problems `features` `(B, F)`, with each row where
-    /// `exploit` holds replaced by the answer whose turn it is; and those rows with
-    /// their answers.
+    /// `race` holds replaced by the answer whose turn it is; and those rows with their
+    /// answers.
     pub(super) fn measure_answers(
         &mut self,
         features: &Tensor,
         proposed: &Tensor,
-        exploit: &[bool],
+        race: &[bool],
     ) -> Result<(Tensor, Vec<(usize, Answer)>)> {
-        let (n, p) = (exploit.len(), self.param_len);
+        let (n, p) = (race.len(), self.param_len);
         let (values, _) = self.sample_with(self.deployed(), features, None, self.config.draw);
         let generated = Gc::flatten(&values, n);
         let (picked, _) = self.pick(features, &generated);
@@ -186,7 +186,7 @@ impl Gc {
             Gc::values_of(&picked)?,
         );
         let mut answers = Vec::new();
-        for i in (0..n).filter(|&i| exploit[i]) {
+        for i in (0..n).filter(|&i| race[i]) {
             let answer = self.measured.next_turn(&self.elites.sets, p);
             let row = match &answer {
                 Answer::Generator => &generated[i * p..(i + 1) * p],

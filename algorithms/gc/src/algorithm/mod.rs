@@ -64,6 +64,9 @@ struct Counters {
     /// Of the steps, those taken while calls ran ([`Algorithm::idle`]).
     #[serde(default)]
     idle_steps: u64,
+    /// Results of calls on held-out problems (`holdout`), kept out of training.
+    #[serde(default)]
+    held_out: u64,
 }
 
 /// What a training call runs ([`Gc::role`]).
@@ -405,6 +408,26 @@ impl Gc {
         (self.counters.results + 1).saturating_sub(min.min(self.counters.results + 1))
     }
 
+    /// Whether calls race the answers `generate` can give (`measured.rs`).
+    fn races(&self) -> bool {
+        self.config.deploy == Deploy::Measured || self.config.holdout > 0.0
+    }
+
+    /// Whether the problem with these features is held out of training (`holdout`): a
+    /// fixed share of the problems, by a hash of their features under the run's seed,
+    /// so that a problem met again is held out again.
+    fn held_out(&self, features: &[f32]) -> bool {
+        if self.config.holdout <= 0.0 {
+            return false;
+        }
+        // FNV-1a over the values' bits, scrambled with the seed.
+        let hash = (features.iter()).fold(0xcbf2_9ce4_8422_2325_u64, |h, v| {
+            (h ^ v.to_bits() as u64).wrapping_mul(0x0100_0000_01b3)
+        });
+        let u = (seed::derive(self.seed, "gc/holdout", hash) >> 11) as f64 / (1u64 << 53) as f64;
+        u < self.config.holdout
+    }
+
     /// The training steps a ratio of `per_result` steps per result comes to so far.
     fn steps_at(&self, per_result: f64) -> u64 {
         (per_result * self.trained_on() as f64 + 1e-9).floor() as u64
@@ -530,7 +553,10 @@ impl Gc {
                 let challengers = self.elites.challengers as f64;
                 d.push(("challengers".to_string(), challengers));
             }
-            if self.config.deploy == Deploy::Measured {
+            if self.config.holdout > 0.0 {
+                d.push(("held_out".to_string(), self.counters.held_out as f64));
+            }
+            if self.races() {
                 if let Some((answer, mean)) = self.measured.best(&self.elites.sets, self.param_len)
                 {
                     let which = match answer {
@@ -575,23 +601,36 @@ impl Algorithm for Gc {
         let mut proposed = Gc::flatten(&values, n);
         let roles: Vec<Role> = (0..n as u64).map(|i| self.role(first + i)).collect();
         let exploit: Vec<bool> = roles.iter().map(|r| *r == Role::Exploit).collect();
+        // The calls that race the answers `generate` can give: with `holdout`, those on
+        // held-out problems; otherwise, with `deploy=measured`, the exploit calls once
+        // there are elites. The other exploit calls run the critics' pick.
+        let race: Vec<bool> = if self.config.holdout > 0.0 {
+            (problems.iter())
+                .map(|p| self.held_out(&flat_values(&p.features)))
+                .collect()
+        } else if self.config.deploy == Deploy::Measured && !self.elites.is_empty() {
+            exploit.clone()
+        } else {
+            vec![false; n]
+        };
+        let pick: Vec<bool> = (exploit.iter().zip(&race))
+            .map(|(&e, &r)| e && !r && !self.elites.is_empty())
+            .collect();
         let mut answers = Vec::new();
-        if self.config.deploy == Deploy::Measured {
-            if !self.elites.is_empty() && exploit.contains(&true) {
-                let (proposed_rows, turns) =
-                    self.measure_answers(&features, &proposed, &exploit)?;
-                proposed = proposed_rows;
-                answers = turns;
-            }
-        } else if !self.elites.is_empty() && exploit.contains(&true) {
+        if race.contains(&true) {
+            let (proposed_rows, turns) = self.measure_answers(&features, &proposed, &race)?;
+            proposed = proposed_rows;
+            answers = turns;
+        }
+        if pick.contains(&true) {
             let (means, _) = self.sample(&features, None, Draw::Mean);
             let (picked, is_elite) = self.pick(&features, &Gc::flatten(&means, n));
-            let mask = Tensor::from_slice(&exploit).to_device(self.config.device);
+            let mask = Tensor::from_slice(&pick).to_device(self.config.device);
             proposed = picked.where_self(&mask.view([n as i64, 1]), &proposed);
             let chose =
                 Vec::<i64>::try_from(is_elite.to_kind(Kind::Int64).to_device(tch::Device::Cpu))
                     .map_err(|e| Error::new(e.to_string()))?;
-            for (_, elite) in exploit.iter().zip(chose).filter(|(e, _)| **e) {
+            for (_, elite) in pick.iter().zip(chose).filter(|(e, _)| **e) {
                 let x = elite as f64;
                 let s = &mut self.last.elite_share;
                 *s = if s.is_finite() {
@@ -601,14 +640,11 @@ impl Algorithm for Gc {
                 };
             }
         }
-        if roles.contains(&Role::Explore) {
+        let challenged = |i: usize| roles[i] == Role::Explore && !race[i];
+        if (0..n).any(challenged) {
             let mut rows = Gc::values_of(&proposed)?;
             let p = self.param_len;
-            for (i, _) in roles
-                .iter()
-                .enumerate()
-                .filter(|(_, r)| **r == Role::Explore)
-            {
+            for i in (0..n).filter(|&i| challenged(i)) {
                 let (seed, spaces) = (self.seed, &self.domain.parameters);
                 let draw = |n| uniform_set(seed, spaces, n);
                 let set = self.elites.challenge(self.config.explore_calls, draw)?;
@@ -640,6 +676,11 @@ impl Algorithm for Gc {
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
             self.measure_unseen(&features, &params, objective);
             self.measured.count(&params, objective);
+            // A held-out problem's result is for the race alone.
+            if self.held_out(&features) {
+                self.counters.held_out += 1;
+                continue;
+            }
             // Against a critic that has trained (before that, its predictions say
             // nothing).
             if self.config.race && self.counters.steps > 0 && self.elites.tracks(&params) {

@@ -29,7 +29,11 @@ fn problems(n: usize, offset: u64) -> Vec<Problem> {
 /// One round of ask/tell; the objective rewards the first interval value near the
 /// problem's feature (0 or 1).
 fn round(alg: &mut Gc, n: usize, offset: u64) -> Diagnostics {
-    let ps = problems(n, offset);
+    round_on(alg, problems(n, offset), offset)
+}
+
+/// [`round`] on the problems given, numbering the proposals from `offset`.
+fn round_on(alg: &mut Gc, ps: Vec<Problem>, offset: u64) -> Diagnostics {
     let params = alg.propose(&ps).unwrap();
     let records: Vec<Record> = ps
         .into_iter()
@@ -638,6 +642,50 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     assert!(a.elites.sets.chunks(p).any(|e| e == outsider.as_slice()));
     let generated = a.generate(&problems(5, 0), 0).unwrap();
     assert!(generated.iter().all(|g| flat(g) == outsider));
+}
+
+#[test]
+fn holdout_keeps_a_share_of_problems_out_of_training_and_races_the_answers_on_them() {
+    // Problems whose features differ (0 or 1 as before, moved by a thousandth each).
+    let distinct = |n: u64, offset: u64| -> Vec<Problem> {
+        let mut ps = problems(n as usize, offset);
+        for p in &mut ps {
+            p.features[0].data[0] += (p.id % 500) as f32 * 1e-3;
+        }
+        ps
+    };
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=0.5, holdout=0.3, deploy=measured]";
+    let mut a = gc(spec);
+    for r in 0..50 {
+        round_on(&mut a, distinct(8, 8 * r), 8 * r);
+    }
+    let all = distinct(400, 0);
+    let held: Vec<bool> = (all.iter())
+        .map(|p| a.held_out(&flat_values(&p.features)))
+        .collect();
+    let n_held = held.iter().filter(|&&h| h).count() as u64;
+    assert!((80..=160).contains(&n_held), "{n_held} of 400 held out");
+    // Held-out results reach the race alone: the buffer holds the others.
+    assert_eq!(a.counters.held_out, n_held);
+    assert_eq!(a.counters.results, 400 - n_held);
+    assert_eq!(a.buffer.len() as u64, 400 - n_held);
+    assert_eq!(value(&a.diagnostics(), "held_out"), n_held as f64);
+    // A problem met again is held out again, and only held-out problems race.
+    let again = distinct(40, 0);
+    a.propose(&again).unwrap();
+    let raced = a.measured.awaited().len();
+    assert_eq!(raced, held[..40].iter().filter(|&&h| h).count());
+    // Without a holdout share nothing is held out.
+    let b = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, deploy=measured]");
+    assert!(all.iter().all(|p| !b.held_out(&flat_values(&p.features))));
+    // A share outside [0, 1) is refused.
+    for bad in ["1.0", "-0.1"] {
+        let args = Gc::signature()
+            .parse(&format!("gc[holdout={bad}]"))
+            .unwrap();
+        let err = Gc::create(&args, &domain(), 5).err().expect("refused");
+        assert!(err.to_string().contains("holdout"), "{err}");
+    }
 }
 
 #[test]
