@@ -34,6 +34,9 @@ struct Header {
     /// The answers' measured tallies, with `deploy=measured` (`measured.rs`).
     #[serde(default)]
     measured: super::measured::Measured,
+    /// The problems trained on, with `holdout` (`holdout.rs`).
+    #[serde(default)]
+    holdout: super::holdout::Holdout,
 }
 
 /// The name of critic `i`'s tensors: the first is `critic`, as with one critic.
@@ -121,6 +124,7 @@ impl Gc {
             buffer: self.config.save_buffer,
             elites: self.elites.clone(),
             measured: self.measured.clone(),
+            holdout: self.holdout.clone(),
         };
         let mut tensors = Vec::new();
         // Saved from the CPU, so that any device reads them back.
@@ -220,6 +224,7 @@ impl Gc {
         self.last = header.last;
         self.elites = header.elites;
         self.measured = header.measured;
+        self.holdout = header.holdout;
         Ok(())
     }
 }

@@ -19,6 +19,7 @@
 
 mod checkpoint;
 mod elites;
+mod holdout;
 mod measured;
 mod train;
 
@@ -158,6 +159,8 @@ pub struct Gc {
     /// What the answers `generate` can give scored, with `deploy=measured`
     /// (`measured.rs`).
     measured: measured::Measured,
+    /// Which problems are held out of training, with `holdout` (`holdout.rs`).
+    holdout: holdout::Holdout,
     critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
@@ -242,6 +245,7 @@ impl Gc {
             average: (config.average > 0.0).then(|| generator.params.detached_copy()),
             elites: elites::Elites::default(),
             measured: measured::Measured::default(),
+            holdout: holdout::Holdout::default(),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -413,19 +417,10 @@ impl Gc {
         self.config.deploy == Deploy::Measured || self.config.holdout > 0.0
     }
 
-    /// Whether the problem with these features is held out of training (`holdout`): a
-    /// fixed share of the problems, by a hash of their features under the run's seed,
-    /// so that a problem met again is held out again.
+    /// Whether the problem with these features is held out of training (`holdout.rs`).
     fn held_out(&self, features: &[f32]) -> bool {
-        if self.config.holdout <= 0.0 {
-            return false;
-        }
-        // FNV-1a over the values' bits, scrambled with the seed.
-        let hash = (features.iter()).fold(0xcbf2_9ce4_8422_2325_u64, |h, v| {
-            (h ^ v.to_bits() as u64).wrapping_mul(0x0100_0000_01b3)
-        });
-        let u = (seed::derive(self.seed, "gc/holdout", hash) >> 11) as f64 / (1u64 << 53) as f64;
-        u < self.config.holdout
+        let hash = holdout::problem_hash(self.seed, features);
+        self.holdout.is_held(self.config.holdout, hash)
     }
 
     /// The training steps a ratio of `per_result` steps per result comes to so far.
@@ -605,8 +600,12 @@ impl Algorithm for Gc {
         // held-out problems; otherwise, with `deploy=measured`, the exploit calls once
         // there are elites. The other exploit calls run the critics' pick.
         let race: Vec<bool> = if self.config.holdout > 0.0 {
+            let (seed, share) = (self.seed, self.config.holdout);
             (problems.iter())
-                .map(|p| self.held_out(&flat_values(&p.features)))
+                .map(|p| {
+                    let hash = holdout::problem_hash(seed, &flat_values(&p.features));
+                    self.holdout.assign(share, hash)
+                })
                 .collect()
         } else if self.config.deploy == Deploy::Measured && !self.elites.is_empty() {
             exploit.clone()
@@ -675,9 +674,14 @@ impl Algorithm for Gc {
             // A failed call teaches the critic the domain's worst objective.
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
             self.measure_unseen(&features, &params, objective);
-            self.measured.count(&params, objective);
-            // A held-out problem's result is for the race alone.
-            if self.held_out(&features) {
+            // With `holdout`, a held-out problem's result is for the race alone, and the
+            // race counts nothing else (a training call may run the same set as a
+            // raced elite).
+            let held = self.held_out(&features);
+            if held || self.config.holdout == 0.0 {
+                self.measured.count(&params, objective);
+            }
+            if held {
                 self.counters.held_out += 1;
                 continue;
             }
