@@ -565,7 +565,8 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
 
 #[test]
 fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
-    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, deploy=measured]";
+    // The race on the exploit calls (no held-out problems).
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, deploy=measured, holdout=0]";
     let mut a = gc(spec);
     for r in 0..10 {
         round(&mut a, 8, 8 * r);
@@ -698,9 +699,9 @@ fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them()
     with.defaults = Some(defaults.clone());
     let known = flat_values(&defaults.0);
     let create = |spec: &str| Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
-    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1";
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, holdout=0";
     let mut measured = create(&format!("{spec}, deploy=measured]"));
-    let mut picked = create(&format!("{spec}]"));
+    let mut picked = create(&format!("{spec}, deploy=pick]"));
     for r in 0..10 {
         round(&mut measured, 8, 8 * r);
         round(&mut picked, 8, 8 * r);
