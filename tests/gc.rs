@@ -10,14 +10,19 @@ use support::{arg, json, objectives, ok};
 const SMALL: &str = "gc[latent=32, blocks=1, replay_batch=8, min_buffer=10, max_updates=1.0]";
 
 fn diagnostic(summary: &serde_json::Value, name: &str) -> f64 {
-    summary["diagnostics"]
-        .as_array()
-        .unwrap()
-        .iter()
+    optional_diagnostic(summary, name).unwrap_or_else(|| panic!("no diagnostic {name}"))
+}
+
+/// A diagnostic, if the run reports it.
+fn optional_diagnostic(summary: &serde_json::Value, name: &str) -> Option<f64> {
+    (summary["diagnostics"].as_array().unwrap().iter())
         .find(|d| d[0] == name)
-        .unwrap_or_else(|| panic!("no diagnostic {name}"))[1]
-        .as_f64()
-        .unwrap()
+        .map(|d| d[1].as_f64().unwrap())
+}
+
+/// The results of held-out problems (`holdout`), 0 where none are held out.
+fn held_out(summary: &serde_json::Value) -> f64 {
+    optional_diagnostic(summary, "held_out").unwrap_or(0.0)
 }
 
 fn train(dir: &std::path::Path, domain: &str, calls: &str) {
@@ -80,12 +85,16 @@ fn gc_trains_resumes_and_evaluates_on_both_grid_domains() {
         train(&dir, domain, "60");
         let summary = json(&dir.join("summary.json"));
         assert_eq!(summary["status"], "finished");
-        // One training step per result once the buffer holds min_buffer results.
-        assert_eq!(diagnostic(&summary, "steps"), 51.0, "{domain}");
+        // One training step per result trained on (those of held-out problems are
+        // not) once the buffer holds min_buffer results.
+        let trained = |summary: &serde_json::Value| diagnostic(summary, "buffer") - 10.0 + 1.0;
+        assert_eq!(diagnostic(&summary, "buffer"), 60.0 - held_out(&summary));
+        assert_eq!(diagnostic(&summary, "steps"), trained(&summary), "{domain}");
         assert_eq!(summary["evals"].as_array().unwrap().len(), 3);
         ok(&["resume", arg(&dir), "--calls", "90"]);
         let summary = json(&dir.join("summary.json"));
-        assert_eq!(diagnostic(&summary, "steps"), 81.0);
+        assert_eq!(diagnostic(&summary, "buffer"), 90.0 - held_out(&summary));
+        assert_eq!(diagnostic(&summary, "steps"), trained(&summary));
         let report: serde_json::Value =
             serde_json::from_str(&ok(&["eval", arg(&dir), "--json"])).unwrap();
         assert_eq!(report["algorithm"], SMALL);

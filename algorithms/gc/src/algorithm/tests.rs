@@ -699,7 +699,8 @@ fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them()
     with.defaults = Some(defaults.clone());
     let known = flat_values(&defaults.0);
     let create = |spec: &str| Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
-    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, holdout=0";
+    let spec =
+        "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, holdout=0";
     let mut measured = create(&format!("{spec}, deploy=measured]"));
     let mut picked = create(&format!("{spec}, deploy=pick]"));
     for r in 0..10 {
