@@ -481,10 +481,15 @@ try:
     failed = None
 except RuntimeError as error:
     failed = str(error)
+try:
+    opof_rs.Generator.load(out, domain=run.summary["domain"])
+    missing = None
+except RuntimeError as error:
+    missing = str(error)
 print(json.dumps({
     "status": run.summary["status"], "evaluations": run.evaluations,
     "objective": run.objective, "calls": run.generator(domain=run.summary["domain"]).calls,
-    "failed": failed,
+    "failed": failed, "missing": missing,
 }))
 "#;
 
@@ -521,6 +526,12 @@ fn python_drives_a_run_and_gets_its_generator() {
     assert_eq!(report["calls"], 60, "{report}");
     let failed = report["failed"].as_str().unwrap();
     assert!(failed.contains("no_such_algorithm"), "{failed}");
+    // Without plugin_dirs the plugin is not found, and the message says what to pass.
+    let missing = report["missing"].as_str().unwrap();
+    assert!(
+        missing.contains("algorithm 'random'") && missing.contains("plugin_dirs=["),
+        "{missing}"
+    );
 }
 
 const GENERATE: &str = r#"

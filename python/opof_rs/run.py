@@ -121,7 +121,8 @@ def train(domain, algo, calls=10_000, minutes=None, workers=None, seed=0, out=No
             f"opof-host train failed (exit status {process.returncode}): its reason is printed above"
         )
         raise RuntimeError(reason)
-    return Run(out, plugin_dirs)
+    # The host found its plugins beside itself too: so does the run's generator.
+    return Run(out, [*plugin_dirs, Path(command[0]).resolve().parent])
 
 
 def _stderr_is_a_terminal():

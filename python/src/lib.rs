@@ -18,6 +18,9 @@ use pyo3::{
     types::{PyList, PyTuple},
 };
 
+/// How a Python user adds plugin directories, for the message of an algorithm not found.
+const PYTHON_SEARCH_HINT: &str = "pass the folder of its plugin library in plugin_dirs=[...] (for a cargo build, target/release), or set OPOF_PLUGIN_PATH";
+
 /// A trained generator: `Generator.load(RUN_DIR or CHECKPOINT)`, then
 /// `generate(features)` for one problem or `generate_batch([features, ...])` for many.
 ///
@@ -51,6 +54,7 @@ impl Generator {
         let registry = Registry::locate(None);
         let dirs = search_dirs(&plugin_dirs.unwrap_or_default(), registry.as_ref());
         let mut plugins = Plugins::discover(&dirs, registry);
+        plugins.search_hint = PYTHON_SEARCH_HINT.to_string();
         plugins.trust(domain.as_deref());
         let inner = TrainedGenerator::load(&plugins, &path, algo.as_deref())
             .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;

@@ -38,7 +38,14 @@ pub struct Plugins {
     /// Domain specs the user typed: a recorded spec that names code to run opens
     /// only if one of these names the same code ([`super::trust`]).
     pub trusted: Vec<Spec>,
+    /// How the caller's user adds plugin directories, for the message of a name not
+    /// found ([`CLI_SEARCH_HINT`] unless the caller says otherwise).
+    pub search_hint: String,
 }
+
+/// How a user of `opof-host` adds plugin directories.
+pub const CLI_SEARCH_HINT: &str =
+    "see opof-host list; add plugin directories with --plugin-dir or OPOF_PLUGIN_PATH";
 
 /// What a library provides of one interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -117,6 +124,7 @@ impl Plugins {
             damaged: Vec::new(),
             registry,
             trusted: Vec::new(),
+            search_hint: CLI_SEARCH_HINT.to_string(),
         };
         for dir in dirs {
             let Ok(entries) = std::fs::read_dir(dir) else {
@@ -245,9 +253,10 @@ impl Plugins {
             Some(found) => Ok(resolved(found)),
             None => Err(match library {
                 Some(library) => Error::new(format!(
-                    "{} '{name}' came from {}, which is not among the plugins found: add its directory with --plugin-dir (a library named in a file is not loaded from there by itself)",
+                    "{} '{name}' came from {}, which is not among the plugins found ({}; a library named in a file is not loaded from there by itself)",
                     kind.word(),
-                    library.display()
+                    library.display(),
+                    self.search_hint
                 )),
                 None => self.unknown(kind, &name),
             }),
@@ -321,8 +330,9 @@ impl Plugins {
             ),
         };
         Error::new(format!(
-            "unknown {} '{name}': the plugins found provide {known}{skipped} (see opof-host list; add plugin directories with --plugin-dir or {PLUGIN_PATH_VAR})",
-            kind.word()
+            "unknown {} '{name}': the plugins found provide {known}{skipped} ({})",
+            kind.word(),
+            self.search_hint
         ))
     }
 }
