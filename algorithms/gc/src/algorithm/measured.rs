@@ -15,6 +15,10 @@
 //! [`MIN_CALLS`] calls, and the critics' pick before any is. The set measured best
 //! (the incumbent, as a configurator calls it) stays an elite, whatever the critics
 //! rate higher, until another answer's calls beat it.
+//!
+//! With `holdout`, the calls on held-out problems run the answers instead, and the
+//! tallies count only theirs (`holdout.rs`): what carried over to problems the learner
+//! never trained on.
 
 use opof_sdk::Result;
 use serde::{Deserialize, Serialize};
