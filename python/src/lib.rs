@@ -19,7 +19,8 @@ use pyo3::{
 };
 
 /// How a Python user adds plugin directories, for the message of an algorithm not found.
-const PYTHON_SEARCH_HINT: &str = "pass the folder of its plugin library in plugin_dirs=[...] (for a cargo build, target/release), or set OPOF_PLUGIN_PATH";
+const PYTHON_SEARCH_HINT: &str =
+    "pass the folder of its plugin library in plugin_dirs=[...] (for a cargo build, target/release)";
 
 /// A trained generator: `Generator.load(RUN_DIR or CHECKPOINT)`, then
 /// `generate(features)` for one problem or `generate_batch([features, ...])` for many.

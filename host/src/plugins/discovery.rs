@@ -43,9 +43,9 @@ pub struct Plugins {
     pub search_hint: String,
 }
 
-/// How a user of `opof-host` adds plugin directories.
-pub const CLI_SEARCH_HINT: &str =
-    "see opof-host list; add plugin directories with --plugin-dir or OPOF_PLUGIN_PATH";
+/// How a user of `opof-host` adds plugin directories (the messages add
+/// [`PLUGIN_PATH_VAR`] as the other way).
+pub const CLI_SEARCH_HINT: &str = "see opof-host list; add plugin directories with --plugin-dir";
 
 /// What a library provides of one interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -253,7 +253,7 @@ impl Plugins {
             Some(found) => Ok(resolved(found)),
             None => Err(match library {
                 Some(library) => Error::new(format!(
-                    "{} '{name}' came from {}, which is not among the plugins found ({}; a library named in a file is not loaded from there by itself)",
+                    "{} '{name}' came from {}, which is not among the plugins found ({}, or set {PLUGIN_PATH_VAR}; a library named in a file is not loaded from there by itself)",
                     kind.word(),
                     library.display(),
                     self.search_hint
@@ -330,7 +330,7 @@ impl Plugins {
             ),
         };
         Error::new(format!(
-            "unknown {} '{name}': the plugins found provide {known}{skipped} ({})",
+            "unknown {} '{name}': the plugins found provide {known}{skipped} ({}, or set {PLUGIN_PATH_VAR})",
             kind.word(),
             self.search_hint
         ))

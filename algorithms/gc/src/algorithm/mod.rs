@@ -419,8 +419,12 @@ impl Gc {
 
     /// Whether the problem with these features is held out of training (`holdout.rs`).
     fn held_out(&self, features: &[f32]) -> bool {
-        let hash = holdout::problem_hash(self.seed, features);
-        self.holdout.is_held(self.config.holdout, hash)
+        // Without a share, no problem's features are hashed.
+        self.config.holdout > 0.0
+            && (self.holdout).is_held(
+                self.config.holdout,
+                holdout::problem_hash(self.seed, features),
+            )
     }
 
     /// The training steps a ratio of `per_result` steps per result comes to so far.
