@@ -59,11 +59,6 @@ const PENDING: usize = 4096;
 /// Rounds of the additive model's fit.
 const FIT_ROUNDS: usize = 25;
 
-/// The model is fitted again once the raced calls not yet in it exceed 1 / REFIT_SHARE
-/// of those kept: after every call up to 256 of them, after every 16th when [`RUNS`]
-/// are kept.
-const REFIT_SHARE: usize = 256;
-
 /// One of the answers `generate` can give.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub(super) enum Answer {
@@ -93,7 +88,7 @@ struct Run {
 }
 
 /// An answer's estimated level and the weight of its calls.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 struct Level {
     mean: f64,
     weight: f64,
@@ -125,16 +120,10 @@ pub(super) struct Measured {
     /// Exploit calls handed out: the turn of the next.
     #[serde(default)]
     turns: u64,
-    /// Each answer's level, as last fitted.
-    #[serde(default)]
-    levels: Vec<(Key, Level)>,
-    /// Raced calls since that fit.
-    #[serde(default)]
-    unfitted: usize,
 }
 
 /// Each key's level under the additive model fitted to `runs`.
-fn fit(runs: &VecDeque<Run>) -> Vec<(Key, Level)> {
+fn fit(runs: &VecDeque<Run>) -> HashMap<Key, Level> {
     // Indices of problems and keys in order of first appearance, so that every sum
     // runs in the runs' order and the fit is the same on every machine.
     let (mut problems, mut keys) = (HashMap::new(), HashMap::new());
@@ -308,18 +297,6 @@ impl Measured {
             key,
             objective,
         });
-        self.unfitted += 1;
-        if self.unfitted > self.runs.len() / REFIT_SHARE {
-            self.levels = fit(&self.runs);
-            self.unfitted = 0;
-        }
-    }
-
-    /// The trusted level of the answer `key`, as last fitted.
-    fn level(&self, key: Key) -> Option<f64> {
-        (self.levels.iter())
-            .find(|(k, _)| *k == key)
-            .and_then(|(_, level)| level.trusted())
     }
 
     /// The set's number, if it has run.
@@ -331,8 +308,9 @@ impl Measured {
 
     /// The set measured best of those run as elites on at least [`MIN_CALLS`] calls.
     pub fn incumbent(&self) -> Option<&[f32]> {
+        let levels = fit(&self.runs);
         (self.raced_sets.iter())
-            .filter_map(|(set, n)| Some((set, self.level(Key::Set(*n))?)))
+            .filter_map(|(set, n)| Some((set, levels.get(&Key::Set(*n))?.trusted()?)))
             .max_by(|a, b| a.1.total_cmp(&b.1))
             .map(|(set, _)| set.as_slice())
     }
@@ -341,7 +319,8 @@ impl Measured {
     /// `elites` (flattened sets of `p` values), with that level; `None` while no answer
     /// has [`MIN_CALLS`] calls.
     pub fn best(&self, elites: &[f32], p: usize) -> Option<(Answer, f64)> {
-        let level = |key: Key| self.level(key);
+        let levels = fit(&self.runs);
+        let level = |key: Key| levels.get(&key).and_then(Level::trusted);
         let of_sets = elites.chunks(p.max(1)).filter_map(|set| {
             let n = self.number_of(set)?;
             Some((Answer::Elite(set.to_vec()), level(Key::Set(n))?))
@@ -394,11 +373,6 @@ impl Gc {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The fitted level of `key`.
-    fn level_of(levels: &[(Key, Level)], key: Key) -> Level {
-        levels.iter().find(|(k, _)| *k == key).expect("fitted").1
-    }
 
     #[test]
     fn turns_go_round_the_generator_the_pick_and_each_elite() {
@@ -485,8 +459,8 @@ mod tests {
     fn answers_are_compared_on_the_problems_they_share() {
         let m = race_on_unequal_problems(0.05);
         let levels = fit(&m.runs);
-        let good = level_of(&levels, Key::Set(0)).mean;
-        let bad = level_of(&levels, Key::Set(1)).mean;
+        let good = levels[&Key::Set(0)].mean;
+        let bad = levels[&Key::Set(1)].mean;
         // Plain means would rank the bad set first by about 1.6 (its calls are on the
         // easy problems); with the problems' levels taken out, the good set leads by
         // about its 0.1.
@@ -505,9 +479,9 @@ mod tests {
         }
         let levels = fit(&m.runs);
         // Even k: 0, 2, ..., 58, mean 29; odd k: 2, 4, ..., 60, mean 31.
-        assert!((level_of(&levels, Key::Set(0)).mean - 29.0).abs() < 1e-9);
-        assert!((level_of(&levels, Key::Set(1)).mean - 31.0).abs() < 1e-9);
-        assert_eq!(level_of(&levels, Key::Set(1)).weight, 30.0);
+        assert!((levels[&Key::Set(0)].mean - 29.0).abs() < 1e-9);
+        assert!((levels[&Key::Set(1)].mean - 31.0).abs() < 1e-9);
+        assert_eq!(levels[&Key::Set(1)].weight, 30.0);
     }
 
     #[test]
@@ -518,7 +492,7 @@ mod tests {
             // The generator scored 0 for its first 200 calls, then 1.
             m.count(&[k as f32], if k < 200 { 0.0 } else { 1.0 });
         }
-        let level = level_of(&fit(&m.runs), Key::Generator);
+        let level = fit(&m.runs)[&Key::Generator];
         assert!(level.mean > 0.6, "{level:?}");
         assert!((level.weight - (1.0 - KEEP.powi(300)) / (1.0 - KEEP)).abs() < 1e-6);
     }
