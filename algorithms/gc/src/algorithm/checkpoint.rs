@@ -31,7 +31,7 @@ struct Header {
     /// The elites and what their calls scored (`elites.rs`).
     #[serde(default)]
     elites: super::elites::Elites,
-    /// The raced calls' results, with `deploy=measured` (`measured.rs`).
+    /// The answers' measured tallies, with `deploy=measured` (`measured.rs`).
     #[serde(default)]
     measured: super::measured::Measured,
     /// The problems trained on, with `holdout` (`holdout.rs`).

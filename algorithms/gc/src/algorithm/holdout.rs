@@ -5,7 +5,7 @@
 //! problem met again is held out again; but the first [`FIRST_TRAINED`] distinct
 //! problems always train, and a problem once trained on is never held out after, so
 //! that a domain with a handful of problems trains on all of them and a held-out
-//! race never counts a problem the learner has seen. The problems trained on are
+//! tally never counts a problem the learner has seen. The problems trained on are
 //! remembered up to [`REMEMBERED`] of them; past that the hash alone decides, which is
 //! the same decision for every problem not remembered (none of them was trained on
 //! while its hash said "held out").

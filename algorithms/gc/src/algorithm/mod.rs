@@ -657,8 +657,8 @@ impl Algorithm for Gc {
         }
         let parameters = self.to_parameters(&proposed, n)?;
         for (i, answer) in answers {
-            let problem = holdout::problem_hash(self.seed, &flat_values(&problems[i].features));
-            (self.measured).hand_out(flat_values(&parameters[i].0), problem, answer);
+            self.measured
+                .hand_out(flat_values(&parameters[i].0), answer);
         }
         Ok(parameters)
     }

@@ -581,7 +581,7 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     let flat = |x: &Parameters| flat_values(&x.0);
     let answers = a.measured.awaited();
     assert_eq!(answers.len(), 6, "{answers:?}");
-    for (k, (x, (set, answer))) in params.iter().zip(&answers).enumerate() {
+    for (k, (x, (set, answer))) in params.iter().zip(answers).enumerate() {
         assert_eq!(flat(x), *set, "call {k}");
         if let measured::Answer::Elite(elite) = answer {
             assert_eq!(flat(x), *elite, "call {k} runs its elite");
@@ -603,9 +603,9 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     );
     // An elite measured best on enough calls is given for every problem.
     let elite = a.elites.sets[2 * p..3 * p].to_vec();
-    for k in 0..measured::MIN_CALLS as u64 {
+    for _ in 0..measured::MIN_CALLS as usize {
         a.measured
-            .hand_out(elite.clone(), k, measured::Answer::Elite(elite.clone()));
+            .hand_out(elite.clone(), measured::Answer::Elite(elite.clone()));
         a.measured.count(&elite, 10.0);
     }
     let generated = a.generate(&problems(5, 0), 0).unwrap();
@@ -617,7 +617,7 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     assert_eq!(best, measured::Answer::Elite(elite.clone()));
     assert!(mean > 5.0 && mean <= 10.0, "{mean}");
     assert_eq!(value(&d, "deployed_objective"), mean);
-    // A checkpoint keeps the race.
+    // A checkpoint keeps the tallies.
     let mut b = gc(spec);
     b.load(&a.save().unwrap()).unwrap();
     assert_eq!(b.measured, a.measured);
@@ -631,12 +631,9 @@ fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
         .find(|row| !a.elites.sets.chunks(p).any(|e| e == *row))
         .expect("a tried set that is not an elite")
         .to_vec();
-    for k in 0..measured::MIN_CALLS as u64 {
-        a.measured.hand_out(
-            outsider.clone(),
-            k,
-            measured::Answer::Elite(outsider.clone()),
-        );
+    for _ in 0..measured::MIN_CALLS as usize {
+        a.measured
+            .hand_out(outsider.clone(), measured::Answer::Elite(outsider.clone()));
         a.measured.count(&outsider, 20.0);
     }
     assert_eq!(a.measured.incumbent(), Some(outsider.as_slice()));
@@ -718,8 +715,8 @@ fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them()
     // are (training calls sample around them), are not among them.
     assert!(!has(&picked));
     // Measured best on enough calls, the defaults are given for every problem.
-    for k in 0..measured::MIN_CALLS as u64 {
-        (measured.measured).hand_out(known.clone(), k, measured::Answer::Elite(known.clone()));
+    for _ in 0..measured::MIN_CALLS as usize {
+        (measured.measured).hand_out(known.clone(), measured::Answer::Elite(known.clone()));
         measured.measured.count(&known, 10.0);
     }
     let generated = measured.generate(&problems(5, 0), 0).unwrap();
