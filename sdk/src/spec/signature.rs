@@ -174,6 +174,12 @@ impl Signature {
                     param.doc
                 ),
             };
+            // A whole number for a parameter whose default is a float is that float:
+            // `rate=1` binds, prints and compares as `rate=1.0`.
+            let value = match (value, &param.default) {
+                (Value::Int(i), Some(Value::Float(_))) => Value::Float(i as f64),
+                (v, _) => v,
+            };
             bound.push(BoundArg {
                 name: param.name.clone(),
                 required: param.default.is_none(),
@@ -276,6 +282,19 @@ impl Args {
         } else {
             format!("{}[{}]", self.name, parts.join(", "))
         }
+    }
+
+    /// The declared parameters whose values differ between `self` and `other`, bound
+    /// to the same signature: each name with its value here and in `other`, in
+    /// signature order. A parameter one of them lacks counts as differing only if the
+    /// other has it.
+    pub fn differences<'a>(&'a self, other: &'a Args) -> Vec<(&'a str, &'a Value, &'a Value)> {
+        (self.args.iter())
+            .filter_map(|a| {
+                let b = other.args.iter().find(|b| b.name == a.name)?;
+                (a.value != b.value).then_some((a.name.as_str(), &a.value, &b.value))
+            })
+            .collect()
     }
 
     /// The declared arguments of the canonical form, each as written there.
@@ -394,6 +413,35 @@ mod tests {
     }
 
     #[test]
+    fn a_whole_number_for_a_float_parameter_is_that_float() {
+        let s = sig();
+        assert_eq!(
+            s.parse("Demo[5, rate=1]").unwrap().canonical(),
+            "Demo[5, rate=1.0]"
+        );
+        assert_eq!(
+            s.parse("Demo[5, rate=1]").unwrap(),
+            s.parse("Demo[5, rate=1.0]").unwrap()
+        );
+        let halfway = Signature::new("Half", "h").optional("rate", Value::Float(1.0), "r");
+        assert_eq!(halfway.parse("Half[rate=1]").unwrap().canonical(), "Half");
+    }
+
+    #[test]
+    fn differences_name_each_parameter_whose_values_differ() {
+        let s = sig();
+        let (a, b) = (
+            s.parse("Demo[5, rate=0.5]").unwrap(),
+            s.parse("Demo[5, rate=2, data=x]").unwrap(),
+        );
+        let names: Vec<String> = (a.differences(&b).iter())
+            .map(|(name, here, there)| format!("{name}: {here} / {there}"))
+            .collect();
+        assert_eq!(names, ["rate: 0.5 / 2.0", "data: none / x"]);
+        assert!(a.differences(&a).is_empty());
+    }
+
+    #[test]
     fn canonical_form_drops_defaults_and_spaces() {
         let s = sig();
         assert_eq!(s.parse("Demo[ 11 ]").unwrap().canonical(), "Demo[11]");
@@ -405,7 +453,7 @@ mod tests {
             s.parse("Demo[data=x.jsonl, size=5, rate=2]")
                 .unwrap()
                 .canonical(),
-            "Demo[5, rate=2, data=x.jsonl]"
+            "Demo[5, rate=2.0, data=x.jsonl]"
         );
         assert_eq!(
             s.parse(r#"Demo[5, data="a b"]"#).unwrap().canonical(),

@@ -6,7 +6,7 @@
 
 use std::io::Cursor;
 
-use opof_sdk::{bail, Error, Result, Spec};
+use opof_sdk::{bail, Args, Error, Result, Spec};
 use serde::{Deserialize, Serialize};
 use tch::Tensor;
 
@@ -59,21 +59,43 @@ fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
     Some(data)
 }
 
-/// A spec without its `draw`, `deploy` and `device` arguments, canonical: what the saved state depends on.
-/// A spec that does not parse as `preset`'s stays as it is (and so matches only
-/// itself).
-pub(super) fn state_spec(spec: &str, preset: Preset) -> String {
-    let Ok(mut parsed) = Spec::parse(spec) else {
-        return spec.to_string();
-    };
+/// A spec without its `draw`, `deploy` and `device` arguments, bound to `preset`'s
+/// signature: what the saved state depends on. `None` for a spec that does not bind.
+fn state_args(spec: &str, preset: Preset) -> Option<Args> {
+    let mut parsed = Spec::parse(spec).ok()?;
     // What a checkpoint does not depend on: how `generate` draws and deploys, and where the
     // tensors were (a run trained on a GPU resumes on the CPU, and the other way).
     parsed
         .args
         .retain(|a| !matches!(a.key.as_deref(), Some("draw" | "deploy" | "device")));
-    config::signature(preset)
-        .bind(&parsed)
-        .map_or_else(|_| spec.to_string(), |args| args.canonical())
+    config::signature(preset).bind(&parsed).ok()
+}
+
+/// [`state_args`] in canonical form. A spec that does not parse as `preset`'s stays
+/// as it is (and so matches only itself).
+pub(super) fn state_spec(spec: &str, preset: Preset) -> String {
+    state_args(spec, preset).map_or_else(|| spec.to_string(), |args| args.canonical())
+}
+
+/// Why a checkpoint of `saved` does not restore into `this`: the arguments in which
+/// their states differ, and what to do.
+fn spec_mismatch(saved: &str, this: &str, preset: Preset) -> String {
+    let differing = match (state_args(saved, preset), state_args(this, preset)) {
+        (Some(a), Some(b)) => (a.differences(&b).iter())
+            .map(|(name, there, here)| format!("{name}={there} there, {here} here"))
+            .collect::<Vec<_>>()
+            .join("; "),
+        _ => String::new(),
+    };
+    let differing = if differing.is_empty() {
+        String::new()
+    } else {
+        format!(" ({differing})")
+    };
+    format!(
+        "the checkpoint is of {saved}, this is {this}{differing}: resume or evaluate it with \
+         the arguments it trained with (only draw, deploy and device may differ)"
+    )
 }
 
 impl Gc {
@@ -161,13 +183,14 @@ impl Gc {
             })?;
         // Arguments that only change how `generate` draws do not change the state: a
         // checkpoint trained with draw=sample evaluates with draw=mean.
-        if state_spec(&header.spec, self.preset) != state_spec(&self.spec, self.preset)
-            || header.feature_len != self.feature_len
-            || header.param_len != self.param_len
-        {
+        if state_spec(&header.spec, self.preset) != state_spec(&self.spec, self.preset) {
+            bail!("{}", spec_mismatch(&header.spec, &self.spec, self.preset));
+        }
+        if header.feature_len != self.feature_len || header.param_len != self.param_len {
             bail!(
-                "the checkpoint is of {} with {} features and {} parameters; this is {} with {} and {}",
-                header.spec, header.feature_len, header.param_len, self.spec, self.feature_len, self.param_len
+                "the checkpoint is of a domain with {} features and {} parameters; this one has {} and {}: \
+                 resume or evaluate it on the domain it trained on",
+                header.feature_len, header.param_len, self.feature_len, self.param_len
             );
         }
         let e = &header.elites;

@@ -119,11 +119,12 @@ fn save_and_load_continue_exactly() {
     );
     assert_eq!(once, again, "the mean does not depend on the seed");
     let mut other = gc("gc[latent=32, blocks=1, min_buffer=16, replay_batch=8]");
-    assert!(other
-        .load(&a.save().unwrap())
-        .unwrap_err()
-        .message()
-        .contains("the checkpoint is of"));
+    let refused = other.load(&a.save().unwrap()).unwrap_err();
+    assert!(
+        refused.message().contains("(latent=16 there, 32 here)"),
+        "{}",
+        refused.message()
+    );
     assert!(other.load(b"junk").is_err());
 }
 

@@ -1,14 +1,15 @@
-//! The paper's evaluation: closed-loop episodes, the generator asked at every step,
-//! their mean undiscounted return (`docs/original/pomdp.md` §9).
+//! The paper's evaluation: closed-loop episodes, the generator asked at every step
+//! (or, with `ask=once`, at each episode's first), their mean undiscounted return
+//! (`docs/original/pomdp.md` §9).
 
 use opof_sdk::{
     bail,
     rand::{rngs::SmallRng, SeedableRng},
     util::seed,
-    Error, Evaluated, Generator, Outcome, Parameters, PlannerCall, Planners, Result,
+    Error, Evaluated, Generator, Outcome, Parameters, PlannerCall, Planners, Problem, Result,
 };
 
-use super::{Settings, TEST_SEED};
+use super::{Ask, Settings, TEST_SEED};
 use crate::{episode::Instance, task::PomdpTask};
 
 pub(super) fn evaluate_episodes<T: PomdpTask>(
@@ -34,14 +35,30 @@ pub(super) fn evaluate_episodes<T: PomdpTask>(
             .iter()
             .map(|&i| episodes[i].instance.to_problem(i as u64))
             .collect::<Result<Vec<_>>>()?;
-        let parameters = generator.generate(&problems)?;
-        if parameters.len() != problems.len() {
+        // With `ask=once`, only the episodes without macro-actions yet ask.
+        let asking: Vec<usize> = (0..running.len())
+            .filter(|&k| settings.ask == Ask::Every || episodes[running[k]].kept.is_none())
+            .collect();
+        let asked: Vec<Problem> = asking.iter().map(|&k| problems[k].clone()).collect();
+        let answers = if asked.is_empty() {
+            Vec::new()
+        } else {
+            generator.generate(&asked)?
+        };
+        if answers.len() != asked.len() {
             bail!(
                 "the generator answered {} problems with {} parameter sets",
-                problems.len(),
-                parameters.len()
+                asked.len(),
+                answers.len()
             );
         }
+        for (&k, answer) in asking.iter().zip(answers) {
+            episodes[running[k]].kept = Some(answer);
+        }
+        let parameters = (running.iter())
+            .map(|&i| episodes[i].kept.clone())
+            .collect::<Option<Vec<Parameters>>>()
+            .ok_or_else(|| Error::new("an evaluation episode has no macro-actions"))?;
         let round_seed = seed::derive(seed, "eval/round", round);
         // The domain's planner, on the host's workers: each call seeded as the
         // round's j-th.
@@ -101,6 +118,8 @@ struct Episode<T: PomdpTask> {
     max_nodes: f64,
     min_belief_error: f64,
     failure: bool,
+    /// The generator's latest answer for this episode's belief.
+    kept: Option<Parameters>,
 }
 
 impl<T: PomdpTask> Episode<T> {
@@ -114,6 +133,7 @@ impl<T: PomdpTask> Episode<T> {
             max_nodes: 0.0,
             min_belief_error: f64::INFINITY,
             failure: false,
+            kept: None,
         }
     }
 

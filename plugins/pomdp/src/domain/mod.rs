@@ -1,4 +1,4 @@
-//! `POMDPMacro[task, length, trials, particles, episodes]`: the domain the host loads.
+//! `POMDPMacro[task, length, trials, particles, episodes, ask]`: the domain the host loads.
 //! Each planner call runs DESPOT on the problem's belief with the 8 macro-actions of the
 //! learned `Sphere(8, 6)` parameter (plus stop in LightDark); the objective is DESPOT's
 //! root lower bound. Training problems follow episodes: each worker's set steps its episode
@@ -57,6 +57,16 @@ struct Settings {
     budget: Budget,
     particles: usize,
     episodes: usize,
+    ask: Ask,
+}
+
+/// When an evaluation episode asks the generator for its macro-actions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Ask {
+    /// At every macro step, on the belief of that step (the paper's evaluation).
+    Every,
+    /// At the episode's first step; its macro-actions serve the whole episode.
+    Once,
 }
 
 impl DomainFactory for PomdpMacro {
@@ -82,6 +92,11 @@ impl DomainFactory for PomdpMacro {
             Value::Int(EPISODES as i64),
             "closed-loop episodes of an evaluation",
         )
+        .optional(
+            "ask",
+            Value::Str("every".into()),
+            "when an evaluation episode asks the generator: every macro step (the paper's), or once at its start",
+        )
     }
 
     fn create(args: &Args) -> Result<Self> {
@@ -103,6 +118,12 @@ impl DomainFactory for PomdpMacro {
         let trials: i64 = args.get("trials")?;
         let particles: i64 = args.get("particles")?;
         let episodes: i64 = args.get("episodes")?;
+        let ask: String = args.get("ask")?;
+        let ask = match ask.as_str() {
+            "every" => Ask::Every,
+            "once" => Ask::Once,
+            other => bail!("ask must be every or once, got '{other}'"),
+        };
         if length < 0 || length as usize > horizon {
             bail!(
                 "length must be between 1 and the search horizon {horizon} (or 0 for the default), got {length}"
@@ -132,6 +153,7 @@ impl DomainFactory for PomdpMacro {
                 },
                 particles: particles as usize,
                 episodes: episodes as usize,
+                ask,
             },
         })
     }
@@ -372,6 +394,36 @@ mod tests {
         // Deterministic given the seed and the generator.
         assert_eq!(run(5), evaluated);
         assert_eq!(info_references(&d), 2);
+    }
+
+    /// A generator that counts the problems it answered.
+    struct Counting(Uniform, usize);
+
+    impl Generator for Counting {
+        fn generate(&mut self, problems: &[Problem]) -> Result<Vec<Parameters>> {
+            self.1 += problems.len();
+            self.0.generate(problems)
+        }
+    }
+
+    #[test]
+    fn ask_once_asks_the_generator_at_each_episodes_start_only() {
+        let asked = |spec: &str| {
+            let d = domain(spec);
+            let mut planners = opof_sdk::testing::ThreadPlanners::new(&d, 2);
+            let mut generator = Counting(Uniform(SmallRng::seed_from_u64(1)), 0);
+            d.evaluate(&mut generator, &mut planners, 5)
+                .unwrap()
+                .unwrap();
+            generator.1
+        };
+        let base = "POMDPMacro[LightDark, trials=10, particles=200, episodes=4";
+        assert_eq!(asked(&format!("{base}, ask=once]")), 4);
+        // Every step asks otherwise: an episode takes more than one macro step.
+        assert!(asked(&format!("{base}]")) > 4);
+        let parse = |s: &str| PomdpMacro::create(&PomdpMacro::signature().parse(s).unwrap());
+        let refused = parse("POMDPMacro[LightDark, ask=twice]").err().unwrap();
+        assert!(refused.message().contains("every or once"));
     }
 
     fn info_references(d: &PomdpMacro) -> usize {
