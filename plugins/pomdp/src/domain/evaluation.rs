@@ -39,16 +39,18 @@ pub(super) fn evaluate_episodes<T: PomdpTask>(
         let asking: Vec<usize> = (0..running.len())
             .filter(|&k| settings.ask == Ask::Every || episodes[running[k]].kept.is_none())
             .collect();
-        let asked: Vec<Problem> = asking.iter().map(|&k| problems[k].clone()).collect();
-        let answers = if asked.is_empty() {
+        let answers = if asking.len() == problems.len() {
+            generator.generate(&problems)?
+        } else if asking.is_empty() {
             Vec::new()
         } else {
+            let asked: Vec<Problem> = asking.iter().map(|&k| problems[k].clone()).collect();
             generator.generate(&asked)?
         };
-        if answers.len() != asked.len() {
+        if answers.len() != asking.len() {
             bail!(
                 "the generator answered {} problems with {} parameter sets",
-                asked.len(),
+                asking.len(),
                 answers.len()
             );
         }
