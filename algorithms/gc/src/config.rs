@@ -62,6 +62,11 @@ pub struct Config {
     /// the generator ascends the lowest of their predictions (pessimism against a
     /// critic's upward errors, which the generator would otherwise seek out).
     pub critics: usize,
+    /// A further critic, trained on the same batches, that the generator never
+    /// ascends: where it is on, it alone rates the generator's output against the
+    /// elites (the pick, the elites' refresh, the race's residuals), so the generator's
+    /// output is not rated by the critics whose upward errors it sought out.
+    pub judge: bool,
     /// The weight an exponential moving average of the generator's parameters keeps at
     /// each step; `generate` (evaluations, deployment) uses the average where it is
     /// above 0, proposals the current generator.
@@ -221,6 +226,11 @@ pub fn signature(preset: Preset) -> Signature {
             "critics trained side by side; the generator ascends their lowest prediction",
         )
         .optional(
+            "judge",
+            Value::Bool(false),
+            "a further critic the generator does not ascend, which rates its output against the elites",
+        )
+        .optional(
             "elites",
             pick(Value::Int(8), Value::Int(0)),
             "tried parameter sets the critics rate best over problems, offered beside the generator's output (0: none)",
@@ -338,6 +348,7 @@ impl Config {
             defaults: args.get("defaults")?,
             normalize: args.get("normalize")?,
             critics: positive("critics", args.get("critics")?)?,
+            judge: args.get("judge")?,
             average: args.get("average")?,
             elites: args.get("elites")?,
             exploit: args.get("exploit")?,

@@ -149,9 +149,9 @@ fn correction((calls, sum): (u64, f64)) -> f64 {
 }
 
 impl Gc {
-    /// The critics' prediction (standardised), the lowest over critics, of each of
-    /// `candidates` `(B, C, P)` for each of the problems `features` `(B, F)`; `items`
-    /// as in [`crate::network::Encoder::forward`]. `(B, C)`.
+    /// The raters' prediction (standardised; the judge's, or the lowest over the
+    /// critics) of each of `candidates` `(B, C, P)` for each of the problems `features`
+    /// `(B, F)`; `items` as in [`crate::network::Encoder::forward`]. `(B, C)`.
     pub(super) fn rate(
         &self,
         features: &Tensor,
@@ -161,7 +161,7 @@ impl Gc {
         let [b, c, p] = candidates.size()[..] else {
             unreachable!("candidates are (B, C, P)")
         };
-        let predictions: Vec<Tensor> = (self.critics.iter())
+        let predictions: Vec<Tensor> = (self.raters().iter())
             .map(|critic| {
                 let net = &critic.net;
                 let encoded = net.encoder.forward(&net.params, features, items);

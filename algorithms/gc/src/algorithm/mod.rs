@@ -95,6 +95,9 @@ const SPREAD_PROBLEMS: usize = 32;
 struct Last {
     critic_ll: f64,
     perf: f64,
+    /// The judge's prediction of the generator's samples, with `judge` (NaN without).
+    #[serde(default = "nan", deserialize_with = "nan_if_null")]
+    judged: f64,
     entropy: f64,
     skipped_steps: u64,
     /// A running mean of the critic's absolute error on results before it trains on
@@ -161,6 +164,8 @@ pub struct Gc {
     measured: measured::Measured,
     /// Which problems are held out of training, with `holdout` (`holdout.rs`).
     holdout: holdout::Holdout,
+    /// The critics the generator ascends (`critics` of them), then the judge, with
+    /// `judge`.
     critics: Vec<Critic>,
     log_alpha: Tensor,
     alpha_adam: Adam,
@@ -226,7 +231,7 @@ impl Gc {
             };
             generator.trunk.start_at(&mut generator.params, &start)?;
         }
-        let critics = (0..config.critics)
+        let critics = (0..config.critics + usize::from(config.judge))
             .map(|_| {
                 net(param_len, 2).map(|net| Critic {
                     adam: Adam::new(config.lr, &net.params.flat()),
@@ -270,6 +275,7 @@ impl Gc {
             last: Last {
                 unseen_error: f64::NAN,
                 spread: f64::NAN,
+                judged: f64::NAN,
                 elite_share: f64::NAN,
                 ..Last::default()
             },
@@ -515,6 +521,21 @@ impl Gc {
         }
     }
 
+    /// The critics the generator ascends.
+    fn ascended(&self) -> &[Critic] {
+        &self.critics[..self.config.critics]
+    }
+
+    /// The critics that rate the generator's output against the elites: the judge
+    /// where there is one, else the critics the generator ascends.
+    fn raters(&self) -> &[Critic] {
+        if self.config.judge {
+            &self.critics[self.config.critics..]
+        } else {
+            self.ascended()
+        }
+    }
+
     /// One training step, with the measurements and the refreshes that follow steps.
     fn step(&mut self) {
         self.train_step();
@@ -547,6 +568,9 @@ impl Gc {
                 ),
                 ("skipped_steps".to_string(), self.last.skipped_steps as f64),
             ]);
+            if self.config.judge {
+                d.push(("judged_objective".to_string(), self.last.judged));
+            }
             if self.config.elites > 0 {
                 d.push(("elites".to_string(), self.elites.len() as f64));
                 let challengers = self.elites.challengers as f64;

@@ -457,6 +457,48 @@ fn two_critics_train_save_and_load_and_the_generator_takes_their_lowest_predicti
 }
 
 #[test]
+fn a_judge_trains_beside_the_critic_leaves_the_generator_alone_and_rates_alone() {
+    let base = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=0, exploit=0";
+    let mut plain = gc(&format!("{base}]"));
+    let mut judged = gc(&format!("{base}, judge=true]"));
+    assert_eq!((plain.critics.len(), judged.critics.len()), (1, 2));
+    for r in 0..5 {
+        round(&mut plain, 8, 8 * r);
+        round(&mut judged, 8, 8 * r);
+    }
+    // The generator ascends the first critic alone, so it trains as without a judge.
+    let gap = (plain.generator.params.flat() - judged.generator.params.flat())
+        .abs()
+        .max()
+        .double_value(&[]);
+    assert_eq!(gap, 0.0);
+    // The judge trains too, from a start of its own.
+    let flat = |i: usize| judged.critics[i].net.params.flat();
+    assert!((flat(0) - flat(1)).abs().max().double_value(&[]) > 1e-3);
+    // Only the judge rates candidates.
+    let ps = problems(4, 0);
+    let features = judged.features(ps.iter()).unwrap();
+    let candidates = Gc::flatten(&judged.sample(&features, None, Draw::Mean).0, 4);
+    let rated = judged
+        .rate(&features, None, &candidates.unsqueeze(1))
+        .view([4]);
+    let own = Gc::criticise(&judged.critics[1].net, &features, None, &candidates).0;
+    let first = Gc::criticise(&judged.critics[0].net, &features, None, &candidates).0;
+    let diff = |t: &Tensor| (&rated - t.view([4])).abs().max().double_value(&[]);
+    assert!(diff(&own) < 1e-5, "{}", diff(&own));
+    assert!(diff(&first) > 1e-5);
+    assert!(value(&judged.diagnostics(), "judged_objective").is_finite());
+    assert!(!plain
+        .diagnostics()
+        .iter()
+        .any(|(n, _)| n == "judged_objective"));
+    // A checkpoint keeps the judge.
+    let mut b = gc(&format!("{base}, judge=true]"));
+    b.load(&judged.save().unwrap()).unwrap();
+    assert_eq!(round(&mut judged, 8, 40), round(&mut b, 8, 40));
+}
+
+#[test]
 fn average_evaluates_a_moving_average_of_the_generator_and_saves_it() {
     let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, average=0.9]";
     let mut a = gc(spec);

@@ -73,7 +73,7 @@ impl Gc {
         for critic in &mut self.critics {
             critic.net.params.set_requires_grad(false);
         }
-        let predictions: Vec<Tensor> = (self.critics.iter())
+        let predictions: Vec<Tensor> = (self.ascended().iter())
             .map(|c| Gc::criticise(&c.net, &features, items, &proposed).0)
             .collect();
         let perf = match predictions.len() {
@@ -84,6 +84,11 @@ impl Gc {
         let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
         let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
         self.last.perf = perf.mean(Kind::Float).double_value(&[]) * y_scale + y_mean;
+        if self.config.judge {
+            let judge = &self.critics[self.config.critics].net;
+            let judged = Gc::criticise(judge, &features, items, &proposed.detach()).0;
+            self.last.judged = judged.mean(Kind::Float).double_value(&[]) * y_scale + y_mean;
+        }
         if finite(&perf) && finite(&dual) {
             step_net(
                 &mut self.generator,
