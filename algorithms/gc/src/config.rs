@@ -227,7 +227,7 @@ pub fn signature(preset: Preset) -> Signature {
         )
         .optional(
             "judge",
-            Value::Bool(false),
+            pick(Value::Bool(true), Value::Bool(false)),
             "a further critic the generator does not ascend, which rates its output against the elites",
         )
         .optional(

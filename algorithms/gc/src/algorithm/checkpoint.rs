@@ -193,6 +193,19 @@ impl Gc {
                 header.feature_len, header.param_len, self.feature_len, self.param_len
             );
         }
+        let stored_critics = header.more_critic_steps.len() + 1;
+        if stored_critics != self.critics.len() {
+            let critics = |n: usize| format!("{n} critic{}", if n == 1 { "" } else { "s" });
+            bail!(
+                "the gc checkpoint holds {}, this gc trains {} (critics={}, judge={}): resume or \
+                 evaluate it with the arguments it trained with (judge=false for a checkpoint \
+                 without a judge, as in --algo 'gc[judge=false]')",
+                critics(stored_critics),
+                critics(self.critics.len()),
+                self.config.critics,
+                self.config.judge
+            );
+        }
         let e = &header.elites;
         if e.sets.len() != e.len() * self.param_len || e.correction.len() != e.len() {
             return Err(bad());

@@ -437,7 +437,7 @@ fn a_uniform_sphere_start_learns_a_conditional_direction() {
 
 #[test]
 fn two_critics_train_save_and_load_and_the_generator_takes_their_lowest_prediction() {
-    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, critics=2]";
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, critics=2, judge=false]";
     let mut a = gc(spec);
     assert_eq!(a.critics.len(), 2);
     for r in 0..5 {
@@ -451,7 +451,7 @@ fn two_critics_train_save_and_load_and_the_generator_takes_their_lowest_predicti
     b.load(&a.save().unwrap()).unwrap();
     assert_eq!(round(&mut a, 8, 40), round(&mut b, 8, 40));
     // One critic's checkpoint does not load into two.
-    let one = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8]");
+    let one = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, judge=false]");
     assert!(b.load(&one.save().unwrap()).is_err());
     assert!(value(&a.diagnostics(), "predicted_objective").is_finite());
 }
@@ -459,7 +459,7 @@ fn two_critics_train_save_and_load_and_the_generator_takes_their_lowest_predicti
 #[test]
 fn a_judge_trains_beside_the_critic_leaves_the_generator_alone_and_rates_alone() {
     let base = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=0, exploit=0";
-    let mut plain = gc(&format!("{base}]"));
+    let mut plain = gc(&format!("{base}, judge=false]"));
     let mut judged = gc(&format!("{base}, judge=true]"));
     assert_eq!((plain.critics.len(), judged.critics.len()), (1, 2));
     for r in 0..5 {
@@ -496,6 +496,14 @@ fn a_judge_trains_beside_the_critic_leaves_the_generator_alone_and_rates_alone()
     let mut b = gc(&format!("{base}, judge=true]"));
     b.load(&judged.save().unwrap()).unwrap();
     assert_eq!(round(&mut judged, 8, 40), round(&mut b, 8, 40));
+    // A checkpoint without a judge, written under a spec that names none, says how
+    // to restore it.
+    plain.spec = judged.spec.clone();
+    let err = b.load(&plain.save().unwrap()).unwrap_err().to_string();
+    assert!(
+        err.contains("holds 1 critic, this gc trains 2 critics") && err.contains("judge=false"),
+        "{err}"
+    );
 }
 
 #[test]
