@@ -85,7 +85,8 @@ enum Role {
 const UNSEEN_EVERY: u64 = 8;
 /// Weight of the newest measurement in the running mean of that error.
 const UNSEEN_WEIGHT: f64 = 0.05;
-/// Training steps between two measurements of the generator's spread.
+/// Training steps between two measurements of the generator's spread (and of the
+/// judge's prediction).
 const SPREAD_EVERY: u64 = 200;
 /// Problems, from the replay buffer, the spread is measured on.
 const SPREAD_PROBLEMS: usize = 32;
@@ -95,7 +96,8 @@ const SPREAD_PROBLEMS: usize = 32;
 struct Last {
     critic_ll: f64,
     perf: f64,
-    /// The judge's prediction of the generator's samples, with `judge` (NaN without).
+    /// The judge's prediction of the generator's samples, with `judge` (NaN without),
+    /// measured every [`SPREAD_EVERY`] steps.
     #[serde(default = "nan", deserialize_with = "nan_if_null")]
     judged: f64,
     entropy: f64,
@@ -526,14 +528,16 @@ impl Gc {
         &self.critics[..self.config.critics]
     }
 
+    /// The judge, with `judge`: the critic after those the generator ascends.
+    fn judge(&self) -> Option<&Critic> {
+        self.critics.get(self.config.critics)
+    }
+
     /// The critics that rate the generator's output against the elites: the judge
     /// where there is one, else the critics the generator ascends.
     fn raters(&self) -> &[Critic] {
-        if self.config.judge {
-            &self.critics[self.config.critics..]
-        } else {
-            self.ascended()
-        }
+        self.judge()
+            .map_or_else(|| self.ascended(), std::slice::from_ref)
     }
 
     /// One training step, with the measurements and the refreshes that follow steps.

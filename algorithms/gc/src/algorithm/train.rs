@@ -7,7 +7,7 @@ use opof_sdk::{
 };
 use tch::{Kind, Tensor};
 
-use super::{Gc, Net};
+use super::{Gc, Net, SPREAD_EVERY};
 use crate::{
     adam::Adam,
     config::{LOG_ALPHA_MAX, LOG_ALPHA_MIN},
@@ -84,9 +84,10 @@ impl Gc {
         let dual = (&entropy * &alpha).sum_dim_intlist(-1, false, Kind::Float);
         let finite = |t: &Tensor| t.isfinite().all().int64_value(&[]) == 1;
         self.last.perf = perf.mean(Kind::Float).double_value(&[]) * y_scale + y_mean;
-        if self.config.judge {
-            let judge = &self.critics[self.config.critics].net;
-            let judged = Gc::criticise(judge, &features, items, &proposed.detach()).0;
+        // The judge's view of the same samples, a diagnostic: at the spread's cadence,
+        // not on every step.
+        if let Some(judge) = self.judge().filter(|_| step.is_multiple_of(SPREAD_EVERY)) {
+            let judged = Gc::criticise(&judge.net, &features, items, &proposed.detach()).0;
             self.last.judged = judged.mean(Kind::Float).double_value(&[]) * y_scale + y_mean;
         }
         if finite(&perf) && finite(&dual) {
