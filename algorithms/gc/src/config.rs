@@ -58,6 +58,11 @@ pub struct Config {
     /// Train the critic on objectives standardised by the replay buffer's mean and
     /// standard deviation (OPOF fits the raw objectives).
     pub normalize: bool,
+    /// The power of the predicted variance that weights each result's term of the
+    /// critics' likelihood (β-NLL; 0: the plain likelihood, the original's). Above 0 the
+    /// mean is fitted where the objective is noisy as well as where it is not, instead
+    /// of being given up there for a larger predicted variance.
+    pub nll_beta: f64,
     /// Critics trained side by side on the same batches from their own random starts;
     /// the generator ascends the lowest of their predictions (pessimism against a
     /// critic's upward errors, which the generator would otherwise seek out).
@@ -74,6 +79,12 @@ pub struct Config {
     /// Tried parameter sets kept as elites, offered beside the generator's output for
     /// every problem (0: none, the original's).
     pub elites: usize,
+    /// How far the pick between the generator's output and the elites trusts the
+    /// raters' prediction for each problem: 1 rates every candidate on that problem
+    /// alone, 0 over the newest problems of the buffer (what a candidate scores on
+    /// problems in general), and values between weigh the two; `None` (`auto`)
+    /// measures it on calls on problems new to the learner (`algorithm/trust.rs`).
+    pub pick_trust: Option<f64>,
     /// The share of training calls that run the critics' pick of the generator's mean
     /// and the elites instead of a sample of the generator.
     pub exploit: f64,
@@ -221,6 +232,11 @@ pub fn signature(preset: Preset) -> Signature {
             "evaluate a moving average of the generator's weights, keeping this much each step (0: off)",
         )
         .optional(
+            "nll_beta",
+            Value::Float(0.0),
+            "weight each result of the critics' likelihood by its predicted variance to this power (beta-NLL; 0: the plain likelihood)",
+        )
+        .optional(
             "critics",
             Value::Int(1),
             "critics trained side by side; the generator ascends their lowest prediction",
@@ -236,13 +252,18 @@ pub fn signature(preset: Preset) -> Signature {
             "tried parameter sets the critics rate best over problems, offered beside the generator's output (0: none)",
         )
         .optional(
+            "pick_trust",
+            pick(Value::Str("auto".into()), Value::Float(1.0)),
+            "how far the pick trusts the raters' prediction for each problem: 1 that alone, 0 their mean over the newest problems, auto measured on new problems",
+        )
+        .optional(
             "exploit",
             pick(Value::Float(0.5), Value::Float(0.0)),
             "share of training calls that run the critics' pick of the generator's mean and the elites",
         )
         .optional(
             "race",
-            Value::Bool(false),
+            pick(Value::Bool(true), Value::Bool(false)),
             "move an elite's rating by its calls' residuals against the critics' predictions",
         )
         .optional(
@@ -347,10 +368,17 @@ impl Config {
             log_alpha: args.get("log_alpha")?,
             defaults: args.get("defaults")?,
             normalize: args.get("normalize")?,
+            nll_beta: args.get("nll_beta")?,
             critics: positive("critics", args.get("critics")?)?,
             judge: args.get("judge")?,
             average: args.get("average")?,
             elites: args.get("elites")?,
+            pick_trust: match args.get::<Value>("pick_trust")? {
+                Value::Str(s) if s == "auto" => None,
+                Value::Float(v) => Some(v),
+                Value::Int(v) => Some(v as f64),
+                other => bail!("gc's pick_trust must be auto or a number in [0, 1], got {other}"),
+            },
             exploit: args.get("exploit")?,
             race: args.get("race")?,
             explore: args.get("explore")?,
@@ -375,6 +403,17 @@ impl Config {
             bail!(
                 "gc's holdout is the share of problems held out of training: it must lie in [0, 1), got {}",
                 config.holdout
+            );
+        }
+        if let Some(trust) = config.pick_trust.filter(|t| !(0.0..=1.0).contains(t)) {
+            bail!(
+                "gc's pick_trust must lie in [0, 1] (1: the rating on each problem alone, 0: over the newest problems) or be auto, got {trust}"
+            );
+        }
+        if !(0.0..=1.0).contains(&config.nll_beta) {
+            bail!(
+                "gc's nll_beta must lie in [0, 1] (0: the plain likelihood, 1: the mean fitted as by least squares), got {}",
+                config.nll_beta
             );
         }
         if !(lr > 0.0 && config.alpha_lr > 0.0) {

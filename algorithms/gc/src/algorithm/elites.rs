@@ -141,6 +141,9 @@ pub(super) const REFRESH_EVERY: u64 = 50;
 const POOL: usize = 256;
 /// Problems from the buffer a refresh rates the pool on.
 const PROBLEMS: usize = 16;
+/// The newest problems of the buffer a candidate of the pick is rated over, with a
+/// trust below 1.
+pub(super) const REFERENCE: usize = 16;
 
 /// What a set's `runs` (its calls and the sum of their residuals) move the critics'
 /// rating of it by: the mean residual, weighted `calls` to [`PRIOR_CALLS`].
@@ -188,7 +191,7 @@ impl Gc {
 
     /// The elites as a `(M, P)` tensor on the run's device (`None` before the first
     /// refresh).
-    fn elite_tensor(&self) -> Option<Tensor> {
+    pub(super) fn elite_tensor(&self) -> Option<Tensor> {
         (!self.elites.is_empty()).then(|| {
             self.on_device(&self.elites.sets)
                 .view([-1, self.param_len as i64])
@@ -225,12 +228,51 @@ impl Gc {
             ],
             0,
         );
-        let best =
-            (self.rate(features, None, &candidates) + correction.unsqueeze(0)).argmax(1, false);
+        let rating = self.rate(features, None, &candidates);
+        let trust = self.pick_trust();
+        let rating = match self.across_problems(&candidates).filter(|_| trust < 1.0) {
+            Some(across) => rating * trust + across * (1.0 - trust),
+            None => rating,
+        };
+        let best = (rating + correction.unsqueeze(0)).argmax(1, false);
         let chosen = candidates
             .gather(1, &best.view([b, 1, 1]).expand([b, 1, p], false), false)
             .view([b, p]);
         (chosen, best.gt(0))
+    }
+
+    /// The pick's trust in the raters' prediction for each problem: `pick_trust`, or
+    /// with `pick_trust=auto` the one measured on new problems (`trust.rs`).
+    pub(super) fn pick_trust(&self) -> f64 {
+        self.config.pick_trust.unwrap_or_else(|| self.trust.value())
+    }
+
+    /// Each of `candidates` `(B, C, P)` rated over the newest [`REFERENCE`] problems of
+    /// the buffer (the mean of the raters' predictions there), `(B, C)`: what the pick
+    /// weighs against the rating on each problem alone by the trust. `None` while the
+    /// buffer is empty.
+    pub(super) fn across_problems(&self, candidates: &Tensor) -> Option<Tensor> {
+        if self.buffer.is_empty() {
+            return None;
+        }
+        let [b, c, p] = candidates.size()[..] else {
+            unreachable!("candidates are (B, C, P)")
+        };
+        let reference = self.buffer.recent_columns(REFERENCE, 0..self.feature_len);
+        let r = (reference.len() / self.feature_len) as i64;
+        let reference = self
+            .on_device(&reference)
+            .view([r, self.feature_len as i64]);
+        // Every candidate of every problem on each reference problem: (R, B·C, P).
+        let all = candidates
+            .reshape([1, b * c, p])
+            .expand([r, b * c, p], false);
+        let rated = self.rate(&reference, None, &all);
+        Some(
+            rated
+                .mean_dim([0].as_slice(), false, Kind::Float)
+                .view([b, c]),
+        )
     }
 
     /// Rates the newest results' parameters and the elites on problems of the buffer

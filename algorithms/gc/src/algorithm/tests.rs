@@ -363,6 +363,7 @@ fn gc_paper_carries_the_originals_configuration() {
         "elites=0",
         "exploit=0.0",
         "explore=0.0",
+        "nll_beta=0.0",
     ] {
         assert!(paper.contains(original), "{original} in {paper}");
     }
@@ -863,4 +864,133 @@ fn the_first_steps_on_the_gpu_are_the_cpus() {
             }
         }
     }
+}
+
+/// Trains `spec` on results where the first interval value below 0.5 scores +1 or −3
+/// in turn (mean −1, a standard deviation of 2) and above it −0.5 with little noise;
+/// returns the critic's mean prediction, in the objective's units, over the noisy half.
+fn noisy_half_prediction(spec: &str) -> f64 {
+    let mut alg = gc(spec);
+    let third = 1.0 / 3.0;
+    for k in 0..400u64 {
+        let p = ((k as f64 * 0.618_034) % 1.0) as f32;
+        let objective = if p < 0.5 {
+            if k % 2 == 0 {
+                1.0
+            } else {
+                -3.0
+            }
+        } else {
+            -0.5 + 0.01 * ((k % 3) as f64 - 1.0)
+        };
+        let record = Record {
+            proposal: k,
+            problem: problems(1, k).remove(0),
+            parameters: Parameters(vec![
+                SdkTensor::vector(vec![p, 0.5]),
+                SdkTensor::vector(vec![third; 3]),
+            ]),
+            outcome: Ok(Outcome::new(objective)),
+        };
+        alg.observe(&[record]).unwrap();
+    }
+    let ps = problems(20, 0);
+    let features = alg.features(ps.iter()).unwrap();
+    let rows: Vec<f32> = (0..20)
+        .flat_map(|i| [0.025 * i as f32, 0.5, third, third, third])
+        .collect();
+    let params = alg.on_device(&rows).view([20, 5]);
+    let (loc, _) = Gc::criticise(&alg.critics[0].net, &features, None, &params);
+    let (mean, scale) = alg.standardisation();
+    loc.mean(Kind::Float).double_value(&[]) * scale + mean
+}
+
+#[test]
+fn nll_beta_fits_the_mean_where_the_objective_is_noisy() {
+    let spec = |beta: f64| {
+        format!(
+            "gc[latent=16, blocks=1, min_buffer=32, replay_batch=32, elites=0, exploit=0, judge=false, updates=2, nll_beta={beta}]"
+        )
+    };
+    let error = |beta: f64| (noisy_half_prediction(&spec(beta)) + 1.0).abs();
+    let (plain, weighted) = (error(0.0), error(0.5));
+    assert!(weighted < plain, "β-NLL {weighted} against NLL {plain}");
+    // Out of range is refused, in a line that says what the value means.
+    let err = Gc::create(
+        &Gc::signature().parse("gc[nll_beta=2]").unwrap(),
+        &domain(),
+        5,
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(err.contains("nll_beta must lie in [0, 1]"), "{err}");
+}
+
+#[test]
+fn pick_trust_weighs_each_problems_rating_against_the_rating_over_the_newest_problems() {
+    let base = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4";
+    let mut a = gc(&format!("{base}]"));
+    for r in 0..10 {
+        round(&mut a, 8, 8 * r);
+    }
+    let p = a.param_len as i64;
+    let ps = problems(6, 0);
+    let features = a.features(ps.iter()).unwrap();
+    // The same candidate where the generator's output would be, for every problem: at
+    // pick_trust=0 every problem then gets the same answer.
+    let generated = a
+        .on_device(&a.elites.sets[..p as usize])
+        .unsqueeze(0)
+        .expand([6, p], false)
+        * 0.5
+        + 0.25;
+    let elites = a.on_device(&a.elites.sets).view([4, p]);
+    let candidates = Tensor::cat(
+        &[
+            generated.unsqueeze(1),
+            elites.unsqueeze(0).expand([6, 4, p], false),
+        ],
+        1,
+    );
+    let reference = a.buffer.recent_columns(elites::REFERENCE, 0..a.feature_len);
+    let reference = a
+        .on_device(&reference)
+        .view([elites::REFERENCE as i64, a.feature_len as i64]);
+    let over = |c: &Tensor| -> Tensor {
+        let all = c
+            .reshape([1, 5 * 6, p])
+            .expand([elites::REFERENCE as i64, 5 * 6, p], false);
+        a.rate(&reference, None, &all)
+            .mean_dim([0].as_slice(), false, Kind::Float)
+            .view([6, 5])
+    };
+    let own = a.rate(&features, None, &candidates);
+    let across = over(&candidates);
+    for trust in [0.0, 0.5, 1.0] {
+        a.config.pick_trust = Some(trust);
+        let (chosen, _) = a.pick(&features, &generated);
+        let best = Vec::<i64>::try_from((&own * trust + &across * (1.0 - trust)).argmax(1, false))
+            .unwrap();
+        for (b, &k) in best.iter().enumerate() {
+            let want = candidates.get(b as i64).get(k);
+            let got = chosen.get(b as i64);
+            assert!(got.equal(&want), "trust {trust}, problem {b}");
+        }
+        if trust == 0.0 {
+            assert!(best.iter().all(|&k| k == best[0]), "{best:?}");
+        }
+    }
+    // A checkpoint evaluates under another pick_trust, and refuses it out of [0, 1].
+    let mut b = gc(&format!("{base}, pick_trust=0.5]"));
+    b.load(&a.save().unwrap()).unwrap();
+    let err = Gc::create(
+        &Gc::signature().parse("gc[pick_trust=1.5]").unwrap(),
+        &domain(),
+        5,
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(err.contains("pick_trust must lie in [0, 1]"), "{err}");
 }

@@ -44,7 +44,10 @@ impl Gc {
         let y = (rows.select(1, (features_len + self.param_len) as i64) - y_mean) / y_scale;
 
         // Critics: maximum likelihood of the objectives (`docs/original/algorithms.md`
-        // §3.3), each on the same batch.
+        // §3.3), each on the same batch; with `nll_beta`, each result's term weighted by
+        // the predicted variance to that power (β-NLL), so that the mean is fitted where
+        // the objective is noisy too.
+        let nll_beta = self.config.nll_beta;
         let mut ll_sum = 0.0;
         for critic in &mut self.critics {
             let (loc, scale) = Gc::criticise(&critic.net, &features, items, &params);
@@ -55,10 +58,16 @@ impl Gc {
             let value = ll.double_value(&[]);
             ll_sum += value;
             if value.is_finite() {
+                let objective = if nll_beta > 0.0 {
+                    let weight = scale.detach().square().pow_tensor_scalar(nll_beta);
+                    (log_prob * weight).mean(Kind::Float)
+                } else {
+                    ll
+                };
                 step_net(
                     &mut critic.net,
                     &mut critic.adam,
-                    -&ll,
+                    -objective,
                     &mut self.last.skipped_steps,
                 );
             }
