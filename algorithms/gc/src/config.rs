@@ -82,9 +82,8 @@ pub struct Config {
     /// How far the pick between the generator's output and the elites trusts the
     /// raters' prediction for each problem: 1 rates every candidate on that problem
     /// alone, 0 over the newest problems of the buffer (what a candidate scores on
-    /// problems in general), and values between weigh the two; `None` (`auto`)
-    /// measures it on calls on problems new to the learner (`algorithm/trust.rs`).
-    pub pick_trust: Option<f64>,
+    /// problems in general), and values between weigh the two.
+    pub pick_trust: f64,
     /// The share of training calls that run the critics' pick of the generator's mean
     /// and the elites instead of a sample of the generator.
     pub exploit: f64,
@@ -253,8 +252,8 @@ pub fn signature(preset: Preset) -> Signature {
         )
         .optional(
             "pick_trust",
-            pick(Value::Str("auto".into()), Value::Float(1.0)),
-            "how far the pick trusts the raters' prediction for each problem: 1 that alone, 0 their mean over the newest problems, auto measured on new problems",
+            Value::Float(1.0),
+            "how far the pick trusts the raters' prediction for each problem: 1 that alone, 0 their mean over the newest problems",
         )
         .optional(
             "exploit",
@@ -373,12 +372,7 @@ impl Config {
             judge: args.get("judge")?,
             average: args.get("average")?,
             elites: args.get("elites")?,
-            pick_trust: match args.get::<Value>("pick_trust")? {
-                Value::Str(s) if s == "auto" => None,
-                Value::Float(v) => Some(v),
-                Value::Int(v) => Some(v as f64),
-                other => bail!("gc's pick_trust must be auto or a number in [0, 1], got {other}"),
-            },
+            pick_trust: args.get("pick_trust")?,
             exploit: args.get("exploit")?,
             race: args.get("race")?,
             explore: args.get("explore")?,
@@ -405,9 +399,10 @@ impl Config {
                 config.holdout
             );
         }
-        if let Some(trust) = config.pick_trust.filter(|t| !(0.0..=1.0).contains(t)) {
+        if !(0.0..=1.0).contains(&config.pick_trust) {
             bail!(
-                "gc's pick_trust must lie in [0, 1] (1: the rating on each problem alone, 0: over the newest problems) or be auto, got {trust}"
+                "gc's pick_trust must lie in [0, 1] (1: the rating on each problem alone, 0: over the newest problems), got {}",
+                config.pick_trust
             );
         }
         if !(0.0..=1.0).contains(&config.nll_beta) {

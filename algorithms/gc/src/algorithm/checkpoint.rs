@@ -37,9 +37,6 @@ struct Header {
     /// The problems trained on, with `holdout` (`holdout.rs`).
     #[serde(default)]
     holdout: super::holdout::Holdout,
-    /// The fit of the pick's trust and the problems met (`trust.rs`).
-    #[serde(default)]
-    trust: super::trust::TrustFit,
 }
 
 /// The name of critic `i`'s tensors: the first is `critic`, as with one critic.
@@ -62,16 +59,17 @@ fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
     Some(data)
 }
 
-/// A spec without its `draw`, `deploy`, `pick_trust` and `device` arguments, bound to `preset`'s
-/// signature: what the saved state depends on. `None` for a spec that does not bind.
+/// A spec without its `draw`, `deploy`, `pick_trust`, `race` and `device` arguments, bound
+/// to `preset`'s signature: what the saved state depends on. `None` for a spec that does not bind.
 fn state_args(spec: &str, preset: Preset) -> Option<Args> {
     let mut parsed = Spec::parse(spec).ok()?;
-    // What a checkpoint does not depend on: how `generate` draws, picks and deploys, and
-    // where the tensors were (a run trained on a GPU resumes on the CPU, and the other way).
+    // What a checkpoint does not depend on: how `generate` draws, picks and deploys,
+    // whether the elites race (their runs are kept either way), and where the tensors
+    // were (a run trained on a GPU resumes on the CPU, and the other way).
     parsed.args.retain(|a| {
         !matches!(
             a.key.as_deref(),
-            Some("draw" | "deploy" | "pick_trust" | "device")
+            Some("draw" | "deploy" | "pick_trust" | "race" | "device")
         )
     });
     config::signature(preset).bind(&parsed).ok()
@@ -100,7 +98,7 @@ fn spec_mismatch(saved: &str, this: &str, preset: Preset) -> String {
     };
     format!(
         "the checkpoint is of {saved}, this is {this}{differing}: resume or evaluate it with \
-         the arguments it trained with (only draw, deploy, pick_trust and device may differ)"
+         the arguments it trained with (only draw, deploy, pick_trust, race and device may differ)"
     )
 }
 
@@ -153,7 +151,6 @@ impl Gc {
             elites: self.elites.clone(),
             measured: self.measured.clone(),
             holdout: self.holdout.clone(),
-            trust: self.trust.clone(),
         };
         let mut tensors = Vec::new();
         // Saved from the CPU, so that any device reads them back.
@@ -268,7 +265,6 @@ impl Gc {
         self.elites = header.elites;
         self.measured = header.measured;
         self.holdout = header.holdout;
-        self.trust = header.trust;
         Ok(())
     }
 }

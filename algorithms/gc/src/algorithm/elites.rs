@@ -141,8 +141,8 @@ pub(super) const REFRESH_EVERY: u64 = 50;
 const POOL: usize = 256;
 /// Problems from the buffer a refresh rates the pool on.
 const PROBLEMS: usize = 16;
-/// The newest problems of the buffer a candidate of the pick is rated over, with a
-/// trust below 1.
+/// The newest problems of the buffer a candidate of the pick is rated over, with
+/// `pick_trust` below 1.
 pub(super) const REFERENCE: usize = 16;
 
 /// What a set's `runs` (its calls and the sum of their residuals) move the critics'
@@ -191,7 +191,7 @@ impl Gc {
 
     /// The elites as a `(M, P)` tensor on the run's device (`None` before the first
     /// refresh).
-    pub(super) fn elite_tensor(&self) -> Option<Tensor> {
+    fn elite_tensor(&self) -> Option<Tensor> {
         (!self.elites.is_empty()).then(|| {
             self.on_device(&self.elites.sets)
                 .view([-1, self.param_len as i64])
@@ -229,7 +229,7 @@ impl Gc {
             0,
         );
         let rating = self.rate(features, None, &candidates);
-        let trust = self.pick_trust();
+        let trust = self.config.pick_trust;
         let rating = match self.across_problems(&candidates).filter(|_| trust < 1.0) {
             Some(across) => rating * trust + across * (1.0 - trust),
             None => rating,
@@ -241,17 +241,11 @@ impl Gc {
         (chosen, best.gt(0))
     }
 
-    /// The pick's trust in the raters' prediction for each problem: `pick_trust`, or
-    /// with `pick_trust=auto` the one measured on new problems (`trust.rs`).
-    pub(super) fn pick_trust(&self) -> f64 {
-        self.config.pick_trust.unwrap_or_else(|| self.trust.value())
-    }
-
     /// Each of `candidates` `(B, C, P)` rated over the newest [`REFERENCE`] problems of
     /// the buffer (the mean of the raters' predictions there), `(B, C)`: what the pick
-    /// weighs against the rating on each problem alone by the trust. `None` while the
-    /// buffer is empty.
-    pub(super) fn across_problems(&self, candidates: &Tensor) -> Option<Tensor> {
+    /// weighs against the rating on each problem alone by `pick_trust`. `None` while
+    /// the buffer is empty.
+    fn across_problems(&self, candidates: &Tensor) -> Option<Tensor> {
         if self.buffer.is_empty() {
             return None;
         }

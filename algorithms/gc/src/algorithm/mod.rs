@@ -22,7 +22,6 @@ mod elites;
 mod holdout;
 mod measured;
 mod train;
-mod trust;
 
 use opof_sdk::rand::{rngs::SmallRng, SeedableRng};
 use opof_sdk::{
@@ -167,8 +166,6 @@ pub struct Gc {
     measured: measured::Measured,
     /// Which problems are held out of training, with `holdout` (`holdout.rs`).
     holdout: holdout::Holdout,
-    /// The pick's trust measured on new problems, with `pick_trust=auto` (`trust.rs`).
-    trust: trust::TrustFit,
     /// The critics the generator ascends (`critics` of them), then the judge, with
     /// `judge`.
     critics: Vec<Critic>,
@@ -256,7 +253,6 @@ impl Gc {
             elites: elites::Elites::default(),
             measured: measured::Measured::default(),
             holdout: holdout::Holdout::default(),
-            trust: trust::TrustFit::default(),
             alpha_adam: Adam::new(config.alpha_lr, &log_alpha),
             target_entropy: Tensor::from_slice(
                 &targets.iter().map(|&t| t as f32).collect::<Vec<_>>(),
@@ -480,36 +476,6 @@ impl Gc {
         };
     }
 
-    /// Counts a call on a problem new to the learner, before training on it, to the
-    /// fit of the pick's trust (`trust.rs`): the interaction with the problem that the
-    /// raters predicted for its `params`, against the one its `objective` shows, both
-    /// relative to the candidates the pick weighs there (the deployed generator's output
-    /// and the elites).
-    fn calibrate_trust(&mut self, features: &[f32], params: &[f32], objective: f64) {
-        let Some(elites) = self.elite_tensor().filter(|_| self.counters.steps > 0) else {
-            return;
-        };
-        let _guard = tch::no_grad_guard();
-        let f = self.on_device(features).view([1, -1]);
-        let (values, _) = self.sample_with(self.deployed(), &f, None, self.config.draw);
-        let called = self.on_device(params).view([1, -1]);
-        let candidates = Tensor::cat(&[Gc::flatten(&values, 1), elites, called], 0).unsqueeze(0);
-        let Some(across) = self.across_problems(&candidates) else {
-            return;
-        };
-        let own = Vec::<f32>::try_from(self.rate(&f, None, &candidates).view([-1]))
-            .expect("a float vector");
-        let across = Vec::<f32>::try_from(across.view([-1])).expect("a float vector");
-        let c = own.len() - 1;
-        let mean = |v: &[f32]| v[..c].iter().map(|&x| f64::from(x)).sum::<f64>() / c as f64;
-        let (own_mean, across_mean) = (mean(&own), mean(&across));
-        let usual = f64::from(across[c]) - across_mean;
-        let (y_mean, y_scale) = self.standardisation();
-        let predicted = f64::from(own[c]) - own_mean - usual;
-        let shown = (objective - y_mean) / y_scale - own_mean - usual;
-        self.trust.add(predicted, shown);
-    }
-
     /// `objective` less the critics' (lowest) prediction for a problem's `features` and
     /// `params`, standardised: what a call tells about the critics' error on its set.
     fn residual(&self, features: &[f32], params: &[f32], objective: f64) -> f64 {
@@ -613,7 +579,6 @@ impl Gc {
                 d.push(("elites".to_string(), self.elites.len() as f64));
                 let challengers = self.elites.challengers as f64;
                 d.push(("challengers".to_string(), challengers));
-                d.push(("pick_trust".to_string(), self.pick_trust()));
             }
             if self.config.holdout > 0.0 {
                 d.push(("held_out".to_string(), self.counters.held_out as f64));
@@ -741,10 +706,6 @@ impl Algorithm for Gc {
             // A failed call teaches the critic the domain's worst objective.
             let objective = record.outcome.as_ref().map_or(self.worst, |o| o.objective);
             self.measure_unseen(&features, &params, objective);
-            let new_problem = (self.trust).meet(holdout::problem_hash(self.seed, &features));
-            if new_problem && self.config.pick_trust.is_none() {
-                self.calibrate_trust(&features, &params, objective);
-            }
             // With `holdout`, a held-out problem's result is for the race alone, and the
             // race counts nothing else (a training call may run the same set as a
             // raced elite).

@@ -363,7 +363,7 @@ fn gc_paper_carries_the_originals_configuration() {
         "elites=0",
         "exploit=0.0",
         "explore=0.0",
-        "nll_beta=0.0",
+        "race=false",
     ] {
         assert!(paper.contains(original), "{original} in {paper}");
     }
@@ -968,7 +968,7 @@ fn pick_trust_weighs_each_problems_rating_against_the_rating_over_the_newest_pro
     let own = a.rate(&features, None, &candidates);
     let across = over(&candidates);
     for trust in [0.0, 0.5, 1.0] {
-        a.config.pick_trust = Some(trust);
+        a.config.pick_trust = trust;
         let (chosen, _) = a.pick(&features, &generated);
         let best = Vec::<i64>::try_from((&own * trust + &across * (1.0 - trust)).argmax(1, false))
             .unwrap();
@@ -981,9 +981,13 @@ fn pick_trust_weighs_each_problems_rating_against_the_rating_over_the_newest_pro
             assert!(best.iter().all(|&k| k == best[0]), "{best:?}");
         }
     }
-    // A checkpoint evaluates under another pick_trust, and refuses it out of [0, 1].
+    // A checkpoint evaluates under another pick_trust and resumes without the race
+    // (neither changes the state); pick_trust out of [0, 1] is refused.
     let mut b = gc(&format!("{base}, pick_trust=0.5]"));
     b.load(&a.save().unwrap()).unwrap();
+    gc(&format!("{base}, race=false]"))
+        .load(&a.save().unwrap())
+        .unwrap();
     let err = Gc::create(
         &Gc::signature().parse("gc[pick_trust=1.5]").unwrap(),
         &domain(),
