@@ -59,8 +59,9 @@ fn read_section<'a>(bytes: &mut &'a [u8]) -> Option<&'a [u8]> {
     Some(data)
 }
 
-/// A spec without its `draw`, `deploy`, `pick_trust`, `race` and `device` arguments, bound
-/// to `preset`'s signature: what the saved state depends on. `None` for a spec that does not bind.
+/// A spec without its `draw`, `deploy`, `pick_trust`, `race` and `device` arguments,
+/// bound to `preset`'s signature: what the saved state depends on. `None` for a spec
+/// that does not bind.
 fn state_args(spec: &str, preset: Preset) -> Option<Args> {
     let mut parsed = Spec::parse(spec).ok()?;
     // What a checkpoint does not depend on: how `generate` draws, picks and deploys,

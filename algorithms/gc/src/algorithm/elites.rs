@@ -229,8 +229,13 @@ impl Gc {
             0,
         );
         let rating = self.rate(features, None, &candidates);
+        // Rated over problems only where the pick weighs that rating (not at the
+        // default trust of 1).
         let trust = self.config.pick_trust;
-        let rating = match self.across_problems(&candidates).filter(|_| trust < 1.0) {
+        let across = (trust < 1.0)
+            .then(|| self.across_problems(&candidates))
+            .flatten();
+        let rating = match across {
             Some(across) => rating * trust + across * (1.0 - trust),
             None => rating,
         };

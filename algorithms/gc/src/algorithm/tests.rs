@@ -16,6 +16,13 @@ fn gc(spec: &str) -> Gc {
     Gc::create(&Gc::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
 }
 
+/// Why `gc` refuses `spec`, which parses.
+fn refusal(spec: &str) -> opof_sdk::Error {
+    Gc::create(&Gc::signature().parse(spec).unwrap(), &domain(), 5)
+        .err()
+        .expect("refused")
+}
+
 fn problems(n: usize, offset: u64) -> Vec<Problem> {
     (0..n as u64)
         .map(|i| Problem {
@@ -260,15 +267,7 @@ fn idle_steps_fill_up_to_max_updates_and_count_towards_updates() {
     let mut paper = gc("gc[latent=8, blocks=1, min_buffer=10, max_updates=1]");
     round(&mut paper, 20, 0);
     assert!(!paper.idle().unwrap());
-    let err = Gc::create(
-        &Gc::signature()
-            .parse("gc[updates=2, max_updates=1]")
-            .unwrap(),
-        &domain(),
-        0,
-    )
-    .err()
-    .unwrap();
+    let err = refusal("gc[updates=2, max_updates=1]");
     assert!(
         err.message()
             .contains("gc needs max_updates >= updates (2), got 1"),
@@ -379,15 +378,7 @@ fn gc_paper_carries_the_originals_configuration() {
 
 #[test]
 fn a_minimum_above_the_capacity_is_refused() {
-    let err = Gc::create(
-        &Gc::signature()
-            .parse("gc[min_buffer=10, max_buffer=5]")
-            .unwrap(),
-        &domain(),
-        0,
-    )
-    .err()
-    .unwrap();
+    let err = refusal("gc[min_buffer=10, max_buffer=5]");
     assert!(err.message().contains("would never train"));
 }
 
@@ -400,13 +391,7 @@ fn log_alpha_sets_the_initial_temperatures_within_the_bounds() {
         vec![-4.5; 3],
         "one per distribution: 2 Betas, 1 Dirichlet"
     );
-    let err = Gc::create(
-        &Gc::signature().parse("gc[log_alpha=30]").unwrap(),
-        &domain(),
-        0,
-    )
-    .err()
-    .unwrap();
+    let err = refusal("gc[log_alpha=30]");
     assert!(
         err.message()
             .contains("gc's log_alpha must lie in [-50, 20], got 30"),
@@ -529,13 +514,7 @@ fn average_evaluates_a_moving_average_of_the_generator_and_saves_it() {
     b.load(&a.save().unwrap()).unwrap();
     assert_eq!(b.generate(&ps, 0).unwrap(), generated);
     assert_eq!(round(&mut a, 8, 48), round(&mut b, 8, 48));
-    let err = Gc::create(
-        &Gc::signature().parse("gc[average=1]").unwrap(),
-        &domain(),
-        0,
-    )
-    .err()
-    .unwrap();
+    let err = refusal("gc[average=1]");
     assert!(
         err.message()
             .contains("gc's average must lie in [0, 1), got 1"),
@@ -733,10 +712,7 @@ fn holdout_keeps_a_share_of_problems_out_of_training_and_races_the_answers_on_th
     assert!(all.iter().all(|p| !b.held_out(&flat_values(&p.features))));
     // A share outside [0, 1) is refused.
     for bad in ["1.0", "-0.1"] {
-        let args = Gc::signature()
-            .parse(&format!("gc[holdout={bad}]"))
-            .unwrap();
-        let err = Gc::create(&args, &domain(), 5).err().expect("refused");
+        let err = refusal(&format!("gc[holdout={bad}]"));
         assert!(err.to_string().contains("holdout"), "{err}");
     }
 }
@@ -798,9 +774,7 @@ fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
         .iter()
         .all(|r| *r == Role::Exploit));
     for bad in ["gc[exploit=1.5]", "gc[exploit=0.8, explore=0.3]"] {
-        let err = Gc::create(&Gc::signature().parse(bad).unwrap(), &domain(), 0)
-            .err()
-            .unwrap();
+        let err = refusal(bad);
         assert!(
             err.message().contains("are shares of the training calls"),
             "{err}"
@@ -916,14 +890,7 @@ fn nll_beta_fits_the_mean_where_the_objective_is_noisy() {
     let (plain, weighted) = (error(0.0), error(0.5));
     assert!(weighted < plain, "β-NLL {weighted} against NLL {plain}");
     // Out of range is refused, in a line that says what the value means.
-    let err = Gc::create(
-        &Gc::signature().parse("gc[nll_beta=2]").unwrap(),
-        &domain(),
-        5,
-    )
-    .err()
-    .unwrap()
-    .to_string();
+    let err = refusal("gc[nll_beta=2]").to_string();
     assert!(err.contains("nll_beta must lie in [0, 1]"), "{err}");
 }
 
@@ -988,13 +955,6 @@ fn pick_trust_weighs_each_problems_rating_against_the_rating_over_the_newest_pro
     gc(&format!("{base}, race=false]"))
         .load(&a.save().unwrap())
         .unwrap();
-    let err = Gc::create(
-        &Gc::signature().parse("gc[pick_trust=1.5]").unwrap(),
-        &domain(),
-        5,
-    )
-    .err()
-    .unwrap()
-    .to_string();
+    let err = refusal("gc[pick_trust=1.5]").to_string();
     assert!(err.contains("pick_trust must lie in [0, 1]"), "{err}");
 }
