@@ -28,6 +28,8 @@
 //! their calls scored, so a good region the generator would take thousands of calls to
 //! reach becomes an elite after a few of them.
 
+use std::collections::HashSet;
+
 use opof_sdk::{
     rand::{rngs::SmallRng, SeedableRng},
     util::seed,
@@ -283,19 +285,24 @@ impl Gc {
         }
         let _guard = tch::no_grad_guard();
         let p = self.param_len;
-        // The elites first, then the raced challengers, so that a set in several keeps
-        // what its calls scored.
-        let mut pool = self.elites.sets.clone();
-        let mut runs = self.elites.runs.clone();
-        for (set, raced) in &self.elites.raced {
-            pool.extend_from_slice(set);
-            runs.push(*raced);
+        // Each set once: the elites first, then the raced challengers, then the newest
+        // results' sets, so that a set the race measured keeps what its calls scored
+        // (its own training calls in the buffer repeat it with none).
+        let mut pool = Vec::new();
+        let mut runs = Vec::new();
+        let mut pooled = HashSet::new();
+        let newest = (self.buffer).recent_columns(POOL, self.feature_len..self.feature_len + p);
+        let elites = (self.elites.sets.chunks(p)).zip(self.elites.runs.iter().copied());
+        let raced = (self.elites.raced.iter()).map(|(set, raced)| (&set[..], *raced));
+        for (set, measured) in elites
+            .chain(raced)
+            .chain(newest.chunks(p).map(|set| (set, (0, 0.0))))
+        {
+            if pooled.insert(set.iter().map(|x| x.to_bits()).collect::<Vec<u32>>()) {
+                pool.extend_from_slice(set);
+                runs.push(measured);
+            }
         }
-        pool.extend(
-            self.buffer
-                .recent_columns(POOL, self.feature_len..self.feature_len + p),
-        );
-        runs.resize(pool.len() / p, (0, 0.0));
         let c = (pool.len() / p) as i64;
         let mut rng =
             SmallRng::seed_from_u64(seed::derive(self.seed, "gc/elites", self.counters.steps));
@@ -320,8 +327,6 @@ impl Gc {
             .collect();
         let mut order: Vec<usize> = (0..rating.len()).collect();
         order.sort_by(|&a, &b| rating[b].total_cmp(&rating[a]));
-        // The pool holds the elites' own training calls too: each set once, the first
-        // (the elite, with its calls) kept.
         let mut kept = Elites {
             challenger: self.elites.challenger.take(),
             challengers: self.elites.challengers,
@@ -343,7 +348,7 @@ impl Gc {
             }
             standing.drain(..standing.len().saturating_sub(m));
         }
-        let mut seen: Vec<&[f32]> = Vec::with_capacity(m);
+        let mut chosen = 0;
         let keep = |kept: &mut Elites, row: &[f32], i: Option<usize>| {
             kept.sets.extend_from_slice(row);
             kept.runs.push(i.map_or((0, 0.0), |i| runs[i]));
@@ -351,14 +356,14 @@ impl Gc {
                 .push(i.map_or(0.0, |i| (rating[i] - f64::from(critics[i])) as f32));
         };
         for &i in &order {
-            if seen.len() + standing.len() == m {
+            if chosen + standing.len() == m {
                 break;
             }
             let row = &pool[i * p..(i + 1) * p];
-            if seen.contains(&row) || standing.iter().any(|s| s == row) {
+            if standing.iter().any(|s| s == row) {
                 continue;
             }
-            seen.push(row);
+            chosen += 1;
             keep(&mut kept, row, Some(i));
         }
         for set in &standing {

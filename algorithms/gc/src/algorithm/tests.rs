@@ -595,6 +595,37 @@ fn elites_are_the_critics_best_tried_sets_and_generate_picks_among_them() {
 }
 
 #[test]
+fn a_refresh_keeps_what_the_race_measured_of_each_elite() {
+    let mut a = gc("gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, race=true]");
+    for r in 0..10 {
+        round(&mut a, 8, 8 * r);
+    }
+    assert_eq!(a.elites.len(), 4);
+    let p = a.param_len;
+    let set = |a: &Gc, i: usize| a.elites.sets[i * p..(i + 1) * p].to_vec();
+    // The best rated elite measured far below the critics' prediction, the next one
+    // above it; both also ran as training calls that the buffer holds (results with no
+    // tally of their own).
+    let (worst, good) = (set(&a, 0), set(&a, 1));
+    a.elites.runs[0] = (30, -30.0 * 10.0);
+    a.elites.runs[1] = (5, 50.0);
+    let features = flat_values(&problems(1, 0)[0].features);
+    for row in [&worst, &good] {
+        a.buffer.push(&features, row, -0.5);
+    }
+    a.counters.steps = a.counters.steps.next_multiple_of(elites::REFRESH_EVERY);
+    a.refresh_elites();
+    assert_eq!(a.elites.len(), 4);
+    let at = |a: &Gc, row: &[f32]| a.elites.sets.chunks(p).position(|e| e == row);
+    // Its calls' residuals rate the measured set out; its results in the buffer do not
+    // bring it back with its tally lost.
+    assert_eq!(at(&a, &worst), None, "{:?}", a.elites.runs);
+    // A set kept keeps what its calls measured.
+    let kept = at(&a, &good).expect("the set measured above its rating stays");
+    assert_eq!(a.elites.runs[kept], (5, 50.0));
+}
+
+#[test]
 fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     // The race on the exploit calls (no held-out problems).
     let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, deploy=measured, holdout=0]";
