@@ -89,6 +89,10 @@ pub struct Config {
     pub exploit: f64,
     /// Whether an elite's rating moves by its calls' residuals against the critics.
     pub race: bool,
+    /// With the race, whether a set's rating starts from the critics' measured
+    /// optimism (the mean residual of the elites' first calls) instead of none, and
+    /// the generator's output is moved by its own calls' residuals.
+    pub debias: bool,
     /// The share of training calls that run challengers, uniform parameter sets raced
     /// for the elites.
     pub explore: f64,
@@ -266,6 +270,11 @@ pub fn signature(preset: Preset) -> Signature {
             "move an elite's rating by its calls' residuals against the critics' predictions",
         )
         .optional(
+            "debias",
+            Value::Bool(false),
+            "with race: start a set's rating from the critics' measured optimism about sets new to the picks, and move the generator's output by its calls' residuals",
+        )
+        .optional(
             "explore",
             Value::Float(0.0),
             "share of training calls that race uniform parameter sets (challengers) for the elites",
@@ -375,6 +384,7 @@ impl Config {
             pick_trust: args.get("pick_trust")?,
             exploit: args.get("exploit")?,
             race: args.get("race")?,
+            debias: args.get("debias")?,
             explore: args.get("explore")?,
             explore_calls: positive("explore_calls", args.get("explore_calls")?)? as u64,
             holdout: args.get("holdout")?,
@@ -398,6 +408,9 @@ impl Config {
                 "gc's holdout is the share of problems held out of training: it must lie in [0, 1), got {}",
                 config.holdout
             );
+        }
+        if config.debias && !config.race {
+            bail!("gc's debias corrects the race's ratings: give it with race=true");
         }
         if !(0.0..=1.0).contains(&config.pick_trust) {
             bail!(

@@ -20,6 +20,12 @@
 //! each problem) moves by the mean residual, weighted `calls` to [`PRIOR_CALLS`]. The
 //! critics' optimism about a set then gives way to what the planner measured, on
 //! whichever problems the set was run. Without it, the critics alone rate the sets.
+//! With `debias` as well, a set's rating starts from the critics' measured optimism
+//! instead of none: the mean residual of the first [`PRIOR_CALLS`] calls of every set
+//! the picks ran, so that a set not yet run must be rated above a measured one by more
+//! than the critics typically err on the sets they promote; and the generator's output
+//! is moved by the moving mean of its own calls' residuals, so that it and the elites
+//! are compared after both corrections.
 //!
 //! The generator explores near what it has learned; `explore` of the training calls
 //! search the whole space instead, as a configurator's random configurations do: each
@@ -46,6 +52,9 @@ const PRIOR_CALLS: f64 = 10.0;
 /// Raced challengers kept for the refreshes' pool, the newest.
 const RACED: usize = 64;
 
+/// The generator's calls whose residuals its moving mean weighs, about (with `debias`).
+const GENERATOR_WINDOW: u64 = 256;
+
 /// The elites and what their calls scored.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(super) struct Elites {
@@ -66,6 +75,14 @@ pub(super) struct Elites {
     /// calls' residuals.
     #[serde(default)]
     pub raced: Vec<(Vec<f32>, (u64, f64))>,
+    /// The calls, and the sum of their residuals, that each elite ran while it had run
+    /// fewer than [`PRIOR_CALLS`]: how far the raters misjudge a set new to the picks.
+    #[serde(default)]
+    pub fresh: (u64, f64),
+    /// The generator's calls counted (with `debias`), and the moving mean of their
+    /// residuals over about the newest [`GENERATOR_WINDOW`].
+    #[serde(default)]
+    pub generator: (u64, f64),
 }
 
 impl Elites {
@@ -97,6 +114,10 @@ impl Elites {
             return;
         }
         if let Some(i) = self.sets.chunks(p).position(|set| set == params) {
+            if self.runs[i].0 < PRIOR_CALLS as u64 {
+                self.fresh.0 += 1;
+                self.fresh.1 += residual;
+            }
             self.runs[i].0 += 1;
             self.runs[i].1 += residual;
         }
@@ -105,6 +126,36 @@ impl Elites {
         for (_, runs) in current.chain(raced).filter(|(set, _)| set[..] == *params) {
             runs.0 += 1;
             runs.1 += residual;
+        }
+    }
+
+    /// Counts the `residual` of a call of the generator's (neither an elite's nor a
+    /// challenger's) to its moving mean.
+    pub fn count_generator(&mut self, residual: f64) {
+        let (calls, mean) = &mut self.generator;
+        *calls += 1;
+        *mean += (residual - *mean) / (*calls).min(GENERATOR_WINDOW) as f64;
+    }
+
+    /// What the race assumes of a set it has not measured, with `debias`: the mean
+    /// residual of the elites' first calls, once [`PRIOR_CALLS`] are counted (0 before).
+    pub fn prior(&self) -> f64 {
+        let (calls, sum) = self.fresh;
+        if calls >= PRIOR_CALLS as u64 {
+            sum / calls as f64
+        } else {
+            0.0
+        }
+    }
+
+    /// What the generator's output is moved by, with `debias`: the moving mean of its
+    /// calls' residuals, once [`PRIOR_CALLS`] are counted (0 before).
+    pub fn generator_correction(&self) -> f64 {
+        let (calls, mean) = self.generator;
+        if calls >= PRIOR_CALLS as u64 {
+            mean
+        } else {
+            0.0
         }
     }
 
@@ -148,9 +199,9 @@ const PROBLEMS: usize = 16;
 pub(super) const REFERENCE: usize = 16;
 
 /// What a set's `runs` (its calls and the sum of their residuals) move the critics'
-/// rating of it by: the mean residual, weighted `calls` to [`PRIOR_CALLS`].
-fn correction((calls, sum): (u64, f64)) -> f64 {
-    sum / (calls as f64 + PRIOR_CALLS)
+/// rating of it by: the mean residual, weighted `calls` to [`PRIOR_CALLS`] of `prior`.
+fn correction((calls, sum): (u64, f64), prior: f64) -> f64 {
+    (sum + PRIOR_CALLS * prior) / (calls as f64 + PRIOR_CALLS)
 }
 
 impl Gc {
@@ -221,11 +272,16 @@ impl Gc {
             ],
             1,
         );
-        // The generator's output as the critics rate it; each elite moved by what its
-        // calls measured.
+        // The generator's output as the critics rate it (with `debias`, moved by its
+        // calls' residuals); each elite moved by what its calls measured.
+        let generator = if self.config.debias {
+            self.elites.generator_correction() as f32
+        } else {
+            0.0
+        };
         let correction = Tensor::cat(
             &[
-                Tensor::zeros([1], (Kind::Float, generated.device())),
+                self.on_device(&[generator]),
                 self.on_device(&self.elites.correction),
             ],
             0,
@@ -321,9 +377,15 @@ impl Gc {
             .mean_dim([0].as_slice(), false, Kind::Float)
             .to_device(tch::Device::Cpu);
         let critics = Vec::<f32>::try_from(score).expect("a float vector");
-        // The critics' rating, moved by what each set's calls measured.
+        // The critics' rating, moved by what each set's calls measured (from the
+        // critics' measured optimism, with `debias`).
+        let prior = if self.config.debias {
+            self.elites.prior()
+        } else {
+            0.0
+        };
         let rating: Vec<f64> = (critics.iter().zip(&runs))
-            .map(|(&critic, &runs)| f64::from(critic) + correction(runs))
+            .map(|(&critic, &runs)| f64::from(critic) + correction(runs, prior))
             .collect();
         let mut order: Vec<usize> = (0..rating.len()).collect();
         order.sort_by(|&a, &b| rating[b].total_cmp(&rating[a]));
@@ -331,6 +393,8 @@ impl Gc {
             challenger: self.elites.challenger.take(),
             challengers: self.elites.challengers,
             raced: std::mem::take(&mut self.elites.raced),
+            fresh: self.elites.fresh,
+            generator: self.elites.generator,
             ..Elites::default()
         };
         // With measured deployment, the planner's defaults (where the domain declares
@@ -353,7 +417,7 @@ impl Gc {
             kept.sets.extend_from_slice(row);
             kept.runs.push(i.map_or((0, 0.0), |i| runs[i]));
             kept.correction
-                .push(i.map_or(0.0, |i| (rating[i] - f64::from(critics[i])) as f32));
+                .push(i.map_or(prior, |i| rating[i] - f64::from(critics[i])) as f32);
         };
         for &i in &order {
             if chosen + standing.len() == m {
@@ -383,12 +447,58 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_sets_correction_moves_to_its_mean_residual_with_its_calls() {
-        assert_eq!(correction((0, 0.0)), 0.0);
+    fn a_sets_correction_moves_from_the_prior_to_its_mean_residual_with_its_calls() {
+        assert_eq!(correction((0, 0.0), 0.0), 0.0);
         // Calls that scored 1.5 above the critics' predictions, on average.
-        let even = correction((PRIOR_CALLS as u64, 1.5 * PRIOR_CALLS));
+        let even = correction((PRIOR_CALLS as u64, 1.5 * PRIOR_CALLS), 0.0);
         assert!((even - 0.75).abs() < 1e-12, "{even}");
-        let many = correction((100_000, 1.5 * 100_000.0));
+        let many = correction((100_000, 1.5 * 100_000.0), 0.0);
         assert!((many - 1.5).abs() < 1e-3, "{many}");
+        // From a prior of -0.5: that alone without calls, halfway at PRIOR_CALLS.
+        assert_eq!(correction((0, 0.0), -0.5), -0.5);
+        let even = correction((PRIOR_CALLS as u64, 1.5 * PRIOR_CALLS), -0.5);
+        assert!((even - 0.5).abs() < 1e-12, "{even}");
+    }
+
+    #[test]
+    fn the_prior_is_the_mean_residual_of_each_elites_first_calls() {
+        let mut e = Elites {
+            sets: vec![0.0, 1.0, 1.0, 0.0],
+            runs: vec![(0, 0.0); 2],
+            correction: vec![0.0; 2],
+            ..Elites::default()
+        };
+        // The first set's first PRIOR_CALLS calls at -1 count, its later ones at +5 do
+        // not; nothing counts before PRIOR_CALLS such calls.
+        for k in 0..PRIOR_CALLS as usize - 1 {
+            e.count(&[0.0, 1.0], -1.0);
+            assert_eq!(e.fresh, (k as u64 + 1, -(k as f64 + 1.0)));
+            assert_eq!(e.prior(), 0.0);
+        }
+        e.count(&[0.0, 1.0], -1.0);
+        assert_eq!(e.prior(), -1.0);
+        e.count(&[0.0, 1.0], 5.0);
+        assert_eq!(e.prior(), -1.0);
+        assert_eq!(e.runs[0], (PRIOR_CALLS as u64 + 1, 5.0 - PRIOR_CALLS));
+        // The second set's first call counts.
+        e.count(&[1.0, 0.0], 1.0);
+        let n = PRIOR_CALLS + 1.0;
+        assert!((e.prior() - (1.0 - PRIOR_CALLS) / n).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_generators_correction_is_the_moving_mean_of_its_residuals() {
+        let mut e = Elites::default();
+        for _ in 0..PRIOR_CALLS as usize - 1 {
+            e.count_generator(-2.0);
+        }
+        assert_eq!(e.generator_correction(), 0.0, "too few calls");
+        e.count_generator(-2.0);
+        assert!((e.generator_correction() + 2.0).abs() < 1e-12);
+        // Past the window, the newest calls weigh: after many at +1, about +1.
+        for _ in 0..20 * GENERATOR_WINDOW {
+            e.count_generator(1.0);
+        }
+        assert!((e.generator_correction() - 1.0).abs() < 1e-6);
     }
 }

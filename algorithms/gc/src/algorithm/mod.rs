@@ -580,6 +580,11 @@ impl Gc {
                 let challengers = self.elites.challengers as f64;
                 d.push(("challengers".to_string(), challengers));
             }
+            if self.config.debias {
+                d.push(("race_prior".to_string(), self.elites.prior()));
+                let generator = self.elites.generator_correction();
+                d.push(("generator_correction".to_string(), generator));
+            }
             if self.config.holdout > 0.0 {
                 d.push(("held_out".to_string(), self.counters.held_out as f64));
             }
@@ -719,9 +724,14 @@ impl Algorithm for Gc {
             }
             // Against a critic that has trained (before that, its predictions say
             // nothing).
-            if self.config.race && self.counters.steps > 0 && self.elites.tracks(&params) {
-                let residual = self.residual(&features, &params, objective);
-                self.elites.count(&params, residual);
+            if self.config.race && self.counters.steps > 0 {
+                if self.elites.tracks(&params) {
+                    let residual = self.residual(&features, &params, objective);
+                    self.elites.count(&params, residual);
+                } else if self.config.debias {
+                    let residual = self.residual(&features, &params, objective);
+                    self.elites.count_generator(residual);
+                }
             }
             self.buffer.push(&features, &params, objective as f32);
             self.counters.results += 1;

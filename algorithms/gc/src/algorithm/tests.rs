@@ -626,6 +626,51 @@ fn a_refresh_keeps_what_the_race_measured_of_each_elite() {
 }
 
 #[test]
+fn debias_starts_a_sets_rating_from_the_critics_measured_optimism() {
+    let spec =
+        "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, race=true, debias=true]";
+    let mut a = gc(spec);
+    for r in 0..10 {
+        round(&mut a, 8, 8 * r);
+    }
+    assert_eq!(a.elites.len(), 4);
+    // The generator's own calls left residuals too.
+    assert!(a.elites.generator.0 > 0, "{:?}", a.elites.generator);
+    // A measured optimism of -0.5: a kept set moves from it to its calls' mean.
+    a.elites.fresh = (100, -50.0);
+    a.counters.steps = a.counters.steps.next_multiple_of(elites::REFRESH_EVERY);
+    a.refresh_elites();
+    assert_eq!(
+        a.elites.fresh,
+        (100, -50.0),
+        "the tally outlasts the refresh"
+    );
+    for (runs, moved) in a.elites.runs.iter().zip(&a.elites.correction) {
+        let want = (runs.1 - 0.5 * 10.0) / (runs.0 as f64 + 10.0);
+        assert!((f64::from(*moved) - want).abs() < 1e-6, "{runs:?}: {moved}");
+    }
+    assert_eq!(value(&a.diagnostics(), "race_prior"), -0.5);
+    // The pick moves the generator's output by its calls' mean residual: far above
+    // the elites', every problem gets it; far below, an elite.
+    let p = a.param_len;
+    let ps = problems(6, 0);
+    let is_elite = |a: &Gc, g: &Parameters| {
+        let g = flat_values(&g.0);
+        a.elites.sets.chunks(p).any(|e| e == g.as_slice())
+    };
+    a.elites.generator = (100, 1e3);
+    assert_eq!(value(&a.diagnostics(), "generator_correction"), 1e3);
+    let generated = a.generate(&ps, 0).unwrap();
+    assert!(generated.iter().all(|g| !is_elite(&a, g)));
+    a.elites.generator = (100, -1e3);
+    let generated = a.generate(&ps, 0).unwrap();
+    assert!(generated.iter().all(|g| is_elite(&a, g)));
+    // It corrects the race: refused without it.
+    let err = refusal("gc[race=false, debias=true]").to_string();
+    assert!(err.contains("debias corrects the race"), "{err}");
+}
+
+#[test]
 fn measured_deploy_runs_each_answer_in_turn_and_gives_the_best_measured() {
     // The race on the exploit calls (no held-out problems).
     let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, deploy=measured, holdout=0]";
