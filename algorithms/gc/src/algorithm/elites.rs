@@ -141,22 +141,14 @@ impl Elites {
     /// residual of the elites' first calls, once [`PRIOR_CALLS`] are counted (0 before).
     pub fn prior(&self) -> f64 {
         let (calls, sum) = self.fresh;
-        if calls >= PRIOR_CALLS as u64 {
-            sum / calls as f64
-        } else {
-            0.0
-        }
+        once_counted(calls, || sum / calls as f64)
     }
 
     /// What the generator's output is moved by, with `debias`: the moving mean of its
     /// calls' residuals, once [`PRIOR_CALLS`] are counted (0 before).
     pub fn generator_correction(&self) -> f64 {
         let (calls, mean) = self.generator;
-        if calls >= PRIOR_CALLS as u64 {
-            mean
-        } else {
-            0.0
-        }
+        once_counted(calls, || mean)
     }
 
     /// The parameters of the next call that explores: the current challenger's,
@@ -198,6 +190,15 @@ const PROBLEMS: usize = 16;
 /// `pick_trust` below 1.
 pub(super) const REFERENCE: usize = 16;
 
+/// `value` once `calls` reach [`PRIOR_CALLS`], 0 before (too few to say anything).
+fn once_counted(calls: u64, value: impl FnOnce() -> f64) -> f64 {
+    if calls >= PRIOR_CALLS as u64 {
+        value()
+    } else {
+        0.0
+    }
+}
+
 /// What a set's `runs` (its calls and the sum of their residuals) move the critics'
 /// rating of it by: the mean residual, weighted `calls` to [`PRIOR_CALLS`] of `prior`.
 fn correction((calls, sum): (u64, f64), prior: f64) -> f64 {
@@ -205,6 +206,26 @@ fn correction((calls, sum): (u64, f64), prior: f64) -> f64 {
 }
 
 impl Gc {
+    /// The race's rating of a set it has not measured: [`Elites::prior`] with
+    /// `debias`, 0 without.
+    pub(super) fn race_prior(&self) -> f64 {
+        if self.config.debias {
+            self.elites.prior()
+        } else {
+            0.0
+        }
+    }
+
+    /// What the pick moves the generator's output by:
+    /// [`Elites::generator_correction`] with `debias`, 0 without.
+    pub(super) fn generator_correction(&self) -> f64 {
+        if self.config.debias {
+            self.elites.generator_correction()
+        } else {
+            0.0
+        }
+    }
+
     /// The raters' prediction (standardised; the judge's, or the lowest over the
     /// critics) of each of `candidates` `(B, C, P)` for each of the problems `features`
     /// `(B, F)`; `items` as in [`crate::network::Encoder::forward`]. `(B, C)`.
@@ -274,14 +295,9 @@ impl Gc {
         );
         // The generator's output as the critics rate it (with `debias`, moved by its
         // calls' residuals); each elite moved by what its calls measured.
-        let generator = if self.config.debias {
-            self.elites.generator_correction() as f32
-        } else {
-            0.0
-        };
         let correction = Tensor::cat(
             &[
-                self.on_device(&[generator]),
+                self.on_device(&[self.generator_correction() as f32]),
                 self.on_device(&self.elites.correction),
             ],
             0,
@@ -379,11 +395,7 @@ impl Gc {
         let critics = Vec::<f32>::try_from(score).expect("a float vector");
         // The critics' rating, moved by what each set's calls measured (from the
         // critics' measured optimism, with `debias`).
-        let prior = if self.config.debias {
-            self.elites.prior()
-        } else {
-            0.0
-        };
+        let prior = self.race_prior();
         let rating: Vec<f64> = (critics.iter().zip(&runs))
             .map(|(&critic, &runs)| f64::from(critic) + correction(runs, prior))
             .collect();

@@ -581,8 +581,8 @@ impl Gc {
                 d.push(("challengers".to_string(), challengers));
             }
             if self.config.debias {
-                d.push(("race_prior".to_string(), self.elites.prior()));
-                let generator = self.elites.generator_correction();
+                d.push(("race_prior".to_string(), self.race_prior()));
+                let generator = self.generator_correction();
                 d.push(("generator_correction".to_string(), generator));
             }
             if self.config.holdout > 0.0 {
@@ -722,15 +722,18 @@ impl Algorithm for Gc {
                 self.counters.held_out += 1;
                 continue;
             }
-            // Against a critic that has trained (before that, its predictions say
+            // The elites' and challengers' calls, and with `debias` the generator's,
+            // against a critic that has trained (before that, its predictions say
             // nothing).
             if self.config.race && self.counters.steps > 0 {
-                if self.elites.tracks(&params) {
+                let tracked = self.elites.tracks(&params);
+                if tracked || self.config.debias {
                     let residual = self.residual(&features, &params, objective);
-                    self.elites.count(&params, residual);
-                } else if self.config.debias {
-                    let residual = self.residual(&features, &params, objective);
-                    self.elites.count_generator(residual);
+                    if tracked {
+                        self.elites.count(&params, residual);
+                    } else {
+                        self.elites.count_generator(residual);
+                    }
                 }
             }
             self.buffer.push(&features, &params, objective as f32);
