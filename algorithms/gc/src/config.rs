@@ -93,6 +93,9 @@ pub struct Config {
     /// optimism (the mean residual of the elites' first calls) instead of none, and
     /// the generator's output is moved by its own calls' residuals.
     pub debias: bool,
+    /// Whether the planner's defaults (where the domain declares them) stay among the
+    /// elites whatever the critics rate higher, raced and picked as any elite.
+    pub keep_defaults: bool,
     /// The share of training calls that run challengers, uniform parameter sets raced
     /// for the elites.
     pub explore: f64,
@@ -275,6 +278,11 @@ pub fn signature(preset: Preset) -> Signature {
             "with race: start a set's rating from the critics' measured optimism about sets new to the picks, and move the generator's output by its calls' residuals",
         )
         .optional(
+            "keep_defaults",
+            Value::Bool(false),
+            "keep the planner's defaults (where the domain declares them) among the elites, whatever the critics rate higher",
+        )
+        .optional(
             "explore",
             Value::Float(0.0),
             "share of training calls that race uniform parameter sets (challengers) for the elites",
@@ -385,6 +393,7 @@ impl Config {
             exploit: args.get("exploit")?,
             race: args.get("race")?,
             debias: args.get("debias")?,
+            keep_defaults: args.get("keep_defaults")?,
             explore: args.get("explore")?,
             explore_calls: positive("explore_calls", args.get("explore_calls")?)? as u64,
             holdout: args.get("holdout")?,

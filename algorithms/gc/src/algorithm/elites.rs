@@ -412,18 +412,22 @@ impl Gc {
         // With measured deployment, the planner's defaults (where the domain declares
         // them) and the set measured best stay, in the last places, whatever the
         // critics rate higher: the race then deploys nothing its calls measured below
-        // either.
+        // either. With `keep_defaults`, the defaults stay as well.
         let mut standing: Vec<Vec<f32>> = Vec::new();
-        if self.races() {
-            let defaults = (self.domain.defaults.as_ref()).map(|d| super::flat_values(&d.0));
-            let incumbent = self.measured.incumbent().map(<[f32]>::to_vec);
-            for set in [defaults, incumbent].into_iter().flatten() {
-                if set.len() == p && !standing.contains(&set) {
-                    standing.push(set);
-                }
+        let races = self.races();
+        let defaults = (races || self.config.keep_defaults)
+            .then_some(self.domain.defaults.as_ref())
+            .flatten()
+            .map(|d| super::flat_values(&d.0));
+        let incumbent = races
+            .then(|| self.measured.incumbent().map(<[f32]>::to_vec))
+            .flatten();
+        for set in [defaults, incumbent].into_iter().flatten() {
+            if set.len() == p && !standing.contains(&set) {
+                standing.push(set);
             }
-            standing.drain(..standing.len().saturating_sub(m));
         }
+        standing.drain(..standing.len().saturating_sub(m));
         let mut chosen = 0;
         let keep = |kept: &mut Elites, row: &[f32], i: Option<usize>| {
             kept.sets.extend_from_slice(row);

@@ -828,6 +828,47 @@ fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them()
 }
 
 #[test]
+fn keep_defaults_keeps_the_planners_defaults_among_the_raced_elites_of_the_pick() {
+    let mut with = domain();
+    let defaults = Parameters(vec![
+        SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
+        SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
+    ]);
+    with.defaults = Some(defaults.clone());
+    let known = flat_values(&defaults.0);
+    let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, keep_defaults=true]";
+    let mut alg = Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
+    // Without declared defaults the option keeps nothing: every elite is a tried set.
+    let mut without = gc(spec);
+    for r in 0..10 {
+        round(&mut alg, 8, 8 * r);
+        round(&mut without, 8, 8 * r);
+    }
+    let p = alg.param_len;
+    let has = |a: &Gc| a.elites.sets.chunks(p).any(|e| e == known.as_slice());
+    assert_eq!(alg.elites.len(), 4);
+    assert!(has(&alg), "the defaults stand among the elites");
+    assert_eq!(without.elites.len(), 4);
+    // Raced as any elite: calls that scored far above the critics' predictions carry
+    // the defaults through the next refresh and win the pick on every problem.
+    assert!(alg.elites.tracks(&known));
+    for _ in 0..30 {
+        alg.elites.count(&known, 50.0);
+    }
+    let steps = alg.counters.steps;
+    for r in 10..20 {
+        round(&mut alg, 8, 8 * r);
+    }
+    assert!(
+        alg.counters.steps >= steps + elites::REFRESH_EVERY,
+        "a refresh ran"
+    );
+    assert!(has(&alg));
+    let generated = alg.generate(&problems(5, 0), 0).unwrap();
+    assert!(generated.iter().all(|g| flat_values(&g.0) == known));
+}
+
+#[test]
 fn training_calls_are_shared_between_samples_picks_and_challengers_as_asked() {
     let roles = |spec: &str| -> Vec<Role> {
         let alg = gc(spec);
