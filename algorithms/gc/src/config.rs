@@ -94,7 +94,8 @@ pub struct Config {
     /// the generator's output is moved by its own calls' residuals.
     pub debias: bool,
     /// Whether the planner's defaults (where the domain declares them) stay among the
-    /// elites whatever the critics rate higher, raced and picked as any elite.
+    /// elites whatever the critics rate higher; with the race, the pick runs them on
+    /// its first calls, then weighs them as any elite.
     pub keep_defaults: bool,
     /// The share of training calls that run challengers, uniform parameter sets raced
     /// for the elites.
@@ -280,7 +281,7 @@ pub fn signature(preset: Preset) -> Signature {
         .optional(
             "keep_defaults",
             Value::Bool(false),
-            "keep the planner's defaults (where the domain declares them) among the elites, whatever the critics rate higher",
+            "keep the planner's defaults (where the domain declares them) among the elites, whatever the critics rate higher; with race, the pick runs them on its first 10 calls",
         )
         .optional(
             "explore",

@@ -226,6 +226,19 @@ impl Gc {
         }
     }
 
+    /// With `keep_defaults` and the race, the planner's defaults while they are an
+    /// elite whose calls the race has counted fewer than [`PRIOR_CALLS`] of: the pick
+    /// runs them before the raters weigh them, so that their rating rests on what they
+    /// measured, as a configurator races its first incumbent.
+    pub(super) fn defaults_to_race(&self) -> Option<Vec<f32>> {
+        if !(self.config.keep_defaults && self.config.race) {
+            return None;
+        }
+        let defaults = super::flat_values(&self.domain.defaults.as_ref()?.0);
+        let i = (self.elites.sets.chunks(self.param_len)).position(|s| s == defaults)?;
+        ((self.elites.runs[i].0 as f64) < PRIOR_CALLS).then_some(defaults)
+    }
+
     /// The raters' prediction (standardised; the judge's, or the lowest over the
     /// critics) of each of `candidates` `(B, C, P)` for each of the problems `features`
     /// `(B, F)`; `items` as in [`crate::network::Encoder::forward`]. `(B, C)`.

@@ -659,8 +659,16 @@ impl Algorithm for Gc {
             answers = turns;
         }
         if pick.contains(&true) {
-            let (means, _) = self.sample(&features, None, Draw::Mean);
-            let (picked, is_elite) = self.pick(&features, &Gc::flatten(&means, n));
+            let (picked, is_elite) = match self.defaults_to_race() {
+                Some(defaults) => (
+                    self.for_every_problem(&defaults, &proposed),
+                    Tensor::ones([n as i64], (Kind::Bool, self.config.device)),
+                ),
+                None => {
+                    let (means, _) = self.sample(&features, None, Draw::Mean);
+                    self.pick(&features, &Gc::flatten(&means, n))
+                }
+            };
             let mask = Tensor::from_slice(&pick).to_device(self.config.device);
             proposed = picked.where_self(&mask.view([n as i64, 1]), &proposed);
             let chose =

@@ -849,12 +849,17 @@ fn keep_defaults_keeps_the_planners_defaults_among_the_raced_elites_of_the_pick(
     assert_eq!(alg.elites.len(), 4);
     assert!(has(&alg), "the defaults stand among the elites");
     assert_eq!(without.elites.len(), 4);
+    // The pick runs the defaults until the race has counted ten of their calls.
+    assert_eq!(alg.defaults_to_race(), Some(known.clone()));
+    let proposed = alg.propose(&problems(4, 200)).unwrap();
+    assert!(proposed.iter().all(|g| flat_values(&g.0) == known));
     // Raced as any elite: calls that scored far above the critics' predictions carry
     // the defaults through the next refresh and win the pick on every problem.
     assert!(alg.elites.tracks(&known));
     for _ in 0..30 {
         alg.elites.count(&known, 50.0);
     }
+    assert_eq!(alg.defaults_to_race(), None);
     let steps = alg.counters.steps;
     for r in 10..20 {
         round(&mut alg, 8, 8 * r);
