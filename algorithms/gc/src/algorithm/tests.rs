@@ -849,6 +849,7 @@ fn keep_defaults_keeps_the_planners_defaults_among_the_raced_elites_of_the_pick(
     assert_eq!(alg.elites.len(), 4);
     assert!(has(&alg), "the defaults stand among the elites");
     assert_eq!(without.elites.len(), 4);
+    assert_eq!(without.defaults_to_race(), None);
     // The pick runs the defaults until the race has counted ten of their calls.
     assert_eq!(alg.defaults_to_race(), Some(known.clone()));
     let proposed = alg.propose(&problems(4, 200)).unwrap();
