@@ -234,9 +234,16 @@ impl Gc {
         if !(self.config.keep_defaults && self.config.race) {
             return None;
         }
-        let defaults = super::flat_values(&self.domain.defaults.as_ref()?.0);
+        let defaults = self.default_set()?;
         let i = (self.elites.sets.chunks(self.param_len)).position(|s| s == defaults)?;
         ((self.elites.runs[i].0 as f64) < PRIOR_CALLS).then_some(defaults)
+    }
+
+    /// The planner's defaults, flattened as the elites hold sets, where the domain
+    /// declares defaults of the parameters' size.
+    fn default_set(&self) -> Option<Vec<f32>> {
+        let set = super::flat_values(&self.domain.defaults.as_ref()?.0);
+        (set.len() == self.param_len).then_some(set)
     }
 
     /// The raters' prediction (standardised; the judge's, or the lowest over the
@@ -429,9 +436,8 @@ impl Gc {
         let mut standing: Vec<Vec<f32>> = Vec::new();
         let races = self.races();
         let defaults = (races || self.config.keep_defaults)
-            .then_some(self.domain.defaults.as_ref())
-            .flatten()
-            .map(|d| super::flat_values(&d.0));
+            .then(|| self.default_set())
+            .flatten();
         let incumbent = races
             .then(|| self.measured.incumbent().map(<[f32]>::to_vec))
             .flatten();

@@ -12,6 +12,18 @@ fn domain() -> DomainInfo {
     )
 }
 
+/// [`domain`] with declared defaults, and those defaults flattened.
+fn domain_with_defaults() -> (DomainInfo, Vec<f32>) {
+    let mut with = domain();
+    let defaults = Parameters(vec![
+        SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
+        SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
+    ]);
+    let known = flat_values(&defaults.0);
+    with.defaults = Some(defaults);
+    (with, known)
+}
+
 fn gc(spec: &str) -> Gc {
     Gc::create(&Gc::signature().parse(spec).unwrap(), &domain(), 5).unwrap()
 }
@@ -795,13 +807,7 @@ fn holdout_keeps_a_share_of_problems_out_of_training_and_races_the_answers_on_th
 
 #[test]
 fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them() {
-    let mut with = domain();
-    let defaults = Parameters(vec![
-        SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
-        SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
-    ]);
-    with.defaults = Some(defaults.clone());
-    let known = flat_values(&defaults.0);
+    let (with, known) = domain_with_defaults();
     let create = |spec: &str| Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
     let spec =
         "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, holdout=0";
@@ -829,13 +835,7 @@ fn measured_deploy_keeps_the_planners_defaults_among_the_elites_and_races_them()
 
 #[test]
 fn keep_defaults_keeps_the_planners_defaults_among_the_raced_elites_of_the_pick() {
-    let mut with = domain();
-    let defaults = Parameters(vec![
-        SdkTensor::new(vec![2, 1], vec![0.2, 0.9]).unwrap(),
-        SdkTensor::new(vec![1, 3], vec![0.5, 0.3, 0.2]).unwrap(),
-    ]);
-    with.defaults = Some(defaults.clone());
-    let known = flat_values(&defaults.0);
+    let (with, known) = domain_with_defaults();
     let spec = "gc[latent=16, blocks=1, min_buffer=16, replay_batch=8, elites=4, exploit=1, keep_defaults=true]";
     let mut alg = Gc::create(&Gc::signature().parse(spec).unwrap(), &with, 5).unwrap();
     // Without declared defaults the option keeps nothing: every elite is a tried set.
