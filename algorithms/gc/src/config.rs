@@ -102,6 +102,11 @@ pub struct Config {
     pub explore: f64,
     /// Calls a challenger runs on.
     pub explore_calls: u64,
+    /// The share of challengers drawn near the elite rated best instead of uniformly.
+    pub explore_near: f64,
+    /// The standard deviation, in the unit cube of the parameters, of the step from
+    /// the best elite to a challenger drawn near it.
+    pub explore_radius: f64,
     /// The share of problems held out of training: their calls race the answers
     /// `generate` can give, and their results reach only the race's tallies.
     pub holdout: f64,
@@ -294,6 +299,16 @@ pub fn signature(preset: Preset) -> Signature {
             "calls each challenger runs on",
         )
         .optional(
+            "explore_near",
+            Value::Float(0.0),
+            "share of challengers drawn near the elite rated best (a configurator's local search) instead of uniformly",
+        )
+        .optional(
+            "explore_radius",
+            Value::Float(0.1),
+            "standard deviation, in the unit cube, of a near challenger's step from the best elite",
+        )
+        .optional(
             "holdout",
             Value::Float(0.0),
             "share of problems held out of training, whose calls race the answers generate can give (with deploy=measured, what it gives is what they measured best)",
@@ -310,8 +325,8 @@ pub fn signature(preset: Preset) -> Signature {
 pub enum Deploy {
     /// The critics' best, for that problem, of the generator's output and the elites.
     Pick,
-    /// The elite the critics rate best over problems, for every problem: one set, as an
-    /// algorithm configurator's incumbent.
+    /// The elite rated best over problems (the critics' rating moved by the race),
+    /// for every problem: one set, as an algorithm configurator's incumbent.
     Elite,
     /// The generator's output alone.
     Generator,
@@ -397,6 +412,8 @@ impl Config {
             keep_defaults: args.get("keep_defaults")?,
             explore: args.get("explore")?,
             explore_calls: positive("explore_calls", args.get("explore_calls")?)? as u64,
+            explore_near: args.get("explore_near")?,
+            explore_radius: args.get("explore_radius")?,
             holdout: args.get("holdout")?,
             device: crate::device::parse(&args.get::<String>("device")?)?,
         };
@@ -411,6 +428,15 @@ impl Config {
                 "gc's exploit ({}) and explore ({}) are shares of the training calls: each in [0, 1], together at most 1",
                 config.exploit,
                 config.explore
+            );
+        }
+        let near_share = (0.0..=1.0).contains(&config.explore_near);
+        let radius = config.explore_radius > 0.0 && config.explore_radius.is_finite();
+        if !(near_share && radius) {
+            bail!(
+                "gc's explore_near is a share of the challengers, in [0, 1], and explore_radius a positive step in the unit cube; got {} and {}",
+                config.explore_near,
+                config.explore_radius
             );
         }
         if !(0.0..1.0).contains(&config.holdout) {

@@ -32,7 +32,10 @@
 //! *challenger*, a uniform parameter set, runs on `explore_calls` calls (different
 //! problems), and the raced challengers join the pool of the next refreshes with what
 //! their calls scored, so a good region the generator would take thousands of calls to
-//! reach becomes an elite after a few of them.
+//! reach becomes an elite after a few of them. With `explore_near`, that share of the
+//! challengers is drawn near the elite rated best instead (a normal step of
+//! `explore_radius` in the unit cube), as a configurator's local search draws
+//! neighbours of its incumbent: the search goes on around what was found.
 
 use std::collections::HashSet;
 
@@ -83,6 +86,9 @@ pub(super) struct Elites {
     /// residuals over about the newest [`GENERATOR_WINDOW`].
     #[serde(default)]
     pub generator: (u64, f64),
+    /// Which of the sets the last refresh rated best (critics and race together).
+    #[serde(default)]
+    pub best: usize,
 }
 
 impl Elites {
@@ -94,6 +100,12 @@ impl Elites {
     /// How many there are.
     pub fn len(&self) -> usize {
         self.runs.len()
+    }
+
+    /// The set the last refresh rated best (`None` before the first refresh).
+    pub fn best(&self) -> Option<&[f32]> {
+        let p = self.sets.len().checked_div(self.len())?;
+        self.sets.chunks(p).nth(self.best)
     }
 
     /// Whether `params` are an elite's, the challenger's or a raced one's: a call
@@ -448,11 +460,14 @@ impl Gc {
         }
         standing.drain(..standing.len().saturating_sub(m));
         let mut chosen = 0;
-        let keep = |kept: &mut Elites, row: &[f32], i: Option<usize>| {
+        // Each kept set's rating (a standing set outside the pool has none).
+        let mut rated = Vec::new();
+        let mut keep = |kept: &mut Elites, row: &[f32], i: Option<usize>| {
             kept.sets.extend_from_slice(row);
             kept.runs.push(i.map_or((0, 0.0), |i| runs[i]));
             kept.correction
                 .push(i.map_or(prior, |i| rating[i] - f64::from(critics[i])) as f32);
+            rated.push(i.map_or(f64::NEG_INFINITY, |i| rating[i]));
         };
         for &i in &order {
             if chosen + standing.len() == m {
@@ -473,6 +488,9 @@ impl Gc {
                 .find(|&i| &pool[i * p..(i + 1) * p] == set);
             keep(&mut kept, set, i);
         }
+        kept.best = (0..rated.len())
+            .max_by(|&a, &b| rated[a].total_cmp(&rated[b]))
+            .unwrap_or(0);
         self.elites = kept;
     }
 }

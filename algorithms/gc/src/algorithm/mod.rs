@@ -134,15 +134,67 @@ fn flat_values(tensors: &[opof_sdk::Tensor]) -> Vec<f32> {
         .collect()
 }
 
-/// A challenger's parameters, flattened: a uniform point of `spaces`, drawn from the
-/// run's `seed` and the challenger's number `n`.
-fn uniform_set(seed: u64, spaces: &[opof_sdk::ParameterSpace], n: u64) -> Result<Vec<f32>> {
-    use opof_sdk::rand::Rng;
-    let mut rng = SmallRng::seed_from_u64(seed::derive(seed, "gc/challenger", n));
-    let unit: Vec<f64> = (0..opof_sdk::space::unit_inputs(spaces))
-        .map(|_| rng.gen::<f64>())
-        .collect();
-    Ok(flat_values(&Parameters::from_unit(spaces, &unit)?.0))
+/// One flattened parameter set `row` as the parameters of `spaces`.
+fn row_parameters(spaces: &[opof_sdk::ParameterSpace], row: &[f32]) -> Result<Parameters> {
+    let mut at = 0;
+    let tensors = (spaces.iter())
+        .map(|space| {
+            let n = space.size();
+            at += n;
+            SdkTensor::new(space.shape().to_vec(), row[at - n..at].to_vec())
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok(Parameters(tensors))
+}
+
+/// Where challengers are drawn: the whole space, and with `explore_near` above 0 near
+/// the elite the last refresh rated best.
+struct ChallengerDraw<'a> {
+    seed: u64,
+    spaces: &'a [opof_sdk::ParameterSpace],
+    /// The best-rated elite, flattened (`None` before the first refresh).
+    best: Option<&'a [f32]>,
+    near: f64,
+    radius: f64,
+}
+
+impl ChallengerDraw<'_> {
+    /// Challenger `n`'s parameters, flattened, drawn from the run's seed and `n`: with
+    /// probability `near` (once there is an elite) the best elite's point of the unit
+    /// cube moved by a normal step of standard deviation `radius` in every input,
+    /// reflected at the cube's faces, as a configurator's local search draws
+    /// neighbours of its incumbent; else a uniform point of the whole space.
+    fn draw(&self, n: u64) -> Result<Vec<f32>> {
+        use opof_sdk::rand::Rng;
+        let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger", n));
+        let inputs = opof_sdk::space::unit_inputs(self.spaces);
+        let near = rng.gen::<f64>() < self.near;
+        let unit: Vec<f64> = match self.best.filter(|_| near) {
+            Some(best) => {
+                let centre = row_parameters(self.spaces, best)?.to_unit(self.spaces)?;
+                (centre.into_iter())
+                    .map(|u| {
+                        let z = opof_sdk::space::inverse_normal_cdf(
+                            rng.gen::<f64>().clamp(1e-12, 1.0 - 1e-12),
+                        );
+                        reflect_into_unit(u + self.radius * z)
+                    })
+                    .collect()
+            }
+            None => (0..inputs).map(|_| rng.gen::<f64>()).collect(),
+        };
+        Ok(flat_values(&Parameters::from_unit(self.spaces, &unit)?.0))
+    }
+}
+
+/// `x` folded into `[0, 1]` by reflection at 0 and 1.
+fn reflect_into_unit(x: f64) -> f64 {
+    let folded = x.rem_euclid(2.0);
+    if folded > 1.0 {
+        2.0 - folded
+    } else {
+        folded
+    }
 }
 
 /// GC: see the module documentation.
@@ -392,18 +444,7 @@ impl Gc {
         let all = Gc::values_of(flat)?;
         let width = self.param_len;
         (0..batch)
-            .map(|b| {
-                let row = &all[b * width..(b + 1) * width];
-                let mut at = 0;
-                let tensors = (self.domain.parameters.iter())
-                    .map(|space| {
-                        let n = space.size();
-                        at += n;
-                        SdkTensor::new(space.shape().to_vec(), row[at - n..at].to_vec())
-                    })
-                    .collect::<Result<Vec<_>>>()?;
-                Ok(Parameters(tensors))
-            })
+            .map(|b| row_parameters(&self.domain.parameters, &all[b * width..(b + 1) * width]))
             .collect()
     }
 
@@ -688,9 +729,16 @@ impl Algorithm for Gc {
         if (0..n).any(challenged) {
             let mut rows = Gc::values_of(&proposed)?;
             let p = self.param_len;
+            let best = self.elites.best().map(<[f32]>::to_vec);
+            let challengers = ChallengerDraw {
+                seed: self.seed,
+                spaces: &self.domain.parameters,
+                best: best.as_deref(),
+                near: self.config.explore_near,
+                radius: self.config.explore_radius,
+            };
             for i in (0..n).filter(|&i| challenged(i)) {
-                let (seed, spaces) = (self.seed, &self.domain.parameters);
-                let draw = |n| uniform_set(seed, spaces, n);
+                let draw = |n| challengers.draw(n);
                 let set = self.elites.challenge(self.config.explore_calls, draw)?;
                 rows[i * p..(i + 1) * p].copy_from_slice(&set);
             }
@@ -774,9 +822,8 @@ impl Algorithm for Gc {
             let generated = Gc::flatten(&values, chunk.len());
             let deployed = match self.config.deploy {
                 Deploy::Pick => self.pick(&features, &generated).0,
-                // The first elite is the best rated: the refreshes keep them best first.
-                Deploy::Elite => match self.elites.sets.get(..self.param_len) {
-                    Some(first) => self.for_every_problem(first, &generated),
+                Deploy::Elite => match self.elites.best() {
+                    Some(best) => self.for_every_problem(best, &generated),
                     None => generated,
                 },
                 Deploy::Generator => generated,

@@ -870,8 +870,74 @@ fn keep_defaults_keeps_the_planners_defaults_among_the_raced_elites_of_the_pick(
         "a refresh ran"
     );
     assert!(has(&alg));
+    // Standing in the last place, the defaults are still the set rated best.
+    assert_eq!(alg.elites.best(), Some(known.as_slice()));
+    assert_ne!(
+        &alg.elites.sets[..p],
+        known.as_slice(),
+        "not in the first place"
+    );
     let generated = alg.generate(&problems(5, 0), 0).unwrap();
     assert!(generated.iter().all(|g| flat_values(&g.0) == known));
+    // Deployed as the one elite for every problem, the best rated is the one given.
+    alg.config.deploy = crate::config::Deploy::Elite;
+    let generated = alg.generate(&problems(5, 0), 0).unwrap();
+    assert!(generated.iter().all(|g| flat_values(&g.0) == known));
+}
+
+#[test]
+fn challengers_drawn_near_the_best_elite_step_from_it_in_the_unit_cube() {
+    let (with, best) = domain_with_defaults();
+    let spaces = &with.parameters;
+    let draw = |near: f64| ChallengerDraw {
+        seed: 5,
+        spaces,
+        best: Some(&best),
+        near,
+        radius: 0.05,
+    };
+    let near = draw(1.0);
+    let uniform = draw(0.0);
+    let distance = |draw: &ChallengerDraw, n: u64| -> f64 {
+        let set = draw.draw(n).unwrap();
+        row_parameters(spaces, &set)
+            .unwrap()
+            .validate(spaces)
+            .unwrap();
+        // The two interval values, against the best elite's.
+        (0..2).map(|i| (set[i] - best[i]).abs() as f64).sum::<f64>() / 2.0
+    };
+    let mean = |draw: &ChallengerDraw| (0..200).map(|n| distance(draw, n)).sum::<f64>() / 200.0;
+    // A normal step of 0.05 moves each value by 0.04 on average; a uniform draw by
+    // about 0.35 from 0.2 and 0.9.
+    let (close, far) = (mean(&near), mean(&uniform));
+    assert!((0.025..0.055).contains(&close), "{close}");
+    assert!(far > 0.25, "{far}");
+    // Before the first refresh there is no elite to draw near: the same uniform draws.
+    let none = ChallengerDraw {
+        best: None,
+        ..draw(1.0)
+    };
+    assert!((0..20).all(|n| none.draw(n).unwrap() == uniform.draw(n).unwrap()));
+    // A share of the draws near it, the others uniform.
+    let half = draw(0.5);
+    let nearby = (0..200).filter(|&n| distance(&half, n) < 0.15).count();
+    assert!((70..=130).contains(&nearby), "{nearby}");
+    assert_eq!(reflect_into_unit(-0.25), 0.25);
+    assert_eq!(reflect_into_unit(1.25), 0.75);
+    assert_eq!(reflect_into_unit(0.5), 0.5);
+}
+
+#[test]
+fn explore_near_and_explore_radius_are_checked() {
+    for bad in [
+        "gc[explore_near=1.5]",
+        "gc[explore_near=-0.1]",
+        "gc[explore_radius=0]",
+    ] {
+        let err = refusal(bad);
+        assert!(err.message().contains("explore_near is a share"), "{err}");
+    }
 }
 
 #[test]
