@@ -168,7 +168,10 @@ impl ChallengerDraw<'_> {
         use opof_sdk::rand::Rng;
         let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger", n));
         let inputs = opof_sdk::space::unit_inputs(self.spaces);
-        let near = rng.gen::<f64>() < self.near;
+        // Decided on a stream of its own, so that a uniform challenger is the same
+        // draw whatever the share near the best.
+        let mut decide = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger-near", n));
+        let near = decide.gen::<f64>() < self.near;
         let unit: Vec<f64> = match self.best.filter(|_| near) {
             Some(best) => {
                 let centre = row_parameters(self.spaces, best)?.to_unit(self.spaces)?;
