@@ -919,9 +919,18 @@ fn challengers_drawn_near_the_best_elite_step_from_it_in_the_unit_cube() {
         ..draw(1.0)
     };
     assert!((0..20).all(|n| none.draw(n).unwrap() == uniform.draw(n).unwrap()));
-    // A share of the draws near it, the others uniform.
+    // A share of the draws near it, the others the very draws of the uniform share:
+    // the choice does not move the challengers' own stream.
     let half = draw(0.5);
-    let nearby = (0..200).filter(|&n| distance(&half, n) < 0.15).count();
+    let mut nearby = 0;
+    for n in 0..200 {
+        let set = half.draw(n).unwrap();
+        if set == near.draw(n).unwrap() {
+            nearby += 1;
+        } else {
+            assert_eq!(set, uniform.draw(n).unwrap(), "challenger {n}");
+        }
+    }
     assert!((70..=130).contains(&nearby), "{nearby}");
     assert_eq!(reflect_into_unit(-0.25), 0.25);
     assert_eq!(reflect_into_unit(1.25), 0.75);
