@@ -166,8 +166,8 @@ impl ChallengerDraw<'_> {
     /// neighbours of its incumbent; else a uniform point of the whole space.
     fn draw(&self, n: u64) -> Result<Vec<f32>> {
         use opof_sdk::rand::Rng;
+        use rand_distr::{Distribution, StandardNormal};
         let mut rng = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger", n));
-        let inputs = opof_sdk::space::unit_inputs(self.spaces);
         // Decided on a stream of its own, so that a uniform challenger is the same
         // draw whatever the share near the best.
         let mut decide = SmallRng::seed_from_u64(seed::derive(self.seed, "gc/challenger-near", n));
@@ -177,14 +177,14 @@ impl ChallengerDraw<'_> {
                 let centre = row_parameters(self.spaces, best)?.to_unit(self.spaces)?;
                 (centre.into_iter())
                     .map(|u| {
-                        let z = opof_sdk::space::inverse_normal_cdf(
-                            rng.gen::<f64>().clamp(1e-12, 1.0 - 1e-12),
-                        );
+                        let z: f64 = StandardNormal.sample(&mut rng);
                         reflect_into_unit(u + self.radius * z)
                     })
                     .collect()
             }
-            None => (0..inputs).map(|_| rng.gen::<f64>()).collect(),
+            None => (0..opof_sdk::space::unit_inputs(self.spaces))
+                .map(|_| rng.gen::<f64>())
+                .collect(),
         };
         Ok(flat_values(&Parameters::from_unit(self.spaces, &unit)?.0))
     }
